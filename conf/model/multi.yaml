@@ -1,0 +1,9 @@
+# Model with multi relaxation times (paper Eq. 5): friction on every bead, RK4 in time.
+defaults:
+  - model_schema
+name: multi
+E: 100.0               # elastic modulus (k = E d)
+eta: 80.0              # viscosity (gamma = eta d)
+strain_critical: 0.32  # eps_c
+break_scope: all       # all | crack_layer
+dt_safety: 0.35        # step = dt_safety * RK4 stability limit (converged: see tests/test_convergence.py)

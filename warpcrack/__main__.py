@@ -1,0 +1,3 @@
+from warpcrack.cli import main
+
+main()

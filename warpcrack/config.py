@@ -1,0 +1,159 @@
+"""Configuration schemas, one dataclass per ``conf/`` group, and their validation.
+
+Hydra composes YAML files against these schemas (registered in the ConfigStore), so a typo
+in a key or a wrong type fails at compose time. Ranges are checked by :func:`validate`,
+which runs before any compute and raises :class:`ConfigError` with a one-line message that
+names the key and the allowed range.
+
+Units: the paper's dimensionless units. Lengths are in lattice spacings ``d`` unless said
+otherwise, moduli in units of ``E``'s unit, times in the unit of ``eta / E``'s unit.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any, List, Optional
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING
+
+
+class ConfigError(ValueError):
+    """A configuration value is out of its allowed range (message: one line, names the key)."""
+
+
+@dataclass
+class ModelConfig:
+    """Material and integrator of one lattice model (``conf/model``)."""
+
+    name: str = MISSING  # "multi": friction on every bead (paper Eq. 5)
+    E: float = 100.0  # elastic modulus; spring constant k = E d
+    eta: float = 80.0  # viscosity; friction coefficient gamma = eta d
+    strain_critical: float = 0.32  # epsilon_c: a spring breaks when its strain reaches this
+    break_scope: str = "all"  # "all" springs may break, or only the "crack_layer" vertical ones
+    dt_safety: float = 0.35  # RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
+
+
+@dataclass
+class LatticeConfig:
+    """Geometry of the square lattice and the initial crack (``conf/lattice``)."""
+
+    height: int = 10  # N = L / d: rows 0..N, bottom row fixed, top row driven
+    width: int = 1000  # W / d: columns 0..W
+    spacing: float = 1.0  # d
+    crack_length: int = 100  # a0 / d: vertical springs of the crack layer removed at columns < a0
+    crack_row: Optional[int] = None  # crack layer between rows crack_row and crack_row+1 (None: N // 2)
+
+
+@dataclass
+class LoadConfig:
+    """Loading protocol (``conf/load``); one replica per entry of ``strain``."""
+
+    protocol: str = MISSING  # "static": fixed grip at the applied strain
+    strain: List[float] = field(default_factory=lambda: [0.2])  # applied global strain per replica
+
+
+@dataclass
+class RunConfig:
+    """Device, stop rules and host-sync cadence of the driver."""
+
+    device: str = "auto"  # auto | cpu | cuda | cuda:N
+    max_time: float = 1.0e5  # time limit per replica (units of eta/E when d = 1)
+    edge_margin: int = 20  # stop a replica when its crack tip is this many columns from the right edge
+    arrest_quiet_time: Optional[float] = None  # no break for this long triggers the arrest check (None: 5 eta N^2 / E)
+    sync_steps: int = 200  # integrator iterations between host reads (stop rules, writers, progress)
+    progress: bool = True  # tqdm progress bar on stderr
+
+
+@dataclass
+class AnalysisConfig:
+    """Stationary window for the crack velocity (in lattice heights L)."""
+
+    skip_start: float = 5.0  # ignore the transient until the tip is this many L past a0
+    skip_end: float = 3.0  # ignore the last stretch this many L before the edge stop
+    min_points: int = 20  # fewer tip advances than this in the window gives V = NaN
+
+
+@dataclass
+class OutputConfig:
+    store: str = "results.zarr"  # Zarr v3 store, relative to the run directory
+    plots: bool = True
+    flush_seconds: float = 2.0  # wall-clock interval between flushes to the store
+
+
+@dataclass
+class Config:
+    model: ModelConfig = MISSING
+    lattice: LatticeConfig = MISSING
+    load: LoadConfig = MISSING
+    run: RunConfig = field(default_factory=RunConfig)
+    analysis: AnalysisConfig = field(default_factory=AnalysisConfig)
+    output: OutputConfig = field(default_factory=OutputConfig)
+    experiment_name: str = "default"
+
+
+MODELS = ("multi",)
+PROTOCOLS = ("static",)
+BREAK_SCOPES = ("all", "crack_layer")
+
+
+def register_configs() -> None:
+    """Register the schemas so the YAML files in conf/ are validated against them."""
+    cs = ConfigStore.instance()
+    cs.store(name="config_schema", node=Config)
+    cs.store(group="model", name="model_schema", node=ModelConfig)
+    cs.store(group="lattice", name="lattice_schema", node=LatticeConfig)
+    cs.store(group="load", name="load_schema", node=LoadConfig)
+
+
+def _need(ok: bool, key: str, value: Any, allowed: str) -> None:
+    if not ok:
+        raise ConfigError(f"{key} = {value!r} is out of range: allowed {allowed}")
+
+
+def _finite(x: Any) -> bool:
+    return isinstance(x, (int, float)) and math.isfinite(x)
+
+
+def validate(cfg: Any) -> None:
+    """Check every range that the schema types cannot express. Raises ConfigError."""
+    m, lat, load, run, ana = cfg.model, cfg.lattice, cfg.load, cfg.run, cfg.analysis
+    _need(m.name in MODELS, "model.name", m.name, " | ".join(MODELS))
+    _need(_finite(m.E) and m.E > 0, "model.E", m.E, "> 0")
+    _need(_finite(m.eta) and m.eta > 0, "model.eta", m.eta, "> 0")
+    _need(_finite(m.strain_critical) and m.strain_critical > 0, "model.strain_critical", m.strain_critical, "> 0")
+    _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
+    _need(_finite(m.dt_safety) and 0 < m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "0 < dt_safety <= 1")
+
+    _need(lat.height >= 2, "lattice.height", lat.height, ">= 2 (N springs in series)")
+    _need(lat.width >= 2, "lattice.width", lat.width, ">= 2")
+    _need(_finite(lat.spacing) and lat.spacing > 0, "lattice.spacing", lat.spacing, "> 0")
+    _need(0 <= lat.crack_length < lat.width, "lattice.crack_length", lat.crack_length,
+          f"0 <= a0 < lattice.width = {lat.width}")
+    if lat.crack_row is not None:
+        _need(0 <= lat.crack_row < lat.height, "lattice.crack_row", lat.crack_row,
+              f"0 <= crack_row < lattice.height = {lat.height}, or null")
+
+    _need(load.protocol in PROTOCOLS, "load.protocol", load.protocol, " | ".join(PROTOCOLS))
+    strains = list(load.strain)
+    _need(len(strains) >= 1, "load.strain", strains, "a non-empty list")
+    for k, s in enumerate(strains):
+        _need(_finite(s) and s >= 0, f"load.strain[{k}]", s, ">= 0")
+
+    dev = str(run.device)
+    _need(dev in ("auto", "cpu", "cuda") or (dev.startswith("cuda:") and dev[5:].isdigit()),
+          "run.device", dev, "auto | cpu | cuda | cuda:N")
+    _need(_finite(run.max_time) and run.max_time > 0, "run.max_time", run.max_time, "> 0")
+    _need(0 <= run.edge_margin < lat.width - lat.crack_length, "run.edge_margin", run.edge_margin,
+          f"0 <= margin < width - crack_length = {lat.width - lat.crack_length}")
+    if run.arrest_quiet_time is not None:
+        _need(_finite(run.arrest_quiet_time) and run.arrest_quiet_time > 0, "run.arrest_quiet_time",
+              run.arrest_quiet_time, "> 0, or null")
+    _need(run.sync_steps >= 1, "run.sync_steps", run.sync_steps, ">= 1")
+
+    _need(_finite(ana.skip_start) and ana.skip_start >= 0, "analysis.skip_start", ana.skip_start, ">= 0")
+    _need(_finite(ana.skip_end) and ana.skip_end >= 0, "analysis.skip_end", ana.skip_end, ">= 0")
+    _need(ana.min_points >= 2, "analysis.min_points", ana.min_points, ">= 2")
+    _need(_finite(cfg.output.flush_seconds) and cfg.output.flush_seconds >= 0, "output.flush_seconds",
+          cfg.output.flush_seconds, ">= 0")

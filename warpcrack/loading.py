@@ -1,0 +1,50 @@
+"""Loading protocols: the initial displacement field and the motion of the top row.
+
+A protocol is a swappable part with a small contract, used by the driver:
+
+* ``replica_count``: number of lattice replicas it drives;
+* ``initial_displacement(lattice)``: ``[R, rows, cols]`` float32, units of length;
+* ``top_offset``, ``top_speed``: ``[R]`` float64; the top row sits at
+  ``u_top(t) = top_offset + top_speed * t`` (length, length/time);
+* ``replica_coords()``: per-replica parameters stored beside the results (name -> ``[R]``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .lattice import Lattice
+
+
+@dataclass(frozen=True)
+class StaticLoading:
+    """Fixed grip: homogeneous strain ``u = strain * y``, top row held at ``strain * L``."""
+
+    strain: np.ndarray  # [R] applied global strain, dimensionless
+
+    name = "static"
+
+    @property
+    def replica_count(self) -> int:
+        return int(self.strain.shape[0])
+
+    def initial_displacement(self, lattice: Lattice) -> np.ndarray:
+        u = self.strain[:, None, None] * lattice.bead_heights()[None, :, None]
+        return np.broadcast_to(u, (self.replica_count, lattice.row_count, lattice.column_count)).astype(np.float32)
+
+    def top_offset(self, lattice: Lattice) -> np.ndarray:
+        return self.strain.astype(np.float64) * lattice.sample_height
+
+    def top_speed(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros(self.replica_count, dtype=np.float64)
+
+    def replica_coords(self) -> dict:
+        return {"strain": self.strain.astype(np.float64)}
+
+
+def build_loading(cfg) -> StaticLoading:
+    if cfg.protocol == "static":
+        return StaticLoading(np.asarray(list(cfg.strain), dtype=np.float64))
+    raise ValueError(f"unknown load.protocol {cfg.protocol!r}")

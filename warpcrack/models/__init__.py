@@ -1,0 +1,23 @@
+"""Lattice models, swappable behind one small interface used by the driver.
+
+A model provides:
+
+* ``name``; ``strain_critical``; ``breakable_row(lattice)`` (-1: every spring may break);
+* ``nominal_step()``: the integrator step it wants, chosen from its stability limit;
+* ``bind(state)``: allocate its scratch arrays on the state's device;
+* ``trial_step(state)``: write ``state.displacement[1 - parity]`` = the state advanced by
+  ``state.step`` per replica, from ``state.displacement[parity]`` at ``state.time``.
+
+The driver owns event location, breaking and stop rules, so a model only integrates.
+"""
+
+from .multi import MultiRelaxationModel
+
+
+def build_model(cfg):
+    if cfg.name == "multi":
+        return MultiRelaxationModel.from_config(cfg)
+    raise ValueError(f"unknown model.name {cfg.name!r}")
+
+
+__all__ = ["MultiRelaxationModel", "build_model"]

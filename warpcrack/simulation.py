@@ -1,0 +1,285 @@
+"""The driver: owns the device arrays, the step loop, the stop rules, and triggers writers.
+
+Order of work in one integrator iteration (all replicas in one launch each, no host read):
+
+1. ``model.trial_step``: trial state ``u(t + h_r)`` from the accepted state at ``t_r``;
+2. ``locate_crossings``: the earliest fraction of the step at which a breakable spring's
+   strain crosses ``strain_critical`` (linear interpolation), and blow-up detection;
+3. ``resolve_steps``: a replica with a crossing redoes its step, shortened to land on it
+   (regula falsi, converging on the break time); otherwise it accepts the trial;
+4. ``break_springs``: on accepted states, springs at ``strain_critical`` (within the
+   strain tolerance) are removed and logged as events; a break at the stop column ends
+   that replica.
+
+Break times are therefore located inside the step, not rounded up to step ends (which
+would lock the break period to whole steps). Every ``run.sync_steps`` iterations the host
+reads the small per-replica arrays, applies the stop rules that need it (time limit,
+arrest), hands the new samples and events to the writers, and updates the progress bar.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import time as wallclock
+from dataclasses import dataclass, field
+from enum import IntEnum
+
+import numpy as np
+import warp as wp
+
+from . import kernels
+from .equilibrium import equilibrium_displacement, max_breakable_strain
+from .lattice import Lattice
+
+log = logging.getLogger(__name__)
+
+
+class StopReason(IntEnum):
+    RUNNING = 0
+    REACHED_EDGE = 1  # the crack reached the stop column near the right edge
+    ARRESTED = 2  # quiet, and the equilibrium of the present crack breaks nothing more
+    TIME_LIMIT = 3  # run.max_time reached
+
+
+class NumericalInstabilityError(RuntimeError):
+    """The integration produced non-finite or out-of-bound displacements."""
+
+
+@dataclass
+class SimState:
+    """Device arrays of all replicas. R replicas, rows = N + 1, cols = W + 1."""
+
+    device: str
+    displacement: wp.array  # [2, R, rows, cols] float32, length; parity-selected accepted/trial
+    parity: wp.array  # [R] int32: which displacement buffer holds the accepted state
+    bonds: wp.array  # [R, rows, cols] uint8 bond bits (kernels.BOND_UP | BOND_RIGHT)
+    active: wp.array  # [R] int32, 1 while the replica integrates
+    time: wp.array  # [R] float64, time of the accepted state
+    step: wp.array  # [R] float64, size of the step being attempted
+    top_offset: wp.array  # [R] float64, length
+    top_speed: wp.array  # [R] float64, length / time
+    crossing: wp.array  # [R] float32, earliest crossing fraction in the trial step (>= 1: none)
+    accepted: wp.array  # [R] int32, 1 where the last trial was accepted
+    blowup: wp.array  # [R] int32, 1 once a non-finite or unbounded value appeared
+    tip: wp.array  # [R] int32, crack length (first intact crack-layer spring)
+    event_count: wp.array  # [1] int32, events logged since the last host read
+    event_replica: wp.array  # [capacity] int32
+    event_row: wp.array  # [capacity] int32
+    event_column: wp.array  # [capacity] int32
+    event_kind: wp.array  # [capacity] int32, 0 vertical, 1 horizontal
+    event_time: wp.array  # [capacity] float64
+
+
+@dataclass
+class Snapshot:
+    """What a writer sees at a host read; numpy copies, never device views."""
+
+    time: np.ndarray  # [R] float64
+    crack_length: np.ndarray  # [R] int32
+    running: np.ndarray  # [R] bool, running before this read's stop rules
+    events: dict  # name -> [n] arrays: replica, row, column, kind, time (sorted)
+
+
+@dataclass
+class ReplicaOutcome:
+    stop_reason: np.ndarray  # [R] int32 (StopReason)
+    final_time: np.ndarray  # [R] float64
+    final_crack_length: np.ndarray  # [R] int32
+    final_displacement: np.ndarray  # [R, rows, cols] float32
+    final_bonds: np.ndarray  # [R, rows, cols] uint8
+    events: dict = field(default_factory=dict)  # all events of the run, sorted by (replica, time)
+    wall_seconds: float = 0.0
+    iterations: int = 0
+
+
+class Simulation:
+    """Runs one model under one loading protocol on R replicas until each one stops."""
+
+    def __init__(self, model, lattice: Lattice, loading, run_cfg, device: str, writers=()):
+        self.model = model
+        self.lattice = lattice
+        self.loading = loading
+        self.run_cfg = run_cfg
+        self.writers = list(writers)
+        self.replica_count = loading.replica_count
+        self.nominal_step = model.nominal_step()
+        self.stop_column = lattice.column_count - 1 - int(run_cfg.edge_margin)
+        quiet = run_cfg.arrest_quiet_time
+        self.arrest_quiet_time = float(quiet) if quiet is not None else 5.0 * model.eta * lattice.height ** 2 / model.E
+        self.breakable_row = model.breakable_row(lattice)
+        top_max = float(np.max(np.abs(loading.top_offset(lattice)) + np.abs(loading.top_speed(lattice)) * run_cfg.max_time))
+        # A bounded diffusion obeys the maximum principle: |u| <= max |boundary value|.
+        self.displacement_bound = 2.0 * top_max + 10.0 * lattice.spacing
+        # Strains are differences of float32 displacements of size <= top_max.
+        self.strain_tolerance = 64.0 * np.finfo(np.float32).eps * max(top_max, lattice.spacing) / lattice.spacing
+        self.state = self._allocate(device)
+        model.bind(self.state)
+
+    def _allocate(self, device: str) -> SimState:
+        R, lat = self.replica_count, self.lattice
+        u0 = self.loading.initial_displacement(lat)
+        bonds = lat.cut_initial_crack(lat.intact_bonds(R))
+        capacity = int(min(2 * bonds.size, max(65536, 16 * R * self.run_cfg.sync_steps)))
+        z = lambda dtype, n=R: wp.zeros(n, dtype=dtype, device=device)  # noqa: E731
+        state = SimState(
+            device=device,
+            displacement=wp.array(np.stack([u0, u0]), dtype=wp.float32, device=device),
+            parity=z(wp.int32),
+            bonds=wp.array(bonds, dtype=wp.uint8, device=device),
+            active=wp.array(np.ones(R, np.int32), dtype=wp.int32, device=device),
+            time=z(wp.float64),
+            step=wp.array(np.full(R, self.nominal_step), dtype=wp.float64, device=device),
+            top_offset=wp.array(self.loading.top_offset(lat), dtype=wp.float64, device=device),
+            top_speed=wp.array(self.loading.top_speed(lat), dtype=wp.float64, device=device),
+            crossing=wp.array(np.full(R, 2.0, np.float32), dtype=wp.float32, device=device),
+            accepted=z(wp.int32),
+            blowup=z(wp.int32),
+            tip=z(wp.int32),
+            event_count=z(wp.int32, 1),
+            event_replica=z(wp.int32, capacity),
+            event_row=z(wp.int32, capacity),
+            event_column=z(wp.int32, capacity),
+            event_kind=z(wp.int32, capacity),
+            event_time=z(wp.float64, capacity),
+        )
+        return state
+
+    # -- one iteration -------------------------------------------------------------------
+    def _iterate(self) -> None:
+        s, lat, m = self.state, self.lattice, self.model
+        grid = (self.replica_count, lat.column_count)
+        inv_d = wp.float32(1.0 / lat.spacing)
+        ec = wp.float32(m.strain_critical)
+        tol = wp.float32(self.strain_tolerance)
+        m.trial_step(s)
+        wp.launch(kernels.locate_crossings, dim=grid, device=s.device,
+                  inputs=[s.displacement, s.parity, s.bonds, s.active, self.breakable_row, ec, tol, inv_d,
+                          wp.float32(self.displacement_bound), s.crossing, s.blowup])
+        wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device,
+                  inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
+                          wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
+                          wp.float64(self.run_cfg.max_time)])
+        wp.launch(kernels.break_springs, dim=grid, device=s.device,
+                  inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, self.breakable_row,
+                          ec, tol, inv_d, lat.crack_row, self.stop_column, s.event_count, s.event_replica,
+                          s.event_row, s.event_column, s.event_kind, s.event_time])
+
+    def _crack_lengths(self) -> np.ndarray:
+        s = self.state
+        s.tip.fill_(self.lattice.column_count)
+        wp.launch(kernels.find_crack_tips, dim=(self.replica_count, self.lattice.column_count), device=s.device,
+                  inputs=[s.bonds, self.lattice.crack_row, s.tip])
+        return s.tip.numpy().copy()
+
+    def _drain_events(self) -> dict:
+        s = self.state
+        n = int(s.event_count.numpy()[0])
+        if n > s.event_time.shape[0]:
+            raise RuntimeError(f"{n} spring breaks between two host reads overflowed the event buffer "
+                               f"({s.event_time.shape[0]}); lower run.sync_steps")
+        ev = {
+            "replica": s.event_replica.numpy()[:n].copy(),
+            "row": s.event_row.numpy()[:n].copy(),
+            "column": s.event_column.numpy()[:n].copy(),
+            "kind": s.event_kind.numpy()[:n].copy(),
+            "time": s.event_time.numpy()[:n].copy(),
+        }
+        # Atomics fill the buffer in arbitrary order: sort for deterministic output.
+        order = np.lexsort((ev["kind"], ev["column"], ev["row"], ev["time"], ev["replica"]))
+        s.event_count.zero_()
+        return {k: v[order] for k, v in ev.items()}
+
+    # -- host-side stop rule: arrest ------------------------------------------------------
+    def _has_arrested(self, r: int, bonds: np.ndarray, u: np.ndarray, top: float) -> bool:
+        u_eq = equilibrium_displacement(bonds, top, current=u)
+        strain = max_breakable_strain(u_eq, bonds, self.lattice.spacing, self.breakable_row)
+        log.debug("replica %d: equilibrium max breakable strain %.6f (critical %.6f)", r, strain,
+                  self.model.strain_critical)
+        return strain < self.model.strain_critical - self.strain_tolerance
+
+    def run(self) -> ReplicaOutcome:
+        s, R = self.state, self.replica_count
+        lat = self.lattice
+        status = np.zeros(R, np.int32)
+        last_break = np.zeros(R)  # time of the last break per replica
+        last_arrest_check = np.full(R, -np.inf)
+        all_events = []
+        a0 = lat.crack_length
+        span = max(self.stop_column - a0, 1)
+        progress = None
+        if self.run_cfg.progress:
+            from tqdm.auto import tqdm
+
+            progress = tqdm(total=R * span, unit="col", desc=f"{self.model.name}/{self.loading.name}",
+                            mininterval=1.0, leave=False)
+        start = wallclock.perf_counter()
+        iterations = 0
+        try:
+            while True:
+                for _ in range(self.run_cfg.sync_steps):
+                    self._iterate()
+                iterations += self.run_cfg.sync_steps
+                running_before = status == StopReason.RUNNING
+                t = s.time.numpy().copy()
+                active = s.active.numpy().copy()
+                tips = self._crack_lengths()
+                events = self._drain_events()
+                all_events.append(events)
+                if s.blowup.numpy().any():
+                    bad = int(np.flatnonzero(s.blowup.numpy())[0])
+                    raise NumericalInstabilityError(
+                        f"replica {bad}: displacement became non-finite or exceeded {self.displacement_bound:.3g} "
+                        f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
+                        "parameters - lower model.dt_safety")
+                for r in np.unique(events["replica"]):
+                    last_break[r] = events["time"][events["replica"] == r].max()
+                # device-side stops: reached the stop column or the time limit
+                for r in np.flatnonzero(running_before & (active == 0)):
+                    status[r] = StopReason.TIME_LIMIT if t[r] >= self.run_cfg.max_time else StopReason.REACHED_EDGE
+                # host-side stop: arrest, checked at most once per quiet period
+                due = running_before & (active == 1) & (t - last_break >= self.arrest_quiet_time) \
+                    & (t - last_arrest_check >= self.arrest_quiet_time)
+                if due.any():
+                    bonds_host = s.bonds.numpy()
+                    par = s.parity.numpy()
+                    disp = s.displacement.numpy()
+                    top = self.loading.top_offset(lat) + self.loading.top_speed(lat) * t
+                    stop = np.zeros(R, np.int32)
+                    for r in np.flatnonzero(due):
+                        last_arrest_check[r] = t[r]
+                        if self._has_arrested(r, bonds_host[r], disp[par[r], r], top[r]):
+                            status[r] = StopReason.ARRESTED
+                            stop[r] = 1
+                    if stop.any():
+                        active = np.where(stop == 1, 0, active).astype(np.int32)
+                        s.active.assign(active)
+                snap = Snapshot(time=t, crack_length=tips, running=running_before, events=events)
+                for w in self.writers:
+                    w.on_sync(snap, status)
+                if progress is not None:
+                    done = int(np.where(status != StopReason.RUNNING, span, np.clip(tips - a0, 0, span)).sum())
+                    running = status == StopReason.RUNNING
+                    if running.any():
+                        progress.set_postfix(t=f"{t[running].min():.4g}", running=int(running.sum()), refresh=False)
+                    progress.update(done - progress.n)
+                if not (status == StopReason.RUNNING).any():
+                    break
+        finally:
+            if progress is not None:
+                progress.close()
+        par = s.parity.numpy()
+        disp = s.displacement.numpy()
+        events = {k: np.concatenate([e[k] for e in all_events]) for k in all_events[0]}
+        order = np.lexsort((events["kind"], events["column"], events["row"], events["time"], events["replica"]))
+        outcome = ReplicaOutcome(
+            stop_reason=status,
+            final_time=s.time.numpy().copy(),
+            final_crack_length=self._crack_lengths(),
+            final_displacement=np.stack([disp[par[r], r] for r in range(R)]),
+            final_bonds=s.bonds.numpy().copy(),
+            events={k: v[order] for k, v in events.items()},
+            wall_seconds=wallclock.perf_counter() - start,
+            iterations=iterations,
+        )
+        return outcome

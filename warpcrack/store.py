@@ -1,0 +1,151 @@
+"""Zarr v3 results store: an observing writer, and a reader that returns xarray Datasets.
+
+Schema version 1 (every array carries ``dimension_names``; see README, "The Zarr store"):
+
+root attributes
+    schema_version, warpcrack_version, model, protocol, device, config (resolved),
+    status ("running" | "complete" | "failed"), error (when failed),
+    committed_samples, committed_events (trust only these many entries on read),
+    stop_reason_names, units.
+per replica ``(replica)``
+    strain, energy_release_rate, velocity, velocity_stderr, velocity_points,
+    velocity_steadiness, propagated, stop_reason, final_time, final_crack_length.
+time series ``(replica, sample)``
+    time, crack_length (NaN / -1 once the replica has stopped).
+break events ``(event)``
+    event_time, event_replica, event_row, event_column, event_kind (0 vertical, 1 shear).
+final field ``(replica, row, column)``
+    displacement (float32, length), bonds (uint8 bits: 1 = up spring, 2 = right spring).
+
+The writer appends while the run goes and records the committed counts only after the
+data are written, so a store killed mid-append never claims more than it holds.
+"""
+
+from __future__ import annotations
+
+import time as wallclock
+from pathlib import Path
+
+import numpy as np
+import zarr
+
+from . import __version__
+
+SCHEMA_VERSION = 1
+SAMPLE_CHUNK = 512
+EVENT_CHUNK = 8192
+
+
+class StoreError(RuntimeError):
+    """The store cannot be read by this version (message: one line)."""
+
+
+class ZarrWriter:
+    """Observes the simulation at host reads and appends to ``results.zarr``; never mutates state."""
+
+    def __init__(self, path: str | Path, replica_count: int, grid_shape: tuple[int, int], attrs: dict,
+                 replica_coords: dict, flush_seconds: float = 2.0):
+        self.path = Path(path)
+        self.replica_count = replica_count
+        self.flush_seconds = flush_seconds
+        self.root = zarr.open_group(str(self.path), mode="w-", zarr_format=3)
+        self.root.attrs.update({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
+                                "status": "running", "committed_samples": 0, "committed_events": 0})
+        R = replica_count
+        for name, values in replica_coords.items():
+            self._array(name, (R,), np.float64, ("replica",), np.nan)[:] = values
+        self._array("time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK))
+        self._array("crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK))
+        for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
+                            ("event_column", np.int32), ("event_kind", np.int8)):
+            self._array(name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
+        rows, cols = grid_shape
+        self._array("displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
+                    chunks=(1, rows, cols))
+        self._array("bonds", (R, rows, cols), np.uint8, ("replica", "row", "column"), 0, chunks=(1, rows, cols))
+        self._samples: list[tuple[np.ndarray, np.ndarray]] = []
+        self._events: list[dict] = []
+        self._committed_samples = 0
+        self._committed_events = 0
+        self._last_flush = wallclock.monotonic()
+
+    def _array(self, name, shape, dtype, dims, fill, chunks=None):
+        return self.root.create_array(name, shape=shape, dtype=dtype, chunks=chunks or shape or (1,),
+                                      dimension_names=dims, fill_value=fill)
+
+    # -- observer hooks --------------------------------------------------------------------
+    def on_sync(self, snapshot, status: np.ndarray) -> None:
+        t = np.where(snapshot.running, snapshot.time, np.nan)
+        a = np.where(snapshot.running, snapshot.crack_length, -1).astype(np.int32)
+        self._samples.append((t, a))
+        if snapshot.events["time"].size:
+            self._events.append(snapshot.events)
+        if wallclock.monotonic() - self._last_flush >= self.flush_seconds:
+            self.flush()
+
+    def flush(self) -> None:
+        if self._samples:
+            t = np.stack([s[0] for s in self._samples], axis=1)
+            a = np.stack([s[1] for s in self._samples], axis=1)
+            n0, n1 = self._committed_samples, self._committed_samples + t.shape[1]
+            for name, block in (("time", t), ("crack_length", a)):
+                arr = self.root[name]
+                arr.resize((self.replica_count, n1))
+                arr[:, n0:n1] = block
+            self._committed_samples = n1
+            self._samples = []
+        if self._events:
+            ev = {k: np.concatenate([e[k] for e in self._events]) for k in self._events[0]}
+            n0, n1 = self._committed_events, self._committed_events + ev["time"].size
+            for key in ("time", "replica", "row", "column", "kind"):
+                arr = self.root[f"event_{key}"]
+                arr.resize((n1,))
+                arr[n0:n1] = ev[key].astype(arr.dtype)
+            self._committed_events = n1
+            self._events = []
+        # Commit only after the data are on disk.
+        self.root.attrs.update({"committed_samples": self._committed_samples,
+                                "committed_events": self._committed_events})
+        self._last_flush = wallclock.monotonic()
+
+    def finish(self, per_replica: dict, displacement: np.ndarray, bonds: np.ndarray) -> None:
+        self.flush()
+        for name, values in per_replica.items():
+            values = np.asarray(values)
+            if name not in self.root:
+                fill = False if values.dtype == bool else (-1 if values.dtype.kind in "iu" else np.nan)
+                self._array(name, values.shape, values.dtype, ("replica",), fill)
+            self.root[name][:] = values
+        self.root["displacement"][:] = displacement
+        self.root["bonds"][:] = bonds
+        self.root.attrs.update({"status": "complete"})
+
+    def fail(self, message: str) -> None:
+        try:
+            self.flush()
+        finally:
+            self.root.attrs.update({"status": "failed", "error": message})
+
+
+def open_results(path: str | Path):
+    """Open a results store as an ``xarray.Dataset``, trimmed to its committed entries.
+
+    The dataset's ``attrs`` carry the store's status; a store whose status is not
+    ``complete`` is partial (running, killed or failed) and says so.
+    """
+    import xarray as xr
+
+    path = Path(path)
+    try:
+        group = zarr.open_group(str(path), mode="r")
+    except Exception as exc:  # zarr raises several types for "not a store"
+        raise StoreError(f"{path}: not a warpcrack results store ({exc.__class__.__name__})") from None
+    attrs = dict(group.attrs)
+    version = attrs.get("schema_version")
+    if version != SCHEMA_VERSION:
+        raise StoreError(f"{path}: schema_version {version!r} is not supported by warpcrack {__version__} "
+                         f"(supported: {SCHEMA_VERSION})")
+    ds = xr.open_zarr(str(path), consolidated=False, zarr_format=3)
+    ds = ds.isel(sample=slice(0, int(attrs["committed_samples"])), event=slice(0, int(attrs["committed_events"])))
+    ds.attrs.update(attrs)
+    return ds
