@@ -77,7 +77,8 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
         "velocity_stderr": np.array([f.stderr for f in fits]),
         "velocity_points": np.array([f.points for f in fits], dtype=np.int32),
         "velocity_steadiness": np.array([f.steadiness for f in fits]),
-        "propagated": np.array([f.ok for f in fits], dtype=bool),
+        # the crack ran: it reached the stop column, or it was still running steadily at the time limit
+        "propagated": (outcome.stop_reason == StopReason.REACHED_EDGE) | np.array([f.ok for f in fits], dtype=bool),
         "stop_reason": outcome.stop_reason.astype(np.int32),
         "final_time": outcome.final_time,
         "final_crack_length": outcome.final_crack_length.astype(np.int32),

@@ -111,8 +111,11 @@ class Simulation:
         top_max = float(np.max(np.abs(loading.top_offset(lattice)) + np.abs(loading.top_speed(lattice)) * run_cfg.max_time))
         # A bounded diffusion obeys the maximum principle: |u| <= max |boundary value|.
         self.displacement_bound = 2.0 * top_max + 10.0 * lattice.spacing
-        # Strains are differences of float32 displacements of size <= top_max.
-        self.strain_tolerance = 64.0 * np.finfo(np.float32).eps * max(top_max, lattice.spacing) / lattice.spacing
+        # A strain is a difference of two float32 displacements of size <= top_max: its rounding
+        # error is about eps * top_max / d. The band must exceed that (else the break-time
+        # iteration stalls on noise) and stays well below eps_c.
+        u_scale = max(top_max, model.strain_critical * lattice.spacing)
+        self.strain_tolerance = 8.0 * np.finfo(np.float32).eps * u_scale / lattice.spacing
         self.state = self._allocate(device)
         model.bind(self.state)
 

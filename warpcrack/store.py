@@ -128,7 +128,7 @@ class ZarrWriter:
 
 
 def open_results(path: str | Path):
-    """Open a results store as an ``xarray.Dataset``, trimmed to its committed entries.
+    """Load a results store as an in-memory ``xarray.Dataset``, trimmed to its committed entries.
 
     The dataset's ``attrs`` carry the store's status; a store whose status is not
     ``complete`` is partial (running, killed or failed) and says so.
@@ -145,7 +145,12 @@ def open_results(path: str | Path):
     if version != SCHEMA_VERSION:
         raise StoreError(f"{path}: schema_version {version!r} is not supported by warpcrack {__version__} "
                          f"(supported: {SCHEMA_VERSION})")
-    ds = xr.open_zarr(str(path), consolidated=False, zarr_format=3)
-    ds = ds.isel(sample=slice(0, int(attrs["committed_samples"])), event=slice(0, int(attrs["committed_events"])))
-    ds.attrs.update(attrs)
-    return ds
+    # Arrays are trimmed one by one: after a kill mid-append they can differ in length,
+    # which xarray.open_zarr would refuse.
+    committed = {"sample": int(attrs["committed_samples"]), "event": int(attrs["committed_events"])}
+    variables = {}
+    for name, arr in group.arrays():
+        dims = tuple(arr.metadata.dimension_names)
+        index = tuple(slice(0, committed[d]) if d in committed else slice(None) for d in dims)
+        variables[name] = (dims, arr[index])
+    return xr.Dataset(variables, attrs=attrs)

@@ -1,0 +1,40 @@
+"""Shared fixtures: a device list (CPU always, CUDA when present) and small-lattice builders."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from omegaconf import OmegaConf
+
+from warpcrack.config import RunConfig
+from warpcrack.device import init_warp, select_device
+from warpcrack.lattice import Lattice
+from warpcrack.loading import StaticLoading
+from warpcrack.models import MultiRelaxationModel
+from warpcrack.simulation import Simulation
+
+init_warp()
+import warp as wp  # noqa: E402
+
+DEVICES = ["cpu"] + [str(d) for d in wp.get_cuda_devices()]
+
+
+@pytest.fixture(params=DEVICES)
+def device(request):
+    return select_device(request.param)
+
+
+def run_config(**overrides):
+    cfg = OmegaConf.structured(RunConfig)
+    cfg.progress = False
+    for k, v in overrides.items():
+        cfg[k] = v
+    return cfg
+
+
+def make_sim(strains, *, device="cpu", height=10, width=200, crack_length=50, crack_row=None, E=100.0, eta=80.0,
+             strain_critical=0.32, dt_safety=0.35, break_scope="all", **run_overrides) -> Simulation:
+    lattice = Lattice(height, width, 1.0, crack_length, height // 2 if crack_row is None else crack_row)
+    model = MultiRelaxationModel(E, eta, strain_critical, dt_safety, break_scope)
+    loading = StaticLoading(np.asarray(strains, dtype=np.float64))
+    return Simulation(model, lattice, loading, run_config(**run_overrides), device)

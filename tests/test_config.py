@@ -1,0 +1,71 @@
+"""Every experiment composes; every out-of-range value fails with a one-line message naming its key."""
+
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+from hydra.errors import ConfigCompositionException
+
+from warpcrack.cli import CONFIG_DIR
+from warpcrack.config import ConfigError, validate
+
+EXPERIMENTS = sorted(p.stem for p in (Path(CONFIG_DIR) / "experiment").glob("*.yaml"))
+
+
+def composed(*overrides):
+    with initialize_config_dir(config_dir=CONFIG_DIR, version_base="1.3"):
+        return compose(config_name="config", overrides=list(overrides))
+
+
+def test_default_is_the_paper_standard_set():
+    cfg = composed()
+    validate(cfg)
+    m, lat = cfg.model, cfg.lattice
+    assert (m.E, m.eta, m.strain_critical, lat.height, lat.spacing) == (100.0, 80.0, 0.32, 10, 1.0)
+    assert (lat.width, lat.crack_length) == (1000, 100)
+    assert cfg.model.name == "multi" and cfg.load.protocol == "static"
+
+
+@pytest.mark.parametrize("name", EXPERIMENTS)
+def test_every_experiment_composes_and_validates(name):
+    validate(composed(f"+experiment={name}"))
+
+
+@pytest.mark.parametrize("override, key", [
+    ("model.E=0", "model.E"),
+    ("model.E=-1", "model.E"),
+    ("model.E=nan", "model.E"),
+    ("model.eta=0", "model.eta"),
+    ("model.strain_critical=-0.1", "model.strain_critical"),
+    ("model.dt_safety=1.5", "model.dt_safety"),
+    ("model.break_scope=everywhere", "model.break_scope"),
+    ("model.name=foo", "model.name"),
+    ("lattice.height=1", "lattice.height"),
+    ("lattice.width=1", "lattice.width"),
+    ("lattice.spacing=0", "lattice.spacing"),
+    ("lattice.crack_length=1000", "lattice.crack_length"),
+    ("lattice.crack_length=-3", "lattice.crack_length"),
+    ("lattice.crack_row=10", "lattice.crack_row"),
+    ("load.strain=[0.2,-0.1]", "load.strain[1]"),
+    ("load.strain=[]", "load.strain"),
+    ("load.protocol=creep", "load.protocol"),
+    ("run.device=tpu", "run.device"),
+    ("run.max_time=0", "run.max_time"),
+    ("run.edge_margin=900", "run.edge_margin"),
+    ("run.arrest_quiet_time=-1", "run.arrest_quiet_time"),
+    ("run.sync_steps=0", "run.sync_steps"),
+    ("analysis.skip_start=-1", "analysis.skip_start"),
+    ("analysis.min_points=1", "analysis.min_points"),
+    ("output.flush_seconds=-1", "output.flush_seconds"),
+])
+def test_out_of_range_values_name_their_key(override, key):
+    with pytest.raises(ConfigError) as err:
+        validate(composed(override))
+    msg = str(err.value)
+    assert msg.startswith(f"{key} = ") and "allowed" in msg and "\n" not in msg
+
+
+@pytest.mark.parametrize("override", ["model.E=abc", "model.Ee=1", "lattice.height=2.5"])
+def test_type_errors_and_typos_fail_at_compose_time(override):
+    with pytest.raises(ConfigCompositionException):
+        composed(override)

@@ -1,0 +1,201 @@
+"""Kernels against independent results: a scipy-assembled Laplacian, closed-form
+relaxation, hand-made break states, and analytic crossing times."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+import warp as wp
+
+from warpcrack import kernels
+from warpcrack.equilibrium import _bond_pairs
+from warpcrack.lattice import BOND_RIGHT, BOND_UP
+
+from conftest import make_sim
+
+
+def stage0_force(sim, u):
+    """Run RK4 stage 0 on displacement u ([R, rows, cols]) and return the rate field f = du/dt."""
+    s = sim.state
+    s.displacement.assign(np.stack([u, u]).astype(np.float32))
+    acc = wp.zeros(u.shape, dtype=wp.float32, device=s.device)
+    out = wp.zeros(u.shape, dtype=wp.float32, device=s.device)
+    wp.launch(kernels.multi_rk4_stage, dim=(u.shape[0], u.shape[2]), device=s.device,
+              inputs=[s.displacement, s.parity, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed,
+                      out, acc, out, wp.float32(sim.model.relax_rate), 0])
+    return acc.numpy()
+
+
+def random_bonds(sim, rng, keep=0.8):
+    bonds = sim.state.bonds.numpy()
+    cut = rng.random(bonds.shape) > keep
+    bonds[cut & ((bonds & BOND_UP) != 0)] &= ~np.uint8(BOND_UP)
+    cut = rng.random(bonds.shape) > keep
+    bonds[cut & ((bonds & BOND_RIGHT) != 0)] &= ~np.uint8(BOND_RIGHT)
+    sim.state.bonds.assign(bonds)
+    return bonds
+
+
+def test_force_equals_graph_laplacian_and_obeys_third_law(device):
+    rng = np.random.default_rng(1)
+    sim = make_sim([0.1, 0.2], device=device, height=6, width=30, crack_length=5)
+    bonds = random_bonds(sim, rng)
+    R, rows, cols = bonds.shape
+    u = rng.normal(size=(R, rows, cols)).astype(np.float32)
+    u[:, 0] = 0.0
+    u[:, -1] = sim.loading.top_offset(sim.lattice)[:, None]
+    f = stage0_force(sim, u)
+    for r in range(R):
+        a, b = _bond_pairs(bonds[r])
+        adj = sp.coo_matrix((np.ones(a.size), (a, b)), shape=(rows * cols,) * 2).tocsr()
+        adj = adj + adj.T
+        lap = sp.diags(np.asarray(adj.sum(axis=1)).ravel()) - adj
+        expected = -(sim.model.relax_rate * (lap @ u[r].ravel().astype(np.float64))).reshape(rows, cols)
+        np.testing.assert_allclose(f[r, 1:-1], expected[1:-1], rtol=1e-5, atol=1e-5)
+        # Newton's third law: internal pair forces cancel, so the interior total equals the
+        # flux through the springs attached to the two boundary rows.
+        total_all = expected.sum()
+        assert abs(total_all) < 1e-9 * max(1.0, np.abs(expected).sum())
+        np.testing.assert_allclose(f[r, 1:-1].sum(), -(expected[0].sum() + expected[-1].sum()), rtol=1e-4, atol=1e-4)
+
+
+def test_homogeneous_strain_without_crack_is_an_equilibrium(device):
+    sim = make_sim([0.05, 0.3], device=device, height=10, width=40, crack_length=0)
+    u0 = sim.state.displacement.numpy()[0].copy()
+    for _ in range(200):
+        sim._iterate()
+    s = sim.state
+    u = s.displacement.numpy()[s.parity.numpy()[0]]
+    assert np.max(np.abs(u - u0)) < 1e-5
+    assert not s.event_count.numpy()[0]
+    np.testing.assert_allclose(s.time.numpy(), 200 * sim.nominal_step, rtol=1e-12)
+
+
+def chain_relaxation_sim(device, dt_safety, u_start, **kw):
+    """N = 2 lattice with its free row's shear springs cut: each free bead hangs between the
+    clamped bottom (0) and the top (u_top = 0.2) and relaxes at rate 2 E/eta towards u_top/2."""
+    kw.setdefault("strain_critical", 10.0)
+    sim = make_sim([0.1], device=device, height=2, width=8, crack_length=0, dt_safety=dt_safety, **kw)
+    bonds = sim.state.bonds.numpy()
+    bonds[:, 1, :] &= ~np.uint8(BOND_RIGHT)
+    sim.state.bonds.assign(bonds)
+    u = sim.state.displacement.numpy()
+    u[:, :, 1, :] = u_start
+    sim.state.displacement.assign(u)
+    return sim
+
+
+@pytest.mark.parametrize("dt_safety", [0.35, 0.175])
+def test_single_bead_relaxes_exponentially_with_rk4_accuracy(device, dt_safety):
+    u_top, u_start, steps = 0.2, 0.5, 40
+    sim = chain_relaxation_sim(device, dt_safety, u_start)
+    for _ in range(steps):
+        sim._iterate()
+    s = sim.state
+    t = s.time.numpy()[0]
+    u = s.displacement.numpy()[s.parity.numpy()[0], 0, 1]
+    lam = 2.0 * sim.model.relax_rate
+    exact = u_top / 2 + (u_start - u_top / 2) * np.exp(-lam * t)
+    z = -lam * sim.nominal_step
+    rk4 = u_top / 2 + (u_start - u_top / 2) * (1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24) ** steps
+    np.testing.assert_allclose(u, rk4, atol=2e-7)  # the kernel is exactly classical RK4
+    # and RK4 tracks the exponential to its 4th-order local error
+    assert np.max(np.abs(u - exact)) < 0.2 * (lam * sim.nominal_step) ** 4 * abs(u_start - u_top / 2)
+
+
+@pytest.mark.parametrize("dt_safety, rtol", [(0.35, 5e-5), (0.05, 3e-6)])
+def test_break_time_is_located_inside_the_step(device, dt_safety, rtol):
+    """Only the upper springs may break. Their strain e(t) = u_top - u(t) rises as
+    u_top/2 - (u_start - u_top/2) e^{-lam t} and crosses eps_c at a closed-form time,
+    which the event log must hit whatever the step size."""
+    u_top, u_start, ec = 0.2, 0.15, 0.08
+    sim = chain_relaxation_sim(device, dt_safety, u_start, strain_critical=ec, break_scope="crack_layer",
+                               crack_row=1)
+    lam = 2.0 * sim.model.relax_rate
+    t_star = np.log((u_start - u_top / 2) / (u_top / 2 - ec)) / lam
+    assert abs(t_star / sim.nominal_step - round(t_star / sim.nominal_step)) > 0.1  # not on a step end
+    for _ in range(int(2 * t_star / sim.nominal_step) + 20):
+        sim._iterate()
+    ev = sim._drain_events()
+    assert ev["time"].size == sim.lattice.column_count and np.all(ev["row"] == 1)
+    np.testing.assert_allclose(ev["time"], t_star, rtol=rtol)  # RK4 truncation error only
+
+
+def launch_break(sim, u, tol=1e-6):
+    s = sim.state
+    s.displacement.assign(np.stack([u, u]).astype(np.float32))
+    s.accepted.assign(np.ones(sim.replica_count, np.int32))
+    wp.launch(kernels.break_springs, dim=(sim.replica_count, sim.lattice.column_count), device=s.device,
+              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
+                      wp.float32(sim.model.strain_critical), wp.float32(tol), wp.float32(1.0 / sim.lattice.spacing),
+                      sim.lattice.crack_row, sim.stop_column, s.event_count, s.event_replica, s.event_row,
+                      s.event_column, s.event_kind, s.event_time])
+    return sim._drain_events()
+
+
+@pytest.mark.parametrize("factor, expected", [(1.001, [(1, 3, 0), (2, 2, 1), (2, 3, 1)]), (0.999, [])])
+def test_one_displaced_bead_breaks_its_over_strained_springs(device, factor, expected):
+    sim = make_sim([0.0], device=device, height=4, width=10, crack_length=3, crack_row=1)
+    u = np.zeros((1, 5, 11), np.float32)
+    u[0, 2, 3] = factor * sim.model.strain_critical  # bead (3, 2): below +, above -, both sides |.| = factor eps_c
+    ev = launch_break(sim, u)
+    assert sorted(zip(ev["row"].tolist(), ev["column"].tolist(), ev["kind"].tolist())) == expected
+    # tip: crack-layer (row 1) columns 0..2 were cut; a break at column 3 extends it to 4
+    assert sim._crack_lengths()[0] == (4 if expected else 3)
+
+
+def test_break_rule_matches_numpy_reference_on_random_states(device):
+    rng = np.random.default_rng(7)
+    sim = make_sim([0.0, 0.0, 0.0], device=device, height=6, width=40, crack_length=5)
+    bonds = random_bonds(sim, rng, keep=0.9)
+    ec = sim.model.strain_critical
+    u = rng.normal(scale=0.25, size=bonds.shape).astype(np.float32)
+    before = bonds.copy()
+    ev = launch_break(sim, u)
+    after = sim.state.bonds.numpy()
+    vert = np.zeros(bonds.shape, bool)
+    vert[:, :-1] = (u[:, 1:] - u[:, :-1] >= ec - 1e-6) & ((before[:, :-1] & BOND_UP) != 0)
+    shear = np.zeros(bonds.shape, bool)
+    shear[:, :, :-1] = (np.abs(u[:, :, 1:] - u[:, :, :-1]) >= ec - 1e-6) & ((before[:, :, :-1] & BOND_RIGHT) != 0)
+    np.testing.assert_array_equal((after & BOND_UP) != 0, ((before & BOND_UP) != 0) & ~vert)
+    np.testing.assert_array_equal((after & BOND_RIGHT) != 0, ((before & BOND_RIGHT) != 0) & ~shear)
+    assert ev["time"].size == vert.sum() + shear.sum()
+
+
+def test_crack_layer_scope_breaks_only_the_crack_layer(device):
+    sim = make_sim([0.0], device=device, height=4, width=10, crack_length=3, crack_row=1, break_scope="crack_layer")
+    s = sim.state
+    ec = sim.model.strain_critical
+    u = np.zeros((1, 5, 11), np.float32)
+    u[0, 2, 8] = -2 * ec  # shear over-strained, but shear may not break
+    u[0, 2:, 5] = 2 * ec  # vertical in the crack layer: breaks
+    s.displacement.assign(np.stack([u, u]))
+    s.accepted.assign(np.ones(1, np.int32))
+    wp.launch(kernels.break_springs, dim=(1, 11), device=s.device,
+              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
+                      wp.float32(ec), wp.float32(1e-6), wp.float32(1.0), 1, 9, s.event_count, s.event_replica,
+                      s.event_row, s.event_column, s.event_kind, s.event_time])
+    ev = sim._drain_events()
+    assert list(zip(ev["row"], ev["column"], ev["kind"])) == [(1, 5, 0)]
+    assert sim._crack_lengths()[0] == 3  # column 3..4 intact: the tip did not move
+
+
+def test_crossing_fraction_is_the_linear_interpolant(device):
+    sim = make_sim([0.0], device=device, height=2, width=3, crack_length=0)
+    s = sim.state
+    ec = sim.model.strain_critical
+    u = np.zeros((2, 1, 3, 4), np.float32)
+    u[0, 0, 2, 1] = 0.1  # accepted: strain of (1,1)-(1,2) is 0.1 - u[1]
+    u[1, 0, 2, 1] = 0.5  # trial: upper spring strain 0.5 -> crossing at (ec - 0.1)/(0.5 - 0.1)
+    s.displacement.assign(u)
+    wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
+              inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
+                      wp.float32(1.0), wp.float32(100.0), s.crossing, s.blowup])
+    np.testing.assert_allclose(s.crossing.numpy()[0], (ec - 0.1) / (0.5 - 0.1), rtol=1e-6)
+    u[1, 0, 1, 2] = np.nan
+    s.displacement.assign(u)
+    wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
+              inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
+                      wp.float32(1.0), wp.float32(100.0), s.crossing, s.blowup])
+    assert s.blowup.numpy()[0] == 1

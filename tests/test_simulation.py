@@ -1,0 +1,47 @@
+"""Driver-level physics: arrest below the quasi-static threshold, propagation above it,
+relaxation to the elastic equilibrium, determinism, and blow-up detection."""
+
+import numpy as np
+import pytest
+
+from warpcrack.equilibrium import equilibrium_displacement, stress_concentration
+from warpcrack.simulation import NumericalInstabilityError, StopReason
+
+from conftest import make_sim
+
+
+def test_threshold_brackets_the_quasi_static_prediction(device):
+    """eps_0 = eps_c / K with K from an independent Laplace solve: 3% below it the crack
+    arrests (checked through the equilibrium), 5% above it the crack crosses the sample."""
+    sim = make_sim([0.0], device=device, width=160, crack_length=50)
+    eps0 = sim.model.strain_critical / stress_concentration(sim.lattice)
+    sim = make_sim([0.97 * eps0, 1.05 * eps0], device=device, width=160, crack_length=50, edge_margin=20)
+    out = sim.run()
+    assert out.stop_reason.tolist() == [StopReason.ARRESTED, StopReason.REACHED_EDGE]
+    assert out.final_crack_length[0] == 50
+    # the arrested replica sits at the elastic equilibrium of its lattice
+    lat = sim.lattice
+    u_eq = equilibrium_displacement(out.final_bonds[0], sim.loading.top_offset(lat)[0])
+    assert np.max(np.abs(out.final_displacement[0] - u_eq)) < 1e-3 * sim.loading.top_offset(lat)[0]
+
+
+def test_same_config_gives_identical_results(device):
+    a = make_sim([0.2, 0.3], device=device, width=120, crack_length=40).run()
+    b = make_sim([0.2, 0.3], device=device, width=120, crack_length=40).run()
+    for key in a.events:
+        np.testing.assert_array_equal(a.events[key], b.events[key])
+    np.testing.assert_array_equal(a.final_displacement, b.final_displacement)
+
+
+def test_time_limit_stops_a_replica(device):
+    out = make_sim([0.2], device=device, width=120, crack_length=40, max_time=5.0).run()
+    assert out.stop_reason[0] == StopReason.TIME_LIMIT and out.final_time[0] >= 5.0
+
+
+def test_unstable_step_is_detected_with_a_clear_error(device):
+    # Unbreakable springs, so no break shortens the steps: the checkerboard mode must grow.
+    sim = make_sim([0.2], device=device, width=60, crack_length=20, dt_safety=1.0, strain_critical=1e3)
+    sim.nominal_step *= 1.6  # beyond RK4's stability limit (the config cannot ask for this)
+    sim.state.step.fill_(sim.nominal_step)
+    with pytest.raises(NumericalInstabilityError, match="unstable"):
+        sim.run()

@@ -1,0 +1,82 @@
+"""Zarr store: round trip through xarray, partial and killed stores, schema versions."""
+
+import numpy as np
+import pytest
+import zarr
+
+from warpcrack.cli import run
+from warpcrack.simulation import Snapshot
+from warpcrack.store import StoreError, ZarrWriter, open_results
+
+from test_config import composed
+
+SMALL = ["lattice.width=220", "lattice.crack_length=50", "load.strain=[0.2,0.3]", "run.progress=false",
+         "output.plots=false", "output.flush_seconds=0"]
+
+
+def test_round_trip_through_xarray(tmp_path):
+    summary = run(composed(*SMALL), tmp_path)
+    ds = open_results(tmp_path / "results.zarr")
+    assert ds.attrs["status"] == "complete" and ds.attrs["model"] == "multi" and ds.attrs["protocol"] == "static"
+    assert ds.attrs["config"]["lattice"]["width"] == 220
+    assert ds["crack_length"].dims == ("replica", "sample") and ds["event_time"].dims == ("event",)
+    assert ds["displacement"].dims == ("replica", "row", "column") and ds["displacement"].shape == (2, 11, 221)
+    np.testing.assert_array_equal(ds["strain"].values, [0.2, 0.3])
+    np.testing.assert_array_equal(ds["velocity"].values, summary["velocity"])
+    assert ds["propagated"].values.all() and np.isfinite(ds["velocity"].values).all()
+    assert ds.sizes["sample"] == ds.attrs["committed_samples"] > 0
+    assert ds.sizes["event"] == ds.attrs["committed_events"] >= 2 * 150
+    # the crack-length series ends where the events say the tip went
+    last = [ds["crack_length"].values[r][ds["crack_length"].values[r] >= 0][-1] for r in range(2)]
+    assert all(x >= 200 for x in last)
+
+
+def snapshot(t, a, running, n_events=0):
+    ev = {"replica": np.zeros(n_events, np.int32), "row": np.full(n_events, 5, np.int32),
+          "column": np.arange(n_events, dtype=np.int32), "kind": np.zeros(n_events, np.int32),
+          "time": np.linspace(0, 1, n_events)}
+    return Snapshot(time=np.asarray(t, float), crack_length=np.asarray(a, np.int32),
+                    running=np.asarray(running, bool), events=ev)
+
+
+def make_writer(path):
+    return ZarrWriter(path, 2, (3, 4), {"model": "multi", "protocol": "static", "config": {}}, {"strain": [0.1, 0.2]},
+                      flush_seconds=0.0)
+
+
+def test_partial_and_failed_stores_say_so(tmp_path):
+    w = make_writer(tmp_path / "s.zarr")
+    w.on_sync(snapshot([1.0, 1.0], [5, 5], [True, True], 3), np.zeros(2))
+    w.on_sync(snapshot([2.0, 2.0], [6, 9], [True, False]), np.zeros(2))
+    ds = open_results(tmp_path / "s.zarr")
+    assert ds.attrs["status"] == "running"
+    assert ds.sizes["sample"] == 2 and ds.sizes["event"] == 3
+    np.testing.assert_array_equal(ds["crack_length"].values, [[5, 6], [5, -1]])  # stopped replicas: -1
+    w.fail("KeyboardInterrupt: ")
+    assert open_results(tmp_path / "s.zarr").attrs["status"] == "failed"
+
+
+def test_reader_trusts_only_committed_entries(tmp_path):
+    w = make_writer(tmp_path / "s.zarr")
+    w.on_sync(snapshot([1.0, 1.0], [5, 5], [True, True]), np.zeros(2))
+    # a kill mid-append: one array grew and got data, the commit count was never written
+    arr = zarr.open_group(str(tmp_path / "s.zarr"), mode="r+")["time"]
+    arr.resize((2, 5))
+    arr[:, 1:] = 99.0
+    ds = open_results(tmp_path / "s.zarr")
+    assert ds.sizes["sample"] == 1 and np.all(ds["time"].values == 1.0)
+
+
+def test_unknown_schema_and_non_stores_are_rejected(tmp_path):
+    make_writer(tmp_path / "s.zarr")
+    zarr.open_group(str(tmp_path / "s.zarr"), mode="r+").attrs["schema_version"] = 99
+    with pytest.raises(StoreError, match="schema_version 99"):
+        open_results(tmp_path / "s.zarr")
+    with pytest.raises(StoreError, match="not a warpcrack results store"):
+        open_results(tmp_path / "nothing.zarr")
+
+
+def test_two_runs_never_share_a_store(tmp_path):
+    make_writer(tmp_path / "s.zarr")
+    with pytest.raises(Exception):
+        make_writer(tmp_path / "s.zarr")
