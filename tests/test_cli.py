@@ -7,7 +7,7 @@ import sys
 import pytest
 import warp as wp
 
-SMALL = ["lattice.width=150", "lattice.crack_length=50", "run.progress=false"]
+SMALL = ["lattice.width=220", "lattice.crack_length=50", "run.progress=false"]
 
 
 def cli(*args, cwd):

@@ -57,6 +57,7 @@ def test_every_experiment_composes_and_validates(name):
     ("analysis.skip_start=-1", "analysis.skip_start"),
     ("analysis.min_points=1", "analysis.min_points"),
     ("output.flush_seconds=-1", "output.flush_seconds"),
+    ("lattice.width=150", "analysis.skip_start + analysis.skip_end"),
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:

@@ -23,6 +23,7 @@ from .loading import build_loading
 from .models import build_model
 from .simulation import NumericalInstabilityError, Simulation, StopReason
 from .store import StoreError, ZarrWriter, open_results
+from .threshold import find_threshold, format_threshold
 
 log = logging.getLogger("warpcrack")
 
@@ -120,6 +121,13 @@ def hydra_entry(cfg: DictConfig) -> dict:
 
     output_dir = HydraConfig.get().runtime.output_dir
     try:
+        if cfg.task == "threshold":
+            validate(cfg)
+            result = find_threshold(cfg, output_dir, run)
+            (Path(output_dir) / "threshold.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(result)))
+            print(format_threshold(result))
+            print(f"results: {output_dir}")
+            return result
         summary = run(cfg, output_dir)
     except (ConfigError, DeviceError, StoreError, NumericalInstabilityError) as exc:
         print(f"warpcrack: error: {exc}", file=sys.stderr)

@@ -83,6 +83,16 @@ class OutputConfig:
 
 
 @dataclass
+class ThresholdConfig:
+    """Bracketing search for the static propagation threshold epsilon_0 (task = threshold)."""
+
+    low: float = 0.13  # a strain at which the crack must arrest
+    high: float = 0.17  # a strain at which it must run to the edge
+    points: int = 6  # strains per round, batched as replicas of one launch
+    tolerance: float = 0.005  # stop when the bracket half-width is at most this
+
+
+@dataclass
 class Config:
     model: ModelConfig = MISSING
     lattice: LatticeConfig = MISSING
@@ -90,12 +100,15 @@ class Config:
     run: RunConfig = field(default_factory=RunConfig)
     analysis: AnalysisConfig = field(default_factory=AnalysisConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
+    threshold: ThresholdConfig = field(default_factory=ThresholdConfig)
+    task: str = "curve"  # curve: V(eps) of load.strain; threshold: bracket epsilon_0
     experiment_name: str = "default"
 
 
 MODELS = ("multi",)
 PROTOCOLS = ("static",)
 BREAK_SCOPES = ("all", "crack_layer")
+TASKS = ("curve", "threshold")
 
 
 def register_configs() -> None:
@@ -155,5 +168,17 @@ def validate(cfg: Any) -> None:
     _need(_finite(ana.skip_start) and ana.skip_start >= 0, "analysis.skip_start", ana.skip_start, ">= 0")
     _need(_finite(ana.skip_end) and ana.skip_end >= 0, "analysis.skip_end", ana.skip_end, ">= 0")
     _need(ana.min_points >= 2, "analysis.min_points", ana.min_points, ">= 2")
+    stop = lat.width - run.edge_margin
+    start, end = lat.crack_length + ana.skip_start * lat.height, stop - ana.skip_end * lat.height
+    _need(end - start >= ana.min_points, "analysis.skip_start + analysis.skip_end",
+          ana.skip_start + ana.skip_end,
+          f"a stationary window of >= min_points = {ana.min_points} columns; now [{start:g}, {end:g}] between "
+          f"a0 = {lat.crack_length} and the stop column {stop} (widen lattice.width or lower the skips)")
+    _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
+    th = cfg.threshold
+    _need(_finite(th.low) and th.low > 0, "threshold.low", th.low, "> 0")
+    _need(_finite(th.high) and th.high > th.low, "threshold.high", th.high, f"> threshold.low = {th.low}")
+    _need(th.points >= 2, "threshold.points", th.points, ">= 2")
+    _need(_finite(th.tolerance) and th.tolerance > 0, "threshold.tolerance", th.tolerance, "> 0")
     _need(_finite(cfg.output.flush_seconds) and cfg.output.flush_seconds >= 0, "output.flush_seconds",
           cfg.output.flush_seconds, ">= 0")

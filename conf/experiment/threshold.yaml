@@ -1,0 +1,17 @@
+# @package _global_
+# Bracket the static propagation threshold epsilon_0 of the multi model on the standard
+# set (W = 400 is ample: the concentration factor saturates once the crack is a few L long):
+#   python -m warpcrack +experiment=threshold
+defaults:
+  - override /model: multi
+  - override /load: static
+
+experiment_name: threshold
+task: threshold
+lattice:
+  width: 400
+threshold:
+  low: 0.13
+  high: 0.17
+  points: 6
+  tolerance: 0.005

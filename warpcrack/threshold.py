@@ -1,0 +1,82 @@
+"""The static propagation threshold epsilon_0, bracketed by simulation.
+
+Criterion (unbiased by run length): a replica is *below* the threshold when the driver
+stops it as ARRESTED (no break for ``run.arrest_quiet_time`` and the elastic equilibrium
+of its present crack strains no breakable spring to ``strain_critical``), and *above* it
+when its crack reaches the stop column. A replica stopped by the time limit is undecided
+and does not move the bracket. Each round batches ``threshold.points`` strains across the
+current bracket (both ends included in the first round, to check that they bracket) and
+keeps the tightest arrested/propagated pair; rounds stop once the half-width is at most
+``threshold.tolerance``.
+
+Beside it, the quasi-static prediction ``epsilon_c / K`` (:mod:`warpcrack.equilibrium`)
+and the paper's coefficient ``c1 = N (epsilon_0 / epsilon_c)^2`` (G_min = c1 G_c d / L).
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+import numpy as np
+from omegaconf import OmegaConf
+
+from .config import ConfigError
+from .equilibrium import stress_concentration
+from .lattice import Lattice
+from .simulation import StopReason
+
+log = logging.getLogger(__name__)
+
+
+def find_threshold(cfg, output_dir: str | Path, run_curve) -> dict:
+    """Bracket epsilon_0; each round is an ordinary run stored under ``output_dir/round_K``."""
+    output_dir = Path(output_dir)
+    th = cfg.threshold
+    low, high = float(th.low), float(th.high)
+    rounds = []
+    k = 0
+    while True:
+        grid = np.linspace(low, high, th.points) if k == 0 else np.linspace(low, high, th.points + 2)[1:-1]
+        round_cfg = OmegaConf.merge(cfg, {"load": {"strain": grid.tolist()}, "output": {"plots": False}})
+        summary = run_curve(round_cfg, output_dir / f"round_{k}")
+        reasons = summary["stop_reason"]
+        arrested = [e for e, r in zip(grid, reasons) if r == StopReason.ARRESTED.name.lower()]
+        propagated = [e for e, r in zip(grid, reasons) if r == StopReason.REACHED_EDGE.name.lower()]
+        undecided = [e for e, r in zip(grid, reasons) if r == StopReason.TIME_LIMIT.name.lower()]
+        rounds.append({"strain": [float(e) for e in grid], "stop_reason": list(reasons)})
+        if k == 0 and (not arrested or min(arrested) != low or not propagated or max(propagated) != high):
+            raise ConfigError(f"threshold.low = {low} / threshold.high = {high} do not bracket the threshold "
+                              f"(outcomes {dict(zip(np.round(grid, 5).tolist(), reasons))}): allowed a low that "
+                              "arrests and a high that reaches the edge")
+        new_low = float(max([low] + [e for e in arrested if e < high]))
+        new_high = float(min([high] + [e for e in propagated if e > new_low]))
+        log.info("round %d: bracket [%.5f, %.5f] (undecided: %s)", k, new_low, new_high, undecided)
+        progress = (new_low, new_high) != (low, high)
+        low, high = new_low, new_high
+        k += 1
+        if (high - low) / 2 <= th.tolerance or (not progress and k > 1):
+            break
+    lattice = Lattice.from_config(cfg.lattice)
+    K = stress_concentration(lattice)
+    ec = float(cfg.model.strain_critical)
+    eps0 = 0.5 * (low + high)
+    return {
+        "low": float(low),
+        "high": float(high),
+        "epsilon_0": float(eps0),
+        "half_width": float(0.5 * (high - low)),
+        "c1": float(lattice.height * (eps0 / ec) ** 2),
+        "quasi_static_epsilon_0": float(ec / K),
+        "concentration_factor": float(K),
+        "rounds": rounds,
+    }
+
+
+def format_threshold(result: dict) -> str:
+    return "\n".join([
+        f"epsilon_0 = {result['epsilon_0']:.4f} +- {result['half_width']:.4f}  "
+        f"(arrests at {result['low']:.4f}, reaches the edge at {result['high']:.4f})",
+        f"c1 = N (epsilon_0/epsilon_c)^2 = {result['c1']:.3f}",
+        f"quasi-static prediction epsilon_c / K = {result['quasi_static_epsilon_0']:.4f}  (K = {result['concentration_factor']:.4f})",
+    ])
