@@ -118,6 +118,8 @@ class Simulation:
         self.strain_tolerance = 8.0 * np.finfo(np.float32).eps * u_scale / lattice.spacing
         self.state = self._allocate(device)
         model.bind(self.state)
+        self._launches = self._record_iteration()
+        self._graph = None
 
     def _allocate(self, device: str) -> SimState:
         R, lat = self.replica_count, self.lattice
@@ -149,24 +151,44 @@ class Simulation:
         return state
 
     # -- one iteration -------------------------------------------------------------------
-    def _iterate(self) -> None:
+    def _record_iteration(self) -> list:
+        """The launches of one iteration, recorded once: arrays never move, so they replay."""
         s, lat, m = self.state, self.lattice, self.model
         grid = (self.replica_count, lat.column_count)
         inv_d = wp.float32(1.0 / lat.spacing)
         ec = wp.float32(m.strain_critical)
         tol = wp.float32(self.strain_tolerance)
-        m.trial_step(s)
-        wp.launch(kernels.locate_crossings, dim=grid, device=s.device,
-                  inputs=[s.displacement, s.parity, s.bonds, s.active, self.breakable_row, ec, tol, inv_d,
-                          wp.float32(self.displacement_bound), s.crossing, s.blowup])
-        wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device,
-                  inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
-                          wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
-                          wp.float64(self.run_cfg.max_time)])
-        wp.launch(kernels.break_springs, dim=grid, device=s.device,
-                  inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, self.breakable_row,
-                          ec, tol, inv_d, lat.crack_row, self.stop_column, s.event_count, s.event_replica,
-                          s.event_row, s.event_column, s.event_kind, s.event_time])
+        return m.trial_step_launches(s) + [
+            wp.launch(kernels.locate_crossings, dim=grid, device=s.device, record_cmd=True,
+                      inputs=[s.displacement, s.parity, s.bonds, s.active, self.breakable_row, ec, tol, inv_d,
+                              wp.float32(self.displacement_bound), s.crossing, s.blowup]),
+            wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device, record_cmd=True,
+                      inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
+                              wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
+                              wp.float64(self.run_cfg.max_time)]),
+            wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
+                      inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, self.breakable_row,
+                              ec, tol, inv_d, lat.crack_row, self.stop_column, s.event_count, s.event_replica,
+                              s.event_row, s.event_column, s.event_kind, s.event_time]),
+        ]
+
+    def _iterate(self) -> None:
+        for launch in self._launches:
+            launch.launch()
+
+    def _advance_between_syncs(self) -> None:
+        """run.sync_steps iterations with no host read; one CUDA graph replay on GPUs."""
+        n = self.run_cfg.sync_steps
+        if not wp.get_device(self.state.device).is_cuda:
+            for _ in range(n):
+                self._iterate()
+            return
+        if self._graph is None:
+            with wp.ScopedCapture(device=self.state.device) as capture:
+                for _ in range(n):
+                    self._iterate()
+            self._graph = capture.graph
+        wp.capture_launch(self._graph)
 
     def _crack_lengths(self) -> np.ndarray:
         s = self.state
@@ -220,8 +242,7 @@ class Simulation:
         iterations = 0
         try:
             while True:
-                for _ in range(self.run_cfg.sync_steps):
-                    self._iterate()
+                self._advance_between_syncs()
                 iterations += self.run_cfg.sync_steps
                 running_before = status == StopReason.RUNNING
                 t = s.time.numpy().copy()

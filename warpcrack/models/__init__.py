@@ -5,8 +5,9 @@ A model provides:
 * ``name``; ``strain_critical``; ``breakable_row(lattice)`` (-1: every spring may break);
 * ``nominal_step()``: the integrator step it wants, chosen from its stability limit;
 * ``bind(state)``: allocate its scratch arrays on the state's device;
-* ``trial_step(state)``: write ``state.displacement[1 - parity]`` = the state advanced by
-  ``state.step`` per replica, from ``state.displacement[parity]`` at ``state.time``.
+* ``trial_step_launches(state)``: recorded Warp launches that write
+  ``state.displacement[1 - parity]`` = the state advanced by ``state.step`` per replica,
+  from ``state.displacement[parity]`` at ``state.time``.
 
 The driver owns event location, breaking and stop rules, so a model only integrates.
 """

@@ -54,11 +54,12 @@ class MultiRelaxationModel:
         self._stage_b = wp.zeros(shape, dtype=wp.float32, device=state.device)
         self._stage_acc = wp.zeros(shape, dtype=wp.float32, device=state.device)
 
-    def trial_step(self, state) -> None:
+    def trial_step_launches(self, state) -> list:
+        """Recorded launches that write the trial state (replayed by the driver each iteration)."""
         # stage buffers: 0 reads the state -> a; 1 reads a -> b; 2 reads b -> a; 3 reads a -> trial
         ins = (self._stage_a, self._stage_a, self._stage_b, self._stage_a)
         outs = (self._stage_a, self._stage_b, self._stage_a, self._stage_b)
-        for stage in range(4):
+        return [
             wp.launch(
                 kernels.multi_rk4_stage,
                 dim=(state.displacement.shape[1], state.displacement.shape[3]),
@@ -66,4 +67,7 @@ class MultiRelaxationModel:
                         state.top_offset, state.top_speed, ins[stage], self._stage_acc, outs[stage],
                         wp.float32(self.relax_rate), stage],
                 device=state.device,
+                record_cmd=True,
             )
+            for stage in range(4)
+        ]
