@@ -7,7 +7,12 @@ import pytest
 from warpcrack.equilibrium import equilibrium_displacement, stress_concentration
 from warpcrack.simulation import NumericalInstabilityError, StopReason
 
-from conftest import make_sim
+from warpcrack.lattice import Lattice
+from warpcrack.loading import StaticLoading
+from warpcrack.models import MultiRelaxationModel
+from warpcrack.simulation import Simulation
+
+from conftest import make_sim, run_config
 
 
 def test_threshold_brackets_the_quasi_static_prediction(device):
@@ -40,8 +45,8 @@ def test_time_limit_stops_a_replica(device):
 
 def test_unstable_step_is_detected_with_a_clear_error(device):
     # Unbreakable springs, so no break shortens the steps: the checkerboard mode must grow.
-    sim = make_sim([0.2], device=device, width=60, crack_length=20, dt_safety=1.0, strain_critical=1e3)
-    sim.nominal_step *= 1.6  # beyond RK4's stability limit (the config cannot ask for this)
-    sim.state.step.fill_(sim.nominal_step)
+    model = MultiRelaxationModel(100.0, 80.0, 1e3, 1.0)
+    model.nominal_step = lambda: 1.6 * model.stable_step()  # beyond RK4's limit (the config cannot ask for this)
+    sim = Simulation(model, Lattice(10, 60, 1.0, 20, 5), StaticLoading(np.array([0.2])), run_config(), device)
     with pytest.raises(NumericalInstabilityError, match="unstable"):
         sim.run()
