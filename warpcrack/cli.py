@@ -58,7 +58,7 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
     writer = ZarrWriter(store_path, loading.replica_count, (lattice.row_count, lattice.column_count), attrs,
                         loading.replica_coords(), flush_seconds=float(cfg.output.flush_seconds))
     sim.writers.append(writer)
-    log.info("%s model, %s test, %d replicas on %s; step %.4g (RK4 limit %.4g)", model.name, loading.name,
+    log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name, loading.name,
              loading.replica_count, device, sim.nominal_step, model.stable_step())
     try:
         outcome = sim.run()

@@ -27,12 +27,14 @@ class ConfigError(ValueError):
 class ModelConfig:
     """Material and integrator of one lattice model (``conf/model``)."""
 
-    name: str = MISSING  # "multi": friction on every bead (paper Eq. 5)
+    name: str = MISSING  # "multi": friction on every bead (paper Eq. 5); "single": Kelvin-Voigt springs (Eq. 4)
     E: float = 100.0  # elastic modulus; spring constant k = E d
     eta: float = 80.0  # viscosity; friction coefficient gamma = eta d
     strain_critical: float = 0.32  # epsilon_c: a spring breaks when its strain reaches this
     break_scope: str = "all"  # "all" springs may break, or only the "crack_layer" vertical ones
-    dt_safety: float = 0.35  # RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
+    dt_safety: float = 0.35  # multi: RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
+    search_step: float = 1.0  # single: exact step length in units of tau = eta / E (results do not depend on it)
+    equilibrium_tolerance: float = 1e-10  # single: local equilibrium re-solve, largest change left at the window edge
 
 
 @dataclass
@@ -105,7 +107,7 @@ class Config:
     experiment_name: str = "default"
 
 
-MODELS = ("multi",)
+MODELS = ("multi", "single")
 PROTOCOLS = ("static",)
 BREAK_SCOPES = ("all", "crack_layer")
 TASKS = ("curve", "threshold")
@@ -138,6 +140,9 @@ def validate(cfg: Any) -> None:
     _need(_finite(m.strain_critical) and m.strain_critical > 0, "model.strain_critical", m.strain_critical, "> 0")
     _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
     _need(_finite(m.dt_safety) and 0 < m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "0 < dt_safety <= 1")
+    _need(_finite(m.search_step) and m.search_step > 0, "model.search_step", m.search_step, "> 0")
+    _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
+          m.equilibrium_tolerance, "0 < tolerance < 1e-3")
 
     _need(lat.height >= 2, "lattice.height", lat.height, ">= 2 (N springs in series)")
     _need(lat.width >= 2, "lattice.width", lat.width, ">= 2")

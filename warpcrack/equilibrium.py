@@ -35,6 +35,36 @@ def _bond_pairs(bonds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return a, b
 
 
+def solve_laplace(bonds: np.ndarray, fixed: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """Harmonic field on the spring graph: sum over intact springs (u_nb - u) = 0 at free beads.
+
+    bonds: [rows, cols] uint8; fixed: [rows, cols] bool (Dirichlet beads); values: [rows, cols]
+    float64, the Dirichlet values and, for beads in clusters that touch no fixed bead (they
+    carry no load), the values whose cluster mean they take. Returns [rows, cols] float64.
+    """
+    rows, cols = bonds.shape
+    n = rows * cols
+    a, b = _bond_pairs(bonds)
+    adjacency = sp.coo_matrix((np.ones(a.size), (a, b)), shape=(n, n)).tocsr()
+    adjacency = adjacency + adjacency.T
+    laplacian = (sp.diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
+    fixed = fixed.ravel()
+    value = np.asarray(values, dtype=np.float64).ravel()
+    _, label = connected_components(adjacency, directed=False)
+    anchored = np.isin(label, np.unique(label[fixed]))
+    free = anchored & ~fixed
+    u = value.copy()
+    if free.any():
+        rhs = -laplacian[free][:, fixed] @ value[fixed]
+        u[free] = spla.spsolve(laplacian[free][:, free].tocsc(), rhs)
+    floating = ~anchored
+    if floating.any():
+        for lab in np.unique(label[floating]):
+            members = label == lab
+            u[members] = value[members].mean()
+    return u.reshape(rows, cols)
+
+
 def equilibrium_displacement(bonds: np.ndarray, top_displacement: float, current: np.ndarray | None = None) -> np.ndarray:
     """``u*`` of one replica: shape [rows, cols], units of length.
 
@@ -42,33 +72,95 @@ def equilibrium_displacement(bonds: np.ndarray, top_displacement: float, current
     current: [rows, cols] present displacement, used only for floating clusters.
     """
     rows, cols = bonds.shape
-    n = rows * cols
-    a, b = _bond_pairs(bonds)
-    adjacency = sp.coo_matrix((np.ones(a.size), (a, b)), shape=(n, n)).tocsr()
-    adjacency = adjacency + adjacency.T
-    laplacian = sp.diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency
+    fixed = np.zeros((rows, cols), dtype=bool)
+    fixed[0] = fixed[-1] = True
+    values = np.zeros((rows, cols)) if current is None else np.array(current, dtype=np.float64)
+    values[0] = 0.0
+    values[-1] = top_displacement
+    return solve_laplace(bonds, fixed, values)
 
-    fixed = np.zeros(n, dtype=bool)
-    fixed[:cols] = True
-    fixed[-cols:] = True
-    value = np.zeros(n)
-    value[-cols:] = top_displacement
 
-    _, label = connected_components(adjacency, directed=False)
-    anchored = np.isin(label, np.unique(label[fixed]))
-    free = anchored & ~fixed
-    u = value.copy()
-    if free.any():
-        lap = laplacian.tocsr()
-        rhs = -lap[free][:, fixed] @ value[fixed]
-        u[free] = spla.spsolve(lap[free][:, free].tocsc(), rhs)
-    floating = ~anchored
-    if floating.any():
-        cur = np.zeros(n) if current is None else np.asarray(current, dtype=np.float64).ravel()
-        for lab in np.unique(label[floating]):
-            members = label == lab
-            u[members] = cur[members].mean()
-    return u.reshape(rows, cols)
+def _solve_strip(field: np.ndarray, bonds: np.ndarray, lo: int, hi: int) -> np.ndarray:
+    """Equilibrium of the free beads (rows 1..N-1) of columns lo..hi, every other bead held.
+
+    Columns are numbered column-major, so the graph Laplacian is symmetric positive definite
+    and banded (bandwidth N - 1): one LAPACK banded Cholesky solve. Raises LinAlgError when
+    the window holds a floating cluster (the matrix is then singular).
+    """
+    rows, cols = bonds.shape
+    nf = rows - 2
+    width = hi - lo + 1
+    b = bonds[:, lo:hi + 1]
+    up = (b & BOND_UP) != 0  # [rows, width]: spring (i, j)-(i, j+1)
+    right = (b & BOND_RIGHT) != 0  # spring (i, j)-(i+1, j)
+    left = (bonds[:, lo - 1] & BOND_RIGHT) != 0 if lo > 0 else np.zeros(rows, bool)
+    # degree and right-hand side of each free bead, [nf, width]
+    up_f, down_f = up[1:-1], up[:-2]
+    right_f = right[1:-1].copy()
+    if hi == cols - 1:
+        right_f[:, -1] = False
+    left_f = np.zeros((nf, width), bool)
+    left_f[:, 1:] = right[1:-1, :-1]
+    left_f[:, 0] = left[1:-1]
+    degree = up_f.astype(float) + down_f + right_f + left_f
+    rhs = np.zeros((nf, width))
+    rhs[-1] += up_f[-1] * field[-1, lo:hi + 1]  # top row held
+    rhs[0] += down_f[0] * field[0, lo:hi + 1]  # bottom row held
+    if lo > 0:
+        rhs[:, 0] += left_f[:, 0] * field[1:-1, lo - 1]
+    if hi < cols - 1:
+        rhs[:, -1] += right_f[:, -1] * field[1:-1, hi + 1]
+    n = nf * width
+    band = np.zeros((nf + 1, n))  # upper form: band[nf + i - j, j] = A[i, j]
+    band[nf] = degree.T.ravel()
+    vert = np.zeros((nf, width))  # coupling of (j, i) to (j + 1, i), on the free rows only
+    vert[:-1] = up_f[:-1]
+    band[nf - 1, 1:] = -vert.T.ravel()[:-1]
+    band[0, nf:] = -right_f[:, :-1].T.ravel().astype(float)
+    solution = solve_banded_spd(band, rhs.T.ravel())
+    return solution.reshape(width, nf).T
+
+
+def solve_banded_spd(band: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    from scipy.linalg import solveh_banded
+
+    return solveh_banded(band, rhs, check_finite=False)
+
+
+def update_equilibrium_locally(field: np.ndarray, bonds: np.ndarray, columns: tuple[int, int], height: int,
+                               tolerance: float = 1e-10) -> tuple[int, int]:
+    """Re-solve the equilibrium ``field`` ([rows, cols], in place) after local bond changes.
+
+    A break changes the equilibrium only near it: the change decays into the lattice over
+    a few heights. The field is re-solved on a window of columns around ``columns`` (the
+    first and last column whose springs changed), holding the old values one column beyond
+    the window. The window starts 8 heights wide on each side and doubles until the change
+    on its two edge columns is below ``tolerance`` (absolute, in the field's units), or it
+    covers the whole lattice. Returns the window (first, last column) used.
+    """
+    rows, cols = bonds.shape
+    margin = 8 * height
+    while True:
+        lo = max(0, columns[0] - margin)
+        hi = min(cols - 1, columns[1] + 1 + margin)
+        old = field[1:-1, lo:hi + 1].copy()
+        try:
+            new = _solve_strip(field, bonds, lo, hi)
+        except np.linalg.LinAlgError:  # a floating cluster: the general solver handles it
+            glo, ghi = max(0, lo - 1), min(cols - 1, hi + 1)
+            sub_bonds = bonds[:, glo:ghi + 1].copy()
+            sub_bonds[:, -1] &= ~np.uint8(BOND_RIGHT)
+            fixed = np.zeros(sub_bonds.shape, dtype=bool)
+            fixed[0] = fixed[-1] = True
+            fixed[:, 0] |= glo < lo  # the held columns beyond the window
+            fixed[:, -1] |= ghi > hi
+            new = solve_laplace(sub_bonds, fixed, field[:, glo:ghi + 1])[1:-1, lo - glo:hi - glo + 1]
+        change = np.abs(new - old)
+        edge = max(change[:, 0].max() if lo > 0 else 0.0, change[:, -1].max() if hi < cols - 1 else 0.0)
+        if edge <= tolerance or (lo == 0 and hi == cols - 1):
+            field[1:-1, lo:hi + 1] = new
+            return lo, hi
+        margin *= 2
 
 
 def spring_strains(u: np.ndarray, bonds: np.ndarray, spacing: float) -> tuple[np.ndarray, np.ndarray]:

@@ -304,3 +304,37 @@ def find_crack_tips(
     r, i = wp.tid()
     if (bonds[r, crack_row, i] & BOND_UP) != wp.uint8(0):
         wp.atomic_min(tip, r, i)
+
+
+@wp.kernel
+def single_exact_step(
+    state: wp.array4d(dtype=wp.float32),
+    parity: wp.array(dtype=wp.int32),
+    active: wp.array(dtype=wp.int32),
+    time: wp.array(dtype=wp.float64),
+    step: wp.array(dtype=wp.float64),
+    top_offset: wp.array(dtype=wp.float64),
+    top_speed: wp.array(dtype=wp.float64),
+    unit_equilibrium: wp.array3d(dtype=wp.float32),
+    inv_tau: wp.float64,
+):
+    """Exact Kelvin-Voigt evolution over one step, one thread per column.
+
+    With uniform moduli every bead relaxes with the single time tau towards the elastic
+    equilibrium ``u*(t) = u_top(t) * phi`` of the present lattice (``unit_equilibrium`` =
+    phi, the equilibrium at unit top displacement; u* is linear in u_top):
+    ``u(t + h) = u*(t + h) + (u(t) - u*(t)) exp(-h / tau)``, exact for any h.
+    """
+    r, i = wp.tid()
+    if active[r] == 0:
+        return
+    rows = state.shape[2]
+    p = parity[r]
+    h = step[r]
+    t = time[r]
+    top_now = wp.float32(top_offset[r] + top_speed[r] * t)
+    top_next = wp.float32(top_offset[r] + top_speed[r] * (t + h))
+    decay = wp.float32(wp.exp(-h * inv_tau))
+    for j in range(rows):
+        phi = unit_equilibrium[r, j, i]
+        state[1 - p, r, j, i] = top_next * phi + (state[p, r, j, i] - top_now * phi) * decay

@@ -117,9 +117,10 @@ class Simulation:
         u_scale = max(top_max, model.strain_critical * lattice.spacing)
         self.strain_tolerance = 8.0 * np.finfo(np.float32).eps * u_scale / lattice.spacing
         self.state = self._allocate(device)
-        model.bind(self.state)
+        model.bind(self.state, lattice)
         self._launches = self._record_iteration()
         self._graph = None
+        self._events_handed = 0  # events of the current buffer already given to the model
 
     def _allocate(self, device: str) -> SimState:
         R, lat = self.replica_count, self.lattice
@@ -177,14 +178,25 @@ class Simulation:
             launch.launch()
 
     def _advance_between_syncs(self) -> None:
-        """run.sync_steps iterations with no host read; one CUDA graph replay on GPUs."""
+        """run.sync_steps iterations with no host read (one CUDA graph replay on GPUs), or,
+        for a model that updates itself after breaks, one iteration at a time with the new
+        events handed to it before the next step."""
         n = self.run_cfg.sync_steps
-        if not wp.get_device(self.state.device).is_cuda:
+        s = self.state
+        if self.model.updates_after_breaks:
+            for _ in range(n):
+                self._iterate()
+                count = int(s.event_count.numpy()[0])
+                if count > self._events_handed:
+                    self.model.after_breaks(s, self._read_events(self._events_handed, count))
+                    self._events_handed = count
+            return
+        if not wp.get_device(s.device).is_cuda:
             for _ in range(n):
                 self._iterate()
             return
         if self._graph is None:
-            with wp.ScopedCapture(device=self.state.device) as capture:
+            with wp.ScopedCapture(device=s.device) as capture:
                 for _ in range(n):
                     self._iterate()
             self._graph = capture.graph
@@ -197,22 +209,26 @@ class Simulation:
                   inputs=[s.bonds, self.lattice.crack_row, s.tip])
         return s.tip.numpy().copy()
 
+    def _read_events(self, start: int, stop: int) -> dict:
+        s = self.state
+        if stop > s.event_time.shape[0]:
+            raise RuntimeError(f"{stop} spring breaks between two host reads overflowed the event buffer "
+                               f"({s.event_time.shape[0]}); lower run.sync_steps")
+        return {
+            "replica": s.event_replica[start:stop].numpy().copy(),
+            "row": s.event_row[start:stop].numpy().copy(),
+            "column": s.event_column[start:stop].numpy().copy(),
+            "kind": s.event_kind[start:stop].numpy().copy(),
+            "time": s.event_time[start:stop].numpy().copy(),
+        }
+
     def _drain_events(self) -> dict:
         s = self.state
-        n = int(s.event_count.numpy()[0])
-        if n > s.event_time.shape[0]:
-            raise RuntimeError(f"{n} spring breaks between two host reads overflowed the event buffer "
-                               f"({s.event_time.shape[0]}); lower run.sync_steps")
-        ev = {
-            "replica": s.event_replica.numpy()[:n].copy(),
-            "row": s.event_row.numpy()[:n].copy(),
-            "column": s.event_column.numpy()[:n].copy(),
-            "kind": s.event_kind.numpy()[:n].copy(),
-            "time": s.event_time.numpy()[:n].copy(),
-        }
+        ev = self._read_events(0, int(s.event_count.numpy()[0]))
         # Atomics fill the buffer in arbitrary order: sort for deterministic output.
         order = np.lexsort((ev["kind"], ev["column"], ev["row"], ev["time"], ev["replica"]))
         s.event_count.zero_()
+        self._events_handed = 0
         return {k: v[order] for k, v in ev.items()}
 
     # -- host-side stop rule: arrest ------------------------------------------------------

@@ -4,21 +4,28 @@ A model provides:
 
 * ``name``; ``strain_critical``; ``breakable_row(lattice)`` (-1: every spring may break);
 * ``nominal_step()``: the integrator step it wants, chosen from its stability limit;
-* ``bind(state)``: allocate its scratch arrays on the state's device;
+* ``bind(state, lattice)``: allocate its arrays on the state's device;
 * ``trial_step_launches(state)``: recorded Warp launches that write
   ``state.displacement[1 - parity]`` = the state advanced by ``state.step`` per replica,
   from ``state.displacement[parity]`` at ``state.time``.
+
+* ``updates_after_breaks``: when True, the driver calls ``after_breaks(state, events)``
+  after every iteration that broke springs, before the next step (the single model
+  re-solves its equilibrium there).
 
 The driver owns event location, breaking and stop rules, so a model only integrates.
 """
 
 from .multi import MultiRelaxationModel
+from .single import SingleRelaxationModel
 
 
 def build_model(cfg):
     if cfg.name == "multi":
         return MultiRelaxationModel.from_config(cfg)
+    if cfg.name == "single":
+        return SingleRelaxationModel.from_config(cfg)
     raise ValueError(f"unknown model.name {cfg.name!r}")
 
 
-__all__ = ["MultiRelaxationModel", "build_model"]
+__all__ = ["MultiRelaxationModel", "SingleRelaxationModel", "build_model"]

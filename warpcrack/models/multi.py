@@ -28,6 +28,7 @@ class MultiRelaxationModel:
     break_scope: str = "all"
 
     name = "multi"
+    updates_after_breaks = False
 
     @classmethod
     def from_config(cls, cfg) -> "MultiRelaxationModel":
@@ -48,7 +49,7 @@ class MultiRelaxationModel:
     def breakable_row(self, lattice) -> int:
         return lattice.crack_row if self.break_scope == "crack_layer" else -1
 
-    def bind(self, state) -> None:
+    def bind(self, state, lattice) -> None:
         shape = state.displacement.shape[1:]
         self._stage_a = wp.zeros(shape, dtype=wp.float32, device=state.device)
         self._stage_b = wp.zeros(shape, dtype=wp.float32, device=state.device)

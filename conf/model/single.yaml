@@ -1,0 +1,10 @@
+# Model with a single relaxation time (paper Eq. 4): Kelvin-Voigt springs, integrated exactly.
+defaults:
+  - model_schema
+name: single
+E: 100.0               # elastic modulus (k = E d)
+eta: 80.0              # viscosity (gamma = eta d); tau = eta / E
+strain_critical: 0.32  # eps_c
+break_scope: all       # all | crack_layer
+search_step: 1.0       # exact step length in units of tau (results do not depend on it)
+equilibrium_tolerance: 1.0e-10

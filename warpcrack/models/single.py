@@ -1,0 +1,92 @@
+"""Model with a single relaxation time (paper Eq. 4): every spring a Kelvin-Voigt element.
+
+    gamma d(Delta y_m)/dt + k Delta y_m = 0,   Delta y_m = sum over intact springs (u_m - u_m').
+
+With uniform moduli the whole field relaxes towards the elastic equilibrium of the
+present lattice with the one time tau = gamma / k = eta / E:
+
+    u(t) = u*(t) + (u(t0) - u*(t0)) exp(-(t - t0) / tau),   u*(t) = u_top(t) phi,
+
+where phi is the equilibrium at unit top displacement (u* is linear in u_top; a moving top
+makes u* move linearly in time). The step is therefore exact for any length: the driver's
+event location converges on the exact break time, and ``search_step`` only sets how far
+ahead a step looks. After every break, phi is re-solved on a window of columns around the
+broken springs (:func:`warpcrack.equilibrium.update_equilibrium_locally`), which costs far
+less than a full re-solve because the change decays over a few heights.
+
+Devices: phi lives on the device (float32) for the step kernel, with a float64 host mirror
+that the scipy solves update; on CUDA the mirror is copied up after each update.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import warp as wp
+
+from .. import kernels
+from ..equilibrium import equilibrium_displacement, update_equilibrium_locally
+from ..lattice import BOND_RIGHT, BOND_UP
+
+
+@dataclass
+class SingleRelaxationModel:
+    E: float
+    eta: float
+    strain_critical: float
+    break_scope: str = "all"
+    search_step: float = 1.0  # step length in units of tau; the result does not depend on it
+    equilibrium_tolerance: float = 1e-10  # local re-solve: largest change allowed on the window edge (phi units)
+
+    name = "single"
+    updates_after_breaks = True
+
+    @classmethod
+    def from_config(cls, cfg) -> "SingleRelaxationModel":
+        return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), str(cfg.break_scope),
+                   float(cfg.search_step), float(cfg.equilibrium_tolerance))
+
+    @property
+    def tau(self) -> float:
+        """The single relaxation time gamma / k = eta / E."""
+        return self.eta / self.E
+
+    def stable_step(self) -> float:
+        return float("inf")  # exact propagation: no stability limit
+
+    def nominal_step(self) -> float:
+        return self.search_step * self.tau
+
+    def breakable_row(self, lattice) -> int:
+        return lattice.crack_row if self.break_scope == "crack_layer" else -1
+
+    def bind(self, state, lattice) -> None:
+        self._lattice = lattice
+        self._bonds = state.bonds.numpy().copy()  # host mirror, kept in step with the break events
+        self._phi = np.stack([equilibrium_displacement(b, 1.0) for b in self._bonds])  # [R, rows, cols] float64
+        self._phi_device = wp.array(self._phi.astype(np.float32), dtype=wp.float32, device=state.device)
+        self.solved_columns = 0  # columns re-solved so far (cost accounting)
+
+    def trial_step_launches(self, state) -> list:
+        return [wp.launch(
+            kernels.single_exact_step,
+            dim=(state.displacement.shape[1], state.displacement.shape[3]),
+            inputs=[state.displacement, state.parity, state.active, state.time, state.step, state.top_offset,
+                    state.top_speed, self._phi_device, wp.float64(1.0 / self.tau)],
+            device=state.device,
+            record_cmd=True,
+        )]
+
+    def after_breaks(self, state, events: dict) -> None:
+        """Update phi of every replica that lost springs (events: dict of [n] arrays)."""
+        for r in np.unique(events["replica"]):
+            sel = events["replica"] == r
+            rows, cols, kinds = events["row"][sel], events["column"][sel], events["kind"][sel]
+            up = kinds == 0
+            self._bonds[r, rows[up], cols[up]] &= ~np.uint8(BOND_UP)
+            self._bonds[r, rows[~up], cols[~up]] &= ~np.uint8(BOND_RIGHT)
+            lo, hi = update_equilibrium_locally(self._phi[r], self._bonds[r], (int(cols.min()), int(cols.max())),
+                                                self._lattice.height, self.equilibrium_tolerance)
+            self.solved_columns += hi - lo + 1
+            self._phi_device[int(r)].assign(self._phi[r].astype(np.float32))
