@@ -16,9 +16,11 @@ def cli(*args, cwd):
                           text=True, timeout=300)
 
 
-def test_static_experiment_end_to_end(tmp_path):
+@pytest.mark.parametrize("model", ["multi", "single"])
+def test_static_experiment_end_to_end(tmp_path, model):
     out = tmp_path / "run"
-    p = cli("+experiment=static", "load.strain=[0.2,0.25]", *SMALL, f"hydra.run.dir={out}", cwd=tmp_path)
+    p = cli("+experiment=static", f"model={model}", "load.strain=[0.2,0.25]", *SMALL, f"hydra.run.dir={out}",
+            cwd=tmp_path)
     assert p.returncode == 0, p.stderr
     assert "G/G_c" in p.stdout and "reached_edge" in p.stdout and "results:" in p.stdout
     for name in ("results.zarr", "crack_length.png", "velocity_strain.png", "master_curve.png",

@@ -26,9 +26,12 @@ def test_default_is_the_paper_standard_set():
     assert cfg.model.name == "multi" and cfg.load.protocol == "static"
 
 
+@pytest.mark.parametrize("model", ["multi", "single"])
 @pytest.mark.parametrize("name", EXPERIMENTS)
-def test_every_experiment_composes_and_validates(name):
-    validate(composed(f"+experiment={name}"))
+def test_every_experiment_composes_and_validates(name, model):
+    cfg = composed(f"+experiment={name}", f"model={model}")
+    validate(cfg)
+    assert cfg.model.name == model
 
 
 @pytest.mark.parametrize("override, key", [
@@ -40,6 +43,8 @@ def test_every_experiment_composes_and_validates(name):
     ("model.dt_safety=1.5", "model.dt_safety"),
     ("model.break_scope=everywhere", "model.break_scope"),
     ("model.name=foo", "model.name"),
+    ("model=single model.search_step=0", "model.search_step"),
+    ("model=single model.equilibrium_tolerance=0.1", "model.equilibrium_tolerance"),
     ("lattice.height=1", "lattice.height"),
     ("lattice.width=1", "lattice.width"),
     ("lattice.spacing=0", "lattice.spacing"),
@@ -61,7 +66,7 @@ def test_every_experiment_composes_and_validates(name):
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:
-        validate(composed(override))
+        validate(composed(*override.split()))
     msg = str(err.value)
     assert msg.startswith(f"{key} = ") and "allowed" in msg and "\n" not in msg
 

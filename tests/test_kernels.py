@@ -191,11 +191,13 @@ def test_crossing_fraction_is_the_linear_interpolant(device):
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
-                      wp.float32(1.0), wp.float32(100.0), s.crossing, s.blowup])
+                      wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
+                      *sim.model.crossing_inputs(s), s.crossing, s.blowup])
     np.testing.assert_allclose(s.crossing.numpy()[0], (ec - 0.1) / (0.5 - 0.1), rtol=1e-6)
     u[1, 0, 1, 2] = np.nan
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
-                      wp.float32(1.0), wp.float32(100.0), s.crossing, s.blowup])
+                      wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
+                      *sim.model.crossing_inputs(s), s.crossing, s.blowup])
     assert s.blowup.numpy()[0] == 1

@@ -126,8 +126,22 @@ def multi_rk4_stage(
 
 
 @wp.func
-def crossing_fraction(e0: wp.float32, e1: wp.float32, strain_critical: wp.float32) -> wp.float32:
-    # Linear interpolation of the strain inside the step; e0 < strain_critical < e1.
+def crossing_fraction(
+    e0: wp.float32,
+    e1: wp.float32,
+    strain_critical: wp.float32,
+    e_star: wp.float32,
+    exact_decay_steps: wp.float64,
+) -> wp.float32:
+    """Fraction of the step at which a strain rising from e0 < eps_c to e1 > eps_c crosses it.
+
+    ``exact_decay_steps = h / tau > 0``: the strain relaxes exponentially towards the fixed
+    equilibrium ``e_star`` (Kelvin-Voigt, fixed grip), so the crossing is in closed form,
+    ``tau ln((e* - e0) / (e* - eps_c)) / h``. Otherwise linear interpolation (regula falsi).
+    """
+    if exact_decay_steps > wp.float64(0.0) and e_star > strain_critical:
+        ratio = wp.float64(e_star - e0) / wp.float64(e_star - strain_critical)
+        return wp.float32(wp.log(ratio) / exact_decay_steps)
     return (strain_critical - e0) / (e1 - e0)
 
 
@@ -142,15 +156,22 @@ def locate_crossings(
     strain_tolerance: wp.float32,
     inv_spacing: wp.float32,
     displacement_bound: wp.float32,
+    step: wp.array(dtype=wp.float64),
+    top_offset: wp.array(dtype=wp.float64),
+    top_speed: wp.array(dtype=wp.float64),
+    unit_equilibrium: wp.array3d(dtype=wp.float32),
+    inv_tau: wp.float64,
     crossing: wp.array(dtype=wp.float32),
     blowup: wp.array(dtype=wp.int32),
 ):
     """Earliest strain crossing of strain_critical inside the trial step, per replica.
 
-    One thread per column. Writes ``crossing[r] = min`` over springs whose trial strain overshoots
-    ``strain_critical + strain_tolerance`` of the fraction of the step at which they cross
-    (``crossing`` must hold a value >= 1 beforehand). Flags ``blowup[r]`` when a trial
-    displacement is not finite or leaves ``[-bound, bound]``.
+    One thread per column. Writes ``crossing[r] = min`` over springs whose trial strain
+    overshoots ``strain_critical + strain_tolerance`` of the fraction of the step at which
+    they cross (``crossing`` must hold a value >= 1 beforehand). With ``inv_tau > 0`` and a
+    fixed top, the crossing is the exact Kelvin-Voigt one, from the equilibrium
+    ``top_offset * unit_equilibrium``; pass ``inv_tau = 0`` (and any array) otherwise.
+    Flags ``blowup[r]`` when a trial displacement is not finite or leaves ``[-bound, bound]``.
     """
     r, i = wp.tid()
     if active[r] == 0:
@@ -160,6 +181,10 @@ def locate_crossings(
     p = parity[r]
     q = 1 - p
     over = strain_critical + strain_tolerance
+    exact = wp.float64(0.0)
+    if inv_tau > wp.float64(0.0) and top_speed[r] == wp.float64(0.0):
+        exact = step[r] * inv_tau
+    top = wp.float32(top_offset[r])
     for j in range(rows):
         u1 = state[q, r, j, i]
         if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
@@ -170,12 +195,19 @@ def locate_crossings(
             e1 = (state[q, r, j + 1, i] - u1) * inv_spacing
             if e1 > over:
                 e0 = (state[p, r, j + 1, i] - state[p, r, j, i]) * inv_spacing
-                wp.atomic_min(crossing, r, crossing_fraction(e0, e1, strain_critical))
+                e_star = wp.float32(0.0)
+                if exact > wp.float64(0.0):
+                    e_star = top * (unit_equilibrium[r, j + 1, i] - unit_equilibrium[r, j, i]) * inv_spacing
+                wp.atomic_min(crossing, r, crossing_fraction(e0, e1, strain_critical, e_star, exact))
         if i + 1 < cols and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-            e1 = wp.abs(state[q, r, j, i + 1] - u1) * inv_spacing
-            if e1 > over:
-                e0 = wp.abs(state[p, r, j, i + 1] - state[p, r, j, i]) * inv_spacing
-                wp.atomic_min(crossing, r, crossing_fraction(e0, e1, strain_critical))
+            e1 = (state[q, r, j, i + 1] - u1) * inv_spacing
+            if wp.abs(e1) > over:
+                side = wp.sign(e1)  # which of +eps_c / -eps_c the shear strain crosses
+                e0 = side * (state[p, r, j, i + 1] - state[p, r, j, i]) * inv_spacing
+                e_star = wp.float32(0.0)
+                if exact > wp.float64(0.0):
+                    e_star = side * top * (unit_equilibrium[r, j, i + 1] - unit_equilibrium[r, j, i]) * inv_spacing
+                wp.atomic_min(crossing, r, crossing_fraction(e0, side * e1, strain_critical, e_star, exact))
 
 
 @wp.kernel

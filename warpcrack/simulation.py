@@ -162,7 +162,8 @@ class Simulation:
         return m.trial_step_launches(s) + [
             wp.launch(kernels.locate_crossings, dim=grid, device=s.device, record_cmd=True,
                       inputs=[s.displacement, s.parity, s.bonds, s.active, self.breakable_row, ec, tol, inv_d,
-                              wp.float32(self.displacement_bound), s.crossing, s.blowup]),
+                              wp.float32(self.displacement_bound), s.step, s.top_offset, s.top_speed,
+                              *m.crossing_inputs(s), s.crossing, s.blowup]),
             wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device, record_cmd=True,
                       inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
                               wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),

@@ -1,8 +1,7 @@
 # @package _global_
-# Static-test V(eps) curve of the multi model on the standard set:
+# Static-test V(eps) curve on the standard set, for either model (model=multi | single):
 #   python -m warpcrack +experiment=static 'load.strain=[0.2,0.25]'
 defaults:
-  - override /model: multi
   - override /load: static
 
 experiment_name: static

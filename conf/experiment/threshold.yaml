@@ -1,9 +1,8 @@
 # @package _global_
-# Bracket the static propagation threshold epsilon_0 of the multi model on the standard
+# Bracket the static propagation threshold epsilon_0 on the standard
 # set (W = 400 is ample: the concentration factor saturates once the crack is a few L long):
 #   python -m warpcrack +experiment=threshold
 defaults:
-  - override /model: multi
   - override /load: static
 
 experiment_name: threshold

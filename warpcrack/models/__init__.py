@@ -9,6 +9,8 @@ A model provides:
   ``state.displacement[1 - parity]`` = the state advanced by ``state.step`` per replica,
   from ``state.displacement[parity]`` at ``state.time``.
 
+* ``crossing_inputs(state)``: the equilibrium array and ``1/tau`` for the closed-form
+  crossing of the crossing kernel (``1/tau = 0``: linear interpolation);
 * ``updates_after_breaks``: when True, the driver calls ``after_breaks(state, events)``
   after every iteration that broke springs, before the next step (the single model
   re-solves its equilibrium there).

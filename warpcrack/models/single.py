@@ -68,6 +68,10 @@ class SingleRelaxationModel:
         self._phi_device = wp.array(self._phi.astype(np.float32), dtype=wp.float32, device=state.device)
         self.solved_columns = 0  # columns re-solved so far (cost accounting)
 
+    def crossing_inputs(self, state) -> list:
+        """The equilibrium and 1/tau: fixed-grip crossings are then located in closed form."""
+        return [self._phi_device, wp.float64(1.0 / self.tau)]
+
     def trial_step_launches(self, state) -> list:
         return [wp.launch(
             kernels.single_exact_step,
