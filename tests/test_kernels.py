@@ -23,7 +23,7 @@ def stage0_force(sim, u):
     out = wp.zeros(u.shape, dtype=wp.float32, device=s.device)
     wp.launch(kernels.multi_rk4_stage, dim=(u.shape[0], u.shape[2]), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed,
-                      out, acc, out, wp.float32(sim.model.relax_rate), 0])
+                      out, acc, out, wp.float32(sim.model.relax_rate), 0, 0])
     return acc.numpy()
 
 
@@ -130,7 +130,7 @@ def launch_break(sim, u, tol=1e-6):
               inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
                       wp.float32(sim.model.strain_critical), wp.float32(tol), wp.float32(1.0 / sim.lattice.spacing),
                       sim.lattice.crack_row, sim.stop_column, s.event_count, s.event_replica, s.event_row,
-                      s.event_column, s.event_kind, s.event_time])
+                      s.event_column, s.event_kind, s.event_time, 0])
     return sim._drain_events()
 
 
@@ -175,7 +175,7 @@ def test_crack_layer_scope_breaks_only_the_crack_layer(device):
     wp.launch(kernels.break_springs, dim=(1, 11), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
                       wp.float32(ec), wp.float32(1e-6), wp.float32(1.0), 1, 9, s.event_count, s.event_replica,
-                      s.event_row, s.event_column, s.event_kind, s.event_time])
+                      s.event_row, s.event_column, s.event_kind, s.event_time, 0])
     ev = sim._drain_events()
     assert list(zip(ev["row"], ev["column"], ev["kind"])) == [(1, 5, 0)]
     assert sim._crack_lengths()[0] == 3  # column 3..4 intact: the tip did not move
@@ -192,12 +192,12 @@ def test_crossing_fraction_is_the_linear_interpolant(device):
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
                       wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
-                      *sim.model.crossing_inputs(s), s.crossing, s.blowup])
+                      *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
     np.testing.assert_allclose(s.crossing.numpy()[0], (ec - 0.1) / (0.5 - 0.1), rtol=1e-6)
     u[1, 0, 1, 2] = np.nan
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
                       wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
-                      *sim.model.crossing_inputs(s), s.crossing, s.blowup])
+                      *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
     assert s.blowup.numpy()[0] == 1

@@ -75,3 +75,16 @@ def test_equilibrium_tracks_the_full_solve_after_a_run(device):
     out = sim.run()
     assert out.stop_reason[0] == StopReason.REACHED_EDGE
     np.testing.assert_allclose(sim.model._phi[0], equilibrium_displacement(out.final_bonds[0], 1.0), atol=1e-8)
+
+
+def test_local_and_full_equilibrium_updates_give_the_same_crack(device):
+    runs = []
+    for mode in ("local", "full"):
+        lattice = Lattice(10, 200, 1.0, 50, 5)
+        model = SingleRelaxationModel(100.0, 80.0, 0.32, equilibrium_update=mode)
+        sim = Simulation(model, lattice, StaticLoading(np.array([0.2, 0.3])), run_config(), device)
+        runs.append(sim.run())
+    a, b = runs
+    for key in ("replica", "row", "column", "kind"):
+        np.testing.assert_array_equal(a.events[key], b.events[key])
+    np.testing.assert_allclose(a.events["time"], b.events["time"], rtol=1e-6)

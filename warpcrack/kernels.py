@@ -68,6 +68,7 @@ def multi_rk4_stage(
     stage_out: wp.array3d(dtype=wp.float32),
     relax_rate: wp.float32,
     stage: int,
+    column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """One classical RK4 stage of gamma du/dt = k * sum(u_nb - u), one thread per column.
 
@@ -76,7 +77,8 @@ def multi_rk4_stage(
     and N are never read from the stage buffers: they are exact functions of time. A
     thread walks up its column keeping the vertical neighbours in registers.
     """
-    r, i = wp.tid()
+    r, local_column = wp.tid()
+    i = column_offset + local_column
     if active[r] == 0:
         return
     rows = state.shape[2]
@@ -163,6 +165,7 @@ def locate_crossings(
     inv_tau: wp.float64,
     crossing: wp.array(dtype=wp.float32),
     blowup: wp.array(dtype=wp.int32),
+    column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """Earliest strain crossing of strain_critical inside the trial step, per replica.
 
@@ -173,7 +176,8 @@ def locate_crossings(
     ``top_offset * unit_equilibrium``; pass ``inv_tau = 0`` (and any array) otherwise.
     Flags ``blowup[r]`` when a trial displacement is not finite or leaves ``[-bound, bound]``.
     """
-    r, i = wp.tid()
+    r, local_column = wp.tid()
+    i = column_offset + local_column
     if active[r] == 0:
         return
     rows = state.shape[2]
@@ -289,6 +293,7 @@ def break_springs(
     event_column: wp.array(dtype=wp.int32),
     event_kind: wp.array(dtype=wp.int32),
     event_time: wp.array(dtype=wp.float64),
+    column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """Remove for good every breakable spring whose strain reached strain_critical.
 
@@ -296,7 +301,8 @@ def break_springs(
     updates never race. Event kind 0 = vertical (tensile), 1 = horizontal (shear). A break
     of the crack-layer spring at ``stop_column - 1`` or beyond ends the replica.
     """
-    r, i = wp.tid()
+    r, local_column = wp.tid()
+    i = column_offset + local_column
     if accepted[r] == 0:
         return
     rows = state.shape[2]
@@ -349,6 +355,7 @@ def single_exact_step(
     top_speed: wp.array(dtype=wp.float64),
     unit_equilibrium: wp.array3d(dtype=wp.float32),
     inv_tau: wp.float64,
+    column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """Exact Kelvin-Voigt evolution over one step, one thread per column.
 
@@ -357,7 +364,8 @@ def single_exact_step(
     phi, the equilibrium at unit top displacement; u* is linear in u_top):
     ``u(t + h) = u*(t + h) + (u(t) - u*(t)) exp(-h / tau)``, exact for any h.
     """
-    r, i = wp.tid()
+    r, local_column = wp.tid()
+    i = column_offset + local_column
     if active[r] == 0:
         return
     rows = state.shape[2]

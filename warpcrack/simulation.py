@@ -119,6 +119,9 @@ class Simulation:
         self.state = self._allocate(device)
         model.bind(self.state, lattice)
         self._launches = self._record_iteration()
+        self._columns = (0, lattice.column_count - 1)
+        if hasattr(model, "active_columns"):
+            self._restrict_columns(model.active_columns(np.zeros(self.replica_count)))
         self._graph = None
         self._events_handed = 0  # events of the current buffer already given to the model
 
@@ -159,20 +162,32 @@ class Simulation:
         inv_d = wp.float32(1.0 / lat.spacing)
         ec = wp.float32(m.strain_critical)
         tol = wp.float32(self.strain_tolerance)
-        return m.trial_step_launches(s) + [
-            wp.launch(kernels.locate_crossings, dim=grid, device=s.device, record_cmd=True,
-                      inputs=[s.displacement, s.parity, s.bonds, s.active, self.breakable_row, ec, tol, inv_d,
-                              wp.float32(self.displacement_bound), s.step, s.top_offset, s.top_speed,
-                              *m.crossing_inputs(s), s.crossing, s.blowup]),
-            wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device, record_cmd=True,
-                      inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
-                              wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
-                              wp.float64(self.run_cfg.max_time)]),
-            wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
-                      inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, self.breakable_row,
-                              ec, tol, inv_d, lat.crack_row, self.stop_column, s.event_count, s.event_replica,
-                              s.event_row, s.event_column, s.event_kind, s.event_time]),
-        ]
+        trial = m.trial_step_launches(s)
+        locate = wp.launch(kernels.locate_crossings, dim=grid, device=s.device, record_cmd=True,
+                           inputs=[s.displacement, s.parity, s.bonds, s.active, self.breakable_row, ec, tol, inv_d,
+                                   wp.float32(self.displacement_bound), s.step, s.top_offset, s.top_speed,
+                                   *m.crossing_inputs(s), s.crossing, s.blowup, 0])
+        resolve = wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device, record_cmd=True,
+                            inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
+                                    wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
+                                    wp.float64(self.run_cfg.max_time)])
+        brk = wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
+                        inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
+                                self.breakable_row, ec, tol, inv_d, lat.crack_row, self.stop_column,
+                                s.event_count, s.event_replica, s.event_row, s.event_column, s.event_kind,
+                                s.event_time, 0])
+        self._column_launches = trial + [locate, brk]  # launched over (replica, column)
+        return trial + [locate, resolve, brk]
+
+    def _restrict_columns(self, columns) -> None:
+        """Launch the column kernels over columns (first, last) only (None: all columns)."""
+        first, last = (0, self.lattice.column_count - 1) if columns is None else columns
+        if (first, last) == self._columns:
+            return
+        self._columns = (first, last)
+        for launch in self._column_launches:
+            launch.set_dim((self.replica_count, last - first + 1))
+            launch.set_param_by_name("column_offset", first)
 
     def _iterate(self) -> None:
         for launch in self._launches:
@@ -191,6 +206,8 @@ class Simulation:
                 if count > self._events_handed:
                     self.model.after_breaks(s, self._read_events(self._events_handed, count))
                     self._events_handed = count
+                    if hasattr(self.model, "active_columns"):
+                        self._restrict_columns(self.model.active_columns(s.time.numpy()))
             return
         if not wp.get_device(s.device).is_cuda:
             for _ in range(n):

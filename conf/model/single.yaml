@@ -8,3 +8,4 @@ strain_critical: 0.32  # eps_c
 break_scope: all       # all | crack_layer
 search_step: 1.0       # exact step length in units of tau (results do not depend on it)
 equilibrium_tolerance: 1.0e-10
+equilibrium_update: local   # local window re-solve after a break | full sparse direct re-solve (baseline)

@@ -71,7 +71,7 @@ class MultiRelaxationModel:
                 dim=(state.displacement.shape[1], state.displacement.shape[3]),
                 inputs=[state.displacement, state.parity, state.bonds, state.active, state.time, state.step,
                         state.top_offset, state.top_speed, ins[stage], self._stage_acc, outs[stage],
-                        wp.float32(self.relax_rate), stage],
+                        wp.float32(self.relax_rate), stage, 0],
                 device=state.device,
                 record_cmd=True,
             )
