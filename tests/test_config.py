@@ -46,6 +46,7 @@ def test_every_experiment_composes_and_validates(name, model):
     ("model=single model.search_step=0", "model.search_step"),
     ("model=single model.equilibrium_tolerance=0.1", "model.equilibrium_tolerance"),
     ("model=single model.equilibrium_update=lazy", "model.equilibrium_update"),
+    ("model=single model.integrator=implicit", "model.integrator"),
     ("lattice.height=1", "lattice.height"),
     ("lattice.width=1", "lattice.width"),
     ("lattice.spacing=0", "lattice.spacing"),

@@ -36,6 +36,7 @@ class ModelConfig:
     search_step: float = 1.0  # single: exact step length in units of tau = eta / E (results do not depend on it)
     equilibrium_tolerance: float = 1e-10  # single: local equilibrium re-solve, largest change left at the window edge
     equilibrium_update: str = "local"  # single: "local" window re-solve after a break, or "full" (baseline)
+    integrator: str = "exact"  # single: "exact" (uniform moduli), or "general" RK4 (heterogeneous moduli; uses dt_safety)
 
 
 @dataclass
@@ -142,6 +143,7 @@ def validate(cfg: Any) -> None:
     _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
     _need(_finite(m.dt_safety) and 0 < m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "0 < dt_safety <= 1")
     _need(_finite(m.search_step) and m.search_step > 0, "model.search_step", m.search_step, "> 0")
+    _need(m.integrator in ("exact", "general"), "model.integrator", m.integrator, "exact | general")
     _need(m.equilibrium_update in ("local", "full"), "model.equilibrium_update", m.equilibrium_update, "local | full")
     _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
           m.equilibrium_tolerance, "0 < tolerance < 1e-3")

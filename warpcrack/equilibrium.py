@@ -190,3 +190,27 @@ def stress_concentration(lattice: Lattice, crack_length: int | None = None) -> f
     bonds[lattice.crack_row, :a] &= ~np.uint8(BOND_UP)
     u = equilibrium_displacement(bonds, lattice.sample_height)
     return max_breakable_strain(u, bonds, lattice.spacing, -1)
+
+
+def weighted_laplacian(bonds: np.ndarray, weight_up: np.ndarray | None = None,
+                       weight_right: np.ndarray | None = None) -> sp.csr_matrix:
+    """Graph Laplacian of the intact springs, each weighted (default 1), over all beads.
+
+    bonds, weight_up, weight_right: [rows, cols]; the weights of a bead's up and right
+    springs. ``(L u)_m = sum over springs w_s (u_m - u_m')``. Returns [n, n], n = rows * cols.
+    """
+    rows, cols = bonds.shape
+    n = rows * cols
+    idx = np.arange(n).reshape(rows, cols)
+    up = (bonds & BOND_UP) != 0
+    right = (bonds & BOND_RIGHT) != 0
+    up[-1, :] = False
+    right[:, -1] = False
+    wu = np.ones((rows, cols)) if weight_up is None else weight_up
+    wr = np.ones((rows, cols)) if weight_right is None else weight_right
+    a = np.concatenate([idx[up], idx[right]])
+    b = np.concatenate([idx[np.roll(up, 1, axis=0)], idx[np.roll(right, 1, axis=1)]])
+    w = np.concatenate([wu[up], wr[right]])
+    adjacency = sp.coo_matrix((w, (a, b)), shape=(n, n)).tocsr()
+    adjacency = adjacency + adjacency.T
+    return (sp.diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()

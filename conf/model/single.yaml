@@ -9,3 +9,4 @@ break_scope: all       # all | crack_layer
 search_step: 1.0       # exact step length in units of tau (results do not depend on it)
 equilibrium_tolerance: 1.0e-10
 equilibrium_update: local   # local window re-solve after a break | full sparse direct re-solve (baseline)
+integrator: exact          # exact (uniform moduli) | general: RK4 with L-solves, for heterogeneous moduli

@@ -20,14 +20,17 @@ The driver owns event location, breaking and stop rules, so a model only integra
 
 from .multi import MultiRelaxationModel
 from .single import SingleRelaxationModel
+from .single_general import GeneralSingleRelaxationModel
 
 
 def build_model(cfg):
     if cfg.name == "multi":
         return MultiRelaxationModel.from_config(cfg)
     if cfg.name == "single":
+        if cfg.integrator == "general":
+            return GeneralSingleRelaxationModel.from_config(cfg)
         return SingleRelaxationModel.from_config(cfg)
     raise ValueError(f"unknown model.name {cfg.name!r}")
 
 
-__all__ = ["MultiRelaxationModel", "SingleRelaxationModel", "build_model"]
+__all__ = ["GeneralSingleRelaxationModel", "MultiRelaxationModel", "SingleRelaxationModel", "build_model"]
