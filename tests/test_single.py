@@ -56,9 +56,7 @@ def test_break_times_match_the_papers_scheme(reference_events, search_step):
     got = sorted(zip(ev["time"], ev["row"], ev["column"], ev["kind"]))
     ref = sorted(reference_events)
     assert len(ref) >= 25 and [g[1:] for g in got] == [r[1:] for r in ref]  # same springs, same order
-    # The state is float32: strains carry ~1e-7 absolute rounding, which the closed-form crossing
-    # divides by (e* - eps_c) ~ 0.08 here, so ~1e-6 relative is the floor of this comparison.
-    np.testing.assert_allclose([g[0] for g in got], [r[0] for r in ref], rtol=2e-6)
+    np.testing.assert_allclose([g[0] for g in got], [r[0] for r in ref], rtol=1e-6)
 
 
 def test_arrested_static_test_sits_at_the_direct_solve(device):

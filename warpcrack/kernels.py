@@ -161,7 +161,7 @@ def locate_crossings(
     step: wp.array(dtype=wp.float64),
     top_offset: wp.array(dtype=wp.float64),
     top_speed: wp.array(dtype=wp.float64),
-    unit_equilibrium: wp.array3d(dtype=wp.float32),
+    unit_equilibrium: wp.array3d(dtype=wp.float64),
     inv_tau: wp.float64,
     crossing: wp.array(dtype=wp.float32),
     blowup: wp.array(dtype=wp.int32),
@@ -188,7 +188,7 @@ def locate_crossings(
     exact = wp.float64(0.0)
     if inv_tau > wp.float64(0.0) and top_speed[r] == wp.float64(0.0):
         exact = step[r] * inv_tau
-    top = wp.float32(top_offset[r])
+    top = top_offset[r]
     for j in range(rows):
         u1 = state[q, r, j, i]
         if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
@@ -201,7 +201,7 @@ def locate_crossings(
                 e0 = (state[p, r, j + 1, i] - state[p, r, j, i]) * inv_spacing
                 e_star = wp.float32(0.0)
                 if exact > wp.float64(0.0):
-                    e_star = top * (unit_equilibrium[r, j + 1, i] - unit_equilibrium[r, j, i]) * inv_spacing
+                    e_star = wp.float32(top * (unit_equilibrium[r, j + 1, i] - unit_equilibrium[r, j, i])) * inv_spacing
                 wp.atomic_min(crossing, r, crossing_fraction(e0, e1, strain_critical, e_star, exact))
         if i + 1 < cols and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
             e1 = (state[q, r, j, i + 1] - u1) * inv_spacing
@@ -210,7 +210,7 @@ def locate_crossings(
                 e0 = side * (state[p, r, j, i + 1] - state[p, r, j, i]) * inv_spacing
                 e_star = wp.float32(0.0)
                 if exact > wp.float64(0.0):
-                    e_star = side * top * (unit_equilibrium[r, j, i + 1] - unit_equilibrium[r, j, i]) * inv_spacing
+                    e_star = side * wp.float32(top * (unit_equilibrium[r, j, i + 1] - unit_equilibrium[r, j, i])) * inv_spacing
                 wp.atomic_min(crossing, r, crossing_fraction(e0, side * e1, strain_critical, e_star, exact))
 
 
@@ -353,7 +353,7 @@ def single_exact_step(
     step: wp.array(dtype=wp.float64),
     top_offset: wp.array(dtype=wp.float64),
     top_speed: wp.array(dtype=wp.float64),
-    unit_equilibrium: wp.array3d(dtype=wp.float32),
+    unit_equilibrium: wp.array3d(dtype=wp.float64),
     inv_tau: wp.float64,
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
@@ -372,9 +372,10 @@ def single_exact_step(
     p = parity[r]
     h = step[r]
     t = time[r]
-    top_now = wp.float32(top_offset[r] + top_speed[r] * t)
-    top_next = wp.float32(top_offset[r] + top_speed[r] * (t + h))
-    decay = wp.float32(wp.exp(-h * inv_tau))
+    top_now = top_offset[r] + top_speed[r] * t
+    top_next = top_offset[r] + top_speed[r] * (t + h)
+    decay = wp.exp(-h * inv_tau)
     for j in range(rows):
-        phi = unit_equilibrium[r, j, i]
-        state[1 - p, r, j, i] = top_next * phi + (state[p, r, j, i] - top_now * phi) * decay
+        phi = unit_equilibrium[r, j, i]  # float64: the equilibrium sets the break times
+        u = wp.float64(state[p, r, j, i])
+        state[1 - p, r, j, i] = wp.float32(top_next * phi + (u - top_now * phi) * decay)

@@ -54,7 +54,7 @@ class MultiRelaxationModel:
         self._stage_a = wp.zeros(shape, dtype=wp.float32, device=state.device)
         self._stage_b = wp.zeros(shape, dtype=wp.float32, device=state.device)
         self._stage_acc = wp.zeros(shape, dtype=wp.float32, device=state.device)
-        self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float32, device=state.device)
+        self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float64, device=state.device)
 
     def crossing_inputs(self, state) -> list:
         """No closed-form crossing: the driver interpolates (a dummy equilibrium, inv_tau = 0)."""

@@ -14,8 +14,9 @@ ahead a step looks. After every break, phi is re-solved on a window of columns a
 broken springs (:func:`warpcrack.equilibrium.update_equilibrium_locally`), which costs far
 less than a full re-solve because the change decays over a few heights.
 
-Devices: phi lives on the device (float32) for the step kernel, with a float64 host mirror
-that the scipy solves update; on CUDA the mirror is copied up after each update.
+Devices: phi lives on the device in float64 (it sets the break times through e* - eps_c,
+where float32 would cost ~1e-6 in time) beside the float32 state, with a host mirror that
+the scipy solves update and copy up after each update (a memcpy on the CPU).
 """
 
 from __future__ import annotations
@@ -67,7 +68,7 @@ class SingleRelaxationModel:
         self._lattice = lattice
         self._bonds = state.bonds.numpy().copy()  # host mirror, kept in step with the break events
         self._phi = np.stack([equilibrium_displacement(b, 1.0) for b in self._bonds])  # [R, rows, cols] float64
-        self._phi_device = wp.array(self._phi.astype(np.float32), dtype=wp.float32, device=state.device)
+        self._phi_device = wp.array(self._phi, dtype=wp.float64, device=state.device)
         self.solved_columns = 0  # columns re-solved so far (cost accounting)
         # Columns where u may still differ from u*: (replica, time of the change, first, last).
         # Under a fixed grip nothing else moves, so the driver steps only their union.
@@ -116,7 +117,7 @@ class SingleRelaxationModel:
                                                     self._lattice.height, self.equilibrium_tolerance)
                 self.solved_columns += hi - lo + 1
             self._windows.append((int(r), float(events["time"][sel].max()), lo, hi))
-            self._phi_device[int(r)].assign(self._phi[r].astype(np.float32))
+            self._phi_device[int(r)].assign(self._phi[r])
         self.update_seconds += time.perf_counter() - start
 
     # A deviation u - u* decays as exp(-t / tau): after this many tau it is below float32

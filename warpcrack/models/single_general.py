@@ -87,7 +87,7 @@ class GeneralSingleRelaxationModel:
         self._top[-1] = True
         self._top = self._top.ravel()[~self._free]  # top beads among the boundary beads
         self._operators = [self._factorise(r) for r in range(state.bonds.shape[0])]
-        self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float32, device=state.device)
+        self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float64, device=state.device)
 
     def _factorise(self, r: int):
         lap = weighted_laplacian(self._bonds[r])
