@@ -19,23 +19,13 @@ import sys
 import time
 
 import numpy as np
-from omegaconf import OmegaConf
-
 from warpcrack.analysis import replica_velocities, stationary_window
-from warpcrack.config import RunConfig
+from warpcrack.config import run_settings as run_config
 from warpcrack.device import select_device
 from warpcrack.lattice import Lattice
 from warpcrack.loading import StaticLoading
 from warpcrack.models import SingleRelaxationModel
 from warpcrack.simulation import Simulation
-
-
-def run_config(**kw):
-    cfg = OmegaConf.structured(RunConfig)
-    cfg.progress = False
-    for k, v in kw.items():
-        cfg[k] = v
-    return cfg
 
 
 def single_break_event(width: int, advance: int, mode: str, device: str) -> dict:

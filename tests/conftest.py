@@ -4,9 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from omegaconf import OmegaConf
-
-from warpcrack.config import RunConfig
+from warpcrack.config import run_settings
 from warpcrack.device import init_warp, select_device
 from warpcrack.lattice import Lattice
 from warpcrack.loading import StaticLoading
@@ -24,12 +22,7 @@ def device(request):
     return select_device(request.param)
 
 
-def run_config(**overrides):
-    cfg = OmegaConf.structured(RunConfig)
-    cfg.progress = False
-    for k, v in overrides.items():
-        cfg[k] = v
-    return cfg
+run_config = run_settings
 
 
 def make_sim(strains, *, device="cpu", height=10, width=200, crack_length=50, crack_row=None, E=100.0, eta=80.0,

@@ -115,6 +115,17 @@ BREAK_SCOPES = ("all", "crack_layer")
 TASKS = ("curve", "threshold")
 
 
+def run_settings(**overrides):
+    """A RunConfig node with the given overrides and no progress bar (for API users, tests, benchmarks)."""
+    from omegaconf import OmegaConf
+
+    cfg = OmegaConf.structured(RunConfig)
+    cfg.progress = False
+    for key, value in overrides.items():
+        cfg[key] = value
+    return cfg
+
+
 def register_configs() -> None:
     """Register the schemas so the YAML files in conf/ are validated against them."""
     cs = ConfigStore.instance()

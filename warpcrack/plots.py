@@ -21,6 +21,13 @@ def cfg_lattice(ds) -> dict:
     return ds.attrs["config"]["lattice"]
 
 
+def _save(fig, path: Path) -> Path:
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
 def _scales(ds):
     cfg = ds.attrs["config"]
     m, lat = cfg["model"], cfg["lattice"]
@@ -46,10 +53,7 @@ def crack_length_vs_time(ds, path: Path) -> Path:
     ax.set_ylabel("crack length  [d]")
     ax.legend(fontsize=7)
     ax.set_title(f"{ds.attrs['model']} model, {ds.attrs['protocol']} test")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def velocity_vs_strain(ds, path: Path) -> Path:
@@ -63,10 +67,7 @@ def velocity_vs_strain(ds, path: Path) -> Path:
     ax.set_xlabel("applied strain ε")
     ax.set_ylabel("crack velocity V  [d E/η]")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def master_curve(ds, path: Path) -> Path:
@@ -84,10 +85,7 @@ def master_curve(ds, path: Path) -> Path:
     eps0 = m["strain_critical"] / stress_concentration(lattice)
     ax.axvline((eps0 / m["strain_critical"]) ** 2, color="k", ls="--", lw=1, label="G_min (ε_c / K)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return _save(fig, path)
 
 
 def standard_figures(ds, folder: Path) -> list[Path]:
