@@ -26,6 +26,12 @@ def test_round_trip_through_xarray(tmp_path):
     assert ds["propagated"].values.all() and np.isfinite(ds["velocity"].values).all()
     assert ds.sizes["sample"] == ds.attrs["committed_samples"] > 0
     assert ds.sizes["event"] == ds.attrs["committed_events"] >= 2 * 150
+    # a complete store needs no warpcrack to read: plain xarray gives the same named dims
+    import xarray as xr
+
+    plain = xr.open_zarr(tmp_path / "results.zarr", consolidated=False)
+    assert plain["crack_length"].dims == ("replica", "sample") and plain.attrs["status"] == "complete"
+    np.testing.assert_array_equal(plain["velocity"].values, ds["velocity"].values)
     # the crack-length series ends where the events say the tip went
     last = [ds["crack_length"].values[r][ds["crack_length"].values[r] >= 0][-1] for r in range(2)]
     assert all(x >= 200 for x in last)
