@@ -87,3 +87,122 @@ def replica_velocities(events: dict, replica_count: int, crack_row: int, crack_l
         t, a = tip_history(events["time"][sel], events["column"][sel], crack_length)
         fits.append(fit_velocity(t, a, window, min_points))
     return fits
+
+
+# -- dynamic (constant-speed) test ----------------------------------------------------------
+
+def critical_speeds(E: float, eta: float, spacing: float, height: int) -> tuple[float, float]:
+    """U_c = E d / eta (single model) and U_c,m = U_c / N (multi model), paper Eqs. 7 and 11."""
+    u_c = E * spacing / eta
+    return u_c, u_c / height
+
+
+def local_velocity_curve(times: np.ndarray, lengths: np.ndarray, half_window: int,
+                         window: tuple[float, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """V along an accelerating crack: least-squares slope over +-half_window tip advances.
+
+    Returns (time, crack length, V) at every tip advance whose whole fitting stencil lies
+    inside ``window`` (columns); the applied strain at ``time`` gives V(eps).
+    """
+    n = times.size
+    k = half_window
+    out_t, out_a, out_v = [], [], []
+    for i in range(k, n - k):
+        if lengths[i - k] < window[0] or lengths[i + k] > window[1]:
+            continue
+        t = times[i - k:i + k + 1]
+        a = lengths[i - k:i + k + 1].astype(np.float64)
+        out_t.append(times[i])
+        out_a.append(lengths[i])
+        out_v.append(np.polyfit(t - t.mean(), a, 1)[0])
+    return np.asarray(out_t), np.asarray(out_a), np.asarray(out_v)
+
+
+def dynamic_bounds(first_advance_strain: float, bulk_failure_strain: float, reached_edge: bool,
+                   strain_critical: float) -> tuple[float, float]:
+    """(eps_min, eps_max) of one dynamic replica.
+
+    eps_min: the global strain at the first tip advance (NaN if the tip never moved).
+    eps_max: the least upper bound of the V(eps) relation; the onset of bulk failure when
+    the network fails away from the tip, else eps_c (the crack runs until the grips reach
+    it); NaN when the tip reached the edge first, so that the bound was not observed
+    (a wider lattice observes it).
+    """
+    if np.isfinite(bulk_failure_strain):
+        eps_max = bulk_failure_strain
+    elif reached_edge:
+        eps_max = float("nan")
+    else:
+        eps_max = strain_critical
+    return first_advance_strain, eps_max
+
+
+def fit_through_origin(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """Slope c and its standard error for y = c x (the paper's Delta = c2 U / U_c,m)."""
+    ok = np.isfinite(x) & np.isfinite(y)
+    x, y = x[ok], y[ok]
+    if x.size < 1:
+        return float("nan"), float("nan")
+    c = float(x @ y / (x @ x))
+    if x.size < 2:
+        return c, float("nan")
+    resid = y - c * x
+    return c, float(np.sqrt(resid @ resid / (x.size - 1) / (x @ x)))
+
+
+def log_interpolate(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
+    """Interpolate positive fp(xp) with a monotone cubic (PCHIP) in log-log; NaN outside the data."""
+    from scipy.interpolate import PchipInterpolator
+
+    ok = np.isfinite(fp) & (fp > 0)
+    xp, fp = np.asarray(xp)[ok], np.asarray(fp)[ok]
+    order = np.argsort(xp)
+    xp, fp = xp[order], fp[order]
+    if xp.size < 2:
+        return np.full(np.shape(x), np.nan)
+    y = np.exp(PchipInterpolator(np.log(xp), np.log(fp), extrapolate=False)(np.log(x)))
+    return np.where((x >= xp.min()) & (x <= xp.max()), y, np.nan)
+
+
+def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bulk_failure_time: np.ndarray, *,
+                    height: int, spacing: float, crack_row: int, crack_length: int, stop_column: int, E: float,
+                    eta: float, strain_critical: float, epsilon_0: float, half_window: int,
+                    skip_start: float, skip_end: float, model: str) -> dict:
+    """Everything the dynamic test reports, from its event log and per-replica outcomes.
+
+    Works on live results and on a store reopened from disk alike. ``epsilon_0`` is the
+    static threshold; ``stop_reason`` uses the driver's codes (1 reached edge, 4 bulk failure).
+    Returns {"per_replica": name -> [R], "curve": name -> [n] (flat over replicas), "attrs": {...}}.
+    """
+    L = height * spacing
+    R = speed.size
+    u_c, u_cm = critical_speeds(E, eta, spacing, height)
+    eps_min, eps_max = np.full(R, np.nan), np.full(R, np.nan)
+    curve = {k: [] for k in ("replica", "time", "strain", "crack_length", "velocity")}
+    window = (crack_length + skip_start * height, stop_column - skip_end * height)
+    for r in range(R):
+        sel = (events["replica"] == r) & (events["row"] == crack_row) & (events["kind"] == 0)
+        t, a = tip_history(events["time"][sel], events["column"][sel], crack_length)
+        first = speed[r] * t[0] / L if t.size else float("nan")
+        bulk = speed[r] * bulk_failure_time[r] / L
+        eps_min[r], eps_max[r] = dynamic_bounds(first, bulk, int(stop_reason[r]) == 1, strain_critical)
+        ct, ca, cv = local_velocity_curve(t, a, half_window, window)
+        curve["replica"].append(np.full(ct.size, r, np.int32))
+        curve["time"].append(ct)
+        curve["strain"].append(speed[r] * ct / L)
+        curve["crack_length"].append(ca.astype(np.int32))
+        curve["velocity"].append(cv)
+    curve = {k: np.concatenate(v) if v else np.zeros(0) for k, v in curve.items()}
+    ratio = speed / (u_cm if model == "multi" else u_c)
+    delta_min = (eps_min - epsilon_0) / epsilon_0
+    delta_max = (strain_critical - eps_max) / strain_critical
+    c2_min, c2_min_err = fit_through_origin(speed / u_cm, delta_min)
+    c2_max, c2_max_err = fit_through_origin(speed / u_cm, delta_max)
+    return {
+        "per_replica": {"U_over_Uc": speed / u_c, "U_over_Ucm": speed / u_cm, "epsilon_min": eps_min,
+                        "epsilon_max": eps_max, "delta_min": delta_min, "delta_max": delta_max,
+                        "bulk_failure_strain": speed * bulk_failure_time / L},
+        "curve": curve,
+        "attrs": {"U_c": u_c, "U_c_m": u_cm, "epsilon_0": epsilon_0, "c2_min": c2_min, "c2_min_stderr": c2_min_err,
+                  "c2_max": c2_max, "c2_max_stderr": c2_max_err, "relevant_speed_ratio": ratio.tolist()},
+    }

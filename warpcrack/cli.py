@@ -15,7 +15,9 @@ import hydra
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
-from .analysis import energy_release_rate, replica_velocities, stationary_window, velocity_scale
+from .analysis import (analyze_dynamic, critical_speeds, energy_release_rate, log_interpolate,
+                       replica_velocities, stationary_window, velocity_scale)
+from .equilibrium import stress_concentration
 from .config import ConfigError, register_configs, validate
 from .device import DeviceError, select_device
 from .lattice import Lattice
@@ -60,12 +62,35 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
     sim.writers.append(writer)
     log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name, loading.name,
              loading.replica_count, device, sim.nominal_step, model.stable_step())
+    if loading.name == "dynamic":
+        _report_critical_speeds(model, lattice, loading.speed)
     try:
         outcome = sim.run()
     except BaseException as exc:
         writer.fail(f"{exc.__class__.__name__}: {exc}")
         raise
 
+    if loading.name == "dynamic":
+        summary = _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir)
+    else:
+        summary = _finish_static(cfg, model, lattice, loading, sim, outcome, writer)
+    figures = []
+    if cfg.output.plots:
+        from .plots import standard_figures
+
+        figures = standard_figures(open_results(store_path), output_dir)
+    summary.update({"store": str(store_path), "figures": [str(f) for f in figures], "protocol": loading.name,
+                    "model": model.name, "stop_reason": [StopReason(int(s)).name.lower() for s in outcome.stop_reason],
+                    "wall_seconds": outcome.wall_seconds})
+    return summary
+
+
+def _common_per_replica(outcome) -> dict:
+    return {"stop_reason": outcome.stop_reason.astype(np.int32), "final_time": outcome.final_time,
+            "final_crack_length": outcome.final_crack_length.astype(np.int32)}
+
+
+def _finish_static(cfg, model, lattice, loading, sim, outcome, writer) -> dict:
     window = stationary_window(lattice.crack_length, sim.stop_column, lattice.height,
                                cfg.analysis.skip_start, cfg.analysis.skip_end)
     fits = replica_velocities(outcome.events, loading.replica_count, lattice.crack_row, lattice.crack_length,
@@ -80,34 +105,73 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
         "velocity_steadiness": np.array([f.steadiness for f in fits]),
         # the crack ran: it reached the stop column, or it was still running steadily at the time limit
         "propagated": (outcome.stop_reason == StopReason.REACHED_EDGE) | np.array([f.ok for f in fits], dtype=bool),
-        "stop_reason": outcome.stop_reason.astype(np.int32),
-        "final_time": outcome.final_time,
-        "final_crack_length": outcome.final_crack_length.astype(np.int32),
+        **_common_per_replica(outcome),
     }
     writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds)
-
-    figures = []
-    if cfg.output.plots:
-        from .plots import standard_figures
-
-        figures = standard_figures(open_results(store_path), output_dir)
-
     Vc = velocity_scale(model.E, model.eta, lattice.spacing)
     Gc = energy_release_rate(model.E, model.strain_critical, lattice.sample_height)
-    summary = {
-        "store": str(store_path),
-        "figures": [str(f) for f in figures],
-        "strain": strain,
-        "G_over_Gc": per_replica["energy_release_rate"] / Gc,
-        "velocity": velocity,
-        "V_over_Vc": velocity / Vc,
-        "stop_reason": [StopReason(int(s)).name.lower() for s in outcome.stop_reason],
-        "wall_seconds": outcome.wall_seconds,
-    }
-    return summary
+    return {"strain": strain, "G_over_Gc": per_replica["energy_release_rate"] / Gc, "velocity": velocity,
+            "V_over_Vc": velocity / Vc}
+
+
+def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir) -> dict:
+    epsilon_0 = model.strain_critical / stress_concentration(lattice)  # the static threshold (quasi-static)
+    result = analyze_dynamic(
+        outcome.events, loading.speed, outcome.stop_reason, outcome.bulk_failure_time, height=lattice.height,
+        spacing=lattice.spacing, crack_row=lattice.crack_row, crack_length=lattice.crack_length,
+        stop_column=sim.stop_column, E=model.E, eta=model.eta, strain_critical=model.strain_critical,
+        epsilon_0=epsilon_0, half_window=cfg.analysis.local_window, skip_start=cfg.analysis.skip_start,
+        skip_end=cfg.analysis.skip_end, model=model.name)
+    curve = result["curve"]
+    extra = {f"curve_{k}": (("curve_point",), v) for k, v in curve.items()}
+    if cfg.analysis.compare_static and curve["strain"].size:
+        ref = _static_reference(cfg, curve["strain"], epsilon_0, Path(output_dir) / "static_reference")
+        static_v = log_interpolate(curve["strain"], ref["strain"], ref["velocity"])
+        extra.update({"static_strain": (("static_point",), ref["strain"]),
+                      "static_velocity": (("static_point",), ref["velocity"]),
+                      "curve_static_velocity": (("curve_point",), static_v),
+                      "curve_deviation": (("curve_point",), curve["velocity"] / static_v - 1.0)})
+    per_replica = {**result["per_replica"], "propagated": np.isfinite(result["per_replica"]["epsilon_min"]),
+                   **_common_per_replica(outcome)}
+    writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds, extra=extra, attrs=result["attrs"])
+    return {"speed": loading.speed, **result["per_replica"], **result["attrs"]}
+
+
+def _static_reference(cfg, strains: np.ndarray, epsilon_0: float, folder: Path) -> dict:
+    """Static V at strains spanning the dynamic curve, on a narrower lattice (V does not depend on W)."""
+    lo = max(1.03 * epsilon_0, float(strains.min()))
+    hi = max(float(strains.max()), lo * 1.01)
+    grid = np.geomspace(lo, hi, cfg.analysis.static_points)
+    ref_cfg = OmegaConf.merge(cfg, {"load": {"protocol": "static", "strain": grid.tolist()},
+                                    "lattice": {"width": min(cfg.lattice.width, cfg.analysis.static_width)},
+                                    "output": {"plots": False}})
+    log.info("static reference: %d strains in [%.4f, %.4f] on W = %d", grid.size, lo, hi, ref_cfg.lattice.width)
+    summary = run(ref_cfg, folder)
+    return {"strain": np.asarray(summary["strain"]), "velocity": np.asarray(summary["velocity"])}
+
+
+def _report_critical_speeds(model, lattice, speeds) -> None:
+    u_c, u_cm = critical_speeds(model.E, model.eta, lattice.spacing, lattice.height)
+    relevant, label = (u_cm, "U_c,m = U_c / N") if model.name == "multi" else (u_c, "U_c = E d / eta")
+    print(f"U_c = E d / eta = {u_c:.4g}   U_c,m = U_c / N = {u_cm:.4g}   ({model.name} model: {label} applies)")
+    for u in speeds:
+        if u > 0.1 * relevant:
+            log.warning("U = %.4g is not well below %s = %.4g (U / U_crit = %.3g): the dynamic V(eps) will "
+                        "deviate from the static one", u, label.split(" =")[0], relevant, u / relevant)
 
 
 def format_table(summary: dict) -> str:
+    if summary["protocol"] == "dynamic":
+        ratio = "U/U_c,m" if summary["model"] == "multi" else "U/U_c"
+        lines = [f"{'U':>9} {ratio:>8} {'eps_min':>8} {'eps_max':>8} {'Delta_min':>9} {'Delta_max':>9}  stop"]
+        for k, u in enumerate(summary["speed"]):
+            r = summary["relevant_speed_ratio"][k]
+            lines.append(f"{u:9.4g} {r:8.4g} {summary['epsilon_min'][k]:8.4f} {summary['epsilon_max'][k]:8.4f} "
+                         f"{summary['delta_min'][k]:9.4f} {summary['delta_max'][k]:9.4f}  {summary['stop_reason'][k]}")
+        lines.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m:  "
+                     f"c2(min) = {summary['c2_min']:.3f} +- {summary['c2_min_stderr']:.3f},  "
+                     f"c2(max) = {summary['c2_max']:.3f} +- {summary['c2_max_stderr']:.3f}")
+        return "\n".join(lines)
     lines = [f"{'strain':>8} {'G/G_c':>8} {'V':>11} {'V/V_c':>11}  stop"]
     for e, g, v, vv, s in zip(summary["strain"], summary["G_over_Gc"], summary["velocity"], summary["V_over_Vc"],
                               summary["stop_reason"]):

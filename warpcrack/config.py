@@ -54,8 +54,10 @@ class LatticeConfig:
 class LoadConfig:
     """Loading protocol (``conf/load``); one replica per entry of ``strain``."""
 
-    protocol: str = MISSING  # "static": fixed grip at the applied strain
-    strain: List[float] = field(default_factory=lambda: [0.2])  # applied global strain per replica
+    protocol: str = MISSING  # "static": fixed grip at the applied strain; "dynamic": top pulled at speed U
+    strain: List[float] = field(default_factory=lambda: [0.2])  # static: applied global strain per replica
+    U: List[float] = field(default_factory=lambda: [0.001])  # dynamic: pulling speed per replica (d E/eta units)
+    strain_cap: float = 0.4  # dynamic: a replica stops once the global strain U t / L reaches this
 
 
 @dataclass
@@ -77,6 +79,10 @@ class AnalysisConfig:
     skip_start: float = 5.0  # ignore the transient until the tip is this many L past a0
     skip_end: float = 3.0  # ignore the last stretch this many L before the edge stop
     min_points: int = 20  # fewer tip advances than this in the window gives V = NaN
+    local_window: int = 10  # dynamic: V(eps) is the slope over +- this many tip advances
+    compare_static: bool = True  # dynamic: also run the static test at matched strains (the reference curve)
+    static_points: int = 12  # dynamic: strains of that static reference
+    static_width: int = 400  # dynamic: lattice width of the static reference (V does not depend on W)
 
 
 @dataclass
@@ -110,7 +116,7 @@ class Config:
 
 
 MODELS = ("multi", "single")
-PROTOCOLS = ("static",)
+PROTOCOLS = ("static", "dynamic")
 BREAK_SCOPES = ("all", "crack_layer")
 TASKS = ("curve", "threshold")
 
@@ -169,10 +175,17 @@ def validate(cfg: Any) -> None:
               f"0 <= crack_row < lattice.height = {lat.height}, or null")
 
     _need(load.protocol in PROTOCOLS, "load.protocol", load.protocol, " | ".join(PROTOCOLS))
-    strains = list(load.strain)
-    _need(len(strains) >= 1, "load.strain", strains, "a non-empty list")
-    for k, s in enumerate(strains):
-        _need(_finite(s) and s >= 0, f"load.strain[{k}]", s, ">= 0")
+    if load.protocol == "static":
+        strains = list(load.strain)
+        _need(len(strains) >= 1, "load.strain", strains, "a non-empty list")
+        for k, s in enumerate(strains):
+            _need(_finite(s) and s >= 0, f"load.strain[{k}]", s, ">= 0")
+    else:
+        speeds = list(load.U)
+        _need(len(speeds) >= 1, "load.U", speeds, "a non-empty list")
+        for k, u in enumerate(speeds):
+            _need(_finite(u) and u > 0, f"load.U[{k}]", u, "> 0")
+        _need(_finite(load.strain_cap) and load.strain_cap > 0, "load.strain_cap", load.strain_cap, "> 0")
 
     dev = str(run.device)
     _need(dev in ("auto", "cpu", "cuda") or (dev.startswith("cuda:") and dev[5:].isdigit()),
@@ -188,6 +201,11 @@ def validate(cfg: Any) -> None:
     _need(_finite(ana.skip_start) and ana.skip_start >= 0, "analysis.skip_start", ana.skip_start, ">= 0")
     _need(_finite(ana.skip_end) and ana.skip_end >= 0, "analysis.skip_end", ana.skip_end, ">= 0")
     _need(ana.min_points >= 2, "analysis.min_points", ana.min_points, ">= 2")
+    _need(ana.local_window >= 1, "analysis.local_window", ana.local_window, ">= 1")
+    _need(ana.static_points >= 2, "analysis.static_points", ana.static_points, ">= 2")
+    _need(ana.static_width > lat.crack_length + (ana.skip_start + ana.skip_end) * lat.height + run.edge_margin
+          + ana.min_points, "analysis.static_width", ana.static_width,
+          "wide enough for the static reference's stationary window")
     stop = lat.width - run.edge_margin
     start, end = lat.crack_length + ana.skip_start * lat.height, stop - ana.skip_end * lat.height
     _need(end - start >= ana.min_points, "analysis.skip_start + analysis.skip_end",

@@ -224,13 +224,13 @@ def resolve_steps(
     accepted: wp.array(dtype=wp.int32),
     nominal_step: wp.float64,
     min_step: wp.float64,
-    max_time: wp.float64,
+    stop_time: wp.array(dtype=wp.float64),
 ):
     """Accept each replica's trial step, or shorten it to land on its earliest crossing.
 
     Regula falsi from the step start: a rejected step is redone with ``h * crossing``, which
     converges quadratically on the break time; ``min_step`` bounds the iteration. A replica
-    whose time reaches ``max_time`` stops (``active = 0``).
+    whose time reaches ``stop_time[r]`` stops (``active = 0``).
     """
     r = wp.tid()
     accepted[r] = 0
@@ -246,7 +246,7 @@ def resolve_steps(
     parity[r] = 1 - parity[r]
     step[r] = nominal_step
     accepted[r] = 1
-    if time[r] >= max_time:
+    if time[r] >= stop_time[r]:
         active[r] = 0
 
 

@@ -6,6 +6,8 @@ A protocol is a swappable part with a small contract, used by the driver:
 * ``initial_displacement(lattice)``: ``[R, rows, cols]`` float32, units of length;
 * ``top_offset``, ``top_speed``: ``[R]`` float64; the top row sits at
   ``u_top(t) = top_offset + top_speed * t`` (length, length/time);
+* ``stop_time(lattice, max_time)``: ``[R]`` float64, when each replica stops at the latest;
+* ``applied_strain(lattice, t)``: global strain ``[R]`` at times ``t`` ``[R]``;
 * ``replica_coords()``: per-replica parameters stored beside the results (name -> ``[R]``).
 """
 
@@ -40,11 +42,55 @@ class StaticLoading:
     def top_speed(self, lattice: Lattice) -> np.ndarray:
         return np.zeros(self.replica_count, dtype=np.float64)
 
+    def stop_time(self, lattice: Lattice, max_time: float) -> np.ndarray:
+        return np.full(self.replica_count, float(max_time))
+
+    def applied_strain(self, lattice: Lattice, t) -> np.ndarray:
+        return self.strain.astype(np.float64) + 0.0 * np.asarray(t, dtype=np.float64)
+
     def replica_coords(self) -> dict:
         return {"strain": self.strain.astype(np.float64)}
 
 
-def build_loading(cfg) -> StaticLoading:
+@dataclass(frozen=True)
+class DynamicLoading:
+    """Constant-speed stretching: unstretched start, top row moving up at ``speed``.
+
+    The global strain grows as ``eps(t) = U t / L``; a replica stops at the latest when it
+    reaches ``strain_cap`` (or ``run.max_time``).
+    """
+
+    speed: np.ndarray  # [R] pulling speed U, length / time
+    strain_cap: float  # stop once the global strain reaches this
+
+    name = "dynamic"
+
+    @property
+    def replica_count(self) -> int:
+        return int(self.speed.shape[0])
+
+    def initial_displacement(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros((self.replica_count, lattice.row_count, lattice.column_count), dtype=np.float32)
+
+    def top_offset(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros(self.replica_count, dtype=np.float64)
+
+    def top_speed(self, lattice: Lattice) -> np.ndarray:
+        return self.speed.astype(np.float64)
+
+    def stop_time(self, lattice: Lattice, max_time: float) -> np.ndarray:
+        return np.minimum(self.strain_cap * lattice.sample_height / self.speed, float(max_time))
+
+    def applied_strain(self, lattice: Lattice, t) -> np.ndarray:
+        return self.speed * np.asarray(t, dtype=np.float64) / lattice.sample_height
+
+    def replica_coords(self) -> dict:
+        return {"speed": self.speed.astype(np.float64)}
+
+
+def build_loading(cfg):
     if cfg.protocol == "static":
         return StaticLoading(np.asarray(list(cfg.strain), dtype=np.float64))
+    if cfg.protocol == "dynamic":
+        return DynamicLoading(np.asarray(list(cfg.U), dtype=np.float64), float(cfg.strain_cap))
     raise ValueError(f"unknown load.protocol {cfg.protocol!r}")

@@ -21,6 +21,12 @@ def cfg_lattice(ds) -> dict:
     return ds.attrs["config"]["lattice"]
 
 
+def replica_label(ds, r: int) -> str:
+    if "speed" in ds:
+        return f"U = {float(ds['speed'][r]):.3g}"
+    return f"ε = {float(ds['strain'][r]):.3g}"
+
+
 def _save(fig, path: Path) -> Path:
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -43,12 +49,13 @@ def crack_length_vs_time(ds, path: Path) -> Path:
     window = (lat["crack_length"] + ana["skip_start"] * lat["height"],
               ds.attrs["stop_column"] - ana["skip_end"] * lat["height"])
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.axhspan(*window, color="0.92", label="stationary window")
+    if ds.attrs["protocol"] == "static":
+        ax.axhspan(*window, color="0.92", label="stationary window")
     for r in range(ds.sizes["replica"]):
         t = ds["time"].isel(replica=r).values
         a = ds["crack_length"].isel(replica=r).values
         keep = np.isfinite(t)
-        ax.plot(t[keep], a[keep], lw=1.2, label=f"ε = {float(ds['strain'][r]):.3g}")
+        ax.plot(t[keep], a[keep], lw=1.2, label=replica_label(ds, r))
     ax.set_xlabel("time  [η/E units]")
     ax.set_ylabel("crack length  [d]")
     ax.legend(fontsize=7)
@@ -88,8 +95,66 @@ def master_curve(ds, path: Path) -> Path:
     return _save(fig, path)
 
 
+def dynamic_velocity_curves(ds, path: Path) -> Path:
+    m, L, Vc, Gc = _scales(ds)
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    if "static_strain" in ds:
+        G = energy_release_rate(m["E"], ds["static_strain"].values, L)
+        ax.loglog(G / Gc, ds["static_velocity"].values / Vc, "k-", lw=2.5, alpha=0.35, label="static test")
+    rep = ds["curve_replica"].values
+    for r in range(ds.sizes["replica"]):
+        sel = rep == r
+        if sel.any():
+            G = energy_release_rate(m["E"], ds["curve_strain"].values[sel], L)
+            ax.loglog(G / Gc, ds["curve_velocity"].values[sel] / Vc, lw=1.2, label=replica_label(ds, r))
+    ax.set_xlabel("G / G_c")
+    ax.set_ylabel("V / V_c")
+    ax.legend(fontsize=7)
+    ax.set_title(f"{ds.attrs['model']} model: dynamic vs static")
+    return _save(fig, path)
+
+
+def dynamic_deviation(ds, path: Path) -> Path:
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    rep = ds["curve_replica"].values
+    for r in range(ds.sizes["replica"]):
+        sel = rep == r
+        if sel.any():
+            ax.plot(ds["curve_strain"].values[sel], 100 * ds["curve_deviation"].values[sel], lw=1.2,
+                    label=replica_label(ds, r))
+    ax.axhline(0.0, color="k", lw=0.8)
+    ax.set_xlabel("applied strain ε")
+    ax.set_ylabel("V_dynamic / V_static − 1  [%]")
+    ax.legend(fontsize=7)
+    return _save(fig, path)
+
+
+def bound_shifts(ds, path: Path) -> Path:
+    x = ds["U_over_Ucm"].values
+    fig, ax = plt.subplots(figsize=(5, 4))
+    ax.plot(x, ds["delta_max"].values, "o", label="Δ_max = (ε_c − ε_max)/ε_c")
+    ax.plot(x, ds["delta_min"].values, "s", label="Δ_min = (ε_min − ε_0)/ε_0")
+    xs = np.linspace(0, np.nanmax(x) * 1.05, 20)
+    for key, style in (("c2_max", "-"), ("c2_min", "--")):
+        c = ds.attrs.get(key)
+        if c is not None and np.isfinite(c):
+            ax.plot(xs, c * xs, "k" + style, lw=0.8, label=f"{key} = {c:.3g}")
+    ax.set_xlabel("U / U_c,m")
+    ax.set_ylabel("Δ")
+    ax.legend(fontsize=7)
+    return _save(fig, path)
+
+
 def standard_figures(ds, folder: Path) -> list[Path]:
     folder = Path(folder)
+    if ds.attrs["protocol"] == "dynamic":
+        figures = [crack_length_vs_time(ds, folder / "crack_length.png")]
+        if ds.sizes.get("curve_point", 0):
+            figures.append(dynamic_velocity_curves(ds, folder / "velocity_dynamic.png"))
+            if "curve_deviation" in ds:
+                figures.append(dynamic_deviation(ds, folder / "deviation.png"))
+        figures.append(bound_shifts(ds, folder / "bound_shifts.png"))
+        return figures
     return [crack_length_vs_time(ds, folder / "crack_length.png"),
             velocity_vs_strain(ds, folder / "velocity_strain.png"),
             master_curve(ds, folder / "master_curve.png")]

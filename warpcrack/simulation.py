@@ -39,7 +39,8 @@ class StopReason(IntEnum):
     RUNNING = 0
     REACHED_EDGE = 1  # the crack reached the stop column near the right edge
     ARRESTED = 2  # quiet, and the equilibrium of the present crack breaks nothing more
-    TIME_LIMIT = 3  # run.max_time reached
+    TIME_LIMIT = 3  # run.max_time reached, or (dynamic) the strain cap
+    BULK_FAILURE = 4  # a spring broke more than a lattice height ahead of the crack tip
 
 
 class NumericalInstabilityError(RuntimeError):
@@ -59,6 +60,7 @@ class SimState:
     step: wp.array  # [R] float64, size of the step being attempted
     top_offset: wp.array  # [R] float64, length
     top_speed: wp.array  # [R] float64, length / time
+    stop_time: wp.array  # [R] float64, time limit of each replica
     crossing: wp.array  # [R] float32, earliest crossing fraction in the trial step (>= 1: none)
     accepted: wp.array  # [R] int32, 1 where the last trial was accepted
     blowup: wp.array  # [R] int32, 1 once a non-finite or unbounded value appeared
@@ -88,6 +90,7 @@ class ReplicaOutcome:
     final_crack_length: np.ndarray  # [R] int32
     final_displacement: np.ndarray  # [R, rows, cols] float32
     final_bonds: np.ndarray  # [R, rows, cols] uint8
+    bulk_failure_time: np.ndarray = None  # [R] float64, first break far ahead of the tip (NaN: none)
     events: dict = field(default_factory=dict)  # all events of the run, sorted by (replica, time)
     wall_seconds: float = 0.0
     iterations: int = 0
@@ -108,7 +111,8 @@ class Simulation:
         quiet = run_cfg.arrest_quiet_time
         self.arrest_quiet_time = float(quiet) if quiet is not None else 5.0 * model.eta * lattice.height ** 2 / model.E
         self.breakable_row = model.breakable_row(lattice)
-        top_max = float(np.max(np.abs(loading.top_offset(lattice)) + np.abs(loading.top_speed(lattice)) * run_cfg.max_time))
+        self.stop_time = loading.stop_time(lattice, run_cfg.max_time)
+        top_max = float(np.max(np.abs(loading.top_offset(lattice)) + np.abs(loading.top_speed(lattice)) * self.stop_time))
         # A bounded diffusion obeys the maximum principle: |u| <= max |boundary value|.
         self.displacement_bound = 2.0 * top_max + 10.0 * lattice.spacing
         # A strain is a difference of two float32 displacements of size <= top_max: its rounding
@@ -141,6 +145,7 @@ class Simulation:
             step=wp.array(np.full(R, self.nominal_step), dtype=wp.float64, device=device),
             top_offset=wp.array(self.loading.top_offset(lat), dtype=wp.float64, device=device),
             top_speed=wp.array(self.loading.top_speed(lat), dtype=wp.float64, device=device),
+            stop_time=wp.array(self.stop_time, dtype=wp.float64, device=device),
             crossing=wp.array(np.full(R, 2.0, np.float32), dtype=wp.float32, device=device),
             accepted=z(wp.int32),
             blowup=z(wp.int32),
@@ -170,7 +175,7 @@ class Simulation:
         resolve = wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device, record_cmd=True,
                             inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
                                     wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
-                                    wp.float64(self.run_cfg.max_time)])
+                                    s.stop_time])
         brk = wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
                         inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
                                 self.breakable_row, ec, tol, inv_d, lat.crack_row, self.stop_column,
@@ -263,6 +268,9 @@ class Simulation:
         status = np.zeros(R, np.int32)
         last_break = np.zeros(R)  # time of the last break per replica
         last_arrest_check = np.full(R, -np.inf)
+        bulk_failure_time = np.full(R, np.nan)
+        # Under a rising load a quiet crack is waiting, not arrested.
+        can_arrest = self.loading.top_speed(lat) == 0.0
         all_events = []
         a0 = lat.crack_length
         span = max(self.stop_column - a0, 1)
@@ -291,12 +299,20 @@ class Simulation:
                         f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
                         "parameters - lower model.dt_safety")
                 for r in np.unique(events["replica"]):
-                    last_break[r] = events["time"][events["replica"] == r].max()
+                    mine = events["replica"] == r
+                    last_break[r] = events["time"][mine].max()
+                    # bulk failure: a break detached from the crack, over a lattice height ahead of its tip
+                    ahead = mine & (events["column"] > tips[r] + lat.height)
+                    if ahead.any() and np.isnan(bulk_failure_time[r]) and status[r] == StopReason.RUNNING:
+                        bulk_failure_time[r] = events["time"][ahead].min()
+                        status[r] = StopReason.BULK_FAILURE
+                        active[r] = 0
+                        s.active.assign(active)
                 # device-side stops: reached the stop column or the time limit
-                for r in np.flatnonzero(running_before & (active == 0)):
-                    status[r] = StopReason.TIME_LIMIT if t[r] >= self.run_cfg.max_time else StopReason.REACHED_EDGE
+                for r in np.flatnonzero(running_before & (active == 0) & (status == StopReason.RUNNING)):
+                    status[r] = StopReason.TIME_LIMIT if t[r] >= self.stop_time[r] else StopReason.REACHED_EDGE
                 # host-side stop: arrest, checked at most once per quiet period
-                due = running_before & (active == 1) & (t - last_break >= self.arrest_quiet_time) \
+                due = running_before & can_arrest & (active == 1) & (t - last_break >= self.arrest_quiet_time) \
                     & (t - last_arrest_check >= self.arrest_quiet_time)
                 if due.any():
                     bonds_host = s.bonds.numpy()
@@ -336,6 +352,7 @@ class Simulation:
             final_crack_length=self._crack_lengths(),
             final_displacement=np.stack([disp[par[r], r] for r in range(R)]),
             final_bonds=s.bonds.numpy().copy(),
+            bulk_failure_time=bulk_failure_time,
             events={k: v[order] for k, v in events.items()},
             wall_seconds=wallclock.perf_counter() - start,
             iterations=iterations,

@@ -108,17 +108,27 @@ class ZarrWriter:
                                 "committed_events": self._committed_events})
         self._last_flush = wallclock.monotonic()
 
-    def finish(self, per_replica: dict, displacement: np.ndarray, bonds: np.ndarray) -> None:
+    def finish(self, per_replica: dict, displacement: np.ndarray, bonds: np.ndarray, extra: dict | None = None,
+               attrs: dict | None = None) -> None:
+        """Write the results and mark the store complete.
+
+        per_replica: name -> [R] array; extra: name -> (dimension names, array) for results
+        on other axes (e.g. the dynamic test's V(eps) curve); attrs: summary attributes.
+        """
         self.flush()
-        for name, values in per_replica.items():
+        arrays = {name: (("replica",), values) for name, values in per_replica.items()}
+        arrays.update(extra or {})
+        for name, (dims, values) in arrays.items():
             values = np.asarray(values)
             if name not in self.root:
                 fill = False if values.dtype == bool else (-1 if values.dtype.kind in "iu" else np.nan)
-                self._array(name, values.shape, values.dtype, ("replica",), fill)
-            self.root[name][:] = values
+                self._array(name, values.shape, values.dtype, tuple(dims), fill,
+                            chunks=values.shape if values.size else (1,))
+            if values.size:
+                self.root[name][...] = values
         self.root["displacement"][:] = displacement
         self.root["bonds"][:] = bonds
-        self.root.attrs.update({"status": "complete"})
+        self.root.attrs.update({**(attrs or {}), "status": "complete"})
 
     def fail(self, message: str) -> None:
         try:
