@@ -123,18 +123,15 @@ def dynamic_bounds(first_advance_strain: float, bulk_failure_strain: float, reac
     """(eps_min, eps_max) of one dynamic replica.
 
     eps_min: the global strain at the first tip advance (NaN if the tip never moved).
-    eps_max: the least upper bound of the V(eps) relation; the onset of bulk failure when
+    eps_max: the least upper bound of the V(eps) relation: the onset of bulk failure when
     the network fails away from the tip, else eps_c (the crack runs until the grips reach
-    it); NaN when the tip reached the edge first, so that the bound was not observed
-    (a wider lattice observes it).
+    it). ``observed`` is False when no bulk failure was seen: then eps_max = eps_c is the
+    bound the breaking rule implies, not a measurement (the tip may simply have reached the
+    edge first; a wider lattice, or the strain cap, shows which).
     """
-    if np.isfinite(bulk_failure_strain):
-        eps_max = bulk_failure_strain
-    elif reached_edge:
-        eps_max = float("nan")
-    else:
-        eps_max = strain_critical
-    return first_advance_strain, eps_max
+    observed = bool(np.isfinite(bulk_failure_strain))
+    eps_max = bulk_failure_strain if observed else strain_critical
+    return first_advance_strain, eps_max, observed
 
 
 def fit_through_origin(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
@@ -178,6 +175,7 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
     R = speed.size
     u_c, u_cm = critical_speeds(E, eta, spacing, height)
     eps_min, eps_max = np.full(R, np.nan), np.full(R, np.nan)
+    observed = np.zeros(R, bool)
     curve = {k: [] for k in ("replica", "time", "strain", "crack_length", "velocity")}
     window = (crack_length + skip_start * height, stop_column - skip_end * height)
     for r in range(R):
@@ -185,7 +183,7 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
         t, a = tip_history(events["time"][sel], events["column"][sel], crack_length)
         first = speed[r] * t[0] / L if t.size else float("nan")
         bulk = speed[r] * bulk_failure_time[r] / L
-        eps_min[r], eps_max[r] = dynamic_bounds(first, bulk, int(stop_reason[r]) == 1, strain_critical)
+        eps_min[r], eps_max[r], observed[r] = dynamic_bounds(first, bulk, int(stop_reason[r]) == 1, strain_critical)
         ct, ca, cv = local_velocity_curve(t, a, half_window, window)
         curve["replica"].append(np.full(ct.size, r, np.int32))
         curve["time"].append(ct)
@@ -197,10 +195,11 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
     delta_min = (eps_min - epsilon_0) / epsilon_0
     delta_max = (strain_critical - eps_max) / strain_critical
     c2_min, c2_min_err = fit_through_origin(speed / u_cm, delta_min)
-    c2_max, c2_max_err = fit_through_origin(speed / u_cm, delta_max)
+    c2_max, c2_max_err = fit_through_origin(speed / u_cm, np.where(observed, delta_max, np.nan))
     return {
         "per_replica": {"U_over_Uc": speed / u_c, "U_over_Ucm": speed / u_cm, "epsilon_min": eps_min,
-                        "epsilon_max": eps_max, "delta_min": delta_min, "delta_max": delta_max,
+                        "epsilon_max": eps_max, "epsilon_max_observed": observed,
+                        "delta_min": delta_min, "delta_max": delta_max,
                         "bulk_failure_strain": speed * bulk_failure_time / L},
         "curve": curve,
         "attrs": {"U_c": u_c, "U_c_m": u_cm, "epsilon_0": epsilon_0, "c2_min": c2_min, "c2_min_stderr": c2_min_err,
