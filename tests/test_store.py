@@ -86,3 +86,16 @@ def test_two_runs_never_share_a_store(tmp_path):
     make_writer(tmp_path / "s.zarr")
     with pytest.raises(Exception):
         make_writer(tmp_path / "s.zarr")
+
+
+def test_an_error_after_the_run_marks_the_store_failed(tmp_path, monkeypatch):
+    import warpcrack.cli as cli
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("analysis broke")
+
+    monkeypatch.setattr(cli, "_finish_static", broken)
+    with pytest.raises(RuntimeError):
+        run(composed(*SMALL), tmp_path)
+    ds = open_results(tmp_path / "results.zarr")
+    assert ds.attrs["status"] == "failed" and "analysis broke" in ds.attrs["error"]

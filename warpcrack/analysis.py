@@ -112,6 +112,8 @@ def local_velocity_curve(times: np.ndarray, lengths: np.ndarray, half_window: in
             continue
         t = times[i - k:i + k + 1]
         a = lengths[i - k:i + k + 1].astype(np.float64)
+        if np.unique(t).size < 3:  # springs failing together: no velocity to fit
+            continue
         out_t.append(times[i])
         out_a.append(lengths[i])
         out_v.append(np.polyfit(t - t.mean(), a, 1)[0])
@@ -183,6 +185,9 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
         t, a = tip_history(events["time"][sel], events["column"][sel], crack_length)
         first = speed[r] * t[0] / L if t.size else float("nan")
         bulk = speed[r] * bulk_failure_time[r] / L
+        if np.isfinite(bulk_failure_time[r]):  # after the bulk fails, tip advances are no crack growth
+            keep = t < bulk_failure_time[r]
+            t, a = t[keep], a[keep]
         eps_min[r], eps_max[r], observed[r] = dynamic_bounds(first, bulk, int(stop_reason[r]) == 1, strain_critical)
         ct, ca, cv = local_velocity_curve(t, a, half_window, window)
         curve["replica"].append(np.full(ct.size, r, np.int32))

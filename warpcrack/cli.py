@@ -66,14 +66,13 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
         _report_critical_speeds(model, lattice, loading.speed)
     try:
         outcome = sim.run()
-    except BaseException as exc:
+        if loading.name == "dynamic":
+            summary = _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir)
+        else:
+            summary = _finish_static(cfg, model, lattice, loading, sim, outcome, writer)
+    except BaseException as exc:  # never leave a store looking complete, or running, after an error
         writer.fail(f"{exc.__class__.__name__}: {exc}")
         raise
-
-    if loading.name == "dynamic":
-        summary = _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir)
-    else:
-        summary = _finish_static(cfg, model, lattice, loading, sim, outcome, writer)
     figures = []
     if cfg.output.plots:
         from .plots import standard_figures

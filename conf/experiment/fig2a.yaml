@@ -12,3 +12,8 @@ lattice:
 load:
   U: [0.01, 0.25, 0.625, 1.25, 2.5]
   strain_cap: 0.4
+analysis:
+  # Near U_c the strain sweeps from eps_0 to eps_c in about one tau: the crack grows only tens
+  # of columns, so V(eps) is read from the first columns on, over a short stencil.
+  skip_start: 0.5
+  local_window: 3
