@@ -46,7 +46,7 @@ def test_fast_pulling_breaks_the_bulk_near_the_top(device):
     assert out.stop_reason[1] == StopReason.REACHED_EDGE  # slow pulling: the crack runs from its tip
 
 
-from warpcrack.analysis import analyze_dynamic  # noqa: E402
+from warpcrack.analysis import analyze_store  # noqa: E402
 from warpcrack.cli import run  # noqa: E402
 from warpcrack.store import open_results  # noqa: E402
 
@@ -67,11 +67,6 @@ def test_slow_pulling_reproduces_the_static_curve(tmp_path, model, U):
     assert summary["stop_reason"] == ["reached_edge"]
     assert -1e-6 < summary["delta_min"][0] < 0.02  # the crack starts close to the static threshold
     # the analysis works on the store reopened from disk, with the same answer
-    again = analyze_dynamic(
-        {k: ds[f"event_{k}"].values for k in ("replica", "row", "column", "kind", "time")}, ds["speed"].values,
-        ds["stop_reason"].values, ds["bulk_failure_strain"].values * 10.0 / ds["speed"].values, height=10,
-        spacing=1.0, crack_row=5, crack_length=100, stop_column=ds.attrs["stop_column"], E=100.0, eta=80.0,
-        strain_critical=0.32, epsilon_0=ds.attrs["epsilon_0"], half_window=10, skip_start=5.0, skip_end=3.0,
-        model=model)
+    again = analyze_store(ds)
     np.testing.assert_array_equal(again["curve"]["velocity"], ds["curve_velocity"].values)
     np.testing.assert_array_equal(again["per_replica"]["epsilon_min"], ds["epsilon_min"].values)

@@ -163,6 +163,9 @@ def log_interpolate(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray
     return np.where((x >= xp.min()) & (x <= xp.max()), y, np.nan)
 
 
+LINEAR_REGIME = 0.3  # U / U_c,m up to which the c2 "linear" fits take points
+
+
 def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bulk_failure_time: np.ndarray, *,
                     height: int, spacing: float, crack_row: int, crack_length: int, stop_column: int, E: float,
                     eta: float, strain_critical: float, epsilon_0: float, half_window: int,
@@ -199,8 +202,14 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
     ratio = speed / (u_cm if model == "multi" else u_c)
     delta_min = (eps_min - epsilon_0) / epsilon_0
     delta_max = (strain_critical - eps_max) / strain_critical
-    c2_min, c2_min_err = fit_through_origin(speed / u_cm, delta_min)
-    c2_max, c2_max_err = fit_through_origin(speed / u_cm, np.where(observed, delta_max, np.nan))
+    x = speed / u_cm
+    delta_max_seen = np.where(observed, delta_max, np.nan)
+    c2_min, c2_min_err = fit_through_origin(x, delta_min)
+    c2_max, c2_max_err = fit_through_origin(x, delta_max_seen)
+    # the paper's relation is linear for U well below U_c,m: fit that regime on its own too
+    linear = x <= LINEAR_REGIME
+    c2_min_lin, c2_min_lin_err = fit_through_origin(x[linear], delta_min[linear])
+    c2_max_lin, c2_max_lin_err = fit_through_origin(x[linear], delta_max_seen[linear])
     return {
         "per_replica": {"U_over_Uc": speed / u_c, "U_over_Ucm": speed / u_cm, "epsilon_min": eps_min,
                         "epsilon_max": eps_max, "epsilon_max_observed": observed,
@@ -208,5 +217,24 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
                         "bulk_failure_strain": speed * bulk_failure_time / L},
         "curve": curve,
         "attrs": {"U_c": u_c, "U_c_m": u_cm, "epsilon_0": epsilon_0, "c2_min": c2_min, "c2_min_stderr": c2_min_err,
-                  "c2_max": c2_max, "c2_max_stderr": c2_max_err, "relevant_speed_ratio": ratio.tolist()},
+                  "c2_max": c2_max, "c2_max_stderr": c2_max_err, "c2_min_linear": c2_min_lin,
+                  "c2_min_linear_stderr": c2_min_lin_err, "c2_max_linear": c2_max_lin,
+                  "c2_max_linear_stderr": c2_max_lin_err, "linear_regime": LINEAR_REGIME,
+                  "relevant_speed_ratio": ratio.tolist()},
     }
+
+
+def analyze_store(ds, half_window: int | None = None) -> dict:
+    """``analyze_dynamic`` of a dynamic-test store (an ``open_results`` Dataset), from its own config."""
+    cfg = ds.attrs["config"]
+    m, lat, ana = cfg["model"], cfg["lattice"], cfg["analysis"]
+    crack_row = lat["height"] // 2 if lat["crack_row"] is None else lat["crack_row"]
+    speed = ds["speed"].values
+    L = lat["height"] * lat["spacing"]
+    events = {k: ds[f"event_{k}"].values for k in ("replica", "row", "column", "kind", "time")}
+    return analyze_dynamic(
+        events, speed, ds["stop_reason"].values, ds["bulk_failure_strain"].values * L / speed,
+        height=lat["height"], spacing=lat["spacing"], crack_row=crack_row, crack_length=lat["crack_length"],
+        stop_column=ds.attrs["stop_column"], E=m["E"], eta=m["eta"], strain_critical=m["strain_critical"],
+        epsilon_0=ds.attrs["epsilon_0"], half_window=ana["local_window"] if half_window is None else half_window,
+        skip_start=ana["skip_start"], skip_end=ana["skip_end"], model=ds.attrs["model"])

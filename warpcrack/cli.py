@@ -167,9 +167,12 @@ def format_table(summary: dict) -> str:
             r = summary["relevant_speed_ratio"][k]
             lines.append(f"{u:9.4g} {r:8.4g} {summary['epsilon_min'][k]:8.4f} {summary['epsilon_max'][k]:8.4f} "
                          f"{summary['delta_min'][k]:9.4f} {summary['delta_max'][k]:9.4f}  {summary['stop_reason'][k]}")
-        lines.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m:  "
+        lines.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m over all U:  "
                      f"c2(min) = {summary['c2_min']:.3f} +- {summary['c2_min_stderr']:.3f},  "
                      f"c2(max) = {summary['c2_max']:.3f} +- {summary['c2_max_stderr']:.3f}")
+        lines.append(f"  over U/U_c,m <= {summary['linear_regime']}:  "
+                     f"c2(min) = {summary['c2_min_linear']:.3f} +- {summary['c2_min_linear_stderr']:.3f},  "
+                     f"c2(max) = {summary['c2_max_linear']:.3f} +- {summary['c2_max_linear_stderr']:.3f}")
         return "\n".join(lines)
     lines = [f"{'strain':>8} {'G/G_c':>8} {'V':>11} {'V/V_c':>11}  stop"]
     for e, g, v, vv, s in zip(summary["strain"], summary["G_over_Gc"], summary["velocity"], summary["V_over_Vc"],
