@@ -201,3 +201,22 @@ def test_crossing_fraction_is_the_linear_interpolant(device):
                       wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
                       *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
     assert s.blowup.numpy()[0] == 1
+
+
+def test_shear_crossing_uses_the_signed_strain(device):
+    """Bead (2, 1) moves from -0.1 to +0.5 within the step. Its two shear springs and the
+    vertical spring below it all go from -0.1 to +0.5 in signed strain (towards +eps_c or
+    -eps_c), so all cross at (eps_c + 0.1) / 0.6 of the step; interpolating |e| would give
+    (eps_c - 0.1) / 0.4 for the shear springs, far earlier."""
+    sim = make_sim([0.0], device=device, height=2, width=3, crack_length=0)
+    s = sim.state
+    ec = sim.model.strain_critical
+    u = np.zeros((2, 1, 3, 4), np.float32)
+    u[0, 0, 1, 2] = -0.1  # accepted state
+    u[1, 0, 1, 2] = 0.5  # trial
+    s.displacement.assign(u)
+    wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
+              inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
+                      wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
+                      *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
+    np.testing.assert_allclose(s.crossing.numpy()[0], (ec + 0.1) / 0.6, rtol=1e-6)
