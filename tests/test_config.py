@@ -65,6 +65,10 @@ def test_every_experiment_composes_and_validates(name, model):
     ("analysis.min_points=1", "analysis.min_points"),
     ("output.flush_seconds=-1", "output.flush_seconds"),
     ("lattice.width=150", "analysis.skip_start + analysis.skip_end"),
+    ("+experiment=threshold load=dynamic", "load.protocol"),
+    ("load=dynamic load.U=[0.01,0]", "load.U[1]"),
+    ("load=dynamic load.strain_cap=0", "load.strain_cap"),
+    ("analysis.local_window=0", "analysis.local_window"),
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:

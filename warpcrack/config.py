@@ -213,6 +213,8 @@ def validate(cfg: Any) -> None:
           f"a stationary window of >= min_points = {ana.min_points} columns; now [{start:g}, {end:g}] between "
           f"a0 = {lat.crack_length} and the stop column {stop} (widen lattice.width or lower the skips)")
     _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
+    _need(cfg.task != "threshold" or load.protocol == "static", "load.protocol", load.protocol,
+          "static with task = threshold (the threshold is a fixed-grip property)")
     th = cfg.threshold
     _need(_finite(th.low) and th.low > 0, "threshold.low", th.low, "> 0")
     _need(_finite(th.high) and th.high > th.low, "threshold.high", th.high, f"> threshold.low = {th.low}")

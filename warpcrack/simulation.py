@@ -20,7 +20,6 @@ arrest), hands the new samples and events to the writers, and updates the progre
 from __future__ import annotations
 
 import logging
-import math
 import time as wallclock
 from dataclasses import dataclass, field
 from enum import IntEnum
