@@ -48,3 +48,10 @@ def test_missing_gpu_is_a_one_line_error(tmp_path):
 def test_unknown_key_fails_at_compose_time_without_traceback(tmp_path):
     p = cli("model.Ee=3", *SMALL, f"hydra.run.dir={tmp_path / 'r'}", cwd=tmp_path)
     assert p.returncode != 0 and "Ee" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_a_second_run_into_the_same_directory_is_refused(tmp_path):
+    args = (*SMALL, "load.strain=[0.2]", "output.plots=false", f"hydra.run.dir={tmp_path / 'r'}")
+    assert cli(*args, cwd=tmp_path).returncode == 0
+    p = cli(*args, cwd=tmp_path)
+    assert p.returncode == 2 and "exists already" in p.stderr and "Traceback" not in p.stderr

@@ -77,6 +77,12 @@ def test_out_of_range_values_name_their_key(override, key):
     assert msg.startswith(f"{key} = ") and "allowed" in msg and "\n" not in msg
 
 
+@pytest.mark.parametrize("override, key", [("model=model_schema", "model.name"), ("load=load_schema", "load.protocol")])
+def test_a_bare_schema_is_a_one_line_error(override, key):
+    with pytest.raises(ConfigError, match=f"^{key} is not set"):
+        validate(composed(override))
+
+
 @pytest.mark.parametrize("override", ["model.E=abc", "model.Ee=1", "lattice.height=2.5"])
 def test_type_errors_and_typos_fail_at_compose_time(override):
     with pytest.raises(ConfigCompositionException):

@@ -84,7 +84,7 @@ def test_unknown_schema_and_non_stores_are_rejected(tmp_path):
 
 def test_two_runs_never_share_a_store(tmp_path):
     make_writer(tmp_path / "s.zarr")
-    with pytest.raises(Exception):
+    with pytest.raises(StoreError, match="exists already"):
         make_writer(tmp_path / "s.zarr")
 
 

@@ -150,8 +150,19 @@ def _finite(x: Any) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)
 
 
+CHOICES = {"model": MODELS, "load": PROTOCOLS}
+
+
 def validate(cfg: Any) -> None:
     """Check every range that the schema types cannot express. Raises ConfigError."""
+    from omegaconf import OmegaConf
+
+    missing = sorted(OmegaConf.missing_keys(cfg))
+    if missing:
+        key = missing[0]
+        group = key.split(".")[0]
+        allowed = " | ".join(f"{group}={c}" for c in CHOICES.get(group, ())) or "a value"
+        raise ConfigError(f"{key} is not set (a bare schema was selected?): allowed {allowed}")
     m, lat, load, run, ana = cfg.model, cfg.lattice, cfg.load, cfg.run, cfg.analysis
     _need(m.name in MODELS, "model.name", m.name, " | ".join(MODELS))
     _need(_finite(m.E) and m.E > 0, "model.E", m.E, "> 0")

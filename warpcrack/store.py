@@ -48,6 +48,9 @@ class ZarrWriter:
         self.path = Path(path)
         self.replica_count = replica_count
         self.flush_seconds = flush_seconds
+        if self.path.exists():  # two runs never write one store
+            raise StoreError(f"{self.path} exists already: give each run its own directory "
+                             "(hydra.run.dir, or let Hydra choose one)")
         self.root = zarr.open_group(str(self.path), mode="w-", zarr_format=3)
         self.root.attrs.update({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
                                 "status": "running", "committed_samples": 0, "committed_events": 0})
