@@ -165,8 +165,12 @@ def format_table(summary: dict) -> str:
         lines = [f"{'U':>9} {ratio:>8} {'eps_min':>8} {'eps_max':>8} {'Delta_min':>9} {'Delta_max':>9}  stop"]
         for k, u in enumerate(summary["speed"]):
             r = summary["relevant_speed_ratio"][k]
-            lines.append(f"{u:9.4g} {r:8.4g} {summary['epsilon_min'][k]:8.4f} {summary['epsilon_max'][k]:8.4f} "
+            mark = " " if summary["epsilon_max_observed"][k] else "*"
+            lines.append(f"{u:9.4g} {r:8.4g} {summary['epsilon_min'][k]:8.4f} {summary['epsilon_max'][k]:7.4f}{mark} "
                          f"{summary['delta_min'][k]:9.4f} {summary['delta_max'][k]:9.4f}  {summary['stop_reason'][k]}")
+        if not all(summary["epsilon_max_observed"]):
+            lines.append("* no bulk failure seen (the tip reached the edge first): eps_max = eps_c is the bound the "
+                         "breaking rule implies, not a measurement; a wider lattice observes it")
         lines.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m over all U:  "
                      f"c2(min) = {summary['c2_min']:.3f} +- {summary['c2_min_stderr']:.3f},  "
                      f"c2(max) = {summary['c2_max']:.3f} +- {summary['c2_max_stderr']:.3f}")
