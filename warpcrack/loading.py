@@ -7,7 +7,6 @@ A protocol is a swappable part with a small contract, used by the driver:
 * ``top_offset``, ``top_speed``: ``[R]`` float64; the top row sits at
   ``u_top(t) = top_offset + top_speed * t`` (length, length/time);
 * ``stop_time(lattice, max_time)``: ``[R]`` float64, when each replica stops at the latest;
-* ``applied_strain(lattice, t)``: global strain ``[R]`` at times ``t`` ``[R]``;
 * ``replica_coords()``: per-replica parameters stored beside the results (name -> ``[R]``).
 """
 
@@ -45,9 +44,6 @@ class StaticLoading:
     def stop_time(self, lattice: Lattice, max_time: float) -> np.ndarray:
         return np.full(self.replica_count, float(max_time))
 
-    def applied_strain(self, lattice: Lattice, t) -> np.ndarray:
-        return self.strain.astype(np.float64) + 0.0 * np.asarray(t, dtype=np.float64)
-
     def replica_coords(self) -> dict:
         return {"strain": self.strain.astype(np.float64)}
 
@@ -80,9 +76,6 @@ class DynamicLoading:
 
     def stop_time(self, lattice: Lattice, max_time: float) -> np.ndarray:
         return np.minimum(self.strain_cap * lattice.sample_height / self.speed, float(max_time))
-
-    def applied_strain(self, lattice: Lattice, t) -> np.ndarray:
-        return self.speed * np.asarray(t, dtype=np.float64) / lattice.sample_height
 
     def replica_coords(self) -> dict:
         return {"speed": self.speed.astype(np.float64)}

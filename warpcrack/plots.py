@@ -17,10 +17,6 @@ from .equilibrium import stress_concentration  # noqa: E402
 from .lattice import Lattice  # noqa: E402
 
 
-def cfg_lattice(ds) -> dict:
-    return ds.attrs["config"]["lattice"]
-
-
 def replica_label(ds, r: int) -> str:
     if "speed" in ds:
         return f"U = {float(ds['speed'][r]):.3g}"
@@ -88,7 +84,7 @@ def master_curve(ds, path: Path) -> Path:
     ax.set_ylabel("V / V_c")
     ax.axvline(1.0, color="k", ls=":", lw=1, label="G_max = G_c")
     # quasi-static lower bound: the tip of the equilibrium crack just reaches eps_c
-    lattice = Lattice.from_config(OmegaConf.create(cfg_lattice(ds)))
+    lattice = Lattice.from_config(OmegaConf.create(ds.attrs["config"]["lattice"]))
     eps0 = m["strain_critical"] / stress_concentration(lattice)
     ax.axvline((eps0 / m["strain_critical"]) ** 2, color="k", ls="--", lw=1, label="G_min (ε_c / K)")
     ax.legend(fontsize=8)

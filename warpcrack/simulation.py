@@ -95,6 +95,12 @@ class ReplicaOutcome:
     iterations: int = 0
 
 
+def sorted_events(events: dict) -> dict:
+    """Events (dict of [n] arrays) in a deterministic order: replica, time, row, column, kind."""
+    order = np.lexsort((events["kind"], events["column"], events["row"], events["time"], events["replica"]))
+    return {k: v[order] for k, v in events.items()}
+
+
 class Simulation:
     """Runs one model under one loading protocol on R replicas until each one stops."""
 
@@ -247,11 +253,9 @@ class Simulation:
     def _drain_events(self) -> dict:
         s = self.state
         ev = self._read_events(0, int(s.event_count.numpy()[0]))
-        # Atomics fill the buffer in arbitrary order: sort for deterministic output.
-        order = np.lexsort((ev["kind"], ev["column"], ev["row"], ev["time"], ev["replica"]))
         s.event_count.zero_()
         self._events_handed = 0
-        return {k: v[order] for k, v in ev.items()}
+        return sorted_events(ev)  # atomics fill the buffer in arbitrary order
 
     # -- host-side stop rule: arrest ------------------------------------------------------
     def _has_arrested(self, r: int, bonds: np.ndarray, u: np.ndarray, top: float) -> bool:
@@ -291,8 +295,9 @@ class Simulation:
                 tips = self._crack_lengths()
                 events = self._drain_events()
                 all_events.append(events)
-                if s.blowup.numpy().any():
-                    bad = int(np.flatnonzero(s.blowup.numpy())[0])
+                blowup = s.blowup.numpy()
+                if blowup.any():
+                    bad = int(np.flatnonzero(blowup)[0])
                     raise NumericalInstabilityError(
                         f"replica {bad}: displacement became non-finite or exceeded {self.displacement_bound:.3g} "
                         f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
@@ -343,8 +348,7 @@ class Simulation:
                 progress.close()
         par = s.parity.numpy()
         disp = s.displacement.numpy()
-        events = {k: np.concatenate([e[k] for e in all_events]) for k in all_events[0]}
-        order = np.lexsort((events["kind"], events["column"], events["row"], events["time"], events["replica"]))
+        events = sorted_events({k: np.concatenate([e[k] for e in all_events]) for k in all_events[0]})
         outcome = ReplicaOutcome(
             stop_reason=status,
             final_time=s.time.numpy().copy(),
@@ -352,7 +356,7 @@ class Simulation:
             final_displacement=np.stack([disp[par[r], r] for r in range(R)]),
             final_bonds=s.bonds.numpy().copy(),
             bulk_failure_time=bulk_failure_time,
-            events={k: v[order] for k, v in events.items()},
+            events=events,
             wall_seconds=wallclock.perf_counter() - start,
             iterations=iterations,
         )

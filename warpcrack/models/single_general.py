@@ -57,10 +57,6 @@ class GeneralSingleRelaxationModel:
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), str(cfg.break_scope),
                    float(cfg.dt_safety))
 
-    @property
-    def tau(self) -> float:
-        return self.eta / self.E
-
     def _max_modulus(self) -> float:
         return max([self.E] + [float(np.max(m)) for m in (self.modulus_up, self.modulus_right) if m is not None])
 
