@@ -8,6 +8,7 @@ defaults:
   - model: multi        # conf/model    <-> warpcrack/models/
   - lattice: standard   # conf/lattice  <-> warpcrack/lattice.py
   - load: static        # conf/load     <-> warpcrack/loading.py
+  - vitrification: none # conf/vitrification <-> warpcrack/vitrification.py
   - _self_
 
 experiment_name: default

@@ -69,6 +69,18 @@ def test_every_experiment_composes_and_validates(name, model):
     ("load=dynamic load.U=[0.01,0]", "load.U[1]"),
     ("load=dynamic load.strain_cap=0", "load.strain_cap"),
     ("analysis.local_window=0", "analysis.local_window"),
+    ("vitrification=tip_column vitrification.strain=0.5", "vitrification.strain"),
+    ("vitrification=tip_column vitrification.modulus_ratio=0.5", "vitrification.modulus_ratio"),
+    ("vitrification=tip_column vitrification.trigger=sometimes", "vitrification.trigger"),
+    ("vitrification=tip_column vitrification.zone_width=0", "vitrification.zone_width"),
+    ("model=single vitrification=tip_column", "model.integrator"),
+    ("+experiment=jump jump.models=[multi,foo]", "jump.models"),
+    ("+experiment=jump jump.multi.speed_ratio=0", "jump.multi.speed_ratio"),
+    ("+experiment=jump jump.single.strain=0.4", "jump.single.strain"),
+    ("+experiment=jump jump.jump_window=1", "jump.jump_window"),
+    ("+experiment=jump jump.single.width=150", "jump.single.width"),
+    ("+experiment=jump jump.static_width=150", "jump.static_width"),
+    ("+experiment=jump jump.multi.static_strains=[0.2,-1]", "jump.multi.static_strains[1]"),
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:

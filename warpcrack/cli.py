@@ -25,6 +25,7 @@ from .loading import build_loading
 from .models import build_model
 from .simulation import NumericalInstabilityError, Simulation, StopReason
 from .store import StoreError, ZarrWriter, open_results
+from .jump import format_jump, run_jump
 from .threshold import find_threshold, format_threshold
 
 log = logging.getLogger("warpcrack")
@@ -42,7 +43,7 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
     output_dir = Path(output_dir)
     output_dir.mkdir(parents=True, exist_ok=True)
     lattice = Lattice.from_config(cfg.lattice)
-    model = build_model(cfg.model)
+    model = build_model(cfg.model, cfg.vitrification)
     loading = build_loading(cfg.load)
 
     sim = Simulation(model, lattice, loading, cfg.run, device)
@@ -191,6 +192,14 @@ def hydra_entry(cfg: DictConfig) -> dict:
 
     output_dir = HydraConfig.get().runtime.output_dir
     try:
+        if cfg.task == "jump":
+            validate(cfg)
+            result = run_jump(cfg, output_dir, run)
+            print(format_jump(result))
+            print(f"results: {result['store']}")
+            if result["figure"]:
+                print(f"figure:  {result['figure']}")
+            return result
         if cfg.task == "threshold":
             validate(cfg)
             result = find_threshold(cfg, output_dir, run)

@@ -86,6 +86,41 @@ class AnalysisConfig:
 
 
 @dataclass
+class VitrificationConfig:
+    """Glassy crack-tip zone, the model of the velocity jump (``conf/vitrification``)."""
+
+    enabled: bool = False
+    strain: float = 0.2  # eps_J: the strain at which the tip vitrifies
+    modulus_ratio: float = 100.0  # E_G / E, the glassy over the rubbery modulus
+    trigger: str = "global"  # "global": applied strain >= eps_J; "local": the crack-tip spring's strain >= eps_J
+    include_crack_spring: bool = False  # the crack-tip spring glassy too (slows or arrests the crack)
+    zone_width: int = 1  # glassy columns from the tip on
+    revert: bool = True  # a column goes back to E once the tip has passed it
+
+
+@dataclass
+class JumpModelConfig:
+    """One model's part of task = jump."""
+
+    strain: float = 0.2  # eps_J of this model
+    speed_ratio: float = 0.008  # dynamic test: U over the model's critical speed (U_c single, U_c,m multi)
+    width: int = 1000  # lattice width W of its dynamic test
+    static_strains: List[float] = field(default_factory=lambda: [0.16, 0.18, 0.25, 0.3])  # besides eps_J
+
+
+@dataclass
+class JumpConfig:
+    """Velocity jump, static and dynamic (task = jump, paper Fig. 4)."""
+
+    models: List[str] = field(default_factory=lambda: ["single", "multi"])
+    single: JumpModelConfig = field(default_factory=JumpModelConfig)
+    multi: JumpModelConfig = field(default_factory=lambda: JumpModelConfig(strain=0.22, speed_ratio=0.007))
+    static_width: int = 400  # lattice width of the static tests (V does not depend on W)
+    jump_window: int = 10  # tip advances each side of the jump for V_b and the jump locator
+    agreement: float = 0.05  # static and dynamic "agree" when V_b, V_a and G_J differ by at most this (relative)
+
+
+@dataclass
 class OutputConfig:
     store: str = "results.zarr"  # Zarr v3 store, relative to the run directory
     plots: bool = True
@@ -111,14 +146,17 @@ class Config:
     analysis: AnalysisConfig = field(default_factory=AnalysisConfig)
     output: OutputConfig = field(default_factory=OutputConfig)
     threshold: ThresholdConfig = field(default_factory=ThresholdConfig)
-    task: str = "curve"  # curve: V(eps) of load.strain; threshold: bracket epsilon_0
+    vitrification: VitrificationConfig = MISSING
+    jump: JumpConfig = field(default_factory=JumpConfig)
+    task: str = "curve"  # curve: V(eps) of load.strain; threshold: bracket epsilon_0; jump: the velocity jump
     experiment_name: str = "default"
 
 
 MODELS = ("multi", "single")
 PROTOCOLS = ("static", "dynamic")
 BREAK_SCOPES = ("all", "crack_layer")
-TASKS = ("curve", "threshold")
+TASKS = ("curve", "threshold", "jump")
+TRIGGERS = ("global", "local")
 
 
 def run_settings(**overrides):
@@ -139,6 +177,7 @@ def register_configs() -> None:
     cs.store(group="model", name="model_schema", node=ModelConfig)
     cs.store(group="lattice", name="lattice_schema", node=LatticeConfig)
     cs.store(group="load", name="load_schema", node=LoadConfig)
+    cs.store(group="vitrification", name="vitrification_schema", node=VitrificationConfig)
 
 
 def _need(ok: bool, key: str, value: Any, allowed: str) -> None:
@@ -150,7 +189,7 @@ def _finite(x: Any) -> bool:
     return isinstance(x, (int, float)) and math.isfinite(x)
 
 
-CHOICES = {"model": MODELS, "load": PROTOCOLS}
+CHOICES = {"model": MODELS, "load": PROTOCOLS, "vitrification": ("none", "tip_column")}
 
 
 def validate(cfg: Any) -> None:
@@ -223,6 +262,18 @@ def validate(cfg: Any) -> None:
           ana.skip_start + ana.skip_end,
           f"a stationary window of >= min_points = {ana.min_points} columns; now [{start:g}, {end:g}] between "
           f"a0 = {lat.crack_length} and the stop column {stop} (widen lattice.width or lower the skips)")
+    vit = cfg.vitrification
+    if vit.enabled:
+        _need(_finite(vit.strain) and 0 < vit.strain < m.strain_critical, "vitrification.strain", vit.strain,
+              f"0 < eps_J < model.strain_critical = {m.strain_critical}")
+        _need(_finite(vit.modulus_ratio) and 1 <= vit.modulus_ratio <= 1e4, "vitrification.modulus_ratio",
+              vit.modulus_ratio, "1 <= E_G / E <= 1e4")
+        _need(vit.trigger in TRIGGERS, "vitrification.trigger", vit.trigger, " | ".join(TRIGGERS))
+        _need(1 <= vit.zone_width <= lat.width, "vitrification.zone_width", vit.zone_width,
+              f"1 <= zone_width <= lattice.width = {lat.width}")
+        # (task = jump runs each model with its own integrator: checked on those runs' configs)
+        _need(cfg.task == "jump" or m.name != "single" or m.integrator == "general", "model.integrator",
+              m.integrator, "general with vitrification.enabled (the exact propagator needs uniform moduli)")
     _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
     _need(cfg.task != "threshold" or load.protocol == "static", "load.protocol", load.protocol,
           "static with task = threshold (the threshold is a fixed-grip property)")
@@ -233,3 +284,7 @@ def validate(cfg: Any) -> None:
     _need(_finite(th.tolerance) and th.tolerance > 0, "threshold.tolerance", th.tolerance, "> 0")
     _need(_finite(cfg.output.flush_seconds) and cfg.output.flush_seconds >= 0, "output.flush_seconds",
           cfg.output.flush_seconds, ">= 0")
+    if cfg.task == "jump":
+        from .jump import validate_jump
+
+        validate_jump(cfg)  # and every run it will make

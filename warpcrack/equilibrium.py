@@ -35,19 +35,21 @@ def _bond_pairs(bonds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return a, b
 
 
-def solve_laplace(bonds: np.ndarray, fixed: np.ndarray, values: np.ndarray) -> np.ndarray:
-    """Harmonic field on the spring graph: sum over intact springs (u_nb - u) = 0 at free beads.
+def solve_laplace(bonds: np.ndarray, fixed: np.ndarray, values: np.ndarray,
+                  modulus_up: np.ndarray | None = None) -> np.ndarray:
+    """Elastic equilibrium on the spring graph: sum over intact springs k_s (u_nb - u) = 0 at free beads.
 
     bonds: [rows, cols] uint8; fixed: [rows, cols] bool (Dirichlet beads); values: [rows, cols]
     float64, the Dirichlet values and, for beads in clusters that touch no fixed bead (they
-    carry no load), the values whose cluster mean they take. Returns [rows, cols] float64.
+    carry no load), the values whose cluster mean they take; modulus_up: [rows, cols] relative
+    stiffness of each vertical spring (None: all springs equal). Returns [rows, cols] float64.
     """
     rows, cols = bonds.shape
     n = rows * cols
     a, b = _bond_pairs(bonds)
     adjacency = sp.coo_matrix((np.ones(a.size), (a, b)), shape=(n, n)).tocsr()
     adjacency = adjacency + adjacency.T
-    laplacian = (sp.diags(np.asarray(adjacency.sum(axis=1)).ravel()) - adjacency).tocsr()
+    laplacian = weighted_laplacian(bonds, modulus_up)
     fixed = fixed.ravel()
     value = np.asarray(values, dtype=np.float64).ravel()
     _, label = connected_components(adjacency, directed=False)
@@ -65,11 +67,13 @@ def solve_laplace(bonds: np.ndarray, fixed: np.ndarray, values: np.ndarray) -> n
     return u.reshape(rows, cols)
 
 
-def equilibrium_displacement(bonds: np.ndarray, top_displacement: float, current: np.ndarray | None = None) -> np.ndarray:
+def equilibrium_displacement(bonds: np.ndarray, top_displacement: float, current: np.ndarray | None = None,
+                             modulus_up: np.ndarray | None = None) -> np.ndarray:
     """``u*`` of one replica: shape [rows, cols], units of length.
 
     bonds: [rows, cols] uint8 bond bits; top_displacement: u of the top row (length);
-    current: [rows, cols] present displacement, used only for floating clusters.
+    current: [rows, cols] present displacement, used only for floating clusters;
+    modulus_up: [rows, cols] vertical spring moduli, relative to the shear springs (None: uniform).
     """
     rows, cols = bonds.shape
     fixed = np.zeros((rows, cols), dtype=bool)
@@ -77,7 +81,7 @@ def equilibrium_displacement(bonds: np.ndarray, top_displacement: float, current
     values = np.zeros((rows, cols)) if current is None else np.array(current, dtype=np.float64)
     values[0] = 0.0
     values[-1] = top_displacement
-    return solve_laplace(bonds, fixed, values)
+    return solve_laplace(bonds, fixed, values, modulus_up)
 
 
 def _solve_strip(field: np.ndarray, bonds: np.ndarray, lo: int, hi: int) -> np.ndarray:

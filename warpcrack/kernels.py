@@ -68,14 +68,17 @@ def multi_rk4_stage(
     stage_out: wp.array3d(dtype=wp.float32),
     relax_rate: wp.float32,
     stage: int,
+    base_select: int,  # 0: step from the accepted state; 1: from the trial buffer (pre-filled by a split flow)
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """One classical RK4 stage of gamma du/dt = k * sum(u_nb - u), one thread per column.
 
-    ``relax_rate = k / gamma = E / eta`` [1/time]. Stage 0 reads the accepted state, stages
-    1-3 read ``stage_in``; stage 3 writes the trial state, boundary rows included. Rows 0
-    and N are never read from the stage buffers: they are exact functions of time. A
-    thread walks up its column keeping the vertical neighbours in registers.
+    ``relax_rate = k / gamma = E / eta`` [1/time]. The step starts from the base state:
+    ``state[parity]`` (the accepted state), or, with ``base_select = 1``, ``state[1 - parity]``
+    (a splitting scheme's first sub-flow left it there). Stage 0 reads the base, stages 1-3
+    read ``stage_in``; stage 3 writes the trial state ``state[1 - parity]``, boundary rows
+    included. Rows 0 and N are never read from the stage buffers: they are exact functions
+    of time. A thread walks up its column keeping the vertical neighbours in registers.
     """
     r, local_column = wp.tid()
     i = column_offset + local_column
@@ -84,6 +87,8 @@ def multi_rk4_stage(
     rows = state.shape[2]
     cols = state.shape[3]
     p = parity[r]
+    if base_select == 1:
+        p = 1 - p  # read the base from the trial buffer; stage 3 overwrites it element by element
     h = step[r]
     hf = wp.float32(h)
     top = top_displacement(top_offset[r], top_speed[r], time[r] + wp.float64(RK4_STAGE_TIME[stage]) * h)
@@ -119,12 +124,13 @@ def multi_rk4_stage(
             stage_acc[r, j, i] = stage_acc[r, j, i] + wp.float32(2.0) * f
             stage_out[r, j, i] = u0 + hf * f
         else:
-            state[1 - p, r, j, i] = u0 + hf / wp.float32(6.0) * (stage_acc[r, j, i] + f)
+            state[1 - parity[r], r, j, i] = u0 + hf / wp.float32(6.0) * (stage_acc[r, j, i] + f)
         u_below = u_here
         u_here = u_above
     if stage == 3:
-        state[1 - p, r, 0, i] = wp.float32(0.0)
-        state[1 - p, r, rows - 1, i] = top_displacement(top_offset[r], top_speed[r], time[r] + h)
+        trial = 1 - parity[r]
+        state[trial, r, 0, i] = wp.float32(0.0)
+        state[trial, r, rows - 1, i] = top_displacement(top_offset[r], top_speed[r], time[r] + h)
 
 
 @wp.func
@@ -225,12 +231,15 @@ def resolve_steps(
     nominal_step: wp.float64,
     min_step: wp.float64,
     stop_time: wp.array(dtype=wp.float64),
+    landing_time: wp.array(dtype=wp.float64),
 ):
     """Accept each replica's trial step, or shorten it to land on its earliest crossing.
 
     Regula falsi from the step start: a rejected step is redone with ``h * crossing``, which
     converges quadratically on the break time; ``min_step`` bounds the iteration. A replica
-    whose time reaches ``stop_time[r]`` stops (``active = 0``).
+    whose time reaches ``stop_time[r]`` stops (``active = 0``). The step after an accepted
+    one is the nominal step, shortened to end on ``landing_time[r]`` if that lies inside it
+    (a scheduled change of the model, e.g. the onset of vitrification under pulling).
     """
     r = wp.tid()
     accepted[r] = 0
@@ -245,6 +254,9 @@ def resolve_steps(
     time[r] = time[r] + h
     parity[r] = 1 - parity[r]
     step[r] = nominal_step
+    remaining = landing_time[r] - time[r]
+    if remaining > min_step and remaining < nominal_step:
+        step[r] = remaining
     accepted[r] = 1
     if time[r] >= stop_time[r]:
         active[r] = 0
@@ -379,3 +391,267 @@ def single_exact_step(
         phi = unit_equilibrium[r, j, i]  # float64: the equilibrium sets the break times
         u = wp.float64(state[p, r, j, i])
         state[1 - p, r, j, i] = wp.float32(top_next * phi + (u - top_now * phi) * decay)
+
+
+# -- vitrified crack-tip zone (paper Sec. III.C) -------------------------------------------
+
+
+@wp.func
+def is_glassy_spring(bonds: wp.array3d(dtype=wp.uint8), r: int, j: int, i: int, crack_row: int,
+                     include_crack_spring: int) -> bool:
+    # A vertical spring of a glassy column is glassy when intact and, unless included, not the crack-layer spring.
+    if (bonds[r, j, i] & BOND_UP) == wp.uint8(0):
+        return False
+    return include_crack_spring == 1 or j != crack_row
+
+
+@wp.kernel
+def update_tip_zone(
+    state: wp.array4d(dtype=wp.float32),
+    parity: wp.array(dtype=wp.int32),
+    bonds: wp.array3d(dtype=wp.uint8),
+    time: wp.array(dtype=wp.float64),
+    crack_row: int,
+    vitrify_time: wp.array(dtype=wp.float64),
+    time_slack: wp.float64,
+    trigger_local: int,
+    strain_jump: wp.float32,
+    strain_tolerance: wp.float32,
+    inv_spacing: wp.float32,
+    zone_width: int,
+    revert: int,
+    tip: wp.array(dtype=wp.int32),
+    latched_tip: wp.array(dtype=wp.int32),
+    zone_start: wp.array(dtype=wp.int32),
+    glassy: wp.array2d(dtype=wp.uint8),
+):
+    """Move each replica's crack tip and its glassy zone after an accepted step, one thread per replica.
+
+    ``tip[r]`` (column of the first intact crack-layer spring) only moves forward, so it is
+    advanced from its last value. The zone is columns ``[tip, tip + zone_width)``, glassy when
+    triggered: globally once ``time >= vitrify_time[r]`` (the applied strain reached eps_J),
+    or locally once the crack-tip spring's strain reached ``strain_jump`` (latched for that
+    tip column). ``glassy[r, c] = 1`` marks a glassy column; with ``revert = 1`` a column
+    leaves the zone (back to E) when the tip has passed, otherwise it stays glassy.
+    """
+    r = wp.tid()
+    cols = bonds.shape[2]
+    c = tip[r]
+    while c < cols and (bonds[r, crack_row, c] & BOND_UP) == wp.uint8(0):
+        c += 1
+    tip[r] = c
+    triggered = False
+    if c < cols:
+        if trigger_local == 0:
+            triggered = time[r] >= vitrify_time[r] - time_slack
+        elif latched_tip[r] == c:
+            triggered = True
+        else:
+            p = parity[r]
+            e = (state[p, r, crack_row + 1, c] - state[p, r, crack_row, c]) * inv_spacing
+            if e >= strain_jump - strain_tolerance:
+                latched_tip[r] = c
+                triggered = True
+    start = -1
+    if triggered:
+        start = c
+    old = zone_start[r]
+    if start != old:
+        if old >= 0 and revert == 1:
+            for k in range(old, wp.min(old + zone_width, cols)):
+                glassy[r, k] = wp.uint8(0)
+        if start >= 0:
+            for k in range(start, wp.min(start + zone_width, cols)):
+                glassy[r, k] = wp.uint8(1)
+        zone_start[r] = start
+
+
+@wp.kernel
+def locate_tip_strain_crossing(
+    state: wp.array4d(dtype=wp.float32),
+    parity: wp.array(dtype=wp.int32),
+    active: wp.array(dtype=wp.int32),
+    crack_row: int,
+    tip: wp.array(dtype=wp.int32),
+    latched_tip: wp.array(dtype=wp.int32),
+    strain_jump: wp.float32,
+    strain_tolerance: wp.float32,
+    inv_spacing: wp.float32,
+    crossing: wp.array(dtype=wp.float32),
+):
+    """Local trigger: the fraction of the trial step at which the crack-tip spring's strain
+    crosses ``strain_jump`` (folded into ``crossing`` by min), one thread per replica, so the
+    driver lands a step on the onset of vitrification as it does on a break."""
+    r = wp.tid()
+    cols = state.shape[3]
+    c = tip[r]
+    if active[r] == 0 or c >= cols or latched_tip[r] == c:
+        return
+    p = parity[r]
+    q = 1 - p
+    e1 = (state[q, r, crack_row + 1, c] - state[q, r, crack_row, c]) * inv_spacing
+    if e1 > strain_jump + strain_tolerance:
+        e0 = (state[p, r, crack_row + 1, c] - state[p, r, crack_row, c]) * inv_spacing
+        if e0 < strain_jump:
+            wp.atomic_min(crossing, r, (strain_jump - e0) / (e1 - e0))
+
+
+@wp.func
+def chain_mode(kind: int, k: int, m: int, n: int) -> wp.float64:
+    """Mode k at bead m of a chain of n free beads of unit springs (graph Laplacian eigenvector).
+
+    kind 0: both ends held (beads m = 1..n between two held beads), sin(k pi m / (n + 1));
+    kind 1: one end held (m = 1..n counted from it, the far end free), sin((2k - 1) pi m / (2n + 1));
+    kind 2: both ends free (m = 0..n-1), cos(k pi (m + 1/2) / n). Modes are normalised.
+    """
+    pi = wp.float64(3.141592653589793)
+    fm = wp.float64(m)
+    fn = wp.float64(n)
+    fk = wp.float64(k)
+    if kind == 0:
+        return wp.sqrt(wp.float64(2.0) / (fn + wp.float64(1.0))) * wp.sin(fk * pi * fm / (fn + wp.float64(1.0)))
+    if kind == 1:
+        return wp.sqrt(wp.float64(4.0) / (wp.float64(2.0) * fn + wp.float64(1.0))) * wp.sin(
+            (wp.float64(2.0) * fk - wp.float64(1.0)) * pi * fm / (wp.float64(2.0) * fn + wp.float64(1.0)))
+    if k == 0:
+        return wp.sqrt(wp.float64(1.0) / fn)
+    return wp.sqrt(wp.float64(2.0) / fn) * wp.cos(fk * pi * (fm + wp.float64(0.5)) / fn)
+
+
+@wp.func
+def chain_rate(kind: int, k: int, n: int) -> wp.float64:
+    """Eigenvalue of mode k of :func:`chain_mode` (graph Laplacian, unit springs)."""
+    pi = wp.float64(3.141592653589793)
+    fn = wp.float64(n)
+    fk = wp.float64(k)
+    angle = fk * pi / fn
+    if kind == 0:
+        angle = fk * pi / (fn + wp.float64(1.0))
+    elif kind == 1:
+        angle = (wp.float64(2.0) * fk - wp.float64(1.0)) * pi / (wp.float64(2.0) * fn + wp.float64(1.0))
+    return wp.float64(2.0) - wp.float64(2.0) * wp.cos(angle)
+
+
+@wp.func
+def relax_glassy_chain(
+    state: wp.array4d(dtype=wp.float32),
+    scratch: wp.array3d(dtype=wp.float64),
+    q: int,
+    r: int,
+    i: int,
+    a: int,
+    b: int,
+    rows: int,
+    decay_time: wp.float64,
+):
+    """Exact flow ``du/dt = -rate L_chain u`` over ``decay_time = rate * h`` on the chain of beads
+    a..b of column i, in place in ``state[q]``. Rows 0 and N hold their value (Dirichlet ends);
+    any other chain end is free. The flow is evaluated in the chain's eigenmodes."""
+    if b <= a:
+        return
+    held_low = a == 0
+    held_high = b == rows - 1
+    kind = 2
+    n = b - a + 1
+    first = a  # first free bead
+    if held_low and held_high:
+        kind = 0
+        n = b - a - 1
+        first = a + 1
+    elif held_low:
+        kind = 1
+        n = b - a
+        first = a + 1
+    elif held_high:
+        kind = 1
+        n = b - a
+        first = a
+    if n <= 0:
+        return
+    low = wp.float64(state[q, r, a, i])
+    high = wp.float64(state[q, r, b, i])
+    k_first = 0
+    if kind != 2:
+        k_first = 1
+    # project the deviation from the held-end equilibrium onto the modes (coefficients in scratch)
+    for k in range(k_first, k_first + n):
+        c = wp.float64(0.0)
+        for f in range(n):
+            j = first + f
+            m = chain_index(kind, held_low, j, a, b)
+            c += chain_mode(kind, k, m, n) * (wp.float64(state[q, r, j, i]) - chain_rest(kind, held_low, j, a, b, low, high))
+        scratch[r, a + k - k_first, i] = c * wp.exp(-decay_time * chain_rate(kind, k, n))
+    for f in range(n):
+        j = first + f
+        m = chain_index(kind, held_low, j, a, b)
+        x = wp.float64(0.0)
+        for k in range(k_first, k_first + n):
+            x += chain_mode(kind, k, m, n) * scratch[r, a + k - k_first, i]
+        state[q, r, j, i] = wp.float32(chain_rest(kind, held_low, j, a, b, low, high) + x)
+
+
+@wp.func
+def chain_index(kind: int, held_low: bool, j: int, a: int, b: int) -> int:
+    """Position of bead row j in its chain's mode numbering (see :func:`chain_mode`)."""
+    if kind == 1 and not held_low:
+        return b - j  # held at the top: count down from it
+    return j - a
+
+
+@wp.func
+def chain_rest(kind: int, held_low: bool, j: int, a: int, b: int, low: wp.float64, high: wp.float64) -> wp.float64:
+    """Equilibrium of bead row j of the chain a..b under its held ends (free chains: no rest state, 0)."""
+    if kind == 0:
+        return low + (high - low) * wp.float64(j - a) / wp.float64(b - a)
+    if kind == 1:
+        if held_low:
+            return low
+        return high
+    return wp.float64(0.0)
+
+
+@wp.kernel
+def glassy_column_flow(
+    state: wp.array4d(dtype=wp.float32),
+    parity: wp.array(dtype=wp.int32),
+    bonds: wp.array3d(dtype=wp.uint8),
+    active: wp.array(dtype=wp.int32),
+    glassy: wp.array2d(dtype=wp.uint8),
+    step: wp.array(dtype=wp.float64),
+    step_fraction: wp.float64,
+    extra_rate: wp.float64,
+    crack_row: int,
+    include_crack_spring: int,
+    copy_accepted: int,
+    scratch: wp.array3d(dtype=wp.float64),
+    column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
+):
+    """Exact flow of the extra glassy stiffness (E_G - E) of the vitrified columns, in place on
+    the trial buffer ``state[1 - parity]``, over ``step_fraction * step[r]``; one thread per column.
+
+    The sub-flow of a Strang splitting around the soft RK4 step (which has every spring at E):
+    only the glassy vertical springs of a glassy column act, ``du/dt = -extra_rate L u`` with
+    ``extra_rate = (E_G - E) / eta``. They form chains along the column, cut at broken (and
+    excluded) springs; each chain relaxes exactly in its eigenmodes, with rows 0 and N held.
+    ``copy_accepted = 1`` first copies the accepted state into the trial buffer (the first
+    sub-flow). ``scratch``: [R, rows, cols] float64 work space for the mode coefficients.
+    """
+    r, local_column = wp.tid()
+    i = column_offset + local_column
+    if active[r] == 0:
+        return
+    rows = state.shape[2]
+    p = parity[r]
+    q = 1 - p
+    if copy_accepted == 1:
+        for j in range(rows):
+            state[q, r, j, i] = state[p, r, j, i]
+    if glassy[r, i] == wp.uint8(0):
+        return
+    decay_time = extra_rate * step_fraction * step[r]
+    a = int(0)  # lowest bead of the current chain
+    for j in range(rows - 1):
+        if not is_glassy_spring(bonds, r, j, i, crack_row, include_crack_spring):
+            relax_glassy_chain(state, scratch, q, r, i, a, j, rows, decay_time)
+            a = j + 1
+    relax_glassy_chain(state, scratch, q, r, i, a, rows - 1, rows, decay_time)

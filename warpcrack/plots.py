@@ -154,3 +154,37 @@ def standard_figures(ds, folder: Path) -> list[Path]:
     return [crack_length_vs_time(ds, folder / "crack_length.png"),
             velocity_vs_strain(ds, folder / "velocity_strain.png"),
             master_curve(ds, folder / "master_curve.png")]
+
+
+def jump_figure(jump_store: str | Path, path: Path) -> Path:
+    """Paper Fig. 4: V/V_c against G/G_c, static and dynamic together, one panel per model.
+
+    Read from the jump summary store (``jump.zarr``) and the run stores it names."""
+    from .store import open_results
+    import zarr
+
+    summary = zarr.open_group(str(jump_store), mode="r")
+    stores = summary.attrs["stores"]
+    models = list(stores)
+    fig, axes = plt.subplots(1, len(models), figsize=(5.2 * len(models), 4.2), squeeze=False)
+    for ax, (k, name) in zip(axes[0], enumerate(models)):
+        static = open_results(Path(jump_store).parent / stores[name]["static"])
+        dynamic = open_results(Path(jump_store).parent / stores[name]["dynamic"])
+        _, _, Vc, Gc = _scales(static)
+        order = np.argsort(static["strain"].values)
+        ax.plot(static["energy_release_rate"].values[order] / Gc, static["velocity"].values[order] / Vc, "o-",
+                color="k", mfc="white", label="static")
+        if "curve_strain" in dynamic:
+            m, L, _, _ = _scales(dynamic)
+            G = energy_release_rate(m["E"], dynamic["curve_strain"].values, L)
+            ax.plot(G / Gc, dynamic["curve_velocity"].values / Vc, ".", ms=3, color="C3",
+                    label=f"dynamic, U = {float(dynamic['speed'][0]):.3g}")
+        g_j = summary["G_J_over_Gc"][k, 0]
+        ax.axvline(summary.attrs["expected_G_J_over_Gc"][name], color="0.6", ls=":", lw=1,
+                   label="(ε_J/ε_c)²")
+        ax.set_yscale("log")
+        ax.set_xlabel("G / G_c")
+        ax.set_ylabel("V / V_c")
+        ax.set_title(f"{name} model: jump at G_J/G_c = {g_j:.3f}")
+        ax.legend(fontsize=7)
+    return _save(fig, path)

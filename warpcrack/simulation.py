@@ -60,6 +60,7 @@ class SimState:
     top_offset: wp.array  # [R] float64, length
     top_speed: wp.array  # [R] float64, length / time
     stop_time: wp.array  # [R] float64, time limit of each replica
+    landing_time: wp.array  # [R] float64, a time a step must end on (a scheduled model change; inf: none)
     crossing: wp.array  # [R] float32, earliest crossing fraction in the trial step (>= 1: none)
     accepted: wp.array  # [R] int32, 1 where the last trial was accepted
     blowup: wp.array  # [R] int32, 1 once a non-finite or unbounded value appeared
@@ -70,6 +71,8 @@ class SimState:
     event_column: wp.array  # [capacity] int32
     event_kind: wp.array  # [capacity] int32, 0 vertical, 1 horizontal
     event_time: wp.array  # [capacity] float64
+    nominal_step: float = 0.0  # the step the model asked for (time)
+    strain_tolerance: float = 0.0  # band of the break test, from float32 rounding (dimensionless)
 
 
 @dataclass
@@ -127,6 +130,9 @@ class Simulation:
         self.strain_tolerance = 8.0 * np.finfo(np.float32).eps * u_scale / lattice.spacing
         self.state = self._allocate(device)
         model.bind(self.state, lattice)
+        landing = self.state.landing_time.numpy()
+        if ((landing > 0) & (landing < self.nominal_step)).any():  # the first step, too, ends on a landing time
+            self.state.step.assign(np.where((landing > 0) & (landing < self.nominal_step), landing, self.nominal_step))
         self._launches = self._record_iteration()
         self._columns = (0, lattice.column_count - 1)
         if hasattr(model, "active_columns"):
@@ -151,6 +157,7 @@ class Simulation:
             top_offset=wp.array(self.loading.top_offset(lat), dtype=wp.float64, device=device),
             top_speed=wp.array(self.loading.top_speed(lat), dtype=wp.float64, device=device),
             stop_time=wp.array(self.stop_time, dtype=wp.float64, device=device),
+            landing_time=wp.array(np.full(R, np.inf), dtype=wp.float64, device=device),
             crossing=wp.array(np.full(R, 2.0, np.float32), dtype=wp.float32, device=device),
             accepted=z(wp.int32),
             blowup=z(wp.int32),
@@ -161,6 +168,8 @@ class Simulation:
             event_column=z(wp.int32, capacity),
             event_kind=z(wp.int32, capacity),
             event_time=z(wp.float64, capacity),
+            nominal_step=self.nominal_step,
+            strain_tolerance=float(self.strain_tolerance),
         )
         return state
 
@@ -173,6 +182,8 @@ class Simulation:
         ec = wp.float32(m.strain_critical)
         tol = wp.float32(self.strain_tolerance)
         trial = m.trial_step_launches(s)
+        model_events = m.event_launches(s) if hasattr(m, "event_launches") else []
+        after_step = m.after_step_launches(s) if hasattr(m, "after_step_launches") else []
         locate = wp.launch(kernels.locate_crossings, dim=grid, device=s.device, record_cmd=True,
                            inputs=[s.displacement, s.parity, s.bonds, s.active, self.breakable_row, ec, tol, inv_d,
                                    wp.float32(self.displacement_bound), s.step, s.top_offset, s.top_speed,
@@ -180,14 +191,14 @@ class Simulation:
         resolve = wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device, record_cmd=True,
                             inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
                                     wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
-                                    s.stop_time])
+                                    s.stop_time, s.landing_time])
         brk = wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
                         inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
                                 self.breakable_row, ec, tol, inv_d, lat.crack_row, self.stop_column,
                                 s.event_count, s.event_replica, s.event_row, s.event_column, s.event_kind,
                                 s.event_time, 0])
         self._column_launches = trial + [locate, brk]  # launched over (replica, column)
-        return trial + [locate, resolve, brk]
+        return trial + [locate, *model_events, resolve, brk, *after_step]
 
     def _restrict_columns(self, columns) -> None:
         """Launch the column kernels over columns (first, last) only (None: all columns)."""
@@ -259,7 +270,9 @@ class Simulation:
 
     # -- host-side stop rule: arrest ------------------------------------------------------
     def _has_arrested(self, r: int, bonds: np.ndarray, u: np.ndarray, top: float) -> bool:
-        u_eq = equilibrium_displacement(bonds, top, current=u)
+        # a vitrified zone changes the equilibrium: the model gives its vertical moduli (relative to E)
+        moduli = self.model.vertical_moduli(r) if hasattr(self.model, "vertical_moduli") else None
+        u_eq = equilibrium_displacement(bonds, top, current=u, modulus_up=moduli)
         strain = max_breakable_strain(u_eq, bonds, self.lattice.spacing, self.breakable_row)
         log.debug("replica %d: equilibrium max breakable strain %.6f (critical %.6f)", r, strain,
                   self.model.strain_critical)

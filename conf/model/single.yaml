@@ -6,6 +6,7 @@ E: 100.0               # elastic modulus (k = E d)
 eta: 80.0              # viscosity (gamma = eta d); tau = eta / E
 strain_critical: 0.32  # eps_c
 break_scope: all       # all | crack_layer
+dt_safety: 0.1         # integrator=general: RK4 step fraction (0.35 errs by 3e-3 in V; 0.1 by 5e-5)
 search_step: 1.0       # exact step length in units of tau (results do not depend on it)
 equilibrium_tolerance: 1.0e-10
 equilibrium_update: local   # local window re-solve after a break | full sparse direct re-solve (baseline)

@@ -6,15 +6,24 @@ Integrated with classical RK4. The driver locates each break inside a step, so t
 only needs to resolve the smooth dynamics between breaks; its size is a fraction
 ``dt_safety`` of RK4's stability limit on the negative real axis, ``2.785 / lambda_max``,
 with ``lambda_max <= 8 E / eta`` by Gershgorin (at most four springs per bead).
+
+With a vitrified crack tip (:mod:`warpcrack.vitrification`) the glassy springs are E_G / E
+times stiffer, which would shrink an explicit step as much everywhere. Instead the step is
+Strang-split: half a step of the exact flow of the extra stiffness E_G - E of the glassy
+columns, the RK4 step of the lattice with every spring at E, and the other half step. Both
+sub-flows are contractions, so the soft step stays stable, and the splitting is second
+order in the step (tested against plain RK4 with a step small enough for E_G).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 import warp as wp
 
 from .. import kernels
+from ..vitrification import TipVitrification
 
 RK4_REAL_STABILITY = 2.785293563405282  # |z| where R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 = -1
 
@@ -26,14 +35,15 @@ class MultiRelaxationModel:
     strain_critical: float
     dt_safety: float
     break_scope: str = "all"
+    vitrification: TipVitrification | None = None
 
     name = "multi"
     updates_after_breaks = False
 
     @classmethod
-    def from_config(cls, cfg) -> "MultiRelaxationModel":
+    def from_config(cls, cfg, vitrification: TipVitrification | None = None) -> "MultiRelaxationModel":
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), float(cfg.dt_safety),
-                   str(cfg.break_scope))
+                   str(cfg.break_scope), vitrification)
 
     @property
     def relax_rate(self) -> float:
@@ -55,6 +65,10 @@ class MultiRelaxationModel:
         self._stage_b = wp.zeros(shape, dtype=wp.float32, device=state.device)
         self._stage_acc = wp.zeros(shape, dtype=wp.float32, device=state.device)
         self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float64, device=state.device)
+        self._crack_row = lattice.crack_row
+        if self.vitrification is not None:
+            self.vitrification.bind(state, lattice)
+            self._mode_scratch = wp.zeros(shape, dtype=wp.float64, device=state.device)
 
     def crossing_inputs(self, state) -> list:
         """No closed-form crossing: the driver interpolates (a dummy equilibrium, inv_tau = 0)."""
@@ -62,18 +76,41 @@ class MultiRelaxationModel:
 
     def trial_step_launches(self, state) -> list:
         """Recorded launches that write the trial state (replayed by the driver each iteration)."""
+        grid = (state.displacement.shape[1], state.displacement.shape[3])
+        split = self.vitrification is not None
         # stage buffers: 0 reads the state -> a; 1 reads a -> b; 2 reads b -> a; 3 reads a -> trial
         ins = (self._stage_a, self._stage_a, self._stage_b, self._stage_a)
         outs = (self._stage_a, self._stage_b, self._stage_a, self._stage_b)
-        return [
+        rk4 = [
             wp.launch(
-                kernels.multi_rk4_stage,
-                dim=(state.displacement.shape[1], state.displacement.shape[3]),
+                kernels.multi_rk4_stage, dim=grid, device=state.device, record_cmd=True,
                 inputs=[state.displacement, state.parity, state.bonds, state.active, state.time, state.step,
                         state.top_offset, state.top_speed, ins[stage], self._stage_acc, outs[stage],
-                        wp.float32(self.relax_rate), stage, 0],
-                device=state.device,
-                record_cmd=True,
-            )
+                        wp.float32(self.relax_rate), stage, int(split), 0])
             for stage in range(4)
         ]
+        if not split:
+            return rk4
+        v = self.vitrification
+        extra_rate = wp.float64((v.modulus_ratio - 1.0) * self.relax_rate)  # (E_G - E) / eta
+        half = [
+            wp.launch(
+                kernels.glassy_column_flow, dim=grid, device=state.device, record_cmd=True,
+                inputs=[state.displacement, state.parity, state.bonds, state.active, v.glassy, state.step,
+                        wp.float64(0.5), extra_rate, self._crack_row, int(v.include_crack_spring), copy,
+                        self._mode_scratch, 0])
+            for copy in (1, 0)
+        ]
+        return [half[0], *rk4, half[1]]
+
+    def event_launches(self, state) -> list:
+        return [] if self.vitrification is None else self.vitrification.locate_launches(state)
+
+    def after_step_launches(self, state) -> list:
+        return [] if self.vitrification is None else self.vitrification.update_launches()
+
+    def vertical_moduli(self, r: int) -> np.ndarray | None:
+        """[rows, cols] vertical spring moduli of replica r relative to E (None: uniform)."""
+        if self.vitrification is None:
+            return None
+        return self.vitrification.vertical_moduli(1.0, self.vitrification.glassy_columns()[r], self._crack_row)

@@ -13,6 +13,11 @@ rates lie in [min E_s / eta, max E_s / eta], so the step is ``dt_safety * 2.785 
 Breaks are located by the driver exactly as for the multi model. With uniform moduli this
 reduces to the exact model (:mod:`.single`), against which it is tested.
 
+With a vitrified crack tip (:mod:`warpcrack.vitrification`) the glassy columns' vertical
+springs take E_G, following the zone from step to step; a step is shortened to the glassy
+stability limit only while some column is glassy, so the rubbery stretches of a run keep
+the long step.
+
 Host path on every device: the stages are scipy solves on float64 copies of the state.
 """
 
@@ -26,6 +31,7 @@ import warp as wp
 
 from ..equilibrium import weighted_laplacian
 from ..lattice import BOND_RIGHT, BOND_UP
+from ..vitrification import TipVitrification
 from .multi import RK4_REAL_STABILITY
 
 
@@ -48,14 +54,15 @@ class GeneralSingleRelaxationModel:
     dt_safety: float = 0.35
     modulus_up: np.ndarray | None = field(default=None, repr=False)  # [rows, cols] E of each vertical spring
     modulus_right: np.ndarray | None = field(default=None, repr=False)  # [rows, cols] E of each shear spring
+    vitrification: TipVitrification | None = None
 
     name = "single"
     updates_after_breaks = True
 
     @classmethod
-    def from_config(cls, cfg) -> "GeneralSingleRelaxationModel":
+    def from_config(cls, cfg, vitrification: TipVitrification | None = None) -> "GeneralSingleRelaxationModel":
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), str(cfg.break_scope),
-                   float(cfg.dt_safety))
+                   float(cfg.dt_safety), vitrification=vitrification)
 
     def _max_modulus(self) -> float:
         return max([self.E] + [float(np.max(m)) for m in (self.modulus_up, self.modulus_right) if m is not None])
@@ -76,6 +83,14 @@ class GeneralSingleRelaxationModel:
         self._k_up = np.full(shape, self.E) if self.modulus_up is None else np.asarray(self.modulus_up, float)
         self._k_right = np.full(shape, self.E) if self.modulus_right is None else np.asarray(self.modulus_right, float)
         self._bonds = state.bonds.numpy().copy()
+        self._crack_row = lattice.crack_row
+        R = state.bonds.shape[0]
+        self._glassy = np.zeros((R, lattice.column_count), bool)  # [R, cols] glassy columns the operators were built for
+        if self.vitrification is not None:
+            self.vitrification.bind(state, lattice)
+            self._glassy = self.vitrification.glassy_columns()
+            glassy_rate = self.E * self.vitrification.modulus_ratio / self.eta
+            self._glassy_step = self.dt_safety * RK4_REAL_STABILITY / glassy_rate
         self._free = np.zeros(shape, bool)
         self._free[1:-1] = True
         self._free = self._free.ravel()
@@ -85,12 +100,44 @@ class GeneralSingleRelaxationModel:
         self._operators = [self._factorise(r) for r in range(state.bonds.shape[0])]
         self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float64, device=state.device)
 
+    def _vertical_moduli(self, r: int) -> np.ndarray:
+        """[rows, cols] E of replica r's vertical springs, the glassy columns' at E_G."""
+        if not self._glassy[r].any():
+            return self._k_up
+        glassy = self.vitrification.vertical_moduli(1.0, self._glassy[r], self._crack_row) > 1.0
+        return np.where(glassy, self._k_up * self.vitrification.modulus_ratio, self._k_up)
+
+    def vertical_moduli(self, r: int) -> np.ndarray:
+        """[rows, cols] vertical spring moduli of replica r relative to the shear springs' (arrest check)."""
+        return self._vertical_moduli(r) / self.E
+
     def _factorise(self, r: int):
         lap = weighted_laplacian(self._bonds[r])
-        stiff = weighted_laplacian(self._bonds[r], self._k_up / self.eta, self._k_right / self.eta)
         f, b = self._free, ~self._free
-        return {"solve": spla.splu(lap[f][:, f].tocsc()).solve, "K_FF": stiff[f][:, f], "K_FB": stiff[f][:, b],
-                "L_FB": lap[f][:, b]}
+        return {"solve": spla.splu(lap[f][:, f].tocsc()).solve, "L_FB": lap[f][:, b], **self._stiffness(r)}
+
+    def _stiffness(self, r: int) -> dict:
+        stiff = weighted_laplacian(self._bonds[r], self._vertical_moduli(r) / self.eta, self._k_right / self.eta)
+        f, b = self._free, ~self._free
+        return {"K_FF": stiff[f][:, f], "K_FB": stiff[f][:, b]}
+
+    def event_launches(self, state) -> list:
+        return [] if self.vitrification is None else self.vitrification.locate_launches(state)
+
+    def after_step_launches(self, state) -> list:
+        return [] if self.vitrification is None else self.vitrification.update_launches()
+
+    def _follow_glassy_zone(self, active: np.ndarray, h: np.ndarray) -> bool:
+        """Rebuild the stiffness of replicas whose glassy zone moved; cap their steps while glassy.
+
+        Returns True when a step was shortened (``h`` [R] is changed in place)."""
+        glassy = self.vitrification.glassy_columns()
+        for r in np.flatnonzero((glassy != self._glassy).any(axis=1)):
+            self._glassy[r] = glassy[r]
+            self._operators[r].update(self._stiffness(r))
+        capped = (active == 1) & self._glassy.any(axis=1) & (h > self._glassy_step)
+        h[capped] = self._glassy_step
+        return bool(capped.any())
 
     def crossing_inputs(self, state) -> list:
         return [self._no_equilibrium, wp.float64(0.0)]
@@ -108,8 +155,10 @@ class GeneralSingleRelaxationModel:
         s = self._state
         disp = s.displacement.numpy()
         parity, active = s.parity.numpy(), s.active.numpy()
-        t, h = s.time.numpy(), s.step.numpy()
+        t, h = s.time.numpy(), s.step.numpy().copy()
         offset, speed = s.top_offset.numpy(), s.top_speed.numpy()
+        if self.vitrification is not None and self._follow_glassy_zone(active, h):
+            s.step.assign(h)  # the driver accepts or re-steps with the step this trial used
         rows, cols = self._lattice.row_count, self._lattice.column_count
         for r in np.flatnonzero(active):
             op, p = self._operators[r], parity[r]

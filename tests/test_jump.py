@@ -1,0 +1,65 @@
+"""The velocity jump (paper Sec. III.C, Fig. 4): the jump locators on known histories, and
+``python -m warpcrack +experiment=jump`` end to end, as the paper states it."""
+
+import numpy as np
+import xarray as xr
+import zarr
+
+from warpcrack.jump import dynamic_jump, locate_jump, static_jump
+
+from test_cli import cli
+
+
+def two_speed_history(v_slow=1.0, v_fast=200.0, switch=60, total=300):
+    """Tip advance times of a crack at v_slow up to column ``switch``, then v_fast."""
+    lengths = np.arange(1, total + 1)
+    times = np.where(lengths <= switch, lengths / v_slow, switch / v_slow + (lengths - switch) / v_fast)
+    return times, lengths
+
+
+def test_locate_jump_finds_the_speed_change():
+    times, lengths = two_speed_history()
+    i = locate_jump(times, lengths, 10)
+    assert lengths[i] == 60
+    assert locate_jump(times[:15], lengths[:15], 10) == -1  # too short to tell
+
+
+def test_dynamic_jump_measures_both_speeds_and_the_strain():
+    times, lengths = two_speed_history()
+    U, L = 0.01, 10.0
+    r = dynamic_jump(times, lengths, U, 100.0, L, 10, stop=280, min_points=20)
+    assert abs(r["V_b"] - 1.0) < 1e-9 and abs(r["V_a"] - 200.0) < 1e-6
+    assert abs(r["strain_J"] - U * 60.0 / L) < 1e-12
+    assert abs(r["G_J"] - 0.5 * 100.0 * (U * 60.0 / L) ** 2 * L) < 1e-9
+
+
+def test_static_jump_is_the_largest_ratio_of_the_grid():
+    strain = np.array([0.16, 0.18, 0.2 * (1 - 1e-9), 0.2, 0.25])
+    velocity = np.array([0.5, 1.0, 2.0, 150.0, 300.0])
+    r = static_jump(strain, velocity, 100.0, 10.0)
+    assert (r["V_b"], r["V_a"], r["strain_J"]) == (2.0, 150.0, 0.2)
+
+
+def test_jump_experiment_end_to_end(tmp_path):
+    """The paper's Fig. 4 claims, measured: the jump sits at G_J/G_c = (eps_J/eps_c)^2 in both
+    tests and both models (0.39 single, 0.47 multi), V_a/V_b >> 1, and at U/U_c = 0.008
+    (single) and U/U_c,m = 0.007 (multi) static and dynamic agree on V_b, V_a and G_J within 5%."""
+    out = tmp_path / "jump"
+    p = cli("+experiment=jump", "run.progress=false", f"hydra.run.dir={out}", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert "G_J/G_c" in p.stdout and p.stdout.count("static and dynamic agree") == 2
+    ds = xr.open_zarr(out / "jump.zarr", consolidated=False)
+    assert ds.attrs["status"] == "complete"
+    expected = {"single": (0.2 / 0.32) ** 2, "multi": (0.22 / 0.32) ** 2}
+    for model, g in expected.items():
+        row = ds.sel(model=model)
+        np.testing.assert_allclose(row["G_J_over_Gc"].values, g, rtol=0.01)
+        assert (row["V_a_over_V_b"].values > 50).all()
+        for q in ("V_b", "V_a", "G_J_over_Gc"):
+            static, dynamic = row[q].sel(test="static").item(), row[q].sel(test="dynamic").item()
+            assert abs(dynamic / static - 1) <= 0.05, (model, q, static, dynamic)
+        assert bool(row["agree"])
+        for test in ("static", "dynamic"):
+            run = zarr.open_group(str(out / ds.attrs["stores"][model][test]), mode="r")
+            assert run.attrs["status"] == "complete" and run.attrs["config"]["vitrification"]["enabled"]
+    assert (out / "fig4_jump.png").exists()

@@ -1,0 +1,120 @@
+"""Vitrification of the crack tip (paper Sec. III.C): the model of the velocity jump.
+
+Once the strain exceeds eps_J, the vertical springs of the column at the crack tip switch
+from the rubbery modulus E to the glassy modulus E_G. The paper leaves the details open;
+each is a setting here (``conf/vitrification``):
+
+* ``trigger``: ``global`` (default, the paper's): the applied strain u_top / L reached eps_J.
+  Under fixed grip that is the whole run or none of it; under pulling it happens at
+  ``t_J = (eps_J L - u_top(0)) / U``, and the driver lands a step on t_J.
+  ``local``: the strain of the crack-tip spring itself reached eps_J, latched for that tip
+  column (the driver locates the crossing inside the step, as it does a break). Every tip
+  spring passes eps_J on its way to eps_c, so with eps_J < eps_c the tip goes glassy in
+  every break cycle: the crack speeds up at every applied strain, with no jump at
+  ``(eps_J / eps_c)^2 G_c``.
+* ``include_crack_spring``: whether the crack-tip spring is among the glassy springs
+  (default no). A glassy tip spring is E_G / E times stiffer than its neighbours, so it
+  takes the strain far more slowly: the crack slows down or arrests instead of jumping.
+  With it excluded the stiff column above and below transmits the grip to the tip spring
+  at once, and the crack jumps, which is the paper's mechanism.
+* ``zone_width``: glassy columns from the tip on (default 1, the tip column).
+* ``revert``: whether a column returns to E once the tip has passed it (default yes: only
+  the tip vicinity is glassy, as in the paper's discussion).
+
+This module owns the zone's device arrays and the launches that move it; the models use
+``glassy[r, c]`` to stiffen those columns. The multi model treats the stiff springs by
+Strang splitting (their extra stiffness relaxes exactly, see
+:func:`warpcrack.kernels.glassy_column_flow`), so its step stays the soft one; the general
+single model sets the moduli of its RK4 step from the same flags.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import warp as wp
+
+from . import kernels
+
+TRIGGERS = ("global", "local")
+
+
+@dataclass
+class TipVitrification:
+    """The settings, and (once bound to a driver's state) the zone's device arrays."""
+
+    strain_jump: float  # eps_J
+    modulus_ratio: float  # E_G / E
+    trigger: str = "global"  # global | local
+    include_crack_spring: bool = False
+    zone_width: int = 1  # columns
+    revert: bool = True
+
+    @classmethod
+    def from_config(cls, cfg) -> "TipVitrification | None":
+        if not cfg.enabled:
+            return None
+        return cls(float(cfg.strain), float(cfg.modulus_ratio), str(cfg.trigger), bool(cfg.include_crack_spring),
+                   int(cfg.zone_width), bool(cfg.revert))
+
+    def bind(self, state, lattice) -> None:
+        """Allocate the zone arrays on the state's device and place the zone for the start state.
+
+        Sets ``state.landing_time`` to the onset t_J of a global trigger under pulling.
+        """
+        R = state.time.shape[0]
+        device = state.device
+        self._lattice = lattice
+        offset, speed = state.top_offset.numpy(), state.top_speed.numpy()
+        strain_now = offset / lattice.sample_height
+        onset = np.full(R, np.inf)
+        pulled = speed > 0
+        onset[pulled] = (self.strain_jump * lattice.sample_height - offset[pulled]) / speed[pulled]
+        onset = np.where(strain_now >= self.strain_jump, 0.0, onset)  # fixed grip at or above eps_J: from t = 0
+        self.vitrify_time = wp.array(onset if self.trigger == "global" else np.full(R, np.inf), dtype=wp.float64,
+                                     device=device)
+        if self.trigger == "global":
+            landing = state.landing_time.numpy()
+            state.landing_time.assign(np.where(onset > 0, np.minimum(landing, onset), landing))
+        self.tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
+        self.latched_tip = wp.array(np.full(R, -1, np.int32), dtype=wp.int32, device=device)
+        self.zone_start = wp.array(np.full(R, -1, np.int32), dtype=wp.int32, device=device)
+        self.glassy = wp.zeros((R, lattice.column_count), dtype=wp.uint8, device=device)  # [R, cols] 1 = glassy
+        self._update = wp.launch(
+            kernels.update_tip_zone, dim=R, device=device, record_cmd=True,
+            inputs=[state.displacement, state.parity, state.bonds, state.time, lattice.crack_row, self.vitrify_time,
+                    wp.float64(1e-9 * state.nominal_step), int(self.trigger == "local"),
+                    wp.float32(self.strain_jump), wp.float32(state.strain_tolerance),
+                    wp.float32(1.0 / lattice.spacing), self.zone_width, int(self.revert), self.tip, self.latched_tip,
+                    self.zone_start, self.glassy])
+        self._update.launch()
+
+    def locate_launches(self, state) -> list:
+        """Launches folded into the crossing search (the local trigger's onset is an event)."""
+        if self.trigger != "local":
+            return []
+        lat = self._lattice
+        return [wp.launch(kernels.locate_tip_strain_crossing, dim=state.time.shape[0], device=state.device,
+                          record_cmd=True,
+                          inputs=[state.displacement, state.parity, state.active, lat.crack_row, self.tip,
+                                  self.latched_tip, wp.float32(self.strain_jump), wp.float32(state.strain_tolerance),
+                                  wp.float32(1.0 / lat.spacing), state.crossing])]
+
+    def update_launches(self) -> list:
+        """Launches after the breaks of an iteration: move the tip and the glassy zone."""
+        return [self._update]
+
+    def glassy_columns(self) -> np.ndarray:
+        """[R, cols] bool, the glassy columns now (a host copy)."""
+        return self.glassy.numpy().astype(bool)
+
+    def vertical_moduli(self, E: float, glassy_row: np.ndarray, crack_row: int) -> np.ndarray:
+        """[rows, cols] modulus of each vertical spring for one replica's glassy columns ``glassy_row`` [cols]."""
+        rows = self._lattice.row_count
+        modulus = np.full((rows, glassy_row.size), E)
+        glassy_spring = np.broadcast_to(glassy_row, modulus.shape).copy()
+        if not self.include_crack_spring:
+            glassy_spring[crack_row] = False
+        modulus[glassy_spring] = E * self.modulus_ratio
+        return modulus
