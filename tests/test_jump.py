@@ -10,27 +10,31 @@ from warpcrack.jump import dynamic_jump, locate_jump, static_jump
 from test_cli import cli
 
 
-def two_speed_history(v_slow=1.0, v_fast=200.0, switch=60, total=300):
-    """Tip advance times of a crack at v_slow up to column ``switch``, then v_fast."""
+def two_speed_history(v_fast=200.0, switch=60, total=300, acceleration=0.01):
+    """Tip advance times of a crack accelerating as V = 1 + acceleration t up to column
+    ``switch`` (a = t + acceleration t^2 / 2), then running at v_fast."""
     lengths = np.arange(1, total + 1)
-    times = np.where(lengths <= switch, lengths / v_slow, switch / v_slow + (lengths - switch) / v_fast)
-    return times, lengths
+    slow = (np.sqrt(1 + 2 * acceleration * lengths) - 1) / acceleration
+    t_switch = (np.sqrt(1 + 2 * acceleration * switch) - 1) / acceleration
+    times = np.where(lengths <= switch, slow, t_switch + (lengths - switch) / v_fast)
+    return times, lengths, t_switch
 
 
 def test_locate_jump_finds_the_speed_change():
-    times, lengths = two_speed_history()
+    times, lengths, _ = two_speed_history()
     i = locate_jump(times, lengths, 10)
     assert lengths[i] == 60
     assert locate_jump(times[:15], lengths[:15], 10) == -1  # too short to tell
 
 
 def test_dynamic_jump_measures_both_speeds_and_the_strain():
-    times, lengths = two_speed_history()
+    """V_b is the left limit at the jump (the accelerating crack's V there), not a window mean."""
+    times, lengths, t_switch = two_speed_history()
     U, L = 0.01, 10.0
     r = dynamic_jump(times, lengths, U, 100.0, L, 10, stop=280, min_points=20)
-    assert abs(r["V_b"] - 1.0) < 1e-9 and abs(r["V_a"] - 200.0) < 1e-6
-    assert abs(r["strain_J"] - U * 60.0 / L) < 1e-12
-    assert abs(r["G_J"] - 0.5 * 100.0 * (U * 60.0 / L) ** 2 * L) < 1e-9
+    assert abs(r["V_b"] - (1 + 0.01 * t_switch)) < 1e-9 and abs(r["V_a"] - 200.0) < 1e-6
+    assert abs(r["strain_J"] - U * t_switch / L) < 1e-12
+    assert abs(r["G_J"] - 0.5 * 100.0 * (U * t_switch / L) ** 2 * L) < 1e-9
 
 
 def test_static_jump_is_the_largest_ratio_of_the_grid():

@@ -15,9 +15,9 @@ The jump is then *measured*, not read back from the config:
   release rate of its upper strain, V_b and V_a the velocities either side;
 * dynamic: the tip advance that best splits the crack history into slow and fast, by the
   ratio of the mean break intervals of the ``jump.jump_window`` advances before and after
-  it; G_J from the applied strain there, V_b the slope of the advances before (leaving out
-  the interval that holds the switch), V_a the slope from ``jump_window`` advances after it
-  to the stationary window's end.
+  it; G_J from the applied strain there; V_b the left limit of V there, the slope at the
+  jump of a quadratic fit to the advances before (leaving out the interval that holds the
+  switch); V_a the slope from ``jump_window`` advances after it to the stationary window's end.
 
 Static and dynamic agree when V_b, V_a and G_J differ by at most ``jump.agreement``. The
 four runs keep their own stores under ``<model>/<test>/``; the summary goes to
@@ -92,12 +92,15 @@ def dynamic_jump(times: np.ndarray, lengths: np.ndarray, speed: float, E: float,
     if i < 0:
         return {"G_J": np.nan, "strain_J": np.nan, "V_b": np.nan, "V_a": np.nan, "strain_a": np.nan}
     strain_j = speed * times[i] / L
-    # the switch falls in the interval ending or starting at advance i: keep both out of V_b
-    before = fit_velocity(times[i - window - 1:i], lengths[i - window - 1:i], (-np.inf, np.inf), 4)
+    # V_b is the left limit at the jump, as the static V at eps_J (1 - 1e-9): the slope at t_i of a
+    # quadratic through the advances before (the crack still accelerates with the rising strain).
+    # The switch falls in the interval ending or starting at advance i: both are left out.
+    t_b, a_b = times[i - window - 1:i], lengths[i - window - 1:i].astype(np.float64)
+    c2, c1, _ = np.polyfit(t_b - times[i], a_b, 2)
     after = fit_velocity(times, lengths, (lengths[i] + window, stop), min_points)
     in_after = (lengths >= lengths[i] + window) & (lengths <= stop)
     return {"G_J": float(energy_release_rate(E, strain_j, L)), "strain_J": float(strain_j),
-            "V_b": before.velocity, "V_a": after.velocity,
+            "V_b": float(c1), "V_a": after.velocity,
             "strain_a": float(speed * times[in_after].mean() / L) if in_after.any() else np.nan}
 
 
