@@ -81,6 +81,14 @@ def test_every_experiment_composes_and_validates(name, model):
     ("+experiment=jump jump.single.width=150", "jump.single.width"),
     ("+experiment=jump jump.static_width=150", "jump.static_width"),
     ("+experiment=jump jump.multi.static_strains=[0.2,-1]", "jump.multi.static_strains[1]"),
+    ("+experiment=rheology rheology.N_max=0", "rheology.N_max"),
+    ("+experiment=rheology rheology.tangent_slope=1.5", "rheology.tangent_slope"),
+    ("+experiment=rheology rheology.plot_N=[50]", "rheology.plot_N"),
+    ("+experiment=rheology rheology.stress=0", "rheology.stress"),
+    ("+experiment=advise advise.eta_over_E=-1", "advise.eta_over_E"),
+    ("+experiment=advise advise.tolerance=0.9", "advise.tolerance"),
+    ("+experiment=advise advise.eta_over_E=null", "advise.tau_max"),
+    ("+experiment=advise advise.epsilon_0=0.5", "advise.epsilon_0"),
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:

@@ -23,7 +23,7 @@ def stage0_force(sim, u):
     out = wp.zeros(u.shape, dtype=wp.float32, device=s.device)
     wp.launch(kernels.multi_rk4_stage, dim=(u.shape[0], u.shape[2]), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed,
-                      out, acc, out, wp.float32(sim.model.relax_rate), 0, 0, 0])
+                      out, acc, out, wp.float32(sim.model.relax_rate), 0, 0, 0, s.top_load, 0])
     return acc.numpy()
 
 

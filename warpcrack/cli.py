@@ -25,7 +25,9 @@ from .loading import build_loading
 from .models import build_model
 from .simulation import NumericalInstabilityError, Simulation, StopReason
 from .store import StoreError, ZarrWriter, open_results
+from .advisor import advise, confirm, format_advice
 from .jump import format_jump, run_jump
+from .rheology import format_rheology, run_rheology
 from .threshold import find_threshold, format_threshold
 
 log = logging.getLogger("warpcrack")
@@ -192,6 +194,17 @@ def hydra_entry(cfg: DictConfig) -> dict:
 
     output_dir = HydraConfig.get().runtime.output_dir
     try:
+        if cfg.task == "rheology":
+            validate(cfg)
+            result = run_rheology(cfg, output_dir)
+            print(format_rheology(result))
+            print(f"results: {result['store']}")
+            for f in result["figures"]:
+                print(f"figure:  {f}")
+            return result
+        if cfg.task == "advise":
+            validate(cfg)
+            return _advise(cfg, output_dir)
         if cfg.task == "jump":
             validate(cfg)
             result = run_jump(cfg, output_dir, run)
@@ -217,6 +230,19 @@ def hydra_entry(cfg: DictConfig) -> dict:
         print(f"figure:  {f}")
     print(f"wall time: {summary['wall_seconds']:.1f} s")
     return summary
+
+
+def _advise(cfg, output_dir) -> dict:
+    ad = cfg.advise
+    advice = advise(height=ad.height, spacing=ad.spacing, tau_max=ad.tau_max, eta_over_E=ad.eta_over_E,
+                    strain_critical=ad.strain_critical, epsilon_0=ad.epsilon_0, tolerance=ad.tolerance,
+                    c2_min=ad.c2_min, c2_max=ad.c2_max)
+    confirmed = confirm(advice, cfg, Path(output_dir) / "confirm", run) if ad.confirm else None
+    print(format_advice(advice, confirmed))
+    result = {"advice": advice.as_dict(), "confirmed": confirmed}
+    (Path(output_dir) / "advice.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(result)))
+    print(f"results: {Path(output_dir) / 'advice.yaml'}")
+    return result
 
 
 def main() -> None:

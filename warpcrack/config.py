@@ -121,6 +121,45 @@ class JumpConfig:
 
 
 @dataclass
+class LatticeCheckConfig:
+    N: int = 10
+    W: int = 20
+
+
+@dataclass
+class RheologyConfig:
+    """Spectra, creep and complex moduli of the models (task = rheology, paper Appendix B-C)."""
+
+    N_max: int = 40  # creep chains N = 1..N_max
+    plot_N: List[int] = field(default_factory=lambda: [1, 2, 5, 10, 20, 40])  # curves of D(t), E', E''
+    simulate: List[int] = field(default_factory=lambda: [2, 5, 10, 20])  # creep tests run by the Warp kernels
+    stress: float = 20.0  # sigma_0 of the simulated creep tests (paper: 20, saturating at sigma_0 / E = 0.2)
+    creep_duration: float = 5.0  # simulated creep tests run for this many tau_max
+    rubber_deviation: float = 0.1  # w_R: E'' this far below its low-frequency line
+    tangent_slope: float = 0.5  # t_S: the log-log tangent of D(t) where its slope last equals this
+    frequencies: int = 400  # points of the w grid, 1e-5..1e3 E/eta
+    times: int = 400  # points of the t grid, 1e-2..1e5 eta/E
+    lattice_check: LatticeCheckConfig = field(default_factory=LatticeCheckConfig)  # 2-D spectrum cross-check
+
+
+@dataclass
+class AdviseConfig:
+    """Test-speed advisor (task = advise): give tau_max, or eta_over_E, with the sample's L and d."""
+
+    tau_max: Optional[float] = None  # the material's longest relaxation time (time)
+    eta_over_E: Optional[float] = None  # or the lattice's eta / E (time)
+    height: float = 10.0  # sample height L (length)
+    spacing: float = 1.0  # lattice scale d (length)
+    strain_critical: float = 0.32  # eps_c
+    epsilon_0: Optional[float] = None  # static threshold (None: eps_c / K of the lattice)
+    tolerance: float = 0.01  # allowed relative shift of both strain bounds
+    c2_min: float = 0.347  # Delta_min = c2_min U / U_c,m (measured by +experiment=fig3)
+    c2_max: float = 0.891  # Delta_max = c2_max U / U_c,m (measured by +experiment=fig3; paper 0.9)
+    confirm: bool = False  # also measure the window at U_max by a dynamic simulation
+    confirm_width: int = 3000  # lattice width W of that simulation
+
+
+@dataclass
 class OutputConfig:
     store: str = "results.zarr"  # Zarr v3 store, relative to the run directory
     plots: bool = True
@@ -148,14 +187,16 @@ class Config:
     threshold: ThresholdConfig = field(default_factory=ThresholdConfig)
     vitrification: VitrificationConfig = MISSING
     jump: JumpConfig = field(default_factory=JumpConfig)
-    task: str = "curve"  # curve: V(eps) of load.strain; threshold: bracket epsilon_0; jump: the velocity jump
+    rheology: RheologyConfig = field(default_factory=RheologyConfig)
+    advise: AdviseConfig = field(default_factory=AdviseConfig)
+    task: str = "curve"  # curve: V(eps); threshold: bracket epsilon_0; jump; rheology; advise (see cli.py)
     experiment_name: str = "default"
 
 
 MODELS = ("multi", "single")
 PROTOCOLS = ("static", "dynamic")
 BREAK_SCOPES = ("all", "crack_layer")
-TASKS = ("curve", "threshold", "jump")
+TASKS = ("curve", "threshold", "jump", "rheology", "advise")
 TRIGGERS = ("global", "local")
 
 
@@ -288,3 +329,40 @@ def validate(cfg: Any) -> None:
         from .jump import validate_jump
 
         validate_jump(cfg)  # and every run it will make
+    if cfg.task == "rheology":
+        rc = cfg.rheology
+        _need(1 <= rc.N_max <= 2000, "rheology.N_max", rc.N_max, "1 <= N_max <= 2000")
+        _need(len(rc.plot_N) >= 1 and all(1 <= n <= rc.N_max for n in rc.plot_N), "rheology.plot_N",
+              list(rc.plot_N), f"a non-empty list of 1 <= N <= rheology.N_max = {rc.N_max}")
+        _need(all(1 <= n <= 200 for n in rc.simulate), "rheology.simulate", list(rc.simulate),
+              "a list of 1 <= N <= 200")
+        _need(_finite(rc.stress) and rc.stress > 0, "rheology.stress", rc.stress, "> 0")
+        _need(_finite(rc.creep_duration) and rc.creep_duration > 0, "rheology.creep_duration", rc.creep_duration,
+              "> 0 (units of tau_max)")
+        _need(_finite(rc.rubber_deviation) and 0 < rc.rubber_deviation < 1, "rheology.rubber_deviation",
+              rc.rubber_deviation, "0 < deviation < 1")
+        _need(_finite(rc.tangent_slope) and 0 < rc.tangent_slope < 1, "rheology.tangent_slope", rc.tangent_slope,
+              "0 < slope < 1")
+        _need(rc.frequencies >= 10, "rheology.frequencies", rc.frequencies, ">= 10")
+        _need(rc.times >= 10, "rheology.times", rc.times, ">= 10")
+        _need(rc.lattice_check.N >= 1 and rc.lattice_check.W >= 1, "rheology.lattice_check", dict(rc.lattice_check),
+              "N >= 1 and W >= 1")
+    if cfg.task == "advise":
+        ad = cfg.advise
+        _need((ad.tau_max is None) != (ad.eta_over_E is None), "advise.tau_max", ad.tau_max,
+              "exactly one of advise.tau_max and advise.eta_over_E set")
+        for key in ("tau_max", "eta_over_E"):
+            if ad[key] is not None:
+                _need(_finite(ad[key]) and ad[key] > 0, f"advise.{key}", ad[key], "> 0")
+        _need(_finite(ad.height) and ad.height > 0, "advise.height", ad.height, "> 0")
+        _need(_finite(ad.spacing) and 0 < ad.spacing and 1 <= round(ad.height / ad.spacing) <= 2000, "advise.spacing",
+              ad.spacing, "> 0 with 1 <= L/d <= 2000")
+        _need(_finite(ad.strain_critical) and ad.strain_critical > 0, "advise.strain_critical", ad.strain_critical,
+              "> 0")
+        if ad.epsilon_0 is not None:
+            _need(_finite(ad.epsilon_0) and 0 < ad.epsilon_0 < ad.strain_critical, "advise.epsilon_0", ad.epsilon_0,
+                  f"0 < eps_0 < advise.strain_critical = {ad.strain_critical}")
+        _need(_finite(ad.tolerance) and 0 < ad.tolerance < 0.5, "advise.tolerance", ad.tolerance, "0 < tolerance < 0.5")
+        for key in ("c2_min", "c2_max"):
+            _need(_finite(ad[key]) and ad[key] > 0, f"advise.{key}", ad[key], "> 0")
+        _need(ad.confirm_width >= 100, "advise.confirm_width", ad.confirm_width, ">= 100")

@@ -69,6 +69,8 @@ def multi_rk4_stage(
     relax_rate: wp.float32,
     stage: int,
     base_select: int,  # 0: step from the accepted state; 1: from the trial buffer (pre-filled by a split flow)
+    top_free: int,  # 0: row N driven (u_top(t)); 1: row N free, loaded by top_load (creep test)
+    top_load: wp.array(dtype=wp.float64),  # [R] force on each top bead over k, a length (top_free = 1)
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """One classical RK4 stage of gamma du/dt = k * sum(u_nb - u), one thread per column.
@@ -77,8 +79,10 @@ def multi_rk4_stage(
     ``state[parity]`` (the accepted state), or, with ``base_select = 1``, ``state[1 - parity]``
     (a splitting scheme's first sub-flow left it there). Stage 0 reads the base, stages 1-3
     read ``stage_in``; stage 3 writes the trial state ``state[1 - parity]``, boundary rows
-    included. Rows 0 and N are never read from the stage buffers: they are exact functions
-    of time. A thread walks up its column keeping the vertical neighbours in registers.
+    included. Row 0 is never read from the stage buffers, nor row N when driven: they are
+    exact functions of time. With ``top_free = 1`` row N is integrated too, under the
+    external force ``k * top_load[r]`` per bead (the creep test). A thread walks up its
+    column keeping the vertical neighbours in registers.
     """
     r, local_column = wp.tid()
     i = column_offset + local_column
@@ -94,12 +98,18 @@ def multi_rk4_stage(
     top = top_displacement(top_offset[r], top_speed[r], time[r] + wp.float64(RK4_STAGE_TIME[stage]) * h)
     has_right = i + 1 < cols
     has_left = i > 0
+    last = rows - 1  # rows integrated: 1..last-1
+    if top_free == 1:
+        last = rows
+    load = wp.float32(top_load[r])
     u_below = wp.float32(0.0)
     u_here = stage_read(state, stage_in, p, r, 1, i, stage)
-    for j in range(1, rows - 1):
+    for j in range(1, last):
         u_above = top
-        if j + 1 < rows - 1:
+        if j + 1 < last:
             u_above = stage_read(state, stage_in, p, r, j + 1, i, stage)
+        elif top_free == 1:
+            u_above = u_here  # the free top row has no spring above it
         b = bonds[r, j, i]
         pull = wp.float32(0.0)
         if (b & BOND_UP) != wp.uint8(0):
@@ -112,6 +122,8 @@ def multi_rk4_stage(
         if has_left:
             if (bonds[r, j, i - 1] & BOND_RIGHT) != wp.uint8(0):
                 pull += stage_read(state, stage_in, p, r, j, i - 1, stage) - u_here
+        if top_free == 1 and j == rows - 1:
+            pull += load
         f = relax_rate * pull
         u0 = state[p, r, j, i]
         if stage == 0:
@@ -130,7 +142,8 @@ def multi_rk4_stage(
     if stage == 3:
         trial = 1 - parity[r]
         state[trial, r, 0, i] = wp.float32(0.0)
-        state[trial, r, rows - 1, i] = top_displacement(top_offset[r], top_speed[r], time[r] + h)
+        if top_free == 0:
+            state[trial, r, rows - 1, i] = top_displacement(top_offset[r], top_speed[r], time[r] + h)
 
 
 @wp.func

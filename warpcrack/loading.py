@@ -81,6 +81,45 @@ class DynamicLoading:
         return {"speed": self.speed.astype(np.float64)}
 
 
+@dataclass(frozen=True)
+class CreepLoading:
+    """Creep test (paper Appendix B): a force sigma_0 d^2 on every top bead from t = 0, top row free.
+
+    Every column then behaves alike and the shear springs stay unstrained: the lattice is
+    the one-dimensional creep chain. The compliance is ``D(t) = u_top(t) / (L sigma_0)``.
+    """
+
+    stress: np.ndarray  # [R] applied stress sigma_0 (force / area; k = E d)
+    modulus: float  # E, to express the force per bead in units of k (a length)
+    duration: float  # time of the test
+
+    name = "creep"
+    top_free = True
+
+    @property
+    def replica_count(self) -> int:
+        return int(self.stress.shape[0])
+
+    def initial_displacement(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros((self.replica_count, lattice.row_count, lattice.column_count), dtype=np.float32)
+
+    def top_load(self, lattice: Lattice) -> np.ndarray:
+        """[R] force on each top bead over k: sigma_0 d^2 / (E d), a length."""
+        return self.stress.astype(np.float64) * lattice.spacing / self.modulus
+
+    def top_offset(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros(self.replica_count, dtype=np.float64)
+
+    def top_speed(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros(self.replica_count, dtype=np.float64)
+
+    def stop_time(self, lattice: Lattice, max_time: float) -> np.ndarray:
+        return np.full(self.replica_count, min(float(max_time), self.duration))
+
+    def replica_coords(self) -> dict:
+        return {"stress": self.stress.astype(np.float64)}
+
+
 def build_loading(cfg):
     if cfg.protocol == "static":
         return StaticLoading(np.asarray(list(cfg.strain), dtype=np.float64))

@@ -188,3 +188,80 @@ def jump_figure(jump_store: str | Path, path: Path) -> Path:
         ax.set_title(f"{name} model: jump at G_J/G_c = {g_j:.3f}")
         ax.legend(fontsize=7)
     return _save(fig, path)
+
+
+def rheology_figures(store: str | Path, folder: Path) -> list[Path]:
+    """Paper Figs. A1 (spectra), A2 (creep) and A3 (E', E''), from ``rheology.zarr``."""
+    import zarr
+
+    g = zarr.open_group(str(store), mode="r")
+    a = g.attrs
+    cfg = a["config"]
+    E, eta = cfg["model"]["E"], cfg["model"]["eta"]
+    tau0, unit = a["tau0"], eta / E
+    N = g["N"][:]
+    fits = a["fits"]
+    folder = Path(folder)
+
+    def power(ax, key, x, scale=1.0, label="fit"):
+        f = fits[key]
+        ax.plot(x, scale * f["c"] * x ** f["nu"], "k--", lw=1, label=f"{label}: {f['c']:.3g} N^{f['nu']:.3f}")
+        p = a["paper_fits"][key]
+        ax.plot(x, scale * p["c"] * x ** p["nu"], ":", color="C3", lw=1, label=f"paper: {p['c']:g} N^{p['nu']:g}")
+
+    fig, ax = plt.subplots(2, 2, figsize=(10, 8))
+    ax[0, 0].plot(N, g["tau_min"][:] / tau0, "o", ms=3)
+    ax[0, 0].axhline(1.0, color="0.6", lw=1)
+    ax[0, 0].set(xlabel="N", ylabel="τ_min / τ_0", title="(a) smallest relaxation time, τ_0 = η/(4E)")
+    ax[0, 1].loglog(N, g["tau_max"][:] / tau0, "o", ms=3, label="τ_max")
+    ax[0, 1].loglog(N, g["tau_2nd"][:] / tau0, "s", ms=3, label="τ_2nd")
+    power(ax[0, 1], "tau_max_over_tau0", N.astype(float), label="τ_max fit")
+    power(ax[0, 1], "tau_2nd_over_tau0", N.astype(float), label="τ_2nd fit")
+    ax[0, 1].set(xlabel="N", ylabel="τ / τ_0", title="(b) largest and second largest")
+    ax[0, 1].legend(fontsize=6)
+    spectrum = g["relaxation_time"][:]
+    for k, n in enumerate(N):
+        taus = spectrum[k][np.isfinite(spectrum[k])]
+        ax[1, 0].semilogy(np.full(taus.size, n), taus / tau0, ".", ms=2, color="C0")
+        ax[1, 1].semilogy(np.full(taus.size, n), tau0 / taus, ".", ms=2, color="C1")
+    ax[1, 0].set(xlabel="N", ylabel="τ_i / τ_0", title="(c) relaxation times, one dot per mode")
+    ax[1, 1].set(xlabel="N", ylabel="τ_0 / τ_i", title="(d) relaxation rates")
+    paths = [_save(fig, folder / "fig_A1_spectrum.png")]
+
+    t = g["time"][:]
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    for k, n in enumerate(g["plot_N"][:]):
+        ax[0].loglog(t / unit, g["creep_compliance"][k], lw=1.2, label=f"N = {n}")
+        name = f"simulated_compliance_N{n}"
+        if name in g:
+            ax[0].loglog(g[f"simulated_time_N{n}"][:] / unit, g[name][:], "k.", ms=1.5)
+    ax[0].loglog(t / unit, g["single_creep_compliance"][:], "k--", lw=1, label="single model")
+    ax[0].set(xlabel="t / (η/E)", ylabel="D(t)  [1/E units]", title="(a) creep compliance (dots: Warp creep tests)")
+    ax[0].legend(fontsize=6)
+    ax[1].loglog(N, g["saturation_time"][:] / unit, "o", ms=3)
+    power(ax[1], "saturation_time", N.astype(float))
+    ax[1].set(xlabel="N", ylabel="t_S / (η/E)", title="(b) saturation time")
+    ax[1].legend(fontsize=7)
+    paths.append(_save(fig, folder / "fig_A2_creep.png"))
+
+    w = g["omega"][:] * unit
+    fig, ax = plt.subplots(2, 2, figsize=(10, 8))
+    for k, n in enumerate(g["plot_N"][:]):
+        ax[0, 0].loglog(w, g["storage_modulus"][k], lw=1.2, label=f"N = {n}")
+        ax[1, 0].loglog(w, g["loss_modulus"][k], lw=1.2, label=f"N = {n}")
+    ax[0, 0].loglog(w, g["single_storage_modulus"][:], "k--", lw=1, label="single: E' = E")
+    ax[1, 0].loglog(w, g["single_loss_modulus"][:], "k--", lw=1, label="single: E'' = ηω")
+    ax[0, 0].set(xlabel="ω η/E", ylabel="E'", title="(a) storage modulus")
+    ax[1, 0].set(xlabel="ω η/E", ylabel="E''", title="(c) loss modulus")
+    ax[0, 0].legend(fontsize=6)
+    ax[1, 0].legend(fontsize=6)
+    ax[0, 1].loglog(N, g["glassy_modulus"][:], "o", ms=3)
+    power(ax[0, 1], "glassy_modulus", N.astype(float))
+    ax[0, 1].set(xlabel="N", ylabel="E_G", title="(b) glassy modulus E'(ω → ∞)")
+    ax[0, 1].legend(fontsize=7)
+    ax[1, 1].loglog(N, g["rubber_frequency"][:] * unit, "o", ms=3)
+    power(ax[1, 1], "rubber_frequency", N.astype(float))
+    ax[1, 1].set(xlabel="N", ylabel="ω_R η/E", title="(d) rubber frequency")
+    ax[1, 1].legend(fontsize=7)
+    paths.append(_save(fig, folder / "fig_A3_modulus.png"))
+    return paths

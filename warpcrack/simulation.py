@@ -59,6 +59,7 @@ class SimState:
     step: wp.array  # [R] float64, size of the step being attempted
     top_offset: wp.array  # [R] float64, length
     top_speed: wp.array  # [R] float64, length / time
+    top_load: wp.array  # [R] float64, force on each top bead over k (length), when the top row is free
     stop_time: wp.array  # [R] float64, time limit of each replica
     landing_time: wp.array  # [R] float64, a time a step must end on (a scheduled model change; inf: none)
     crossing: wp.array  # [R] float32, earliest crossing fraction in the trial step (>= 1: none)
@@ -73,6 +74,7 @@ class SimState:
     event_time: wp.array  # [capacity] float64
     nominal_step: float = 0.0  # the step the model asked for (time)
     strain_tolerance: float = 0.0  # band of the break test, from float32 rounding (dimensionless)
+    top_free: int = 0  # 1: the top row is free and loaded (creep test), not driven
 
 
 @dataclass
@@ -83,6 +85,7 @@ class Snapshot:
     crack_length: np.ndarray  # [R] int32
     running: np.ndarray  # [R] bool, running before this read's stop rules
     events: dict  # name -> [n] arrays: replica, row, column, kind, time (sorted)
+    top_displacement: np.ndarray | None = None  # [R] float64 mean u of the top row (free-top runs only), length
 
 
 @dataclass
@@ -120,7 +123,8 @@ class Simulation:
         self.arrest_quiet_time = float(quiet) if quiet is not None else 5.0 * model.eta * lattice.height ** 2 / model.E
         self.breakable_row = model.breakable_row(lattice)
         self.stop_time = loading.stop_time(lattice, run_cfg.max_time)
-        top_max = float(np.max(np.abs(loading.top_offset(lattice)) + np.abs(loading.top_speed(lattice)) * self.stop_time))
+        top_max = float(np.max(np.abs(loading.top_offset(lattice)) + np.abs(loading.top_speed(lattice)) * self.stop_time
+                               + lattice.height * np.abs(self._top_load())))  # a loaded chain stretches to N load
         # A bounded diffusion obeys the maximum principle: |u| <= max |boundary value|.
         self.displacement_bound = 2.0 * top_max + 10.0 * lattice.spacing
         # A strain is a difference of two float32 displacements of size <= top_max: its rounding
@@ -140,6 +144,12 @@ class Simulation:
         self._graph = None
         self._events_handed = 0  # events of the current buffer already given to the model
 
+    def _top_load(self) -> np.ndarray:
+        """[R] force on each top bead over k (length); zero unless the top row is free."""
+        if getattr(self.loading, "top_free", False):
+            return np.asarray(self.loading.top_load(self.lattice), dtype=np.float64)
+        return np.zeros(self.replica_count)
+
     def _allocate(self, device: str) -> SimState:
         R, lat = self.replica_count, self.lattice
         u0 = self.loading.initial_displacement(lat)
@@ -156,6 +166,7 @@ class Simulation:
             step=wp.array(np.full(R, self.nominal_step), dtype=wp.float64, device=device),
             top_offset=wp.array(self.loading.top_offset(lat), dtype=wp.float64, device=device),
             top_speed=wp.array(self.loading.top_speed(lat), dtype=wp.float64, device=device),
+            top_load=wp.array(self._top_load(), dtype=wp.float64, device=device),
             stop_time=wp.array(self.stop_time, dtype=wp.float64, device=device),
             landing_time=wp.array(np.full(R, np.inf), dtype=wp.float64, device=device),
             crossing=wp.array(np.full(R, 2.0, np.float32), dtype=wp.float32, device=device),
@@ -170,6 +181,7 @@ class Simulation:
             event_time=z(wp.float64, capacity),
             nominal_step=self.nominal_step,
             strain_tolerance=float(self.strain_tolerance),
+            top_free=int(getattr(self.loading, "top_free", False)),
         )
         return state
 
@@ -285,8 +297,8 @@ class Simulation:
         last_break = np.zeros(R)  # time of the last break per replica
         last_arrest_check = np.full(R, -np.inf)
         bulk_failure_time = np.full(R, np.nan)
-        # Under a rising load a quiet crack is waiting, not arrested.
-        can_arrest = self.loading.top_speed(lat) == 0.0
+        # Under a rising load a quiet crack is waiting, not arrested; under a force there is no fixed grip.
+        can_arrest = (self.loading.top_speed(lat) == 0.0) & (s.top_free == 0)
         all_events = []
         a0 = lat.crack_length
         span = max(self.stop_column - a0, 1)
@@ -345,7 +357,12 @@ class Simulation:
                     if stop.any():
                         active = np.where(stop == 1, 0, active).astype(np.int32)
                         s.active.assign(active)
-                snap = Snapshot(time=t, crack_length=tips, running=running_before, events=events)
+                top_u = None
+                if s.top_free:  # a force-loaded top row: its displacement is the observable (creep compliance)
+                    field_now, par_now = s.displacement.numpy(), s.parity.numpy()
+                    top_u = np.array([field_now[par_now[r], r, -1].mean() for r in range(R)], dtype=np.float64)
+                snap = Snapshot(time=t, crack_length=tips, running=running_before, events=events,
+                                top_displacement=top_u)
                 for w in self.writers:
                     w.on_sync(snap, status)
                 if progress is not None:

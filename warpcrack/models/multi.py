@@ -86,7 +86,7 @@ class MultiRelaxationModel:
                 kernels.multi_rk4_stage, dim=grid, device=state.device, record_cmd=True,
                 inputs=[state.displacement, state.parity, state.bonds, state.active, state.time, state.step,
                         state.top_offset, state.top_speed, ins[stage], self._stage_acc, outs[stage],
-                        wp.float32(self.relax_rate), stage, int(split), 0])
+                        wp.float32(self.relax_rate), stage, int(split), state.top_free, state.top_load, 0])
             for stage in range(4)
         ]
         if not split:

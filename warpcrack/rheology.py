@@ -1,0 +1,434 @@
+"""Rheology of the two lattice models (paper Appendix B-C), exact from the creep chain.
+
+Creep test: a stress sigma_0 on the top row from t = 0, bottom row fixed. Every column then
+moves alike, shear springs stay unstrained, and the multi model reduces to the *creep chain*
+of N beads (rows 1..N) with friction gamma = eta d each, springs k = E d in series, bead 0
+held and bead N loaded:
+
+    gamma du/dt = -k A u + sigma_0 d^2 e_N,
+
+A the path Laplacian held at one end and free at the other. Its spectrum is closed-form,
+
+    lambda_k = 2 - 2 cos((2k - 1) pi / (2N + 1)),   v_k(m) = sqrt(4 / (2N + 1)) sin((2k - 1) pi m / (2N + 1)),
+
+for k, m = 1..N, so the relaxation times are tau_k = (eta / E) / lambda_k. With
+a_k = v_k(N)^2 / (E N lambda_k) (they sum to 1 / E):
+
+    D(t) = sum_k a_k (1 - exp(-t / tau_k)),     D*(w) = i w int D(t) exp(-i w t) dt = sum_k a_k / (1 + i w tau_k),
+
+and E*(w) = 1 / D*(w) = E' + i E''. (The paper writes E* = E' - i E'' but its own single-model
+result E'' = eta w > 0 needs the + sign with its transform; we follow the result.) Nothing is
+fitted: the paper fitted D(t) with at most 12 exponentials, which is exact only for N <= 12.
+
+Derived quantities, each with its construction:
+
+* tau_min, tau_2nd, tau_max: the smallest, second largest and largest tau_k. As N grows,
+  tau_min -> tau_0 = eta / (4 E) (lambda_max -> 4).
+* E_G(N) = E'(w -> inf) = sum(a_k / tau_k^2) / (sum a_k / tau_k)^2 (the expansion of 1 / D* at large w).
+* w_R(N): where the rubbery plateau ends, defined as the lowest w at which E''(w) falls
+  ``deviation`` (default 10%) below its low-frequency line E^2 (sum a_k tau_k) w.
+* t_S(N): on log-log axes, the tangent to D(t) where the local slope d ln D / d ln t last
+  equals 1/2 (the chain's diffusive t^(1/2) line, next to the plateau), extended to the
+  plateau D = 1 / E; t_S is where they meet.
+
+The single model has the one time tau = eta / E: D = (1 - exp(-t / tau)) / E, E' = E, E'' = eta w.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+# -- the creep chain ---------------------------------------------------------------------
+
+def chain_eigenvalues(N: int) -> np.ndarray:
+    """[N] eigenvalues of the creep chain Laplacian (held at bead 0, free at bead N), ascending."""
+    k = np.arange(1, N + 1)
+    return 2.0 - 2.0 * np.cos((2 * k - 1) * np.pi / (2 * N + 1))
+
+
+def chain_modes(N: int) -> np.ndarray:
+    """[N, N] orthonormal eigenvectors: column k-1 is v_k over beads m = 1..N."""
+    m = np.arange(1, N + 1)[:, None]
+    k = np.arange(1, N + 1)[None, :]
+    return np.sqrt(4.0 / (2 * N + 1)) * np.sin((2 * k - 1) * np.pi * m / (2 * N + 1))
+
+
+def chain_matrix(N: int) -> np.ndarray:
+    """[N, N] the creep chain's Laplacian A, built bead by bead (for checks)."""
+    A = np.zeros((N, N))
+    for m in range(N):  # bead m + 1: the spring below it, and the one above unless it is the top
+        A[m, m] += 1.0
+        if m > 0:
+            A[m, m - 1] -= 1.0
+        if m < N - 1:
+            A[m, m] += 1.0
+            A[m, m + 1] -= 1.0
+    return A
+
+
+def relaxation_times(N: int, E: float, eta: float) -> np.ndarray:
+    """[N] tau_k = (eta / E) / lambda_k, descending (tau_max first); units of time."""
+    return (eta / E) / chain_eigenvalues(N)
+
+
+def creep_weights(N: int, E: float) -> np.ndarray:
+    """[N] a_k of D(t) = sum a_k (1 - exp(-t / tau_k)), in the order of relaxation_times; units 1 / modulus."""
+    v_top = chain_modes(N)[-1]
+    return v_top ** 2 / (E * N * chain_eigenvalues(N))
+
+
+@dataclass(frozen=True)
+class Rheology:
+    """The linear response of one model: N (None: the single model), E and eta."""
+
+    E: float
+    eta: float
+    N: int | None = None  # creep-chain length for the multi model; None for the single model
+
+    @property
+    def times(self) -> np.ndarray:
+        """[n] relaxation times (time), descending."""
+        if self.N is None:
+            return np.array([self.eta / self.E])
+        return relaxation_times(self.N, self.E, self.eta)
+
+    @property
+    def weights(self) -> np.ndarray:
+        """[n] creep weights a_k (1 / modulus), summing to 1 / E."""
+        if self.N is None:
+            return np.array([1.0 / self.E])
+        return creep_weights(self.N, self.E)
+
+    def creep_compliance(self, t) -> np.ndarray:
+        """D(t) [1 / modulus] at times t [time]."""
+        t = np.asarray(t, dtype=np.float64)[..., None]
+        return np.sum(self.weights * -np.expm1(-t / self.times), axis=-1)
+
+    def compliance_log_slope(self, t) -> np.ndarray:
+        """d ln D / d ln t at times t."""
+        t = np.asarray(t, dtype=np.float64)
+        tt = t[..., None]
+        rate = np.sum(self.weights / self.times * np.exp(-tt / self.times), axis=-1)
+        return t * rate / self.creep_compliance(t)
+
+    def complex_compliance(self, omega) -> np.ndarray:
+        """D*(w) = sum a_k / (1 + i w tau_k) at angular frequencies w [1 / time]."""
+        w = np.asarray(omega, dtype=np.float64)[..., None]
+        return np.sum(self.weights / (1.0 + 1j * w * self.times), axis=-1)
+
+    def complex_modulus(self, omega) -> np.ndarray:
+        """E*(w) = 1 / D*(w) = E' + i E''."""
+        return 1.0 / self.complex_compliance(omega)
+
+    def glassy_modulus(self) -> float:
+        """E_G = E'(w -> inf) = sum(a_k / tau_k^2) / (sum a_k / tau_k)^2 (inf for the single model: E' = E, no plateau)."""
+        if self.N is None:
+            return float("nan")
+        a, tau = self.weights, self.times
+        return float(np.sum(a / tau ** 2) / np.sum(a / tau) ** 2)
+
+    def low_frequency_viscosity(self) -> float:
+        """E''(w) / w as w -> 0: E^2 sum a_k tau_k (for the single model: eta)."""
+        return float(self.E ** 2 * np.sum(self.weights * self.times))
+
+    def rubber_frequency(self, deviation: float = 0.1) -> float:
+        """w_R: the lowest w at which E''(w) falls ``deviation`` below its low-frequency line."""
+        from scipy.optimize import brentq
+
+        eta0 = self.low_frequency_viscosity()
+
+        def gap(log_w):
+            w = np.exp(log_w)
+            return 1.0 - self.complex_modulus(w).imag / (eta0 * w) - deviation
+
+        grid = np.linspace(np.log(1e-3 / self.times[0]), np.log(1e3 / self.times[-1]), 600)
+        values = gap(grid)
+        above = np.flatnonzero(values > 0)
+        if above.size == 0 or above[0] == 0:
+            return float("nan")  # the single model: E'' = eta w never leaves its line
+        i = above[0]
+        return float(np.exp(brentq(gap, grid[i - 1], grid[i], xtol=1e-12)))
+
+    def saturation_time(self, tangent_slope: float = 0.5) -> float:
+        """t_S: the log-log tangent to D(t) where d ln D / d ln t = ``tangent_slope`` (the last time,
+        on the way into the plateau), extended to the plateau D = 1 / E (see the module docstring)."""
+        from scipy.optimize import brentq
+
+        grid = np.geomspace(1e-4 * self.times[-1], 1e3 * self.times[0], 2000)
+        gap = self.compliance_log_slope(grid) - tangent_slope
+        cross = np.flatnonzero((gap[:-1] > 0) & (gap[1:] <= 0))
+        if cross.size == 0:
+            return float("nan")
+        k = cross[-1]
+        ln_t = brentq(lambda x: self.compliance_log_slope(np.exp(x)) - tangent_slope, np.log(grid[k]),
+                      np.log(grid[k + 1]), xtol=1e-13)
+        return tangent_intersection(np.exp(ln_t), float(self.creep_compliance(np.exp(ln_t))), tangent_slope, self.E)
+
+
+def tangent_intersection(t_star: float, D_star: float, slope: float, E: float) -> float:
+    """Where the log-log line of ``slope`` through (t*, D*) reaches the plateau 1 / E."""
+    return float(t_star * (1.0 / (E * D_star)) ** (1.0 / slope))
+
+
+def saturation_time(t: np.ndarray, D: np.ndarray, E: float, tangent_slope: float = 0.5) -> float:
+    """t_S of a sampled creep curve (t [n] time, D [n] 1/modulus), as ``Rheology.saturation_time``:
+    the local slope from finite differences of ln D over ln t, its last crossing of
+    ``tangent_slope`` interpolated linearly in ln t."""
+    keep = (t > 0) & (D > 0)
+    ln_t, ln_D = np.log(t[keep]), np.log(D[keep])
+    s = np.gradient(ln_D, ln_t)
+    cross = np.flatnonzero((s[:-1] > tangent_slope) & (s[1:] <= tangent_slope))
+    if cross.size == 0:
+        return float("nan")
+    k = cross[-1]
+    f = (s[k] - tangent_slope) / (s[k] - s[k + 1])
+    x = ln_t[k] + f * (ln_t[k + 1] - ln_t[k])
+    y = ln_D[k] + f * (ln_D[k + 1] - ln_D[k])
+    return tangent_intersection(float(np.exp(x)), float(np.exp(y)), tangent_slope, E)
+
+
+def lattice_spectrum(N: int, W: int, count: int = 8) -> np.ndarray:
+    """[count] smallest eigenvalues of the full 2-D creep lattice (rows 1..N free, row 0 held,
+    shear springs included), from a sparse eigensolver on the graph Laplacian; for checks
+    against the separable closed form lambda_k (chain) + 2 - 2 cos(m pi / (W + 1))."""
+    import scipy.sparse.linalg as spla
+
+    from .equilibrium import weighted_laplacian
+    from .lattice import Lattice
+
+    lattice = Lattice(N, W, 1.0, 0, N // 2)
+    lap = weighted_laplacian(lattice.intact_bonds(1)[0])
+    free = np.arange(lattice.column_count, lattice.row_count * lattice.column_count)  # rows 1..N
+    sub = lap[free][:, free].tocsc()
+    if sub.shape[0] <= 400:
+        return np.linalg.eigvalsh(sub.toarray())[:count]
+    return np.sort(spla.eigsh(sub, k=count, sigma=-1e-9, which="LM", return_eigenvectors=False))
+
+
+def separable_spectrum(N: int, W: int, count: int = 8) -> np.ndarray:
+    """[count] smallest lambda_k(chain) + 2 - 2 cos(m pi / (W + 1)), k = 1..N, m = 0..W."""
+    horizontal = 2.0 - 2.0 * np.cos(np.arange(W + 1) * np.pi / (W + 1))
+    return np.sort((chain_eigenvalues(N)[:, None] + horizontal[None, :]).ravel())[:count]
+
+
+# -- fits ---------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class PowerLaw:
+    """y = c N^nu, fitted by least squares in log-log, with standard errors."""
+
+    c: float
+    nu: float
+    c_stderr: float
+    nu_stderr: float
+
+    def __call__(self, N):
+        return self.c * np.asarray(N, dtype=np.float64) ** self.nu
+
+
+def fit_power_law(N, y) -> PowerLaw:
+    x, z = np.log(np.asarray(N, dtype=np.float64)), np.log(np.asarray(y, dtype=np.float64))
+    ok = np.isfinite(z)
+    x, z = x[ok], z[ok]
+    (nu, lnc), cov = np.polyfit(x, z, 1, cov=True)
+    c = float(np.exp(lnc))
+    return PowerLaw(c, float(nu), c * float(np.sqrt(cov[1, 1])), float(np.sqrt(cov[0, 0])))
+
+
+# -- creep by direct simulation (the Warp kernels of the multi model) -----------------------
+
+def simulate_creep(N: int, *, E: float, eta: float, stress: float, duration: float, device: str = "cpu",
+                   width: int = 3, dt_safety: float = 0.35, samples: int = 4000) -> tuple[np.ndarray, np.ndarray]:
+    """The multi model's creep test run by the driver: (time [n], D(t) [n]).
+
+    A force sigma_0 d^2 on every top bead of an uncracked N x width lattice, the top row free;
+    D(t) = u_top(t) / (L sigma_0) from the mean top-row displacement at each host read.
+    """
+    from .config import run_settings
+    from .lattice import Lattice
+    from .loading import CreepLoading
+    from .models import MultiRelaxationModel
+    from .simulation import Simulation
+
+    lattice = Lattice(N, width, 1.0, 0, N // 2)
+    model = MultiRelaxationModel(E, eta, strain_critical=1e9, dt_safety=dt_safety)  # nothing breaks
+    loading = CreepLoading(np.array([stress]), E, duration)
+    steps = duration / model.nominal_step()
+    sync = max(1, int(steps // samples))
+    recorder = _TopRecorder()
+    sim = Simulation(model, lattice, loading, run_settings(max_time=float(duration), sync_steps=sync), device,
+                     writers=[recorder])
+    sim.run()
+    t, u = np.array(recorder.time), np.array(recorder.top)
+    return t, u / (lattice.sample_height * stress)
+
+
+class _TopRecorder:
+    """A writer that keeps the top-row displacement of replica 0 at each host read."""
+
+    def __init__(self):
+        self.time, self.top = [], []
+
+    def on_sync(self, snap, status) -> None:
+        if snap.running[0]:
+            self.time.append(float(snap.time[0]))
+            self.top.append(float(snap.top_displacement[0]))
+
+
+# -- task = rheology ------------------------------------------------------------------------
+
+PAPER_FITS = {  # paper Appendix B-C, for the comparison table
+    "tau_max_over_tau0": (2.49, 1.89), "tau_2nd_over_tau0": (0.189, 1.89), "saturation_time": (2.6, 1.86),
+    "glassy_modulus": (99.62, 1.14), "rubber_frequency": (5.48, -2.23),
+}
+
+
+def run_rheology(cfg, output_dir) -> dict:
+    """Spectra, creep, complex moduli and their fits for N = 1..rheology.N_max; store, table, figures."""
+    from pathlib import Path
+
+    import zarr
+    from omegaconf import OmegaConf
+
+    from . import __version__
+    from .device import select_device
+
+    rc = cfg.rheology
+    E, eta = float(cfg.model.E), float(cfg.model.eta)
+    output_dir = Path(output_dir)
+    output_dir.mkdir(parents=True, exist_ok=True)
+    group = zarr.open_group(str(output_dir / "rheology.zarr"), mode="w-", zarr_format=3)
+    group.attrs.update({"status": "running", "warpcrack_version": __version__,
+                        "config": OmegaConf.to_container(cfg, resolve=True),
+                        "units": {"time": "eta/E units of the config (time)", "modulus": "E units"}})
+    try:
+        result = _rheology(cfg, E, eta, select_device(str(cfg.run.device)))
+        _write_rheology(group, result)
+    except BaseException as exc:
+        group.attrs.update({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})
+        raise
+    figures = []
+    if cfg.output.plots:
+        from .plots import rheology_figures
+
+        figures = rheology_figures(output_dir / "rheology.zarr", output_dir)
+    result.update({"store": str(output_dir / "rheology.zarr"), "figures": [str(f) for f in figures]})
+    return result
+
+
+def _rheology(cfg, E: float, eta: float, device: str) -> dict:
+    rc = cfg.rheology
+    Ns = np.arange(1, int(rc.N_max) + 1)
+    tau0 = eta / (4.0 * E)  # the limit of tau_min
+    models = [Rheology(E, eta, int(n)) for n in Ns]
+    per_N = {
+        "tau_min": np.array([m.times[-1] for m in models]),
+        "tau_2nd": np.array([m.times[1] if m.N > 1 else np.nan for m in models]),
+        "tau_max": np.array([m.times[0] for m in models]),
+        "glassy_modulus": np.array([m.glassy_modulus() for m in models]),
+        "rubber_frequency": np.array([m.rubber_frequency(float(rc.rubber_deviation)) for m in models]),
+        "saturation_time": np.array([m.saturation_time(float(rc.tangent_slope)) for m in models]),
+    }
+    spectrum = np.full((Ns.size, Ns.size), np.nan)
+    for k, m in enumerate(models):
+        spectrum[k, :m.N] = m.times
+    fit_from = 2  # tau_2nd, E_G, w_R need N >= 2
+    fits = {
+        "tau_max_over_tau0": fit_power_law(Ns, per_N["tau_max"] / tau0),
+        "tau_2nd_over_tau0": fit_power_law(Ns[fit_from - 1:], per_N["tau_2nd"][fit_from - 1:] / tau0),
+        "saturation_time": fit_power_law(Ns, per_N["saturation_time"] / (eta / E)),
+        "glassy_modulus": fit_power_law(Ns[fit_from - 1:], per_N["glassy_modulus"][fit_from - 1:]),
+        "rubber_frequency": fit_power_law(Ns[fit_from - 1:], per_N["rubber_frequency"][fit_from - 1:] * (eta / E)),
+    }
+    plot_N = [int(n) for n in rc.plot_N]
+    omega = np.geomspace(1e-5, 1e3, int(rc.frequencies)) * (E / eta)
+    t = np.geomspace(1e-2, 1e5, int(rc.times)) * (eta / E)
+    curves = {
+        "omega": omega, "time": t, "plot_N": np.array(plot_N),
+        "storage_modulus": np.stack([Rheology(E, eta, n).complex_modulus(omega).real for n in plot_N]),
+        "loss_modulus": np.stack([Rheology(E, eta, n).complex_modulus(omega).imag for n in plot_N]),
+        "creep_compliance": np.stack([Rheology(E, eta, n).creep_compliance(t) for n in plot_N]),
+        "single_storage": Rheology(E, eta).complex_modulus(omega).real,
+        "single_loss": Rheology(E, eta).complex_modulus(omega).imag,
+        "single_creep": Rheology(E, eta).creep_compliance(t),
+    }
+    simulated = {}
+    for n in rc.simulate:
+        n = int(n)
+        duration = float(float(rc.creep_duration) * Rheology(E, eta, n).times[0])
+        ts, D = simulate_creep(n, E=E, eta=eta, stress=float(rc.stress), duration=duration, device=device)
+        exact = Rheology(E, eta, n).creep_compliance(ts)
+        simulated[n] = {"time": ts, "compliance": D, "max_error": float(np.max(np.abs(D - exact)) * E),
+                        "saturation_time": saturation_time(ts, D, E, float(rc.tangent_slope)),
+                        "saturation_time_exact": Rheology(E, eta, n).saturation_time(float(rc.tangent_slope))}
+    lat = rc.lattice_check
+    check = {"N": int(lat.N), "W": int(lat.W), "lattice": lattice_spectrum(int(lat.N), int(lat.W)),
+             "separable": separable_spectrum(int(lat.N), int(lat.W))}
+    return {"N": Ns, "per_N": per_N, "spectrum": spectrum, "fits": fits, "curves": curves, "simulated": simulated,
+            "lattice_check": check, "tau0": tau0, "E": E, "eta": eta}
+
+
+def _write_rheology(group, r: dict) -> None:
+    def put(name, values, dims, dtype=np.float64):
+        values = np.asarray(values)
+        arr = group.create_array(name, shape=values.shape, dtype=dtype, dimension_names=dims)
+        arr[:] = values
+
+    put("N", r["N"], ("N",), np.int64)
+    for name, values in r["per_N"].items():
+        put(name, values, ("N",))
+    put("relaxation_time", r["spectrum"], ("N", "mode"))
+    c = r["curves"]
+    put("omega", c["omega"], ("omega",))
+    put("time", c["time"], ("time",))
+    put("plot_N", c["plot_N"], ("plot_N",), np.int64)
+    for name in ("storage_modulus", "loss_modulus"):
+        put(name, c[name], ("plot_N", "omega"))
+    put("creep_compliance", c["creep_compliance"], ("plot_N", "time"))
+    put("single_storage_modulus", c["single_storage"], ("omega",))
+    put("single_loss_modulus", c["single_loss"], ("omega",))
+    put("single_creep_compliance", c["single_creep"], ("time",))
+    for n, sim in r["simulated"].items():
+        put(f"simulated_time_N{n}", sim["time"], (f"sample_N{n}",))
+        put(f"simulated_compliance_N{n}", sim["compliance"], (f"sample_N{n}",))
+    group.attrs.update({
+        "tau0": r["tau0"],
+        "fits": {k: {"c": f.c, "nu": f.nu, "c_stderr": f.c_stderr, "nu_stderr": f.nu_stderr}
+                 for k, f in r["fits"].items()},
+        "paper_fits": {k: {"c": c_, "nu": nu} for k, (c_, nu) in PAPER_FITS.items()},
+        "simulated_max_error": {str(n): s["max_error"] for n, s in r["simulated"].items()},
+        "simulated_saturation_time": {str(n): s["saturation_time"] for n, s in r["simulated"].items()},
+        "lattice_check": {"N": r["lattice_check"]["N"], "W": r["lattice_check"]["W"],
+                          "lattice": r["lattice_check"]["lattice"].tolist(),
+                          "separable": r["lattice_check"]["separable"].tolist()},
+        "status": "complete",
+    })
+
+
+def format_rheology(r: dict) -> str:
+    lines = [f"{'quantity':<22} {'this model (exact spectrum)':>30}   {'paper':>18}"]
+    labels = {"tau_max_over_tau0": "tau_max / tau_0", "tau_2nd_over_tau0": "tau_2nd / tau_0",
+              "saturation_time": "t_S / (eta/E)", "glassy_modulus": "E_G / (E units)",
+              "rubber_frequency": "w_R (eta/E)"}
+    for key, label in labels.items():
+        f = r["fits"][key]
+        c, nu = PAPER_FITS[key]
+        lines.append(f"{label:<22} {f.c:9.4g} +- {f.c_stderr:.2g} N^({f.nu:.4f} +- {f.nu_stderr:.1g})   "
+                     f"{c:7.4g} N^{nu:g}")
+    N = r["N"]
+    lines.append(f"tau_min / tau_0 at N = {N[-1]}: {r['per_N']['tau_min'][-1] / r['tau0']:.4f}  "
+                 f"(tau_0 = eta/(4E) = {r['tau0']:.4g}; the paper's tau_0 = (5/16) gamma/k)")
+    lines.append(f"E_G = N E exactly: max |E_G/(N E) - 1| = "
+                 f"{np.nanmax(np.abs(r['per_N']['glassy_modulus'] / (N * r['E']) - 1)):.1e}")
+    sims = ", ".join(f"N = {n}: {s['max_error']:.1e}" for n, s in r["simulated"].items())
+    lines.append(f"creep by simulation against the exact D(t), max |D_sim - D| E: {sims}")
+    sat = ", ".join(f"N = {n}: {s['saturation_time']:.4g} ({s['saturation_time_exact']:.4g})"
+                    for n, s in r["simulated"].items())
+    lines.append(f"t_S from the simulated creep curves (exact): {sat}")
+    chk = r["lattice_check"]
+    lines.append(f"2-D lattice spectrum (N = {chk['N']}, W = {chk['W']}) against the separable closed form: "
+                 f"max |diff| = {np.max(np.abs(chk['lattice'] - chk['separable'])):.1e}")
+    return "\n".join(lines)
