@@ -419,6 +419,7 @@ def format_rheology(r: dict) -> str:
         lines.append(f"{label:<22} {f.c:9.4g} +- {f.c_stderr:.2g} N^({f.nu:.4f} +- {f.nu_stderr:.1g})   "
                      f"{c:7.4g} N^{nu:g}")
     N = r["N"]
+    lines.append(f"single model: one relaxation time tau = eta/E = {r['eta'] / r['E']:.4g}; E' = E, E'' = eta w")
     lines.append(f"tau_min / tau_0 at N = {N[-1]}: {r['per_N']['tau_min'][-1] / r['tau0']:.4f}  "
                  f"(tau_0 = eta/(4E) = {r['tau0']:.4g}; the paper's tau_0 = (5/16) gamma/k)")
     lines.append(f"E_G = N E exactly: max |E_G/(N E) - 1| = "
