@@ -27,6 +27,7 @@ from .simulation import NumericalInstabilityError, Simulation, StopReason
 from .store import StoreError, ZarrWriter, open_results
 from .advisor import advise, confirm, format_advice
 from .jump import format_jump, run_jump
+from .paper import format_paper, run_paper
 from .rheology import format_rheology, run_rheology
 from .threshold import find_threshold, format_threshold
 
@@ -194,6 +195,12 @@ def hydra_entry(cfg: DictConfig) -> dict:
 
     output_dir = HydraConfig.get().runtime.output_dir
     try:
+        if cfg.task == "paper":
+            validate(cfg)
+            result = run_paper(cfg, output_dir, run)
+            print(format_paper(result))
+            print(f"report: {result['report']}")
+            return result
         if cfg.task == "rheology":
             validate(cfg)
             result = run_rheology(cfg, output_dir)

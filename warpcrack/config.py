@@ -113,8 +113,9 @@ class JumpConfig:
     """Velocity jump, static and dynamic (task = jump, paper Fig. 4)."""
 
     models: List[str] = field(default_factory=lambda: ["single", "multi"])
-    single: JumpModelConfig = field(default_factory=JumpModelConfig)
-    multi: JumpModelConfig = field(default_factory=lambda: JumpModelConfig(strain=0.22, speed_ratio=0.007))
+    single: JumpModelConfig = field(default_factory=lambda: JumpModelConfig(width=400))
+    multi: JumpModelConfig = field(default_factory=lambda: JumpModelConfig(
+        strain=0.22, speed_ratio=0.007, static_strains=[0.16, 0.18, 0.2, 0.25, 0.3]))
     static_width: int = 400  # lattice width of the static tests (V does not depend on W)
     jump_window: int = 10  # tip advances each side of the jump for V_b and the jump locator
     agreement: float = 0.05  # static and dynamic "agree" when V_b, V_a and G_J differ by at most this (relative)
@@ -160,6 +161,14 @@ class AdviseConfig:
 
 
 @dataclass
+class PaperConfig:
+    """Reproduce the paper end to end (task = paper)."""
+
+    quick: bool = False  # smaller lattices and speed lists: minutes instead of tens of minutes
+    publish: bool = False  # copy REPRODUCTION.md and its thumbnails into the repository
+
+
+@dataclass
 class OutputConfig:
     store: str = "results.zarr"  # Zarr v3 store, relative to the run directory
     plots: bool = True
@@ -189,6 +198,7 @@ class Config:
     jump: JumpConfig = field(default_factory=JumpConfig)
     rheology: RheologyConfig = field(default_factory=RheologyConfig)
     advise: AdviseConfig = field(default_factory=AdviseConfig)
+    paper: PaperConfig = field(default_factory=PaperConfig)
     task: str = "curve"  # curve: V(eps); threshold: bracket epsilon_0; jump; rheology; advise (see cli.py)
     experiment_name: str = "default"
 
@@ -196,7 +206,7 @@ class Config:
 MODELS = ("multi", "single")
 PROTOCOLS = ("static", "dynamic")
 BREAK_SCOPES = ("all", "crack_layer")
-TASKS = ("curve", "threshold", "jump", "rheology", "advise")
+TASKS = ("curve", "threshold", "jump", "rheology", "advise", "paper")
 TRIGGERS = ("global", "local")
 
 
@@ -325,6 +335,12 @@ def validate(cfg: Any) -> None:
     _need(_finite(th.tolerance) and th.tolerance > 0, "threshold.tolerance", th.tolerance, "> 0")
     _need(_finite(cfg.output.flush_seconds) and cfg.output.flush_seconds >= 0, "output.flush_seconds",
           cfg.output.flush_seconds, ">= 0")
+    if cfg.task == "paper":  # its jump part: every run it will make
+        from omegaconf import OmegaConf
+
+        from .jump import validate_jump
+
+        validate_jump(OmegaConf.merge(cfg, {"task": "jump", "vitrification": {"enabled": True}}))
     if cfg.task == "jump":
         from .jump import validate_jump
 

@@ -45,12 +45,13 @@ CONFIG_DIR = Path(__file__).resolve().parent.parent / "conf"
 LEFT_LIMIT = 1e-9  # V_b is read at eps_J (1 - LEFT_LIMIT): the slow branch at the jump
 
 
-def model_config(cfg, name: str):
-    """conf/model/<name>.yaml with the composed material (E, eta, eps_c, break scope) of ``cfg.model``."""
+def model_config(cfg, name: str, vitrified: bool = True):
+    """conf/model/<name>.yaml with the composed material (E, eta, eps_c, break scope) of ``cfg.model``;
+    a vitrified single model needs the heterogeneous-moduli integrator."""
     file_cfg = OmegaConf.load(CONFIG_DIR / "model" / f"{name}.yaml")
     file_cfg.pop("defaults", None)
     material = {k: cfg.model[k] for k in ("E", "eta", "strain_critical", "break_scope")}
-    extra = {"integrator": "general"} if name == "single" else {}  # heterogeneous moduli
+    extra = {"integrator": "general"} if name == "single" and vitrified else {}
     return OmegaConf.merge(cfg.model, file_cfg, material, extra)
 
 

@@ -265,3 +265,25 @@ def rheology_figures(store: str | Path, folder: Path) -> list[Path]:
     ax[1, 1].legend(fontsize=7)
     paths.append(_save(fig, folder / "fig_A3_modulus.png"))
     return paths
+
+
+def collapse_figure(folder: Path, curves: list, path: Path, title: str = "") -> Path:
+    """Paper Figs. 2(b,c) / 3(b,c): V against eps, and V/V_c against G/G_c, for parameter sets.
+
+    ``curves``: [{"label", "store" (relative to ``folder``)}] of dynamic-test stores."""
+    from .store import open_results
+
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
+    for c in curves:
+        ds = open_results(Path(folder) / c["store"])
+        m, _, Vc, Gc = _scales(ds)
+        eps, v = ds["curve_strain"].values, ds["curve_velocity"].values
+        ok = np.isfinite(v) & (v > 0)
+        ax[0].semilogy(eps[ok], v[ok], ".", ms=2, label=c["label"])
+        G = energy_release_rate(m["E"], eps[ok], ds.attrs["config"]["lattice"]["height"]
+                                * ds.attrs["config"]["lattice"]["spacing"])
+        ax[1].semilogy(G / Gc, v[ok] / Vc, ".", ms=2, label=c["label"])
+    ax[0].set(xlabel="ε", ylabel="V", title=f"(b) {title}")
+    ax[1].set(xlabel="G / G_c", ylabel="V / V_c", title="(c) rescaled")
+    ax[0].legend(fontsize=7, markerscale=4)
+    return _save(fig, path)
