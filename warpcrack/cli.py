@@ -8,6 +8,7 @@ the same code. Bad input stops before any compute with one line on stderr, exit 
 from __future__ import annotations
 
 import logging
+import shutil
 import sys
 from pathlib import Path
 
@@ -24,7 +25,7 @@ from .lattice import Lattice
 from .loading import build_loading
 from .models import build_model
 from .simulation import NumericalInstabilityError, Simulation, StopReason
-from .store import StoreError, ZarrWriter, open_results
+from .store import StoreError, ZarrWriter, check_resumable, open_results
 from .advisor import advise, confirm, format_advice
 from .jump import format_jump, run_jump
 from .paper import format_paper, run_paper
@@ -49,20 +50,30 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
     model = build_model(cfg.model, cfg.vitrification)
     loading = build_loading(cfg.load)
 
-    sim = Simulation(model, lattice, loading, cfg.run, device)
     store_path = output_dir / cfg.output.store
+    config = OmegaConf.to_container(cfg, resolve=True)
+    mode = check_resumable(store_path, config) if store_path.exists() else "new"
+    sim = Simulation(model, lattice, loading, cfg.run, device)
     attrs = {
         "model": model.name,
         "protocol": loading.name,
         "device": device,
-        "config": OmegaConf.to_container(cfg, resolve=True),
+        "config": config,
         "stop_reason_names": {int(s): s.name.lower() for s in StopReason},
         "nominal_step": sim.nominal_step,
         "stop_column": sim.stop_column,
         "units": {"length": "d (lattice spacing)", "time": "eta/E for d = 1", "velocity": "d per time unit"},
     }
-    writer = ZarrWriter(store_path, loading.replica_count, (lattice.row_count, lattice.column_count), attrs,
-                        loading.replica_coords(), flush_seconds=float(cfg.output.flush_seconds))
+    if mode == "resume":  # a killed run of this config: continue from its last checkpoint
+        writer, checkpoint, events = ZarrWriter.resume(store_path, loading.replica_count,
+                                                       flush_seconds=float(cfg.output.flush_seconds))
+        sim.restore(checkpoint, events)
+        log.info("resuming %s from its checkpoint at t = %s", store_path, np.round(checkpoint["state_time"], 4))
+    else:
+        if mode == "restart":  # killed before its first checkpoint: nothing to keep
+            shutil.rmtree(store_path)
+        writer = ZarrWriter(store_path, loading.replica_count, (lattice.row_count, lattice.column_count), attrs,
+                            loading.replica_coords(), flush_seconds=float(cfg.output.flush_seconds))
     sim.writers.append(writer)
     log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name, loading.name,
              loading.replica_count, device, sim.nominal_step, model.stable_step())

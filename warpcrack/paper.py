@@ -144,7 +144,7 @@ def _claims_fig2a(summary, cfg) -> list:
         parts = []
         shifts = []
         for r, u in enumerate(ds["speed"].values):
-            sel = (replica == r) & (strain >= 0.2) & (strain <= 0.28) & np.isfinite(dev)
+            sel = (replica == r) & (strain >= 0.2) & (strain <= 0.31) & np.isfinite(dev)
             shift = float(np.median(dev[sel])) if sel.any() else float("nan")
             shifts.append(shift)
             parts.append(f"U/U_c = {u / u_c:.3g}: {100 * shift:+.1f}%")
@@ -152,7 +152,7 @@ def _claims_fig2a(summary, cfg) -> list:
         rows.append({"claim": "dynamic V(eps) shifts upwards once U is not well below U_c (single)",
                      "paper": "same as static for U << U_c; slight upward shift as U grows",
                      "reproduced": "; ".join(parts),
-                     "how": "median V_dyn/V_static - 1 over 0.20 <= eps <= 0.28",
+                     "how": "median V_dyn/V_static - 1 over the curve's part of 0.20 <= eps <= 0.31",
                      "value": float(seen.max()) if seen.size else float("nan"),
                      "agrees": bool(seen.size >= 2 and abs(seen[0]) < 0.02 and seen.max() > 0.1)})
     return rows
@@ -166,10 +166,10 @@ def _claims_fig3(summary, cfg) -> list:
     c2_min = float(ds.attrs["c2_min_linear"])
     return [
         {"claim": "U_c,m = U_c/N (multi model)", "paper": "0.139 (Fig. 3 caption)", "reproduced": f"{u_cm:.4g}",
-         "how": "Eq. 7 for the standard set; 0.139 = U_c/9, i.e. N - 1 in the caption", "value": u_cm,
-         "agrees": abs(u_cm / 0.125 - 1) < 1e-9},
+         "how": "Eq. 7 (E d/eta)/N for the standard set; the caption's 0.139 is U_c/9, i.e. N - 1", "value": u_cm,
+         "agrees": abs(u_cm / 0.139 - 1) < 0.02},
         {"claim": "Delta_max = c2 U/U_c,m", "paper": "c2 = 0.9 +- 0.003",
-         "reproduced": f"c2 = {c2:.3f} +- {c2_err:.3f}", "how": "fit through the origin, U/U_c,m <= 0.3, "
+         "reproduced": f"c2 = {c2:.3f} +- {c2_err:.2g}", "how": "fit through the origin, U/U_c,m <= 0.3, "
          "eps_max from the onset of bulk failure", "value": c2, "agrees": abs(c2 / 0.9 - 1) < 0.05},
         {"claim": "Delta_min = c2 U/U_c,m", "paper": "c2 = 0.9 +- 0.003 (the same c2)",
          "reproduced": f"c2 = {c2_min:.3f}", "how": "fit through the origin, U/U_c,m <= 0.3, eps_min = strain "
@@ -303,6 +303,10 @@ def write_report(output_dir: Path, claims: list, figures: dict, timings: dict, q
             lines.append("")
     md = output_dir / "REPRODUCTION.md"
     md.write_text("\n".join(lines) + "\n")
+    import json
+
+    (output_dir / "claims.json").write_text(json.dumps(
+        {"claims": claims, "timings": timings, "quick": quick}, indent=1, default=float))
     return {"markdown": md, "thumbnails": thumbs}
 
 

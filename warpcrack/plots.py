@@ -287,3 +287,21 @@ def collapse_figure(folder: Path, curves: list, path: Path, title: str = "") -> 
     ax[1].set(xlabel="G / G_c", ylabel="V / V_c", title="(c) rescaled")
     ax[0].legend(fontsize=7, markerscale=4)
     return _save(fig, path)
+
+
+def compare_figure(measured: dict, runs: list, path: Path) -> Path:
+    """A measured test's V/V_c against G/G_c beside simulated runs [(name, Dataset)]."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    ax.semilogy(measured["G_over_Gc"], measured["V_over_Vc"], "ko", ms=3, mfc="white", label="measured")
+    for name, ds in runs:
+        m, L, Vc, Gc = _scales(ds)
+        if "curve_strain" in ds:
+            G = energy_release_rate(m["E"], ds["curve_strain"].values, L)
+            ax.semilogy(G / Gc, ds["curve_velocity"].values / Vc, ".", ms=2, label=f"{name} (dynamic)")
+        else:
+            order = np.argsort(ds["strain"].values)
+            ax.semilogy(ds["energy_release_rate"].values[order] / Gc, ds["velocity"].values[order] / Vc, "-",
+                        label=f"{name} (static)")
+    ax.set(xlabel="G / G_c", ylabel="V / V_c", title="measured test beside simulations")
+    ax.legend(fontsize=7)
+    return _save(fig, Path(path))

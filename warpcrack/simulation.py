@@ -101,6 +101,9 @@ class ReplicaOutcome:
     iterations: int = 0
 
 
+EVENT_DTYPES = {"replica": np.int32, "row": np.int32, "column": np.int32, "kind": np.int32, "time": np.float64}
+
+
 def sorted_events(events: dict) -> dict:
     """Events (dict of [n] arrays) in a deterministic order: replica, time, row, column, kind."""
     order = np.lexsort((events["kind"], events["column"], events["row"], events["time"], events["replica"]))
@@ -290,16 +293,57 @@ class Simulation:
                   self.model.strain_critical)
         return strain < self.model.strain_critical - self.strain_tolerance
 
+    # -- checkpoint and resume ---------------------------------------------------------------
+    # A checkpoint is taken at a host read, after the stop rules: the accepted state, the
+    # driver's host-side loop state and the model's own state. Restored, the run repeats the
+    # uninterrupted run's iterations exactly (bitwise on the CPU): nothing else carries over.
+    DEVICE_FIELDS = ("parity", "bonds", "active", "time", "step")
+
+    def checkpoint(self) -> dict:
+        """Host copies of everything the rest of the run depends on (name -> numpy array)."""
+        s = self.state
+        par = s.parity.numpy()
+        disp = s.displacement.numpy()
+        ckpt = {f"state_{k}": getattr(s, k).numpy().copy() for k in self.DEVICE_FIELDS}
+        ckpt["state_accepted_displacement"] = np.stack([disp[par[r], r] for r in range(self.replica_count)])
+        ckpt.update({f"loop_{k}": np.asarray(v).copy() for k, v in self._loop.items()})
+        if hasattr(self.model, "checkpoint"):
+            ckpt.update({f"model_{k}": np.asarray(v) for k, v in self.model.checkpoint().items()})
+        return ckpt
+
+    def restore(self, ckpt: dict, events: dict) -> None:
+        """Continue from ``checkpoint()`` output; ``events`` are the break events logged before it."""
+        s = self.state
+        for k in self.DEVICE_FIELDS:
+            getattr(s, k).assign(ckpt[f"state_{k}"])
+        disp = s.displacement.numpy()
+        par = ckpt["state_parity"]
+        for r in range(self.replica_count):
+            disp[par[r], r] = ckpt["state_accepted_displacement"][r]
+            disp[1 - par[r], r] = ckpt["state_accepted_displacement"][r]
+        s.displacement.assign(disp)
+        self._loop = {k[5:]: np.array(v) for k, v in ckpt.items() if k.startswith("loop_")}
+        if hasattr(self.model, "restore"):
+            self.model.restore(s, {k[6:]: v for k, v in ckpt.items() if k.startswith("model_")})
+        if hasattr(self.model, "active_columns"):
+            self._restrict_columns(self.model.active_columns(ckpt["state_time"]))
+        self._prior_events = events
+
     def run(self) -> ReplicaOutcome:
         s, R = self.state, self.replica_count
         lat = self.lattice
-        status = np.zeros(R, np.int32)
-        last_break = np.zeros(R)  # time of the last break per replica
-        last_arrest_check = np.full(R, -np.inf)
-        bulk_failure_time = np.full(R, np.nan)
+        if not hasattr(self, "_loop"):
+            self._loop = {"status": np.zeros(R, np.int32),
+                          "last_break": np.zeros(R),  # time of the last break per replica
+                          "last_arrest_check": np.full(R, -np.inf),
+                          "bulk_failure_time": np.full(R, np.nan),
+                          "iterations": np.zeros(1, np.int64)}
+        loop = self._loop
+        status, last_break = loop["status"], loop["last_break"]
+        last_arrest_check, bulk_failure_time = loop["last_arrest_check"], loop["bulk_failure_time"]
         # Under a rising load a quiet crack is waiting, not arrested; under a force there is no fixed grip.
         can_arrest = (self.loading.top_speed(lat) == 0.0) & (s.top_free == 0)
-        all_events = []
+        all_events = [getattr(self, "_prior_events", None) or {k: np.zeros(0, t) for k, t in EVENT_DTYPES.items()}]
         a0 = lat.crack_length
         span = max(self.stop_column - a0, 1)
         progress = None
@@ -309,11 +353,10 @@ class Simulation:
             progress = tqdm(total=R * span, unit="col", desc=f"{self.model.name}/{self.loading.name}",
                             mininterval=1.0, leave=False)
         start = wallclock.perf_counter()
-        iterations = 0
         try:
             while True:
                 self._advance_between_syncs()
-                iterations += self.run_cfg.sync_steps
+                loop["iterations"][0] += self.run_cfg.sync_steps
                 running_before = status == StopReason.RUNNING
                 t = s.time.numpy().copy()
                 active = s.active.numpy().copy()
@@ -365,6 +408,9 @@ class Simulation:
                                 top_displacement=top_u)
                 for w in self.writers:
                     w.on_sync(snap, status)
+                for w in self.writers:
+                    if getattr(w, "checkpoint_due", False) and (status == StopReason.RUNNING).any():
+                        w.write_checkpoint(self.checkpoint())
                 if progress is not None:
                     done = int(np.where(status != StopReason.RUNNING, span, np.clip(tips - a0, 0, span)).sum())
                     running = status == StopReason.RUNNING
@@ -388,6 +434,6 @@ class Simulation:
             bulk_failure_time=bulk_failure_time,
             events=events,
             wall_seconds=wallclock.perf_counter() - start,
-            iterations=iterations,
+            iterations=int(loop["iterations"][0]),
         )
         return outcome

@@ -71,6 +71,58 @@ class ZarrWriter:
         self._committed_samples = 0
         self._committed_events = 0
         self._last_flush = wallclock.monotonic()
+        self.checkpoint_due = False  # the driver writes a checkpoint after each flush
+        _claim(self.root)
+
+    @classmethod
+    def resume(cls, path: str | Path, replica_count: int, flush_seconds: float = 2.0):
+        """Reopen a partial store at its last checkpoint: (writer, checkpoint arrays, events before it).
+
+        The sample and event arrays are cut back to the checkpoint's counts, so the resumed
+        run appends exactly what the uninterrupted run would have."""
+        self = cls.__new__(cls)
+        self.path = Path(path)
+        self.replica_count = replica_count
+        self.flush_seconds = flush_seconds
+        self.root = zarr.open_group(str(self.path), mode="r+", zarr_format=3)
+        _claim(self.root)
+        mark = dict(self.root.attrs["checkpoint"])
+        n_samples, n_events = int(mark["samples"]), int(mark["events"])
+        self.root["time"].resize((replica_count, n_samples))
+        self.root["crack_length"].resize((replica_count, n_samples))
+        events = {}
+        for key in ("time", "replica", "row", "column", "kind"):
+            arr = self.root[f"event_{key}"]
+            arr.resize((n_events,))
+            events[key] = arr[:]
+        events["kind"] = events["kind"].astype(np.int32)
+        ckpt = {name: self.root[f"checkpoint/{name}"][...] for name in mark["names"]}
+        self._samples, self._events = [], []
+        self._committed_samples, self._committed_events = n_samples, n_events
+        self.root.attrs.update({"status": "running", "committed_samples": n_samples, "committed_events": n_events,
+                                "resumed": int(self.root.attrs.get("resumed", 0)) + 1})
+        self._last_flush = wallclock.monotonic()
+        self.checkpoint_due = False
+        return self, ckpt, events
+
+    def write_checkpoint(self, ckpt: dict) -> None:
+        """Store the driver's checkpoint (name -> array) beside the data flushed with it; the
+        ``checkpoint`` attribute, written last, makes it valid."""
+        if not hasattr(self, "_checkpoint_arrays"):
+            self._checkpoint_arrays = {}
+        group = self.root.require_group("checkpoint")
+        for name, values in ckpt.items():
+            values = np.asarray(values)
+            arr = self._checkpoint_arrays.get(name)
+            if arr is None or arr.shape != values.shape or arr.dtype != values.dtype:
+                arr = group.create_array(name, shape=values.shape, dtype=values.dtype, overwrite=True,
+                                         chunks=values.shape if values.size else (1,))
+                self._checkpoint_arrays[name] = arr
+            if values.size:
+                arr[...] = values
+        self.root.attrs["checkpoint"] = {"samples": self._committed_samples, "events": self._committed_events,
+                                         "names": sorted(ckpt)}
+        self.checkpoint_due = False
 
     def _array(self, name, shape, dtype, dims, fill, chunks=None):
         return self.root.create_array(name, shape=shape, dtype=dtype, chunks=chunks or shape or (1,),
@@ -110,6 +162,7 @@ class ZarrWriter:
         self.root.attrs.update({"committed_samples": self._committed_samples,
                                 "committed_events": self._committed_events})
         self._last_flush = wallclock.monotonic()
+        self.checkpoint_due = True
 
     def finish(self, per_replica: dict, displacement: np.ndarray, bonds: np.ndarray, extra: dict | None = None,
                attrs: dict | None = None) -> None:
@@ -138,6 +191,62 @@ class ZarrWriter:
             self.flush()
         finally:
             self.root.attrs.update({"status": "failed", "error": message})
+
+
+def _claim(root) -> None:
+    """Record which process writes the store (see :func:`check_writable`)."""
+    import os
+    import socket
+
+    root.attrs["writer"] = {"pid": os.getpid(), "host": socket.gethostname()}
+
+
+def check_resumable(path: str | Path, config: dict) -> str:
+    """What to do with an existing store at ``path`` for a run of ``config``: "resume" (a partial
+    store of the same config with a checkpoint) or "restart" (partial, same config, killed before
+    its first checkpoint). Raises StoreError when it is complete, of another config or schema,
+    or being written by a live process on this host."""
+    import os
+    import socket
+
+    try:
+        attrs = dict(zarr.open_group(str(path), mode="r").attrs)
+    except Exception:
+        raise StoreError(f"{path} exists already and is not a results store: give each run its own directory")
+    if attrs.get("schema_version") != SCHEMA_VERSION:
+        raise StoreError(f"{path}: schema_version {attrs.get('schema_version')!r} is not supported by warpcrack "
+                         f"{__version__} (supported: {SCHEMA_VERSION})")
+    if attrs.get("status") == "complete":
+        raise StoreError(f"{path} exists already and is complete: give each run its own directory "
+                         "(hydra.run.dir, or let Hydra choose one)")
+    writer = attrs.get("writer") or {}
+    if writer.get("host") == socket.gethostname() and writer.get("pid") not in (None, os.getpid()):
+        try:
+            os.kill(int(writer["pid"]), 0)
+            raise StoreError(f"{path} is being written by process {writer['pid']}: two runs never write one store")
+        except ProcessLookupError:
+            pass  # that writer is gone: the store is partial
+        except PermissionError:
+            raise StoreError(f"{path} is being written by process {writer['pid']}: two runs never write one store")
+    if _comparable(attrs.get("config")) != _comparable(config):
+        raise StoreError(f"{path} exists already, from a different config: resume needs the same config, "
+                         "else give the run its own directory")
+    return "resume" if "checkpoint" in attrs else "restart"
+
+
+VOLATILE_KEYS = (("run", "progress"), ("output", "flush_seconds"), ("output", "plots"))
+
+
+def _comparable(config: dict | None) -> dict | None:
+    """A config without the keys that do not change results (progress bar, flush cadence, plots)."""
+    import copy
+
+    if config is None:
+        return None
+    config = copy.deepcopy(config)
+    for group, key in VOLATILE_KEYS:
+        config.get(group, {}).pop(key, None)
+    return config
 
 
 def open_results(path: str | Path):

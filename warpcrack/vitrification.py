@@ -105,6 +105,15 @@ class TipVitrification:
         """Launches after the breaks of an iteration: move the tip and the glassy zone."""
         return [self._update]
 
+    ZONE_ARRAYS = ("tip", "latched_tip", "zone_start", "glassy")
+
+    def checkpoint(self) -> dict:
+        return {f"vitrification_{k}": getattr(self, k).numpy().copy() for k in self.ZONE_ARRAYS}
+
+    def restore(self, arrays: dict) -> None:
+        for k in self.ZONE_ARRAYS:
+            getattr(self, k).assign(arrays[f"vitrification_{k}"])
+
     def glassy_columns(self) -> np.ndarray:
         """[R, cols] bool, the glassy columns now (a host copy)."""
         return self.glassy.numpy().astype(bool)

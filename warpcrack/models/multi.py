@@ -109,6 +109,14 @@ class MultiRelaxationModel:
     def after_step_launches(self, state) -> list:
         return [] if self.vitrification is None else self.vitrification.update_launches()
 
+    def checkpoint(self) -> dict:
+        """The model's own state beyond the driver's arrays (for checkpoints)."""
+        return {} if self.vitrification is None else self.vitrification.checkpoint()
+
+    def restore(self, state, arrays: dict) -> None:
+        if self.vitrification is not None:
+            self.vitrification.restore(arrays)
+
     def vertical_moduli(self, r: int) -> np.ndarray | None:
         """[rows, cols] vertical spring moduli of replica r relative to E (None: uniform)."""
         if self.vitrification is None:

@@ -83,6 +83,17 @@ class SingleRelaxationModel:
                 self._windows.append((r, 0.0, int(moving[0]), int(moving[-1])))
         self.update_seconds = 0.0  # wall time spent updating the equilibrium
 
+    def checkpoint(self) -> dict:
+        """phi and the moving-column windows (for checkpoints; phi is not re-solved, to stay bitwise)."""
+        windows = np.array(self._windows, dtype=np.float64).reshape(-1, 4)
+        return {"phi": self._phi.copy(), "windows": windows}
+
+    def restore(self, state, arrays: dict) -> None:
+        self._bonds = state.bonds.numpy().copy()
+        self._phi = np.array(arrays["phi"], dtype=np.float64)
+        self._phi_device.assign(self._phi)
+        self._windows = [(int(r), float(t), int(lo), int(hi)) for r, t, lo, hi in arrays["windows"]]
+
     def crossing_inputs(self, state) -> list:
         """The equilibrium and 1/tau: fixed-grip crossings are then located in closed form."""
         return [self._phi_device, wp.float64(1.0 / self.tau)]

@@ -139,6 +139,17 @@ class GeneralSingleRelaxationModel:
         h[capped] = self._glassy_step
         return bool(capped.any())
 
+    def checkpoint(self) -> dict:
+        return {} if self.vitrification is None else self.vitrification.checkpoint()
+
+    def restore(self, state, arrays: dict) -> None:
+        """Rebuild the operators from the restored bonds and glassy zone (the factorisation is deterministic)."""
+        if self.vitrification is not None:
+            self.vitrification.restore(arrays)
+            self._glassy = self.vitrification.glassy_columns()
+        self._bonds = state.bonds.numpy().copy()
+        self._operators = [self._factorise(r) for r in range(self._bonds.shape[0])]
+
     def crossing_inputs(self, state) -> list:
         return [self._no_equilibrium, wp.float64(0.0)]
 

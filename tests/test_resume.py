@@ -1,0 +1,91 @@
+"""Checkpoint and resume: a run killed with SIGKILL and relaunched with the same config and
+output folder continues from its last checkpoint and ends bitwise equal to an uninterrupted
+run (CPU). The kill is real: a subprocess, SIGKILL, mid-run."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import zarr
+
+from warpcrack.store import open_results
+
+from test_cli import cli
+
+COMMON = ["lattice.width=400", "lattice.crack_length=50", "run.progress=false", "run.device=cpu",
+          "run.sync_steps=50", "output.flush_seconds=0.2", "output.plots=false"]
+MODELS = {"multi": ["load.strain=[0.16,0.2]"], "single": ["model=single", "load.strain=[0.17,0.2]"],
+          "dynamic": ["load=dynamic", "load.U=[0.003]", "analysis.compare_static=false"]}
+
+
+def launch(args, out):
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    return subprocess.Popen([sys.executable, "-m", "warpcrack", *args, f"hydra.run.dir={out}"], cwd=out.parent,
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+
+
+def kill_after_checkpoints(proc, store, min_events):
+    """SIGKILL ``proc`` once its store holds a checkpoint with at least ``min_events`` break events."""
+    deadline = time.monotonic() + 240
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            pytest.fail("the run finished before it could be killed: " + proc.stderr.read()[-500:])
+        try:
+            mark = zarr.open_group(str(store), mode="r").attrs.get("checkpoint")
+        except Exception:
+            mark = None
+        if mark and mark["events"] >= min_events:
+            proc.send_signal(signal.SIGKILL)
+            proc.wait()
+            return mark
+        time.sleep(0.01)
+    proc.kill()
+    pytest.fail("no checkpoint appeared")
+
+
+@pytest.mark.parametrize("case", list(MODELS))
+def test_killed_run_resumes_to_the_uninterrupted_result(tmp_path, case):
+    args = [*COMMON, *MODELS[case]]
+    ref = tmp_path / "reference"
+    ref.mkdir()
+    p = cli(*args, f"hydra.run.dir={ref}", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+
+    run = tmp_path / "killed"
+    run.mkdir()
+    mark = kill_after_checkpoints(launch(args, run), run / "results.zarr", min_events=40)
+    partial = zarr.open_group(str(run / "results.zarr"), mode="r").attrs
+    assert partial["status"] == "running"  # a killed store never looks complete
+    with pytest.raises(Exception):
+        open_results(run / "results.zarr")["velocity"]  # no results yet: only the partial series
+    p = cli(*args, f"hydra.run.dir={run}", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+
+    a, b = open_results(ref / "results.zarr"), open_results(run / "results.zarr")
+    assert b.attrs["status"] == "complete" and b.attrs["resumed"] == 1 and mark["events"] < b.sizes["event"]
+    for name in ("event_time", "event_replica", "event_row", "event_column", "event_kind", "stop_reason",
+                 "final_time", "final_crack_length", "displacement", "bonds"):
+        np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)
+    key = "velocity" if case != "dynamic" else "curve_velocity"
+    np.testing.assert_array_equal(a[key].values, b[key].values)
+    # the sampled series continue where the checkpoint left them
+    np.testing.assert_array_equal(a["time"].values, b["time"].values)
+
+
+def test_a_store_of_another_config_or_a_live_writer_is_refused(tmp_path):
+    args = [*COMMON, *MODELS["multi"]]
+    run = tmp_path / "r"
+    run.mkdir()
+    proc = launch(args, run)
+    kill_after_checkpoints(proc, run / "results.zarr", min_events=5)
+    p = cli(*args, "model.eta=81", f"hydra.run.dir={run}", cwd=tmp_path)
+    assert p.returncode == 2 and "different config" in p.stderr and "Traceback" not in p.stderr
+    # a store claimed by a live process on this host is never written by a second one
+    group = zarr.open_group(str(run / "results.zarr"), mode="r+")
+    group.attrs["writer"] = {**group.attrs["writer"], "pid": os.getppid()}
+    p = cli(*args, f"hydra.run.dir={run}", cwd=tmp_path)
+    assert p.returncode == 2 and "being written by process" in p.stderr

@@ -1,0 +1,129 @@
+"""Inspect stored runs and measured tests without simulating.
+
+    python -m warpcrack.inspect PATH                 # a store, a run folder or a multirun folder: one line per run
+    python -m warpcrack.inspect PATH --plot          # also the standard figures, from the stored data
+    python -m warpcrack.inspect measured.csv         # a measured test through the same V(eps) / V(G) analysis
+    python -m warpcrack.inspect measured.csv --compare PATH   # beside simulated runs (figure compare.png)
+
+A run whose store is not complete is listed with its status (running: killed or still
+going; failed: with its error) and never plotted or summarised as a result.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from .datasets import find_stores, run_name
+from .measured import MeasuredDataError, analyze, load_csv
+from .store import StoreError, open_results
+
+
+def describe(ds) -> dict:
+    """One run's line: model, protocol, key parameters, status, V range, bounds."""
+    cfg = ds.attrs.get("config", {})
+    m, lat = cfg.get("model", {}), cfg.get("lattice", {})
+    row = {"model": ds.attrs.get("model"), "protocol": ds.attrs.get("protocol"), "status": ds.attrs.get("status"),
+           "N": lat.get("height"), "W": lat.get("width"), "E": m.get("E"), "eta": m.get("eta"),
+           "eps_c": m.get("strain_critical")}
+    if "strain" in ds:
+        row["replicas"] = "eps = " + ",".join(f"{x:g}" for x in ds["strain"].values)
+    elif "speed" in ds:
+        row["replicas"] = "U = " + ",".join(f"{x:g}" for x in ds["speed"].values)
+    if row["status"] == "complete":
+        v = ds["curve_velocity"].values if "curve_velocity" in ds else ds["velocity"].values
+        v = v[np.isfinite(v)]
+        row["V"] = f"{v.min():.4g}..{v.max():.4g}" if v.size else "-"
+        if "epsilon_min" in ds:
+            row["eps_min..eps_max"] = ", ".join(f"{a:.4f}..{b:.4f}" for a, b in
+                                                zip(ds["epsilon_min"].values, ds["epsilon_max"].values))
+        names = ds.attrs.get("stop_reason_names", {})
+        row["stop"] = ",".join(names.get(str(int(s)), str(int(s))) for s in ds["stop_reason"].values)
+    else:
+        row["V"] = "(partial)" if row["status"] == "running" else f"(failed: {ds.attrs.get('error', '?')[:60]})"
+    return row
+
+
+def list_runs(path: Path) -> list[tuple[str, dict]]:
+    out = []
+    for store in find_stores(path):
+        name = run_name(store, path)
+        try:
+            out.append((name, describe(open_results(store))))
+        except StoreError as exc:
+            out.append((name, {"status": f"unreadable: {exc}"}))
+    return out
+
+
+def format_runs(runs) -> str:
+    cols = ["model", "protocol", "N", "W", "E", "eta", "eps_c", "replicas", "status", "V", "eps_min..eps_max", "stop"]
+    lines = []
+    for name, row in runs:
+        lines.append(name)
+        lines.append("    " + "  ".join(f"{c}={row[c]}" for c in cols if row.get(c) is not None))
+    return "\n".join(lines)
+
+
+def plot_runs(path: Path) -> list[Path]:
+    from .plots import standard_figures
+
+    figures = []
+    for store in find_stores(path):
+        ds = open_results(store)
+        if ds.attrs.get("status") != "complete":
+            print(f"{run_name(store, path)}: not plotted (status {ds.attrs.get('status')})")
+            continue
+        figures += standard_figures(ds, store.parent)
+    return figures
+
+
+def compare(measured_csv: Path, sim_path: Path, out: Path) -> Path:
+    """Measured V/V_c against G/G_c beside every complete simulated run under ``sim_path``."""
+    from .plots import compare_figure
+
+    test = load_csv(measured_csv)
+    if not (test.velocity_scale and test.energy_scale):
+        raise MeasuredDataError(f"{measured_csv}: --compare needs the '# velocity_scale: V_c' and "
+                                "'# energy_scale: G_c' metadata lines (the test's scales, to set beside the model's)")
+    runs = [(run_name(s, sim_path), open_results(s)) for s in find_stores(sim_path)]
+    runs = [(n, ds) for n, ds in runs if ds.attrs.get("status") == "complete"]
+    if not runs:
+        raise StoreError(f"{sim_path}: no complete run to compare with")
+    return compare_figure(analyze(test), runs, out)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m warpcrack.inspect", description=__doc__.splitlines()[0])
+    parser.add_argument("path", type=Path, help="a results store, a run or multirun folder, or a measured .csv")
+    parser.add_argument("--plot", action="store_true", help="render the standard figures from the stored data")
+    parser.add_argument("--compare", type=Path, help="simulated runs to set a measured test beside")
+    parser.add_argument("--window", type=int, default=5, help="measured V: +- this many samples (default 5)")
+    parser.add_argument("--out", type=Path, default=Path("compare.png"), help="figure of --compare")
+    args = parser.parse_args(argv)
+    try:
+        if args.path.suffix.lower() == ".csv":
+            test = load_csv(args.path)
+            result = analyze(test, args.window)
+            v = result["velocity"]
+            print(f"{args.path}: {test.time.size} samples, L = {test.height:g}, E = {test.modulus:g}; "
+                  f"eps {result['strain'].min():.4g}..{result['strain'].max():.4g}, "
+                  f"G {result['energy_release_rate'].min():.4g}..{result['energy_release_rate'].max():.4g}, "
+                  f"V {v.min():.4g}..{v.max():.4g}")
+            if args.compare:
+                print(f"figure:  {compare(args.path, args.compare, args.out)}")
+            return 0
+        print(format_runs(list_runs(args.path)))
+        if args.plot:
+            for f in plot_runs(args.path):
+                print(f"figure:  {f}")
+        return 0
+    except (StoreError, MeasuredDataError) as exc:
+        print(f"warpcrack.inspect: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
