@@ -13,7 +13,7 @@ def test_quick_paper_reproduction(tmp_path):
     report = (out / "REPRODUCTION.md").read_text()
     for figure in ("Fig. 2(a)", "Fig. 2(b,c)", "Fig. 3(a,d)", "Fig. 3(b,c)", "Fig. 4(a,b)", "Figs. A1-A3"):
         assert f"### {figure}" in report, figure
-    assert len(list((out / "docs" / "reproduction").glob("*.png"))) >= 12
+    assert len(list((out / "docs" / "reproduction").glob("*.png"))) == 10  # one per figure panel set
     claims = {c["claim"]: c for c in json.loads((out / "claims.json").read_text())["claims"]}
 
     def value(prefix):
