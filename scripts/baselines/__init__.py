@@ -1,0 +1,1 @@
+"""Brute-force baselines for scripts/bench.py: what a Python user would write first."""
