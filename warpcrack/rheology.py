@@ -296,7 +296,6 @@ def run_rheology(cfg, output_dir) -> dict:
     from . import __version__
     from .device import select_device
 
-    rc = cfg.rheology
     E, eta = float(cfg.model.E), float(cfg.model.eta)
     output_dir = Path(output_dir)
     output_dir.mkdir(parents=True, exist_ok=True)
