@@ -31,6 +31,14 @@ def _tips(up, crack_row):
     return np.where(intact.any(axis=1), intact.argmax(axis=1), intact.shape[1])
 
 
+def _record_advances(times: list, tips: np.ndarray, new: np.ndarray, t: float) -> np.ndarray:
+    """Log time t for every column the tip of each replica passed; returns the new tips."""
+    for r in np.flatnonzero(new != tips):
+        for c in range(tips[r] + 1, new[r] + 1):
+            times[r][c] = t
+    return new
+
+
 def run_numpy(strains, *, dt, E=100.0, eta=80.0, strain_critical=0.32, height=10, width=1000, crack_length=100,
               stop_margin=20, max_time=1e5):
     u, up, right = initial_state(strains, height, width, crack_length)
@@ -55,11 +63,7 @@ def run_numpy(strains, *, dt, E=100.0, eta=80.0, strain_critical=0.32, height=10
         broken = up & (u[:, 1:] - u[:, :-1] >= strain_critical)
         if broken.any():
             up &= ~broken
-            new = _tips(up, crack_row)
-            for r in np.flatnonzero(new != tips):
-                for c in range(tips[r] + 1, new[r] + 1):
-                    times[r][c] = t
-            tips = new
+            tips = _record_advances(times, tips, _tips(up, crack_row), t)
             alive &= tips < stop
     return times
 
@@ -120,10 +124,6 @@ def run_numba(strains, *, dt, E=100.0, eta=80.0, strain_critical=0.32, height=10
         u = _euler_step(u, up, right, dt * E / eta, alive)
         t += dt
         if _break(u, up, strain_critical):
-            new = _tips(up, crack_row)
-            for r in np.flatnonzero(new != tips):
-                for c in range(tips[r] + 1, new[r] + 1):
-                    times[r][c] = t
-            tips = new
+            tips = _record_advances(times, tips, _tips(up, crack_row), t)
             alive &= tips < stop
     return times
