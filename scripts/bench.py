@@ -78,7 +78,7 @@ def multi_baseline(runner, strains, width: int, dt: float, max_steps: int | None
     start = time.perf_counter()
     times = runner(list(strains), dt=dt, width=width, max_time=max_time)
     wall = time.perf_counter() - start
-    return {"wall": wall, "V": np.array([_window_velocity(t, 100, width - 20, 10) for t in times])}
+    return {"wall": wall, "V": np.array([_window_velocity(t, 100, width - 20, 10) for t in times]), "times": times}
 
 
 def baseline_step(strains, width: int, reference: np.ndarray) -> tuple[float, dict, dict]:
@@ -87,12 +87,9 @@ def baseline_step(strains, width: int, reference: np.ndarray) -> tuple[float, di
     Returns (dt, the numba run at dt, its tip-advance times); that run is the timed one."""
     dt = 0.1
     while dt > 1e-4:
-        start = time.perf_counter()
-        times = explicit.run_numba(list(strains), dt=dt, width=width)
-        run = {"wall": time.perf_counter() - start,
-               "V": np.array([_window_velocity(t, 100, width - 20, 10) for t in times])}
+        run = multi_baseline(explicit.run_numba, strains, width, dt)
         if np.all(np.abs(run["V"] / reference - 1) <= 0.01):
-            return dt, run, times
+            return dt, run, run["times"]
         dt /= 2
     raise RuntimeError("no Euler step down to 1e-4 gives V within 1%")
 

@@ -206,14 +206,13 @@ def hydra_entry(cfg: DictConfig) -> dict:
 
     output_dir = HydraConfig.get().runtime.output_dir
     try:
+        validate(cfg)  # every task: before any compute
         if cfg.task == "paper":
-            validate(cfg)
             result = run_paper(cfg, output_dir, run)
             print(format_paper(result))
             print(f"report: {result['report']}")
             return result
         if cfg.task == "rheology":
-            validate(cfg)
             result = run_rheology(cfg, output_dir)
             print(format_rheology(result))
             print(f"results: {result['store']}")
@@ -221,10 +220,8 @@ def hydra_entry(cfg: DictConfig) -> dict:
                 print(f"figure:  {f}")
             return result
         if cfg.task == "advise":
-            validate(cfg)
             return _advise(cfg, output_dir)
         if cfg.task == "jump":
-            validate(cfg)
             result = run_jump(cfg, output_dir, run)
             print(format_jump(result))
             print(f"results: {result['store']}")
@@ -232,7 +229,6 @@ def hydra_entry(cfg: DictConfig) -> dict:
                 print(f"figure:  {result['figure']}")
             return result
         if cfg.task == "threshold":
-            validate(cfg)
             result = find_threshold(cfg, output_dir, run)
             (Path(output_dir) / "threshold.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(result)))
             print(format_threshold(result))

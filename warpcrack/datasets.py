@@ -33,12 +33,11 @@ def find_stores(path: str | Path) -> list[Path]:
 
 
 def run_name(store: Path, root: Path) -> str:
+    """The run's folder relative to ``root`` (its own name when ``root`` is the store or its folder)."""
     folder = store.parent
-    try:
-        rel = folder.relative_to(root if root.is_dir() and root != store else root.parent)
-    except ValueError:
-        rel = folder
-    return str(rel) if str(rel) != "." else folder.name
+    base = root.parent if root == store else root
+    rel = folder.relative_to(base) if folder.is_relative_to(base) else folder
+    return folder.name if str(rel) == "." else str(rel)
 
 
 def overrides(store: Path) -> dict:

@@ -276,12 +276,11 @@ def collapse_figure(folder: Path, curves: list, path: Path, title: str = "") -> 
     fig, ax = plt.subplots(1, 2, figsize=(10, 4.2))
     for c in curves:
         ds = open_results(Path(folder) / c["store"])
-        m, _, Vc, Gc = _scales(ds)
+        m, L, Vc, Gc = _scales(ds)
         eps, v = ds["curve_strain"].values, ds["curve_velocity"].values
         ok = np.isfinite(v) & (v > 0)
         ax[0].semilogy(eps[ok], v[ok], ".", ms=2, label=c["label"])
-        G = energy_release_rate(m["E"], eps[ok], ds.attrs["config"]["lattice"]["height"]
-                                * ds.attrs["config"]["lattice"]["spacing"])
+        G = energy_release_rate(m["E"], eps[ok], L)
         ax[1].semilogy(G / Gc, v[ok] / Vc, ".", ms=2, label=c["label"])
     ax[0].set(xlabel="ε", ylabel="V", title=f"(b) {title}")
     ax[1].set(xlabel="G / G_c", ylabel="V / V_c", title="(c) rescaled")

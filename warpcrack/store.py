@@ -220,18 +220,26 @@ def check_resumable(path: str | Path, config: dict) -> str:
         raise StoreError(f"{path} exists already and is complete: give each run its own directory "
                          "(hydra.run.dir, or let Hydra choose one)")
     writer = attrs.get("writer") or {}
-    if writer.get("host") == socket.gethostname() and writer.get("pid") not in (None, os.getpid()):
-        try:
-            os.kill(int(writer["pid"]), 0)
-            raise StoreError(f"{path} is being written by process {writer['pid']}: two runs never write one store")
-        except ProcessLookupError:
-            pass  # that writer is gone: the store is partial
-        except PermissionError:
-            raise StoreError(f"{path} is being written by process {writer['pid']}: two runs never write one store")
+    pid = writer.get("pid")
+    if writer.get("host") == socket.gethostname() and pid not in (None, os.getpid()) and _alive(int(pid)):
+        raise StoreError(f"{path} is being written by process {pid}: two runs never write one store")
     if _comparable(attrs.get("config")) != _comparable(config):
         raise StoreError(f"{path} exists already, from a different config: resume needs the same config, "
                          "else give the run its own directory")
     return "resume" if "checkpoint" in attrs else "restart"
+
+
+def _alive(pid: int) -> bool:
+    """Whether process ``pid`` exists on this host (one we may not signal exists too)."""
+    import os
+
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False  # that writer is gone: the store is partial
+    except PermissionError:
+        return True
+    return True
 
 
 VOLATILE_KEYS = (("run", "progress"), ("output", "flush_seconds"), ("output", "plots"))

@@ -118,12 +118,9 @@ class TipVitrification:
         """[R, cols] bool, the glassy columns now (a host copy)."""
         return self.glassy.numpy().astype(bool)
 
-    def vertical_moduli(self, E: float, glassy_row: np.ndarray, crack_row: int) -> np.ndarray:
-        """[rows, cols] modulus of each vertical spring for one replica's glassy columns ``glassy_row`` [cols]."""
-        rows = self._lattice.row_count
-        modulus = np.full((rows, glassy_row.size), E)
-        glassy_spring = np.broadcast_to(glassy_row, modulus.shape).copy()
+    def glassy_springs(self, glassy_row: np.ndarray) -> np.ndarray:
+        """[rows, cols] bool: the vertical springs made glassy by one replica's glassy columns ``glassy_row`` [cols]."""
+        springs = np.broadcast_to(glassy_row, (self._lattice.row_count, glassy_row.size)).copy()
         if not self.include_crack_spring:
-            glassy_spring[crack_row] = False
-        modulus[glassy_spring] = E * self.modulus_ratio
-        return modulus
+            springs[self._lattice.crack_row] = False
+        return springs

@@ -121,4 +121,5 @@ class MultiRelaxationModel:
         """[rows, cols] vertical spring moduli of replica r relative to E (None: uniform)."""
         if self.vitrification is None:
             return None
-        return self.vitrification.vertical_moduli(1.0, self.vitrification.glassy_columns()[r], self._crack_row)
+        glassy = self.vitrification.glassy_springs(self.vitrification.glassy_columns()[r])
+        return np.where(glassy, self.vitrification.modulus_ratio, 1.0)

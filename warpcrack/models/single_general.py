@@ -83,7 +83,6 @@ class GeneralSingleRelaxationModel:
         self._k_up = np.full(shape, self.E) if self.modulus_up is None else np.asarray(self.modulus_up, float)
         self._k_right = np.full(shape, self.E) if self.modulus_right is None else np.asarray(self.modulus_right, float)
         self._bonds = state.bonds.numpy().copy()
-        self._crack_row = lattice.crack_row
         R = state.bonds.shape[0]
         self._glassy = np.zeros((R, lattice.column_count), bool)  # [R, cols] glassy columns the operators were built for
         if self.vitrification is not None:
@@ -104,7 +103,7 @@ class GeneralSingleRelaxationModel:
         """[rows, cols] E of replica r's vertical springs, the glassy columns' at E_G."""
         if not self._glassy[r].any():
             return self._k_up
-        glassy = self.vitrification.vertical_moduli(1.0, self._glassy[r], self._crack_row) > 1.0
+        glassy = self.vitrification.glassy_springs(self._glassy[r])
         return np.where(glassy, self._k_up * self.vitrification.modulus_ratio, self._k_up)
 
     def vertical_moduli(self, r: int) -> np.ndarray:
