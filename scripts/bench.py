@@ -1,21 +1,27 @@
-"""Benchmarks: warpcrack against baselines run in the same process, reported as ratios.
+"""Benchmarks: warpcrack against brute-force baselines run in the same process, reported as ratios.
 
-    python scripts/bench.py            # full table (minutes)
+    python scripts/bench.py            # full table (about 40 min on 2 cores, most of it the baselines)
     python scripts/bench.py --quick    # every path once on small sizes (CI: runs, not speed)
+    python scripts/bench.py --device cuda --only throughput   # GPU step-loop throughput
 
-Case "multi model, time to V": the static test (standard set) to the stationary-window V of
-every replica, warpcrack (RK4, breaks located inside the step) against the brute-force
-baselines of scripts/baselines/explicit.py (forward Euler, breaks at step ends; numpy and
-numba-parallel), each baseline at the largest step, halving from 0.1, whose V is within 1%
-of warpcrack's for every replica (the step is found with the numba baseline; numpy runs the
-same scheme at the same step). For the 32-replica sweep the numpy time is its measured cost
-per step times the steps it needs (a full run takes over 10 minutes).
+"Time to V": each case runs to its result (the stationary-window V of every replica) with
+warpcrack's defaults (conf/model: RK4 with breaks located inside the step, active-region
+stepping), and with the baselines of scripts/baselines/explicit.py (forward Euler, breaks at
+step ends; numpy and numba-parallel), each at the largest step 0.1 / 2^k whose V is within
+1% of warpcrack's for every replica (searched with numba; numpy runs the same step). Where
+a numpy run would take over 10 minutes its time is its measured cost per step times the
+steps it needs, marked "(est.)".
 
-Case "single-model break event": the Kelvin-Voigt model's cost per break event with the
-local equilibrium update (default) against a full sparse direct re-solve per event, at
-W = 1000 and W = 6000 (static test, eps = 0.2, standard set, the crack advancing 150
-columns). Both runs must give the same V; the ratio is of wall time per event, for the
-whole run and for the equilibrium update alone.
+"Break event" (issue 3): the single model's cost per break event with its local equilibrium
+update against a full sparse re-solve per event, W = 1000 and 6000.
+
+Cases (issue 9): multi model, static eps = 0.2 and 0.3, dynamic U = 0.001 to eps_c, a
+32-replica static sweep eps = 0.17..0.3 (standard set, W = 1000); single model, static
+eps = 0.2 at W = 1000 and 6000, the crack advancing 150 columns.
+
+"Throughput": bead-updates per second of the multi model's step loop, counted over every
+bead of the lattice (the far field is advanced exactly, not stepped), with the device bytes
+held per bead.
 """
 
 from __future__ import annotations
@@ -25,183 +31,290 @@ import datetime
 import platform
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
+from omegaconf import OmegaConf
 
-sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 from baselines import explicit  # noqa: E402
-from warpcrack.analysis import fit_velocity, replica_velocities, stationary_window
-from warpcrack.config import run_settings as run_config
-from warpcrack.device import select_device
-from warpcrack.lattice import Lattice
-from warpcrack.loading import StaticLoading
-from warpcrack.models import MultiRelaxationModel, SingleRelaxationModel
-from warpcrack.simulation import Simulation
+from warpcrack.analysis import fit_velocity, replica_velocities, stationary_window  # noqa: E402
+from warpcrack.config import ModelConfig, run_settings  # noqa: E402
+from warpcrack.device import select_device  # noqa: E402
+from warpcrack.lattice import Lattice  # noqa: E402
+from warpcrack.loading import DynamicLoading, StaticLoading  # noqa: E402
+from warpcrack.models import MultiRelaxationModel, SingleRelaxationModel  # noqa: E402
+from warpcrack.simulation import Simulation  # noqa: E402
+
+HEIGHT, A0, EDGE = 10, 100, 20
+STRAIN_CRITICAL = 0.32
 
 
-def single_break_event(width: int, advance: int, mode: str, device: str) -> dict:
-    lattice = Lattice(10, width, 1.0, 100, 5)
-    model = SingleRelaxationModel(100.0, 80.0, 0.32, equilibrium_update=mode)
-    sim = Simulation(model, lattice, StaticLoading(np.array([0.2])), run_config(edge_margin=width - 100 - advance),
-                     device)
-    start = time.perf_counter()
-    out = sim.run()
-    wall = time.perf_counter() - start
-    n = out.events["time"].size
-    window = stationary_window(100, sim.stop_column, 10, 5.0, 3.0)
-    fit = replica_velocities(out.events, 1, 5, 100, window, 10)[0]
-    return {"events": n, "per_event": wall / n, "update_per_event": model.update_seconds / n, "V": fit.velocity}
+def default_multi(**overrides) -> MultiRelaxationModel:
+    """The multi model at the schema defaults (conf/model/multi.yaml holds the same values)."""
+    cfg = OmegaConf.structured(ModelConfig(name="multi"))
+    for key, value in overrides.items():
+        cfg[key] = value
+    return MultiRelaxationModel.from_config(cfg)
 
 
-def _window_velocity(times: dict, crack_length: int, stop_column: int, height: int) -> float:
+def window_of(stop_column: int) -> tuple[float, float]:
+    return stationary_window(A0, stop_column, HEIGHT, 5.0, 3.0)
+
+
+def velocity_from_advances(times: dict, stop_column: int) -> float:
     cols = np.array(sorted(times))
     if cols.size < 4:
         return float("nan")
-    t = np.array([times[c] for c in cols])
-    return fit_velocity(t, cols, stationary_window(crack_length, stop_column, height, 5.0, 3.0), 20).velocity
+    return fit_velocity(np.array([times[c] for c in cols]), cols, window_of(stop_column), 20).velocity
 
 
-def multi_warpcrack(strains, width: int, device: str) -> dict:
-    lattice = Lattice(10, width, 1.0, 100, 5)
-    sim = Simulation(MultiRelaxationModel(100.0, 80.0, 0.32, 0.35), lattice, StaticLoading(np.asarray(strains)),
-                     run_config(), device)
+# -- cases -----------------------------------------------------------------------------------
+class Case:
+    """One row: a warpcrack run and the baseline runner at a given step."""
+
+    def __init__(self, label, model, R, width, warpcrack, baseline, stop_margin=EDGE, dt_start=0.1):
+        self.label, self.model, self.R, self.width = label, model, R, width
+        self.warpcrack, self.baseline, self.stop_margin, self.dt_start = warpcrack, baseline, stop_margin, dt_start
+
+    @property
+    def stop_column(self) -> int:
+        return self.width - self.stop_margin
+
+
+def warpcrack_run(sim: Simulation) -> dict:
     start = time.perf_counter()
     out = sim.run()
     wall = time.perf_counter() - start
-    fits = replica_velocities(out.events, len(strains), 5, 100, stationary_window(100, sim.stop_column, 10, 5.0, 3.0),
-                              20)
-    return {"wall": wall, "V": np.array([f.velocity for f in fits]), "steps": out.iterations}
+    fits = replica_velocities(out.events, sim.replica_count, sim.lattice.crack_row, A0, window_of(sim.stop_column), 20)
+    return {"wall": wall, "V": np.array([f.velocity for f in fits]), "events": int(out.events["time"].size)}
 
 
-def multi_baseline(runner, strains, width: int, dt: float, max_steps: int | None = None) -> dict:
-    max_time = 1e5 if max_steps is None else max_steps * dt
+def multi_static(strains, width, device):
+    lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
+    return lambda: warpcrack_run(Simulation(default_multi(), lattice, StaticLoading(np.asarray(strains)),
+                                            run_settings(), device))
+
+
+def multi_dynamic(speeds, width, device):
+    lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
+    return lambda: warpcrack_run(Simulation(default_multi(), lattice, DynamicLoading(np.asarray(speeds),
+                                                                                     STRAIN_CRITICAL),
+                                            run_settings(), device))
+
+
+def single_static(strains, width, advance, device):
+    lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
+    edge = width - A0 - advance
+    return lambda: warpcrack_run(Simulation(SingleRelaxationModel(100.0, 80.0, STRAIN_CRITICAL), lattice,
+                                            StaticLoading(np.asarray(strains)), run_settings(edge_margin=edge), device))
+
+
+def baseline_run(case: Case, flavour: str, dt: float, max_steps: int | None = None) -> dict:
     start = time.perf_counter()
-    times = runner(list(strains), dt=dt, width=width, max_time=max_time)
+    times = case.baseline(flavour, dt, max_steps)
     wall = time.perf_counter() - start
-    return {"wall": wall, "V": np.array([_window_velocity(t, 100, width - 20, 10) for t in times]), "times": times}
+    return {"wall": wall, "V": np.array([velocity_from_advances(t, case.stop_column) for t in times]), "times": times}
 
 
-def baseline_step(strains, width: int, reference: np.ndarray) -> tuple[float, dict, dict]:
-    """The largest Euler step (0.1 / 2^k) whose V is within 1% of the reference for every replica.
-
-    Returns (dt, the numba run at dt, its tip-advance times); that run is the timed one."""
-    dt = 0.1
+def baseline_step(case: Case, reference: np.ndarray) -> tuple[float, dict]:
+    """The largest Euler step (dt_start / 2^k) whose V is within 1% of the reference for every
+    replica, and the numba run at it (the timed one)."""
+    dt = case.dt_start
     while dt > 1e-4:
-        run = multi_baseline(explicit.run_numba, strains, width, dt)
+        run = baseline_run(case, "numba", dt)
         if np.all(np.abs(run["V"] / reference - 1) <= 0.01):
-            return dt, run, run["times"]
+            return dt, run
         dt /= 2
-    raise RuntimeError("no Euler step down to 1e-4 gives V within 1%")
+    raise RuntimeError(f"{case.label}: no Euler step down to 1e-4 gives V within 1%")
 
 
-def multi_cases(quick: bool, device: str):
-    """Yields one result row per case, as soon as it is measured."""
+def cases(quick: bool, device: str) -> list[Case]:
+    def multi_baseline(strains=None, speed=None, width=1000):
+        def run(flavour, dt, max_steps):
+            runner = explicit.run_numba if flavour == "numba" else explicit.run_numpy
+            max_time = 1e5 if max_steps is None else max_steps * dt
+            return runner(strains, dt=dt, width=width, max_time=max_time, speed=speed, strain_cap=STRAIN_CRITICAL)
+        return run
+
+    def single_baseline(strains, width, advance):
+        def run(flavour, dt, max_steps):
+            max_time = 1e5 if max_steps is None else max_steps * dt
+            return explicit.run_single(strains, dt=dt, flavour=flavour, width=width, stop_margin=width - A0 - advance,
+                                       max_time=max_time)
+        return run
+
     if quick:
-        cases = [("static eps = 0.25", [0.25], 300), ("sweep, 4 replicas", list(np.linspace(0.2, 0.3, 4)), 300)]
+        sweep = list(np.linspace(0.2, 0.3, 4))
+        return [
+            Case("static eps = 0.25", "multi", 1, 300, multi_static([0.25], 300, device),
+                 multi_baseline([0.25], width=300)),
+            Case("dynamic U = 0.01", "multi", 1, 300, multi_dynamic([0.01], 300, device),
+                 multi_baseline(speed=[0.01], width=300)),
+            Case("sweep, 4 replicas", "multi", 4, 300, multi_static(sweep, 300, device),
+                 multi_baseline(sweep, width=300)),
+            Case("single static eps = 0.2", "single", 1, 300, single_static([0.2], 300, 60, device),
+                 single_baseline([0.2], 300, 60), stop_margin=300 - A0 - 60),
+        ]
+    sweep = list(np.linspace(0.17, 0.3, 32))
+    return [
+        Case("static eps = 0.2", "multi", 1, 1000, multi_static([0.2], 1000, device), multi_baseline([0.2])),
+        Case("static eps = 0.3", "multi", 1, 1000, multi_static([0.3], 1000, device), multi_baseline([0.3])),
+        Case("dynamic U = 0.001 to eps_c", "multi", 1, 1000, multi_dynamic([0.001], 1000, device),
+             multi_baseline(speed=[0.001])),
+        # the sweep holds eps = 0.3, whose own case needs 0.1 / 32: the search starts there
+        Case("sweep eps = 0.17..0.3, 32 replicas", "multi", 32, 1000, multi_static(sweep, 1000, device),
+             multi_baseline(sweep), dt_start=0.1 / 32),
+        Case("single static eps = 0.2", "single", 1, 1000, single_static([0.2], 1000, 150, device),
+             single_baseline([0.2], 1000, 150), stop_margin=1000 - A0 - 150),
+        Case("single static eps = 0.2", "single", 1, 6000, single_static([0.2], 6000, 150, device),
+             single_baseline([0.2], 6000, 150), stop_margin=6000 - A0 - 150),
+    ]
+
+
+def time_to_v(case: Case) -> dict:
+    ours = case.warpcrack()
+    dt, numba_run = baseline_step(case, ours["V"])
+    probe = 2000
+    steps = int(np.ceil(max(max(t.values()) for t in numba_run["times"] if t) / dt))
+    if steps > 20 * probe:  # numpy: cost per step x steps needed (a full run is > 10 min)
+        t_probe = baseline_run(case, "numpy", dt, max_steps=probe)["wall"]
+        numpy_run = {"wall": t_probe / probe * steps, "V": numba_run["V"], "estimated": True}
     else:
-        cases = [("static eps = 0.2", [0.2], 1000), ("static eps = 0.3", [0.3], 1000),
-                 ("sweep, 32 replicas", list(np.linspace(0.17, 0.3, 32)), 1000)]
-    for label, strains, width in cases:
-        ours = multi_warpcrack(strains, width, device)
-        dt, numba_run, times = baseline_step(strains, width, ours["V"])
-        if len(strains) > 8 and not quick:  # numpy: cost per step x steps needed (a full run is > 10 min)
-            probe = 2000
-            t_probe = multi_baseline(explicit.run_numpy, strains, width, dt, max_steps=probe)["wall"]
-            steps = int(np.ceil(max(max(t.values()) for t in times if t) / dt))
-            numpy_run = {"wall": t_probe / probe * steps, "V": numba_run["V"], "estimated": True}
-        else:
-            numpy_run = multi_baseline(explicit.run_numpy, strains, width, dt)
-        yield {"case": label, "W": width, "R": len(strains), "dt": dt, "ours": ours, "numba": numba_run,
-               "numpy": numpy_run}
+        numpy_run = baseline_run(case, "numpy", dt)
+    return {"dt": dt, "ours": ours, "numba": numba_run, "numpy": numpy_run}
 
 
-def throughput(replicas: int, width: int, iterations: int, device: str) -> dict:
-    """Bead-updates per second of the multi model's step loop (R replicas, static eps = 0.2, no host
-    work between host reads but the stop rules): R x (N - 1) x (W + 1) beads x accepted steps / wall."""
-    lattice = Lattice(10, width, 1.0, 100, 5)
-    sim = Simulation(MultiRelaxationModel(100.0, 80.0, 0.32, 0.35), lattice,
-                     StaticLoading(np.full(replicas, 0.2)), run_config(sync_steps=200), device)
-    sim._advance_between_syncs()  # compile, capture the graph, warm up
+# -- single model: cost per break event (issue 3) ---------------------------------------------
+def single_break_event(width: int, advance: int, mode: str, device: str) -> dict:
+    """The Kelvin-Voigt static test (eps = 0.2) with the local or the full equilibrium update."""
+    lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
+    model = SingleRelaxationModel(100.0, 80.0, STRAIN_CRITICAL, equilibrium_update=mode)
+    sim = Simulation(model, lattice, StaticLoading(np.array([0.2])), run_settings(edge_margin=width - A0 - advance),
+                     device)
+    run = warpcrack_run(sim)
+    return {"wall": run["wall"], "update": model.update_seconds, "V": run["V"][0], "events": run["events"]}
+
+
+# -- throughput ------------------------------------------------------------------------------
+def throughput(replicas: int, width: int, launches: int, device: str, tolerance="default") -> dict:
+    """Bead-updates per second of the multi model's step loop (R replicas, static eps = 0.2):
+    R x (N - 1) x (W + 1) lattice beads x accepted steps / wall, and the device bytes per bead."""
     import warp as wp
 
+    lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
+    model = default_multi() if tolerance == "default" else default_multi(far_field_tolerance=tolerance)
+    sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=200), device)
+    sim._advance_between_syncs()  # compile, capture the graph, warm up
     wp.synchronize_device(device)
     t0 = sim.state.time.numpy().copy()
     start = time.perf_counter()
-    for _ in range(iterations // 200):
+    for _ in range(launches):
         sim._advance_between_syncs()
     wp.synchronize_device(device)
     wall = time.perf_counter() - start
     steps = (sim.state.time.numpy() - t0) / sim.nominal_step  # accepted steps, in nominal-step units
     beads = (lattice.row_count - 2) * lattice.column_count
-    return {"wall": wall, "bead_updates_per_s": float(beads * steps.sum() / wall),
-            "bytes_per_bead": _device_bytes_per_bead(sim)}
+    stepped = beads if sim.active_region is None else (lattice.row_count - 2) * sim.active_region.extent.span
+    return {"wall": wall, "lattice": float(beads * steps.sum() / wall), "stepped": float(stepped * steps.sum() / wall),
+            "bytes_per_bead": device_bytes_per_bead(sim), "window": None if sim.active_region is None else
+            sim.active_region.extent.span}
 
 
-def _device_bytes_per_bead(sim) -> float:
-    """Device bytes of the per-bead arrays (state, bonds, RK4 stages) per bead."""
+def device_bytes_per_bead(sim) -> float:
+    """Device bytes of everything allocated per replica (state, bonds, scratch) over the beads."""
     s, m = sim.state, sim.model
-    arrays = [s.displacement, s.bonds, m._stage_a, m._stage_b, m._stage_acc]
-    total = sum(a.capacity for a in arrays)  # bytes
-    beads = s.bonds.size
-    return total / beads
+    arrays = [s.displacement, s.bonds]
+    total = sum(a.capacity for a in arrays)
+    if sim.active_region is not None:
+        total += sim.active_region.device_bytes()
+    else:
+        total += sum(a.capacity for a in (m._stage_a, m._stage_b, m._stage_acc))
+    return total / s.bonds.size
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
-    parser.add_argument("--device", default="cpu")
-    args = parser.parse_args(argv)
-    device = select_device(args.device)
-    widths, advance = ((400,), 120) if args.quick else ((1000, 6000), 150)
-    single_break_event(200, 40, "local", device)  # compile and warm caches outside the timings
+# -- report ----------------------------------------------------------------------------------
+def print_time_to_v(quick: bool, device: str) -> None:
+    print("## time to V: warpcrack (defaults) vs brute-force Euler baselines at their 1%-accurate step")
+    print()
+    print("| case | model | W | R | baseline dt | warpcrack s | numba s | numpy s | vs numba | vs numpy "
+          "| V warpcrack | V numba | target |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    explicit.run_numba([0.25], dt=0.05, width=60, crack_length=20, max_time=5.0)  # compile outside the timings
+    explicit.run_single([0.25], dt=0.05, flavour="numba", width=60, crack_length=20, max_time=1.0)
+    single_static([0.2], 200, 40, device)()  # compile warpcrack's kernels outside the timings
+    multi_static([0.25], 120, device)()
+    for case in cases(quick, device):
+        row = time_to_v(case)
+        o, nb, npy = row["ours"]["wall"], row["numba"]["wall"], row["numpy"]["wall"]
+        est = " (est.)" if row["numpy"].get("estimated") else ""
+        if case.model == "multi":
+            target = "50x numba" if case.R >= 32 else "20x numpy, 3x numba"
+            met = (nb / o >= 50) if case.R >= 32 else (npy / o >= 20 and nb / o >= 3)
+            verdict = f"{target}: {'met' if met else 'not met'}"
+        else:
+            verdict = "-"
+        print(f"| {case.label} | {case.model} | {case.width} | {case.R} | {row['dt']:.4g} | {o:.3g} | {nb:.3g} | "
+              f"{npy:.3g}{est} | {nb / o:.1f}x | {npy / o:.1f}x | {np.nanmean(row['ours']['V']):.5g} | "
+              f"{np.nanmean(row['numba']['V']):.5g} | {verdict} |", flush=True)
 
-    print(f"# warpcrack bench  {datetime.date.today()}  device={device}  host={platform.node()} "
-          f"python={platform.python_version()}")
+
+def print_throughput(quick: bool, device: str) -> None:
+    print()
+    print("## multi model: step-loop throughput (static eps = 0.2, standard lattice)")
+    print()
+    print("| path | R | W | window columns | lattice bead-updates/s | stepped bead-updates/s | device bytes/bead |")
+    print("|---|---|---|---|---|---|---|")
+    if quick:
+        sizes = [(4, 300, 2)]
+    elif device == "cpu":
+        sizes = [(1, 1000, 20), (32, 1000, 5)]
+    else:
+        sizes = [(1, 1000, 20), (256, 1000, 20), (1024, 1000, 20), (4096, 1000, 10)]
+    for tolerance, path in (("default", "active region"), (None, "every column")):
+        for R, width, launches in sizes:
+            tp = throughput(R, width, launches, device, tolerance)
+            print(f"| {path} | {R} | {width} | {tp['window'] or width + 1} | {tp['lattice']:.3g} | "
+                  f"{tp['stepped']:.3g} | {tp['bytes_per_bead']:.1f} |", flush=True)
+
+
+def print_break_events(quick: bool, device: str) -> None:
     print()
     print("## single model: cost per break event, local equilibrium update vs full direct re-solve")
     print()
     print("| W | events | full: ms/event | local: ms/event | speed-up (run) | full update ms | local update ms "
           "| speed-up (update) | V full | V local |")
     print("|---|---|---|---|---|---|---|---|---|---|")
-    ok = True
+    widths, advance = ((400,), 120) if quick else ((1000, 6000), 150)
+    single_break_event(200, 40, "local", device)  # compile outside the timings
     for width in widths:
         full = single_break_event(width, advance, "full", device)
         local = single_break_event(width, advance, "local", device)
-        same = abs(full["V"] - local["V"]) <= 1e-5 * abs(full["V"])
-        ok &= bool(same)
-        print(f"| {width} | {local['events']} | {1e3 * full['per_event']:.2f} | {1e3 * local['per_event']:.3f} | "
-              f"{full['per_event'] / local['per_event']:.1f}x | {1e3 * full['update_per_event']:.2f} | "
-              f"{1e3 * local['update_per_event']:.3f} | {full['update_per_event'] / local['update_per_event']:.1f}x | "
-              f"{full['V']:.6f} | {local['V']:.6f} |")
-    if not ok:
-        print("error: local and full updates disagree on V", file=sys.stderr)
+        if abs(full["V"] - local["V"]) > 1e-5 * abs(full["V"]):
+            raise RuntimeError(f"W = {width}: local and full updates disagree on V ({local['V']} vs {full['V']})")
+        n = local["events"]
+        print(f"| {width} | {n} | {1e3 * full['wall'] / n:.2f} | {1e3 * local['wall'] / n:.3f} | "
+              f"{full['wall'] / local['wall']:.1f}x | {1e3 * full['update'] / n:.2f} | {1e3 * local['update'] / n:.3f} | "
+              f"{full['update'] / local['update']:.1f}x | {full['V']:.6f} | {local['V']:.6f} |", flush=True)
 
-    print()
-    print("## multi model: time to the stationary-window V, warpcrack vs brute-force Euler baselines")
-    print()
-    print("| case | W | R | baseline dt | warpcrack s | numba s | numpy s | vs numba | vs numpy | V warpcrack "
-          "| V numba | target (20x numpy, 3x numba) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    explicit.run_numba([0.25], dt=0.05, width=60, crack_length=20, max_time=5.0)  # compile outside the timings
-    for row in multi_cases(args.quick, device):
-        o, nb, npy = row["ours"]["wall"], row["numba"]["wall"], row["numpy"]["wall"]
-        est = " (est.)" if row["numpy"].get("estimated") else ""
-        met = "met" if npy / o >= 20 and nb / o >= 3 else "not met"
-        print(f"| {row['case']} | {row['W']} | {row['R']} | {row['dt']:.4g} | {o:.2f} | {nb:.2f} | {npy:.2f}{est} | "
-              f"{nb / o:.2f}x | {npy / o:.2f}x | {np.nanmean(row['ours']['V']):.5g} | "
-              f"{np.nanmean(row['numba']['V']):.5g} | {met} |", flush=True)
 
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
+    parser.add_argument("--device", default="cpu")
+    parser.add_argument("--only", choices=("time", "events", "throughput"), help="one table only")
+    args = parser.parse_args(argv)
+    device = select_device(args.device)
+    print(f"# warpcrack bench  {datetime.date.today()}  device={device}  host={platform.node()} "
+          f"python={platform.python_version()}")
     print()
-    print("## multi model: step-loop throughput (static eps = 0.2, standard lattice)")
-    print()
-    print("| R | W | bead-updates/s | device bytes per bead |")
-    print("|---|---|---|---|")
-    sizes = [(4, 300, 400)] if args.quick else ([(1, 1000, 2000), (32, 1000, 2000)] if device == "cpu"
-                                                 else [(1, 1000, 4000), (256, 1000, 4000), (1024, 1000, 4000)])
-    for R, width, iterations in sizes:
-        tp = throughput(R, width, iterations, device)
-        print(f"| {R} | {width} | {tp['bead_updates_per_s']:.3g} | {tp['bytes_per_bead']:.0f} |", flush=True)
-    return 0 if ok else 1
+    if args.only in (None, "time"):
+        print_time_to_v(args.quick, device)
+    if args.only in (None, "events"):
+        print_break_events(args.quick, device)
+    if args.only in (None, "throughput"):
+        print_throughput(args.quick, device)
+    return 0
 
 
 if __name__ == "__main__":

@@ -26,8 +26,11 @@ run_config = run_settings
 
 
 def make_sim(strains, *, device="cpu", height=10, width=200, crack_length=50, crack_row=None, E=100.0, eta=80.0,
-             strain_critical=0.32, dt_safety=0.35, break_scope="all", **run_overrides) -> Simulation:
+             strain_critical=0.32, dt_safety=0.35, break_scope="all", far_field_tolerance=None,
+             **run_overrides) -> Simulation:
+    """A multi-model static test; ``far_field_tolerance=None`` steps every column (brute force)."""
     lattice = Lattice(height, width, 1.0, crack_length, height // 2 if crack_row is None else crack_row)
-    model = MultiRelaxationModel(E, eta, strain_critical, dt_safety, break_scope)
+    model = MultiRelaxationModel(E, eta, strain_critical, dt_safety, break_scope,
+                                 far_field_tolerance=far_field_tolerance)
     loading = StaticLoading(np.asarray(strains, dtype=np.float64))
     return Simulation(model, lattice, loading, run_config(**run_overrides), device)

@@ -2,7 +2,9 @@
 
 Break times are located inside the step, so V converges with the integrator's order
 instead of locking to V = 1/(n dt). The fast crack at eps = 0.3 (a column every ~2 steps)
-is where coarse steps fail."""
+is where coarse steps fail. The runs take the production path (active-region stepping at
+the default far-field tolerance; tests/test_active_region.py checks it against every-column
+stepping)."""
 
 import numpy as np
 import pytest
@@ -15,7 +17,7 @@ STRAINS = [0.2, 0.3]
 
 
 def velocities(dt_safety):
-    sim = make_sim(STRAINS, width=300, crack_length=100, dt_safety=dt_safety)
+    sim = make_sim(STRAINS, width=300, crack_length=100, dt_safety=dt_safety, far_field_tolerance=1e-2)
     out = sim.run()
     window = stationary_window(100, sim.stop_column, 10, 5.0, 3.0)
     fits = replica_velocities(out.events, len(STRAINS), sim.lattice.crack_row, 100, window, 20)

@@ -18,8 +18,10 @@ from test_cli import cli
 
 COMMON = ["lattice.width=400", "lattice.crack_length=50", "run.progress=false", "run.device=cpu",
           "run.sync_steps=50", "output.flush_seconds=0.2", "output.plots=false"]
-MODELS = {"multi": ["load.strain=[0.16,0.2]"], "single": ["model=single", "load.strain=[0.17,0.2]"],
-          "dynamic": ["load=dynamic", "load.U=[0.003]", "analysis.compare_static=false"]}
+# The multi model's active-region runs take well under a second of compute here: frequent host
+# reads (and a slow pull) keep them alive long enough to be killed mid-run.
+MODELS = {"multi": ["load.strain=[0.16,0.2]", "run.sync_steps=5"], "single": ["model=single", "load.strain=[0.17,0.2]"],
+          "dynamic": ["load=dynamic", "load.U=[0.001]", "analysis.compare_static=false", "run.sync_steps=5"]}
 
 
 def launch(args, out):

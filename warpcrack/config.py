@@ -37,6 +37,9 @@ class ModelConfig:
     equilibrium_tolerance: float = 1e-10  # single: local equilibrium re-solve, largest change left at the window edge
     equilibrium_update: str = "local"  # single: "local" window re-solve after a break, or "full" (baseline)
     integrator: str = "exact"  # single: "exact" (uniform moduli), or "general" RK4 (heterogeneous moduli; uses dt_safety)
+    # multi: step only the columns where the tip's disturbance exceeds this fraction (warpcrack/active_region.py);
+    # None steps every column (brute force)
+    far_field_tolerance: Optional[float] = 1e-2
 
 
 @dataclass
@@ -265,6 +268,10 @@ def validate(cfg: Any) -> None:
     _need(m.equilibrium_update in ("local", "full"), "model.equilibrium_update", m.equilibrium_update, "local | full")
     _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
           m.equilibrium_tolerance, "0 < tolerance < 1e-3")
+
+    if m.far_field_tolerance is not None:
+        _need(_finite(m.far_field_tolerance) and 0 < m.far_field_tolerance <= 0.1, "model.far_field_tolerance",
+              m.far_field_tolerance, "0 < tolerance <= 0.1, or null (step every column)")
 
     _need(lat.height >= 2, "lattice.height", lat.height, ">= 2 (N springs in series)")
     _need(lat.width >= 2, "lattice.width", lat.width, ">= 2")

@@ -28,6 +28,7 @@ import numpy as np
 import warp as wp
 
 from . import kernels
+from .active_region import ActiveRegion, multi_window_iterations
 from .equilibrium import equilibrium_displacement, max_breakable_strain
 from .lattice import Lattice
 
@@ -135,8 +136,13 @@ class Simulation:
         # iteration stalls on noise) and stays well below eps_c.
         u_scale = max(top_max, model.strain_critical * lattice.spacing)
         self.strain_tolerance = 8.0 * np.finfo(np.float32).eps * u_scale / lattice.spacing
+        extent = model.active_region_extent(lattice) if hasattr(model, "active_region_extent") else None
+        if extent is not None and getattr(loading, "top_free", False):
+            extent = None  # a force-loaded top row is not uniform in time like a driven one: step every column
+        self.active_region = None if extent is None else ActiveRegion(extent, lattice, self.replica_count, device)
         self.state = self._allocate(device)
-        model.bind(self.state, lattice)
+        if self.active_region is None:
+            model.bind(self.state, lattice)
         landing = self.state.landing_time.numpy()
         if ((landing > 0) & (landing < self.nominal_step)).any():  # the first step, too, ends on a landing time
             self.state.step.assign(np.where((landing > 0) & (landing < self.nominal_step), landing, self.nominal_step))
@@ -161,7 +167,9 @@ class Simulation:
         z = lambda dtype, n=R: wp.zeros(n, dtype=dtype, device=device)  # noqa: E731
         state = SimState(
             device=device,
-            displacement=wp.array(np.stack([u0, u0]), dtype=wp.float32, device=device),
+            # active-region stepping keeps its trial in window scratch: one buffer
+            displacement=wp.array(np.stack([u0] if self.active_region is not None else [u0, u0]), dtype=wp.float32,
+                                  device=device),
             parity=z(wp.int32),
             bonds=wp.array(bonds, dtype=wp.uint8, device=device),
             active=wp.array(np.ones(R, np.int32), dtype=wp.int32, device=device),
@@ -196,6 +204,18 @@ class Simulation:
         inv_d = wp.float32(1.0 / lat.spacing)
         ec = wp.float32(m.strain_critical)
         tol = wp.float32(self.strain_tolerance)
+        if self.active_region is not None:  # one launch runs sync_steps whole iterations per replica
+            a = self.active_region
+            self._column_launches = []
+            return [wp.launch(
+                multi_window_iterations, dim=self.replica_count, device=s.device, record_cmd=True,
+                inputs=[s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
+                        s.landing_time, s.blowup, a.window_tip, a.parked_time, a.base_state, a.stage_a, a.stage_b, a.stage_acc,
+                        a.trial, int(self.run_cfg.sync_steps), a.extent.behind, a.extent.ahead,
+                        wp.float32(m.relax_rate), wp.float64(self.nominal_step),
+                        wp.float64(1e-9 * self.nominal_step), self.breakable_row, ec, tol, inv_d,
+                        wp.float32(self.displacement_bound), lat.crack_row, self.stop_column, s.event_count,
+                        s.event_replica, s.event_row, s.event_column, s.event_kind, s.event_time])]
         trial = m.trial_step_launches(s)
         model_events = m.event_launches(s) if hasattr(m, "event_launches") else []
         after_step = m.after_step_launches(s) if hasattr(m, "after_step_launches") else []
@@ -235,6 +255,9 @@ class Simulation:
         events handed to it before the next step."""
         n = self.run_cfg.sync_steps
         s = self.state
+        if self.active_region is not None:
+            self._launches[0].launch()
+            return
         if self.model.updates_after_breaks:
             for _ in range(n):
                 self._iterate()
@@ -283,6 +306,19 @@ class Simulation:
         self._events_handed = 0
         return sorted_events(ev)  # atomics fill the buffer in arbitrary order
 
+    def accepted_fields(self) -> tuple[np.ndarray, np.ndarray]:
+        """Host copies of the accepted displacement and bonds of every replica, [R, rows, cols]
+        float32 (length) and uint8. With active-region stepping the far field is filled in
+        exactly (:meth:`ActiveRegion.materialize`); the device state is not touched."""
+        s = self.state
+        disp, bonds = s.displacement.numpy(), s.bonds.numpy()
+        if self.active_region is not None:
+            lat = self.lattice
+            return self.active_region.materialize(disp[0], bonds, s.time.numpy(), self.loading.top_offset(lat),
+                                                  self.loading.top_speed(lat), self.model.relax_rate)
+        par = s.parity.numpy()
+        return np.stack([disp[par[r], r] for r in range(self.replica_count)]), bonds.copy()
+
     # -- host-side stop rule: arrest ------------------------------------------------------
     def _has_arrested(self, r: int, bonds: np.ndarray, u: np.ndarray, top: float) -> bool:
         # a vitrified zone changes the equilibrium: the model gives its vertical moduli (relative to E)
@@ -307,6 +343,8 @@ class Simulation:
         ckpt = {f"state_{k}": getattr(s, k).numpy().copy() for k in self.DEVICE_FIELDS}
         ckpt["state_accepted_displacement"] = np.stack([disp[par[r], r] for r in range(self.replica_count)])
         ckpt.update({f"loop_{k}": np.asarray(v).copy() for k, v in self._loop.items()})
+        if self.active_region is not None:  # the raw buffer above plus the window: a bitwise resume
+            ckpt.update({f"region_{k}": v for k, v in self.active_region.checkpoint().items()})
         if hasattr(self.model, "checkpoint"):
             ckpt.update({f"model_{k}": np.asarray(v) for k, v in self.model.checkpoint().items()})
         return ckpt
@@ -319,9 +357,11 @@ class Simulation:
         disp = s.displacement.numpy()
         par = ckpt["state_parity"]
         for r in range(self.replica_count):
-            disp[par[r], r] = ckpt["state_accepted_displacement"][r]
-            disp[1 - par[r], r] = ckpt["state_accepted_displacement"][r]
+            for buffer in range(disp.shape[0]):
+                disp[buffer, r] = ckpt["state_accepted_displacement"][r]
         s.displacement.assign(disp)
+        if self.active_region is not None:
+            self.active_region.restore({k[7:]: v for k, v in ckpt.items() if k.startswith("region_")})
         self._loop = {k[5:]: np.array(v) for k, v in ckpt.items() if k.startswith("loop_")}
         if hasattr(self.model, "restore"):
             self.model.restore(s, {k[6:]: v for k, v in ckpt.items() if k.startswith("model_")})
@@ -387,14 +427,12 @@ class Simulation:
                 due = running_before & can_arrest & (active == 1) & (t - last_break >= self.arrest_quiet_time) \
                     & (t - last_arrest_check >= self.arrest_quiet_time)
                 if due.any():
-                    bonds_host = s.bonds.numpy()
-                    par = s.parity.numpy()
-                    disp = s.displacement.numpy()
+                    field_now, bonds_host = self.accepted_fields()
                     top = self.loading.top_offset(lat) + self.loading.top_speed(lat) * t
                     stop = np.zeros(R, np.int32)
                     for r in np.flatnonzero(due):
                         last_arrest_check[r] = t[r]
-                        if self._has_arrested(r, bonds_host[r], disp[par[r], r], top[r]):
+                        if self._has_arrested(r, bonds_host[r], field_now[r], top[r]):
                             status[r] = StopReason.ARRESTED
                             stop[r] = 1
                     if stop.any():
@@ -402,8 +440,8 @@ class Simulation:
                         s.active.assign(active)
                 top_u = None
                 if s.top_free:  # a force-loaded top row: its displacement is the observable (creep compliance)
-                    field_now, par_now = s.displacement.numpy(), s.parity.numpy()
-                    top_u = np.array([field_now[par_now[r], r, -1].mean() for r in range(R)], dtype=np.float64)
+                    field_now = self.accepted_fields()[0]
+                    top_u = np.array([field_now[r, -1].mean() for r in range(R)], dtype=np.float64)
                 snap = Snapshot(time=t, crack_length=tips, running=running_before, events=events,
                                 top_displacement=top_u)
                 for w in self.writers:
@@ -422,15 +460,14 @@ class Simulation:
         finally:
             if progress is not None:
                 progress.close()
-        par = s.parity.numpy()
-        disp = s.displacement.numpy()
+        field_final, bonds_final = self.accepted_fields()
         events = sorted_events({k: np.concatenate([e[k] for e in all_events]) for k in all_events[0]})
         outcome = ReplicaOutcome(
             stop_reason=status,
             final_time=s.time.numpy().copy(),
             final_crack_length=self._crack_lengths(),
-            final_displacement=np.stack([disp[par[r], r] for r in range(R)]),
-            final_bonds=s.bonds.numpy().copy(),
+            final_displacement=field_final,
+            final_bonds=bonds_final,
             bulk_failure_time=bulk_failure_time,
             events=events,
             wall_seconds=wallclock.perf_counter() - start,

@@ -7,3 +7,5 @@ eta: 80.0              # viscosity (gamma = eta d)
 strain_critical: 0.32  # eps_c
 break_scope: all       # all | crack_layer
 dt_safety: 0.35        # step = dt_safety * RK4 stability limit (converged: see tests/test_convergence.py)
+far_field_tolerance: 0.01  # step only the columns near the tip, where its disturbance exceeds this fraction;
+                           # null: every column (V moves by < 2e-5: see tests/test_active_region.py)

@@ -23,6 +23,7 @@ import numpy as np
 import warp as wp
 
 from .. import kernels
+from ..active_region import WindowExtent
 from ..vitrification import TipVitrification
 
 RK4_REAL_STABILITY = 2.785293563405282  # |z| where R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 = -1
@@ -36,14 +37,16 @@ class MultiRelaxationModel:
     dt_safety: float
     break_scope: str = "all"
     vitrification: TipVitrification | None = None
+    far_field_tolerance: float | None = None  # active-region stepping (warpcrack.active_region); None: every column
 
     name = "multi"
     updates_after_breaks = False
 
     @classmethod
     def from_config(cls, cfg, vitrification: TipVitrification | None = None) -> "MultiRelaxationModel":
+        tol = cfg.get("far_field_tolerance", None)
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), float(cfg.dt_safety),
-                   str(cfg.break_scope), vitrification)
+                   str(cfg.break_scope), vitrification, None if tol is None else float(tol))
 
     @property
     def relax_rate(self) -> float:
@@ -55,6 +58,15 @@ class MultiRelaxationModel:
 
     def nominal_step(self) -> float:
         return self.dt_safety * self.stable_step()
+
+    def active_region_extent(self, lattice) -> WindowExtent | None:
+        """Columns to integrate around the tip for ``far_field_tolerance`` (None: every column).
+
+        A vitrified tip steps with a split flow that the fused active-region kernel does not
+        carry, so it keeps the brute-force path."""
+        if self.far_field_tolerance is None or self.vitrification is not None:
+            return None
+        return WindowExtent.for_tolerance(lattice, self.far_field_tolerance)
 
     def breakable_row(self, lattice) -> int:
         return lattice.crack_row if self.break_scope == "crack_layer" else -1

@@ -1,0 +1,179 @@
+"""Active-region stepping (warpcrack/active_region.py) against every-column stepping and closed forms.
+
+The brute-force path (far_field_tolerance = None) is the independent solution: the same
+lattice, every column stepped. The window must reproduce its break sequence and V, with an
+error that shrinks with the tolerance; the far-field pieces have closed forms of their own.
+"""
+
+import numpy as np
+import pytest
+import scipy.linalg
+
+from warpcrack.active_region import WindowExtent, _slowest_decay, advance_isolated_chains
+from warpcrack.analysis import replica_velocities, stationary_window
+from warpcrack.config import run_settings
+from warpcrack.lattice import BOND_UP, Lattice
+from warpcrack.loading import DynamicLoading
+from warpcrack.models import MultiRelaxationModel
+from warpcrack.simulation import Simulation, StopReason
+
+from conftest import make_sim
+
+STRAINS = [0.17, 0.2, 0.3]
+WIDTH, A0 = 300, 100
+
+
+def static_run(tolerance, device="cpu"):
+    sim = make_sim(STRAINS, device=device, width=WIDTH, crack_length=A0, far_field_tolerance=tolerance)
+    out = sim.run()
+    window = stationary_window(A0, sim.stop_column, 10, 5.0, 3.0)
+    fits = replica_velocities(out.events, len(STRAINS), sim.lattice.crack_row, A0, window, 20)
+    return sim, out, np.array([f.velocity for f in fits])
+
+
+@pytest.fixture(scope="module")
+def static_runs():
+    return {tol: static_run(tol) for tol in (None, 1e-1, 1e-2, 1e-4)}
+
+
+def crack_row_break_times(out, r, row=5):
+    m = (out.events["replica"] == r) & (out.events["row"] == row) & (out.events["kind"] == 0)
+    return dict(zip(out.events["column"][m].tolist(), out.events["time"][m].tolist()))
+
+
+def test_window_reproduces_every_column_break_sequence(static_runs):
+    _, full, _ = static_runs[None]
+    _, fast, _ = static_runs[1e-2]
+    assert np.array_equal(fast.stop_reason, full.stop_reason)
+    for r in range(len(STRAINS)):
+        a, b = crack_row_break_times(full, r), crack_row_break_times(fast, r)
+        assert sorted(a) == sorted(b)
+        rel = max(abs(a[c] - b[c]) / a[c] for c in a)
+        assert rel < 1e-4, (r, rel)
+
+
+def test_velocity_error_shrinks_with_the_far_field_tolerance(static_runs):
+    v_full = static_runs[None][2]
+    err = {tol: np.abs(static_runs[tol][2] / v_full - 1).max() for tol in (1e-1, 1e-2, 1e-4)}
+    assert err[1e-2] < 1e-4, err  # the default: far below the step's own error (~1e-3 at eps = 0.3)
+    assert err[1e-4] < 1e-6, err
+    assert err[1e-4] <= err[1e-2] <= err[1e-1], err
+    assert err[1e-1] > 1e-5, err  # the coarse window is visibly approximate: the test can fail
+
+
+def test_window_is_much_smaller_than_the_lattice(static_runs):
+    sim, _, _ = static_runs[1e-2]
+    extent = sim.active_region.extent
+    assert extent.span < 40  # of 301 columns
+    assert sim.state.displacement.shape[0] == 1  # single-buffered: the trial lives in window scratch
+
+
+def test_far_field_ahead_equals_the_uniform_column(static_runs):
+    """Ahead of the window the fixed-grip field stays the homogeneous strain, exactly."""
+    sim, out, _ = static_runs[1e-2]
+    rows = sim.lattice.row_count
+    for r, eps in enumerate(STRAINS):
+        tip = out.final_crack_length[r]
+        ahead = out.final_displacement[r, :, min(tip + sim.active_region.extent.ahead + 2, WIDTH):]
+        np.testing.assert_allclose(ahead, (eps * np.arange(rows))[:, None] * np.ones_like(ahead), atol=2e-6)
+
+
+def test_materialized_field_is_exact_near_the_tip_and_close_in_the_wake(static_runs):
+    """The tolerance bounds the field at the tip. Parked wake columns relax as isolated chains
+    (their shear coupling neglected), which leaves a documented error of < 0.5% of the top
+    displacement there."""
+    _, full, _ = static_runs[None]
+    _, fast, _ = static_runs[1e-2]
+    np.testing.assert_array_equal(fast.final_bonds, full.final_bonds)
+    for r, eps in enumerate(STRAINS):
+        top = eps * 10.0
+        diff = np.abs(fast.final_displacement[r] - full.final_displacement[r]).max(axis=0)
+        tip = fast.final_crack_length[r]
+        assert diff[tip - 5:].max() < 1e-4 * top, (r, diff[tip - 5:].max())
+        assert diff.max() < 5e-3 * top, (r, diff.max())
+
+
+def test_slowest_decay_matches_the_chain_eigenvalue():
+    for springs in (3, 5, 10):
+        held = 2 * np.eye(springs - 1) - np.eye(springs - 1, k=1) - np.eye(springs - 1, k=-1)
+        lam = np.linalg.eigvalsh(held)[0]
+        assert _slowest_decay(springs, True) == pytest.approx(np.arccosh(1 + lam / 2), rel=1e-12)
+        free = 2 * np.eye(springs) - np.eye(springs, k=1) - np.eye(springs, k=-1)
+        free[-1, -1] = 1.0  # the free end has one spring
+        lam = np.linalg.eigvalsh(free)[0]
+        assert _slowest_decay(springs, False) == pytest.approx(np.arccosh(1 + lam / 2), rel=1e-12)
+
+
+def test_extent_grows_with_log_tolerance_and_reaches_past_a_lattice_height():
+    lat = Lattice(10, 1000, 1.0, 100, 5)
+    coarse, fine = WindowExtent.for_tolerance(lat, 1e-2), WindowExtent.for_tolerance(lat, 1e-4)
+    assert fine.behind == pytest.approx(2 * coarse.behind, abs=1)
+    assert coarse.ahead >= lat.height + 2
+
+
+def chain_reference(u0, up, t_span, top0, speed, rate):
+    """The isolated chain by the matrix exponential of the augmented linear system [u, 1, t]."""
+    rows = u0.size
+    m = rows - 2
+    A = np.zeros((m + 2, m + 2))  # unknowns rows 1..rows-2, then the constant 1 and the time t
+    for s in range(rows - 1):
+        if not up[s]:
+            continue
+        for a, b in ((s, s + 1), (s + 1, s)):
+            if 1 <= a <= rows - 2:
+                A[a - 1, a - 1] -= rate
+                if b == 0:
+                    pass
+                elif b == rows - 1:  # u_top = top0 + speed t
+                    A[a - 1, m] += rate * top0
+                    A[a - 1, m + 1] += rate * speed
+                else:
+                    A[a - 1, b - 1] += rate
+    A[m + 1, m] = 1.0  # dt/dt = 1
+    z0 = np.concatenate([u0[1:-1], [1.0, t_span[0]]])
+    z = scipy.linalg.expm(A * (t_span[1] - t_span[0])) @ z0
+    return np.concatenate([[0.0], z[:m], [top0 + speed * t_span[1]]])
+
+
+@pytest.mark.parametrize("speed", [0.0, 0.01])
+def test_isolated_chains_advance_in_closed_form(speed):
+    rng = np.random.default_rng(3)
+    rows, rate = 11, 1.25
+    patterns = [np.ones(rows, bool), np.ones(rows, bool), np.ones(rows, bool)]
+    patterns[1][5] = False  # the wake: cut at the crack layer
+    patterns[2][3] = patterns[2][7] = False  # a floating segment (rows 4..7) keeps its mean
+    for up in patterns:
+        up[-1] = False  # the top row has no spring above it
+        u0 = rng.normal(size=rows)
+        u0[0] = 0.0
+        start, end, top0 = 3.0, 7.5, 2.0
+        u0[-1] = top0 + speed * start
+        bits = np.where(up, BOND_UP, 0).astype(np.uint8)[:, None]
+        got = advance_isolated_chains(u0[:, None], bits, np.array([start]), end, top0, speed, rate)[:, 0]
+        np.testing.assert_allclose(got, chain_reference(u0, up, (start, end), top0, speed, rate), atol=1e-10)
+
+
+def test_dynamic_test_matches_every_column_stepping():
+    """Under pulling the far field moves: the ghosts must carry it (break times and bulk failure)."""
+    runs = {}
+    for tol in (None, 1e-2):
+        lat = Lattice(10, 250, 1.0, 100, 5)
+        model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=tol)
+        runs[tol] = Simulation(model, lat, DynamicLoading(np.array([0.01, 0.05]), 0.32), run_settings(), "cpu").run()
+    full, fast = runs[None], runs[1e-2]
+    assert list(full.stop_reason) == [StopReason.REACHED_EDGE, StopReason.BULK_FAILURE]
+    assert np.array_equal(fast.stop_reason, full.stop_reason)
+    a, b = crack_row_break_times(full, 0), crack_row_break_times(fast, 0)
+    assert sorted(a) == sorted(b)
+    assert max(abs(a[c] - b[c]) / a[c] for c in a) < 1e-4
+    assert fast.bulk_failure_time[1] == pytest.approx(full.bulk_failure_time[1], rel=1e-4)
+
+
+def test_window_path_runs_on_every_device(device):
+    sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2)
+    out = sim.run()
+    ref = make_sim([0.25], width=160, crack_length=40, far_field_tolerance=1e-2).run()
+    assert out.stop_reason[0] == StopReason.REACHED_EDGE
+    a, b = crack_row_break_times(out, 0), crack_row_break_times(ref, 0)
+    assert sorted(a) == sorted(b)
+    assert max(abs(a[c] - b[c]) / a[c] for c in a) < 1e-5

@@ -1,0 +1,421 @@
+"""Active-region stepping of the multi model: only the columns near the crack tip are integrated.
+
+Why it is exact to a set tolerance. Away from the tip the lattice is uniform along x:
+
+* ahead of the tip, every column is an uncut chain in the same state (the loading is
+  uniform in x), so one *ghost* column, integrated as an isolated chain, stands for all of
+  them; a column entering the window copies the ghost;
+* behind the tip, every column is a chain cut at the crack layer; the rear ghost (the
+  column just behind the window) is integrated as an isolated chain, and a column that
+  falls behind it is *parked*: it evolves as an isolated chain, in closed form (its
+  Laplacian eigenmodes, linear top motion included), evaluated only when the full field is
+  read (:func:`materialize`).
+
+A disturbance of the tip field decays along x like ``exp(-s |x|)``: in the tip frame,
+``s^2 + (gamma V / k) s - lambda = 0`` (the steady advection-diffusion of the lowest
+chain mode ``lambda``), whose roots give ``|s| >= acosh(1 + lambda / 2)`` both for the
+precursor ahead and for the influence of the rear boundary on the tip. So a window of
+``ln(1 / tolerance) / s`` columns on each side bounds the truncation error of the field at
+the tip by ``tolerance`` (relative), at every crack speed. ``model.far_field_tolerance``
+sets it; null steps every column (the brute-force path).
+
+One thread per replica runs ``sync_steps`` integrator iterations per launch (RK4 step,
+crossing search, regula-falsi resolve, breaks, window shift), so a launch costs one
+kernel call however many steps it takes: on the CPU, where Warp runs a kernel on one
+thread, launch overhead and untouched far-field beads were most of the brute-force cost.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import warp as wp
+
+from .lattice import BOND_UP as BOND_UP_HOST
+
+wp.set_module_options({"enable_backward": False, "optimization_level": 3})
+from .kernels import BOND_RIGHT, BOND_UP, KEEP_ALL_BUT_RIGHT, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, is_breakable, \
+    record_event, top_displacement
+
+
+def _slowest_decay(springs: int, held_both_ends: bool) -> float:
+    """acosh(1 + lambda/2) of the lowest Laplacian mode of a chain of ``springs`` springs."""
+    if springs <= 0:
+        return math.inf
+    lam = 2.0 * (1.0 - math.cos(math.pi / springs)) if held_both_ends else \
+        2.0 * (1.0 - math.cos(math.pi / (2 * springs + 1)))
+    return math.acosh(1.0 + 0.5 * lam)
+
+
+@dataclass(frozen=True)
+class WindowExtent:
+    """Columns integrated around the tip: ``tip - behind .. tip + ahead`` (plus one ghost each side)."""
+
+    behind: int
+    ahead: int
+
+    @classmethod
+    def for_tolerance(cls, lattice, tolerance: float) -> "WindowExtent":
+        decades = math.log(1.0 / tolerance)
+        s_ahead = _slowest_decay(lattice.height, True)
+        # the wake: the crack layer splits a column into a chain held at the bottom and one held at the top
+        lower, upper = lattice.crack_row, lattice.height - lattice.crack_row - 1
+        s_behind = min(_slowest_decay(lower, False), _slowest_decay(upper, False))
+        # ahead reaches past one lattice height: the driver's bulk-failure rule looks there
+        return cls(int(math.ceil(decades / s_behind)), max(int(math.ceil(decades / s_ahead)), lattice.height + 2))
+
+    @property
+    def span(self) -> int:
+        """Columns of the per-replica scratch: the window and both ghosts."""
+        return self.behind + self.ahead + 3
+
+
+@wp.func
+def window_rk4_stage(
+    bonds: wp.array3d(dtype=wp.uint8),
+    base_state: wp.array3d(dtype=wp.float32),
+    stage_in: wp.array3d(dtype=wp.float32),
+    stage_acc: wp.array3d(dtype=wp.float32),
+    stage_out: wp.array3d(dtype=wp.float32),
+    r: int,
+    first: int,
+    last: int,
+    lo: int,
+    hi: int,
+    offset: int,
+    stage: int,
+    hf: wp.float32,
+    top: wp.float32,
+    relax_rate: wp.float32,
+):
+    """One RK4 stage over columns first..last; columns outside lo..hi are isolated ghost chains.
+
+    Window arrays are [R, span, rows] (a column is contiguous), local column ``i - offset``;
+    ``base_state`` holds the accepted state, ``stage_in`` the previous stage (the base at stage 0).
+    """
+    rows = bonds.shape[1]
+    for i in range(first, last + 1):
+        coupled = i >= lo and i <= hi
+        k = i - offset
+        has_right = coupled and i < last
+        has_left = coupled and i > first
+        u_below = wp.float32(0.0)
+        u_here = stage_in[r, k, 1]
+        below_intact = (bonds[r, 0, i] & BOND_UP) != wp.uint8(0)
+        for j in range(1, rows - 1):
+            u_above = top
+            if j + 2 < rows:
+                u_above = stage_in[r, k, j + 1]
+            b = bonds[r, j, i]
+            above_intact = (b & BOND_UP) != wp.uint8(0)
+            pull = wp.float32(0.0)
+            if above_intact:
+                pull += u_above - u_here
+            if below_intact:
+                pull += u_below - u_here
+            if has_right:
+                if (b & BOND_RIGHT) != wp.uint8(0):
+                    pull += stage_in[r, k + 1, j] - u_here
+            if has_left:
+                if (bonds[r, j, i - 1] & BOND_RIGHT) != wp.uint8(0):
+                    pull += stage_in[r, k - 1, j] - u_here
+            f = relax_rate * pull
+            u0 = base_state[r, k, j]
+            if stage == 0:
+                stage_acc[r, k, j] = f
+                stage_out[r, k, j] = u0 + wp.float32(0.5) * hf * f
+            elif stage == 1:
+                stage_acc[r, k, j] = stage_acc[r, k, j] + wp.float32(2.0) * f
+                stage_out[r, k, j] = u0 + wp.float32(0.5) * hf * f
+            elif stage == 2:
+                stage_acc[r, k, j] = stage_acc[r, k, j] + wp.float32(2.0) * f
+                stage_out[r, k, j] = u0 + hf * f
+            else:
+                stage_out[r, k, j] = u0 + hf / wp.float32(6.0) * (stage_acc[r, k, j] + f)
+            u_below = u_here
+            u_here = u_above
+            below_intact = above_intact
+        if stage == 3:
+            stage_out[r, k, 0] = wp.float32(0.0)
+            stage_out[r, k, rows - 1] = top
+
+
+@wp.kernel
+def multi_window_iterations(
+    state: wp.array4d(dtype=wp.float32),
+    bonds: wp.array3d(dtype=wp.uint8),
+    active: wp.array(dtype=wp.int32),
+    time: wp.array(dtype=wp.float64),
+    step: wp.array(dtype=wp.float64),
+    top_offset: wp.array(dtype=wp.float64),
+    top_speed: wp.array(dtype=wp.float64),
+    stop_time: wp.array(dtype=wp.float64),
+    landing_time: wp.array(dtype=wp.float64),
+    blowup: wp.array(dtype=wp.int32),
+    window_tip: wp.array(dtype=wp.int32),
+    parked_time: wp.array2d(dtype=wp.float64),
+    base_state: wp.array3d(dtype=wp.float32),
+    stage_a: wp.array3d(dtype=wp.float32),
+    stage_b: wp.array3d(dtype=wp.float32),
+    stage_acc: wp.array3d(dtype=wp.float32),
+    trial: wp.array3d(dtype=wp.float32),
+    iterations: int,
+    behind: int,
+    ahead: int,
+    relax_rate: wp.float32,
+    nominal_step: wp.float64,
+    min_step: wp.float64,
+    breakable_row: int,
+    strain_critical: wp.float32,
+    strain_tolerance: wp.float32,
+    inv_spacing: wp.float32,
+    displacement_bound: wp.float32,
+    crack_row: int,
+    stop_column: int,
+    event_count: wp.array(dtype=wp.int32),
+    event_replica: wp.array(dtype=wp.int32),
+    event_row: wp.array(dtype=wp.int32),
+    event_column: wp.array(dtype=wp.int32),
+    event_kind: wp.array(dtype=wp.int32),
+    event_time: wp.array(dtype=wp.float64),
+):
+    """``iterations`` integrator iterations of replica r on its active region (one thread per replica).
+
+    The same iteration as the driver's brute-force path (RK4 trial step, earliest linear
+    crossing, regula-falsi shortening, breaks on the accepted state), restricted to the
+    columns ``tip - behind .. tip + ahead`` and one isolated ghost column each side.
+    ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer).
+    ``base_state``, ``stage_*`` and ``trial`` [R, span, rows] float32 (length; ``stage_acc``
+    length/time) are window scratch at local column ``i - (tip - behind - 1)``;
+    ``parked_time[R, cols]`` (time) is when column i left the window behind (NaN: not
+    parked). Columns ahead of the front ghost are copies of it and are never written.
+    """
+    r = wp.tid()
+    rows = state.shape[2]
+    cols = state.shape[3]
+    over = strain_critical + strain_tolerance
+    threshold = strain_critical - strain_tolerance
+    loaded = int(1)  # base_state holds the accepted window (reloaded after every accepted step)
+    for _it in range(iterations):
+        if active[r] == 0:
+            return
+        tip = window_tip[r]
+        lo = wp.max(tip - behind, 0)
+        hi = wp.min(tip + ahead, cols - 1)
+        first = wp.max(lo - 1, 0)
+        last = wp.min(hi + 1, cols - 1)
+        offset = tip - behind - 1
+        if loaded == 1:  # the window moved (or the launch began): load its accepted state
+            for i in range(first, last + 1):
+                for j in range(rows):
+                    base_state[r, i - offset, j] = state[0, r, j, i]
+            loaded = 0
+        h = step[r]
+        hf = wp.float32(h)
+        t = time[r]
+        for stage in range(4):
+            top = top_displacement(top_offset[r], top_speed[r], t + wp.float64(RK4_STAGE_TIME[stage]) * h)
+            if stage == 0:
+                window_rk4_stage(bonds, base_state, base_state, stage_acc, stage_a, r, first, last, lo, hi, offset,
+                                 0, hf, top, relax_rate)
+            elif stage == 1:
+                window_rk4_stage(bonds, base_state, stage_a, stage_acc, stage_b, r, first, last, lo, hi, offset,
+                                 1, hf, top, relax_rate)
+            elif stage == 2:
+                window_rk4_stage(bonds, base_state, stage_b, stage_acc, stage_a, r, first, last, lo, hi, offset,
+                                 2, hf, top, relax_rate)
+            else:
+                window_rk4_stage(bonds, base_state, stage_a, stage_acc, trial, r, first, last, lo, hi, offset,
+                                 3, hf, top, relax_rate)
+        # earliest crossing inside the trial step (linear interpolation of each strain); flag
+        # the springs that end it at eps_c within the tolerance (they break if it is accepted)
+        crossing = wp.float32(2.0)
+        at_critical = int(0)
+        for i in range(first, last + 1):
+            k = i - offset
+            for j in range(rows):
+                u1 = trial[r, k, j]
+                if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
+                    blowup[r] = 1
+                    active[r] = 0
+                    return
+                b = bonds[r, j, i]
+                if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
+                    e1 = (trial[r, k, j + 1] - u1) * inv_spacing
+                    if e1 >= threshold:
+                        at_critical = 1
+                        if e1 > over:
+                            e0 = (base_state[r, k, j + 1] - base_state[r, k, j]) * inv_spacing
+                            crossing = wp.min(crossing, (strain_critical - e0) / (e1 - e0))
+                if i < last and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
+                    e1 = (trial[r, k + 1, j] - u1) * inv_spacing
+                    if wp.abs(e1) >= threshold:
+                        at_critical = 1
+                        if wp.abs(e1) > over:
+                            side = wp.sign(e1)
+                            e0 = side * (base_state[r, k + 1, j] - base_state[r, k, j]) * inv_spacing
+                            crossing = wp.min(crossing, (strain_critical - e0) / (side * e1 - e0))
+        if crossing < wp.float32(1.0) and h > min_step:
+            step[r] = wp.max(h * wp.float64(crossing), min_step)
+            continue
+        # accept (the window's base follows unless the window moves below)
+        for i in range(first, last + 1):
+            k = i - offset
+            for j in range(rows):
+                u1 = trial[r, k, j]
+                state[0, r, j, i] = u1
+                base_state[r, k, j] = u1
+        t = t + h
+        time[r] = t
+        step[r] = nominal_step
+        remaining = landing_time[r] - t
+        if remaining > min_step and remaining < nominal_step:
+            step[r] = remaining
+        if t >= stop_time[r]:
+            active[r] = 0
+        if at_critical == 0:
+            continue
+        # breaks on the accepted state
+        for i in range(first, last + 1):
+            for j in range(rows):
+                b = bonds[r, j, i]
+                u = state[0, r, j, i]
+                nb = b
+                if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
+                    if (state[0, r, j + 1, i] - u) * inv_spacing >= threshold:
+                        nb = nb & KEEP_ALL_BUT_UP
+                        if j == crack_row and i + 1 >= stop_column:
+                            active[r] = 0
+                        record_event(r, j, i, 0, t, event_count, event_replica, event_row, event_column,
+                                     event_kind, event_time)
+                if i < last and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
+                    if wp.abs(state[0, r, j, i + 1] - u) * inv_spacing >= threshold:
+                        nb = nb & KEEP_ALL_BUT_RIGHT
+                        record_event(r, j, i, 1, t, event_count, event_replica, event_row, event_column,
+                                     event_kind, event_time)
+                if nb != b:
+                    bonds[r, j, i] = nb
+        # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
+        new_tip = tip
+        while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
+            new_tip += 1
+        if new_tip != tip:
+            window_tip[r] = new_tip
+            loaded = 1
+            new_lo = wp.max(new_tip - behind, 0)
+            for i in range(first, new_lo - 1):  # the old rear ghost and the columns that left the window
+                parked_time[r, i] = t
+            new_hi = wp.min(new_tip + ahead, cols - 1)
+            if hi < cols - 1:
+                for i in range(hi + 2, wp.min(new_hi + 1, cols - 1) + 1):
+                    for j in range(rows):  # the far field ahead is the ghost; its shear springs carry no strain
+                        state[0, r, j, i] = state[0, r, j, hi + 1]
+                        bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
+
+
+class ActiveRegion:
+    """Device arrays and host helpers of active-region stepping for R replicas."""
+
+    def __init__(self, extent: WindowExtent, lattice, replica_count: int, device: str):
+        self.extent = extent
+        self.lattice = lattice
+        rows, cols, R = lattice.row_count, lattice.column_count, replica_count
+        span = extent.span
+        z = lambda: wp.zeros((R, span, rows), dtype=wp.float32, device=device)  # noqa: E731
+        self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial = z(), z(), z(), z(), z()
+        self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
+        parked = np.full((R, cols), np.nan)  # NaN: in the window, or ahead of it
+        parked[:, : max(lattice.crack_length - extent.behind - 1, 0)] = 0.0
+        self.parked_time = wp.array(parked, dtype=wp.float64, device=device)
+
+    def device_bytes(self) -> int:
+        return sum(a.capacity for a in (self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial, self.window_tip,
+                                        self.parked_time))
+
+    def checkpoint(self) -> dict:
+        return {"window_tip": self.window_tip.numpy().copy(), "parked_time": self.parked_time.numpy().copy()}
+
+    def restore(self, arrays: dict) -> None:
+        self.window_tip.assign(arrays["window_tip"])
+        self.parked_time.assign(arrays["parked_time"])
+
+    def materialize(self, raw: np.ndarray, bonds: np.ndarray, time: np.ndarray, top_offset: np.ndarray,
+                    top_speed: np.ndarray, relax_rate: float) -> tuple[np.ndarray, np.ndarray]:
+        """The full accepted field and bonds, [R, rows, cols] float32 (length) and uint8 bits.
+
+        ``raw``, ``bonds``: the device arrays as stored (single displacement buffer). Columns
+        ahead of the front ghost get the ghost's values and vertical bonds; parked columns
+        are advanced in closed form from their parking time to ``time[r]`` as isolated chains."""
+        out = np.array(raw, dtype=np.float32, copy=True)
+        bonds = np.array(bonds, copy=True)
+        tips = self.window_tip.numpy()
+        parked = self.parked_time.numpy()
+        cols = self.lattice.column_count
+        for r in range(out.shape[0]):
+            ghost = min(int(tips[r]) + self.extent.ahead + 1, cols - 1)
+            out[r, :, ghost + 1:] = out[r, :, ghost: ghost + 1]
+            bonds[r, :, ghost + 1:] = (bonds[r, :, ghost + 1:] & ~np.uint8(BOND_UP_HOST)) \
+                | (bonds[r, :, ghost: ghost + 1] & np.uint8(BOND_UP_HOST))
+            idle = np.flatnonzero(np.isfinite(parked[r]))
+            if idle.size:
+                out[r][:, idle] = advance_isolated_chains(
+                    raw[r][:, idle].astype(np.float64), bonds[r][:, idle], parked[r, idle], float(time[r]),
+                    float(top_offset[r]), float(top_speed[r]), relax_rate)
+        return out, bonds
+
+
+def advance_isolated_chains(u: np.ndarray, bonds: np.ndarray, start: np.ndarray, end: float, top_offset: float,
+                            top_speed: float, relax_rate: float) -> np.ndarray:
+    """Columns evolved as isolated vertical chains from ``start`` [n] to ``end`` (time), exactly.
+
+    ``u``, ``bonds``: [rows, n]. Row 0 is held at 0, the top row at ``top_offset + top_speed t``.
+    du/dt = -rate (A u - c u_top(t)) with A the chain Laplacian of the intact vertical springs:
+    in A's eigenbasis each mode relaxes towards its (linearly moving) equilibrium in closed
+    form; zero modes (floating segments) keep their value.
+    """
+    rows, n = u.shape
+    out = u.copy()
+    up = (bonds & BOND_UP_HOST) != 0  # [rows, n]: spring j -> j+1 intact
+    patterns, which = np.unique(up[:-1].T, axis=0, return_inverse=True)
+    which = np.asarray(which).reshape(-1)
+    for p, pattern in enumerate(patterns):
+        cols = np.flatnonzero(which == p)
+        m = rows - 2  # interior rows 1..rows-2
+        A = np.zeros((m, m))
+        for s, intact in enumerate(pattern):  # spring s joins rows s and s+1
+            if not intact:
+                continue
+            a, b = s - 1, s  # interior indices of rows s and s+1
+            if a >= 0:
+                A[a, a] += 1.0
+            if b < m:
+                A[b, b] += 1.0
+            if a >= 0 and b < m:
+                A[a, b] -= 1.0
+                A[b, a] -= 1.0
+        c = np.zeros(m)
+        if pattern[-1]:
+            c[-1] = 1.0  # the top spring couples row rows-2 to the driven row
+        lam, Q = np.linalg.eigh(A)
+        held = lam > 1e-9
+        qc = Q.T @ c
+        dt = end - start[cols]  # [k]
+        t0 = start[cols]
+        y0 = Q.T @ u[1:-1, cols]  # [m, k]
+
+        def particular(t):  # [m, k] equilibrium of each held mode following u_top(t) (lagging by U/(rate lam))
+            top = top_offset + top_speed * t
+            lam_safe = np.where(held, lam, 1.0)[:, None]
+            return np.where(held[:, None], qc[:, None] * (top[None, :] / lam_safe
+                                                          - top_speed / (relax_rate * lam_safe ** 2)), 0.0)
+
+        decay = np.exp(-relax_rate * lam[:, None] * dt[None, :])
+        y = particular(t0 + dt) + decay * (y0 - particular(t0))
+        y = np.where(held[:, None], y, y0)
+        out[1:-1, cols] = Q @ y
+        out[0, cols] = 0.0
+        out[-1, cols] = top_offset + top_speed * end
+    return out
+
