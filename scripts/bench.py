@@ -10,7 +10,7 @@ stepping), and with the baselines of scripts/baselines/explicit.py (forward Eule
 step ends; numpy and numba-parallel), each at the largest step 0.1 / 2^k whose V is within
 1% of warpcrack's for every replica (searched with numba; numpy runs the same step). Where
 a numpy run would take over 10 minutes its time is its measured cost per step times the
-steps it needs, marked "(est.)".
+steps it needs, marked "(est.)". Runs shorter than 5 s are timed as the best of three.
 
 "Break event" (issue 3): the single model's cost per break event with its local equilibrium
 update against a full sparse re-solve per event, W = 1000 and 6000.
@@ -153,8 +153,8 @@ def cases(quick: bool, device: str) -> list[Case]:
                  multi_baseline(speed=[0.01], width=300)),
             Case("sweep, 4 replicas", "multi", 4, 300, multi_static(sweep, 300, device),
                  multi_baseline(sweep, width=300)),
-            Case("single static eps = 0.2", "single", 1, 300, single_static([0.2], 300, 60, device),
-                 single_baseline([0.2], 300, 60), stop_margin=300 - A0 - 60),
+            Case("single static eps = 0.2", "single", 1, 400, single_static([0.2], 400, 120, device),
+                 single_baseline([0.2], 400, 120), stop_margin=400 - A0 - 120),
         ]
     sweep = list(np.linspace(0.17, 0.3, 32))
     return [
@@ -172,16 +172,28 @@ def cases(quick: bool, device: str) -> list[Case]:
     ]
 
 
+def best_of(run, first: dict, repeats: int = 3, short: float = 5.0) -> dict:
+    """The fastest of ``repeats`` runs when one is short (this VM's timings jitter by ~30%)."""
+    best = first
+    if first["wall"] < short:
+        for _ in range(repeats - 1):
+            again = run()
+            if again["wall"] < best["wall"]:
+                best = {**best, "wall": again["wall"]}
+    return best
+
+
 def time_to_v(case: Case) -> dict:
-    ours = case.warpcrack()
+    ours = best_of(case.warpcrack, case.warpcrack())
     dt, numba_run = baseline_step(case, ours["V"])
+    numba_run = best_of(lambda: baseline_run(case, "numba", dt), numba_run)
     probe = 2000
     steps = int(np.ceil(max(max(t.values()) for t in numba_run["times"] if t) / dt))
     if steps > 20 * probe:  # numpy: cost per step x steps needed (a full run is > 10 min)
         t_probe = baseline_run(case, "numpy", dt, max_steps=probe)["wall"]
         numpy_run = {"wall": t_probe / probe * steps, "V": numba_run["V"], "estimated": True}
     else:
-        numpy_run = baseline_run(case, "numpy", dt)
+        numpy_run = best_of(lambda: baseline_run(case, "numpy", dt), baseline_run(case, "numpy", dt))
     return {"dt": dt, "ours": ours, "numba": numba_run, "numpy": numpy_run}
 
 
@@ -266,13 +278,15 @@ def print_throughput(quick: bool, device: str) -> None:
     print("| path | R | W | window columns | lattice bead-updates/s | stepped bead-updates/s | device bytes/bead |")
     print("|---|---|---|---|---|---|---|")
     if quick:
-        sizes = [(4, 300, 2)]
+        sizes = {"default": [(4, 300, 2)], None: [(4, 300, 2)]}
     elif device == "cpu":
-        sizes = [(1, 1000, 20), (32, 1000, 5)]
-    else:
-        sizes = [(1, 1000, 20), (256, 1000, 20), (1024, 1000, 20), (4096, 1000, 10)]
+        sizes = {"default": [(1, 1000, 20), (32, 1000, 5)], None: [(1, 1000, 10), (32, 1000, 2)]}
+    else:  # one thread per replica on the active region: it needs many replicas to fill a GPU
+        sizes = {"default": [(1, 1000, 5), (256, 1000, 10), (1024, 1000, 10), (4096, 1000, 10), (16384, 1000, 5),
+                             (65536, 1000, 3)],
+                 None: [(1, 1000, 20), (256, 1000, 20), (1024, 1000, 20), (4096, 1000, 5)]}
     for tolerance, path in (("default", "active region"), (None, "every column")):
-        for R, width, launches in sizes:
+        for R, width, launches in sizes[tolerance]:
             tp = throughput(R, width, launches, device, tolerance)
             print(f"| {path} | {R} | {width} | {tp['window'] or width + 1} | {tp['lattice']:.3g} | "
                   f"{tp['stepped']:.3g} | {tp['bytes_per_bead']:.1f} |", flush=True)

@@ -33,7 +33,7 @@ def static_run(tolerance, device="cpu"):
 
 @pytest.fixture(scope="module")
 def static_runs():
-    return {tol: static_run(tol) for tol in (None, 1e-1, 1e-2, 1e-4)}
+    return {tol: static_run(tol) for tol in (None, 1e-1, 1e-2, 1e-3, 1e-6)}
 
 
 def crack_row_break_times(out, r, row=5):
@@ -42,23 +42,28 @@ def crack_row_break_times(out, r, row=5):
 
 
 def test_window_reproduces_every_column_break_sequence(static_runs):
-    _, full, _ = static_runs[None]
-    _, fast, _ = static_runs[1e-2]
+    """Same breaks, same times and V within the break-location band: the strain tolerance
+    (8 float32 ulps of u) lets a located break time move by ~1e-5 of the break interval,
+    and the window path locates it by a quadratic, the brute-force path by a chord."""
+    _, full, v_full = static_runs[None]
+    _, fast, v_fast = static_runs[1e-2]
     assert np.array_equal(fast.stop_reason, full.stop_reason)
     for r in range(len(STRAINS)):
         a, b = crack_row_break_times(full, r), crack_row_break_times(fast, r)
         assert sorted(a) == sorted(b)
         rel = max(abs(a[c] - b[c]) / a[c] for c in a)
         assert rel < 1e-4, (r, rel)
+    np.testing.assert_allclose(v_fast, v_full, rtol=5e-5)
 
 
-def test_velocity_error_shrinks_with_the_far_field_tolerance(static_runs):
-    v_full = static_runs[None][2]
-    err = {tol: np.abs(static_runs[tol][2] / v_full - 1).max() for tol in (1e-1, 1e-2, 1e-4)}
+def test_velocity_converges_with_the_far_field_tolerance(static_runs):
+    """Against a tight window (1e-6), the truncation error falls fast with the tolerance."""
+    v_ref = static_runs[1e-6][2]
+    err = {tol: np.abs(static_runs[tol][2] / v_ref - 1).max() for tol in (1e-1, 1e-2, 1e-3)}
+    assert err[1e-1] > 1e-3, err  # the coarse window is visibly approximate: the test can fail
     assert err[1e-2] < 1e-4, err  # the default: far below the step's own error (~1e-3 at eps = 0.3)
-    assert err[1e-4] < 1e-6, err
-    assert err[1e-4] <= err[1e-2] <= err[1e-1], err
-    assert err[1e-1] > 1e-5, err  # the coarse window is visibly approximate: the test can fail
+    assert err[1e-3] < 1e-7, err
+    assert err[1e-3] < err[1e-2] < err[1e-1], err
 
 
 def test_window_is_much_smaller_than_the_lattice(static_runs):

@@ -74,11 +74,12 @@ class WindowExtent:
 
 @wp.func
 def window_rk4_stage(
-    bonds: wp.array3d(dtype=wp.uint8),
+    window_bonds: wp.array3d(dtype=wp.uint8),
     base_state: wp.array3d(dtype=wp.float32),
     stage_in: wp.array3d(dtype=wp.float32),
     stage_acc: wp.array3d(dtype=wp.float32),
     stage_out: wp.array3d(dtype=wp.float32),
+    start_rate: wp.array3d(dtype=wp.float32),
     r: int,
     first: int,
     last: int,
@@ -88,14 +89,15 @@ def window_rk4_stage(
     stage: int,
     hf: wp.float32,
     top: wp.float32,
+    top_rate: wp.float32,
     relax_rate: wp.float32,
 ):
     """One RK4 stage over columns first..last; columns outside lo..hi are isolated ghost chains.
 
-    Window arrays are [R, span, rows] (a column is contiguous), local column ``i - offset``;
-    ``base_state`` holds the accepted state, ``stage_in`` the previous stage (the base at stage 0).
+    Window arrays are [R, span, rows] at local column ``i - offset``; ``base_state`` holds
+    the accepted state, ``stage_in`` the previous stage (the base at stage 0).
     """
-    rows = bonds.shape[1]
+    rows = window_bonds.shape[2]
     for i in range(first, last + 1):
         coupled = i >= lo and i <= hi
         k = i - offset
@@ -103,12 +105,12 @@ def window_rk4_stage(
         has_left = coupled and i > first
         u_below = wp.float32(0.0)
         u_here = stage_in[r, k, 1]
-        below_intact = (bonds[r, 0, i] & BOND_UP) != wp.uint8(0)
+        below_intact = (window_bonds[r, k, 0] & BOND_UP) != wp.uint8(0)
         for j in range(1, rows - 1):
             u_above = top
             if j + 2 < rows:
                 u_above = stage_in[r, k, j + 1]
-            b = bonds[r, j, i]
+            b = window_bonds[r, k, j]
             above_intact = (b & BOND_UP) != wp.uint8(0)
             pull = wp.float32(0.0)
             if above_intact:
@@ -119,12 +121,13 @@ def window_rk4_stage(
                 if (b & BOND_RIGHT) != wp.uint8(0):
                     pull += stage_in[r, k + 1, j] - u_here
             if has_left:
-                if (bonds[r, j, i - 1] & BOND_RIGHT) != wp.uint8(0):
+                if (window_bonds[r, k - 1, j] & BOND_RIGHT) != wp.uint8(0):
                     pull += stage_in[r, k - 1, j] - u_here
             f = relax_rate * pull
             u0 = base_state[r, k, j]
             if stage == 0:
                 stage_acc[r, k, j] = f
+                start_rate[r, k, j] = f
                 stage_out[r, k, j] = u0 + wp.float32(0.5) * hf * f
             elif stage == 1:
                 stage_acc[r, k, j] = stage_acc[r, k, j] + wp.float32(2.0) * f
@@ -137,9 +140,45 @@ def window_rk4_stage(
             u_below = u_here
             u_here = u_above
             below_intact = above_intact
+        if stage == 0:  # the boundary rows move as prescribed
+            start_rate[r, k, 0] = wp.float32(0.0)
+            start_rate[r, k, rows - 1] = top_rate
         if stage == 3:
             stage_out[r, k, 0] = wp.float32(0.0)
             stage_out[r, k, rows - 1] = top
+
+
+@wp.func
+def quadratic_crossing(e0: wp.float32, de0: wp.float32, e1: wp.float32, target: wp.float32) -> wp.float32:
+    """Fraction of the step at which the strain reaches ``target`` (e0 < target < e1).
+
+    The strain is interpolated by the quadratic through its start value e0, start slope
+    de0 (per step, from RK4's first stage) and end value e1: a crossing error of O(h^3)
+    instead of the chord's O(h^2), so the regula-falsi retries land on the break sooner.
+    Falls back to the chord where the quadratic has no root in the step.
+    """
+    chord = (target - e0) / (e1 - e0)
+    q = e1 - e0 - de0  # curvature term: e(s) = e0 + de0 s + q s^2
+    rise = target - e0
+    disc = de0 * de0 + wp.float32(4.0) * q * rise
+    if disc < wp.float32(0.0):
+        return chord
+    denom = de0 + wp.sqrt(disc)
+    if denom <= wp.float32(0.0):
+        return chord
+    s = wp.float32(2.0) * rise / denom
+    if s > wp.float32(0.0) and s <= wp.float32(1.0):
+        return s
+    return chord
+
+
+@wp.func
+def store_window(state: wp.array4d(dtype=wp.float32), base_state: wp.array3d(dtype=wp.float32), r: int,
+                 first: int, last: int, offset: int):
+    # the accepted window goes back to the lattice state (it lives in the window between moves)
+    for i in range(first, last + 1):
+        for j in range(state.shape[2]):
+            state[0, r, j, i] = base_state[r, i - offset, j]
 
 
 @wp.kernel
@@ -156,11 +195,13 @@ def multi_window_iterations(
     blowup: wp.array(dtype=wp.int32),
     window_tip: wp.array(dtype=wp.int32),
     parked_time: wp.array2d(dtype=wp.float64),
+    window_bonds: wp.array3d(dtype=wp.uint8),
     base_state: wp.array3d(dtype=wp.float32),
     stage_a: wp.array3d(dtype=wp.float32),
     stage_b: wp.array3d(dtype=wp.float32),
     stage_acc: wp.array3d(dtype=wp.float32),
     trial: wp.array3d(dtype=wp.float32),
+    start_rate: wp.array3d(dtype=wp.float32),
     iterations: int,
     behind: int,
     ahead: int,
@@ -186,9 +227,11 @@ def multi_window_iterations(
     The same iteration as the driver's brute-force path (RK4 trial step, earliest linear
     crossing, regula-falsi shortening, breaks on the accepted state), restricted to the
     columns ``tip - behind .. tip + ahead`` and one isolated ghost column each side.
-    ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer).
-    ``base_state``, ``stage_*`` and ``trial`` [R, span, rows] float32 (length; ``stage_acc``
-    length/time) are window scratch at local column ``i - (tip - behind - 1)``;
+    ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer),
+    up to date whenever the kernel returns. ``window_bonds`` (uint8 bits), ``base_state``
+    (the accepted window), ``stage_*`` and ``trial`` [R, span, rows] float32 (length;
+    ``stage_acc`` length/time) are window scratch at local column ``i - (tip - behind - 1)``
+    (on GPUs stored replica-fastest, so neighbouring threads touch neighbouring words).
     ``parked_time[R, cols]`` (time) is when column i left the window behind (NaN: not
     parked). Columns ahead of the front ghost are copies of it and are never written.
     """
@@ -197,58 +240,62 @@ def multi_window_iterations(
     cols = state.shape[3]
     over = strain_critical + strain_tolerance
     threshold = strain_critical - strain_tolerance
-    loaded = int(1)  # base_state holds the accepted window (reloaded after every accepted step)
+    loaded = int(1)  # 1: the window scratch must be (re)loaded from the lattice state
     for _it in range(iterations):
-        if active[r] == 0:
-            return
         tip = window_tip[r]
         lo = wp.max(tip - behind, 0)
         hi = wp.min(tip + ahead, cols - 1)
         first = wp.max(lo - 1, 0)
         last = wp.min(hi + 1, cols - 1)
         offset = tip - behind - 1
-        if loaded == 1:  # the window moved (or the launch began): load its accepted state
+        if active[r] == 0:
+            if loaded == 0:
+                store_window(state, base_state, r, first, last, offset)
+            return
+        if loaded == 1:
             for i in range(first, last + 1):
                 for j in range(rows):
                     base_state[r, i - offset, j] = state[0, r, j, i]
+                    window_bonds[r, i - offset, j] = bonds[r, j, i]
             loaded = 0
         h = step[r]
         hf = wp.float32(h)
         t = time[r]
+        top_rate = wp.float32(top_speed[r])
         for stage in range(4):
             top = top_displacement(top_offset[r], top_speed[r], t + wp.float64(RK4_STAGE_TIME[stage]) * h)
             if stage == 0:
-                window_rk4_stage(bonds, base_state, base_state, stage_acc, stage_a, r, first, last, lo, hi, offset,
-                                 0, hf, top, relax_rate)
+                window_rk4_stage(window_bonds, base_state, base_state, stage_acc, stage_a, start_rate, r, first, last, lo, hi,
+                                 offset, 0, hf, top, top_rate, relax_rate)
             elif stage == 1:
-                window_rk4_stage(bonds, base_state, stage_a, stage_acc, stage_b, r, first, last, lo, hi, offset,
-                                 1, hf, top, relax_rate)
+                window_rk4_stage(window_bonds, base_state, stage_a, stage_acc, stage_b, start_rate, r, first, last, lo, hi,
+                                 offset, 1, hf, top, top_rate, relax_rate)
             elif stage == 2:
-                window_rk4_stage(bonds, base_state, stage_b, stage_acc, stage_a, r, first, last, lo, hi, offset,
-                                 2, hf, top, relax_rate)
+                window_rk4_stage(window_bonds, base_state, stage_b, stage_acc, stage_a, start_rate, r, first, last, lo, hi,
+                                 offset, 2, hf, top, top_rate, relax_rate)
             else:
-                window_rk4_stage(bonds, base_state, stage_a, stage_acc, trial, r, first, last, lo, hi, offset,
-                                 3, hf, top, relax_rate)
+                window_rk4_stage(window_bonds, base_state, stage_a, stage_acc, trial, start_rate, r, first, last, lo, hi,
+                                 offset, 3, hf, top, top_rate, relax_rate)
         # earliest crossing inside the trial step (linear interpolation of each strain); flag
         # the springs that end it at eps_c within the tolerance (they break if it is accepted)
         crossing = wp.float32(2.0)
         at_critical = int(0)
+        unstable = int(0)
         for i in range(first, last + 1):
             k = i - offset
             for j in range(rows):
                 u1 = trial[r, k, j]
                 if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
-                    blowup[r] = 1
-                    active[r] = 0
-                    return
-                b = bonds[r, j, i]
+                    unstable = 1
+                b = window_bonds[r, k, j]
                 if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
                     e1 = (trial[r, k, j + 1] - u1) * inv_spacing
                     if e1 >= threshold:
                         at_critical = 1
                         if e1 > over:
                             e0 = (base_state[r, k, j + 1] - base_state[r, k, j]) * inv_spacing
-                            crossing = wp.min(crossing, (strain_critical - e0) / (e1 - e0))
+                            de0 = hf * (start_rate[r, k, j + 1] - start_rate[r, k, j]) * inv_spacing
+                            crossing = wp.min(crossing, quadratic_crossing(e0, de0, e1, strain_critical))
                 if i < last and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
                     e1 = (trial[r, k + 1, j] - u1) * inv_spacing
                     if wp.abs(e1) >= threshold:
@@ -256,17 +303,21 @@ def multi_window_iterations(
                         if wp.abs(e1) > over:
                             side = wp.sign(e1)
                             e0 = side * (base_state[r, k + 1, j] - base_state[r, k, j]) * inv_spacing
-                            crossing = wp.min(crossing, (strain_critical - e0) / (side * e1 - e0))
+                            de0 = side * hf * (start_rate[r, k + 1, j] - start_rate[r, k, j]) * inv_spacing
+                            crossing = wp.min(crossing, quadratic_crossing(e0, de0, side * e1, strain_critical))
+        if unstable == 1:
+            blowup[r] = 1
+            active[r] = 0
+            store_window(state, base_state, r, first, last, offset)
+            return
         if crossing < wp.float32(1.0) and h > min_step:
             step[r] = wp.max(h * wp.float64(crossing), min_step)
             continue
-        # accept (the window's base follows unless the window moves below)
+        # accept
         for i in range(first, last + 1):
             k = i - offset
             for j in range(rows):
-                u1 = trial[r, k, j]
-                state[0, r, j, i] = u1
-                base_state[r, k, j] = u1
+                base_state[r, k, j] = trial[r, k, j]
         t = t + h
         time[r] = t
         step[r] = nominal_step
@@ -279,31 +330,34 @@ def multi_window_iterations(
             continue
         # breaks on the accepted state
         for i in range(first, last + 1):
+            k = i - offset
             for j in range(rows):
-                b = bonds[r, j, i]
-                u = state[0, r, j, i]
+                b = window_bonds[r, k, j]
+                u = base_state[r, k, j]
                 nb = b
                 if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-                    if (state[0, r, j + 1, i] - u) * inv_spacing >= threshold:
+                    if (base_state[r, k, j + 1] - u) * inv_spacing >= threshold:
                         nb = nb & KEEP_ALL_BUT_UP
                         if j == crack_row and i + 1 >= stop_column:
                             active[r] = 0
                         record_event(r, j, i, 0, t, event_count, event_replica, event_row, event_column,
                                      event_kind, event_time)
                 if i < last and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-                    if wp.abs(state[0, r, j, i + 1] - u) * inv_spacing >= threshold:
+                    if wp.abs(base_state[r, k + 1, j] - u) * inv_spacing >= threshold:
                         nb = nb & KEEP_ALL_BUT_RIGHT
                         record_event(r, j, i, 1, t, event_count, event_replica, event_row, event_column,
                                      event_kind, event_time)
                 if nb != b:
                     bonds[r, j, i] = nb
+                    window_bonds[r, k, j] = nb
         # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
         new_tip = tip
         while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
             new_tip += 1
         if new_tip != tip:
-            window_tip[r] = new_tip
+            store_window(state, base_state, r, first, last, offset)
             loaded = 1
+            window_tip[r] = new_tip
             new_lo = wp.max(new_tip - behind, 0)
             for i in range(first, new_lo - 1):  # the old rear ghost and the columns that left the window
                 parked_time[r, i] = t
@@ -313,6 +367,10 @@ def multi_window_iterations(
                     for j in range(rows):  # the far field ahead is the ghost; its shear springs carry no strain
                         state[0, r, j, i] = state[0, r, j, hi + 1]
                         bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
+    if loaded == 0:
+        tip = window_tip[r]
+        store_window(state, base_state, r, wp.max(wp.max(tip - behind, 0) - 1, 0),
+                     wp.min(wp.min(tip + ahead, cols - 1) + 1, cols - 1), tip - behind - 1)
 
 
 class ActiveRegion:
@@ -323,15 +381,28 @@ class ActiveRegion:
         self.lattice = lattice
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
         span = extent.span
-        z = lambda: wp.zeros((R, span, rows), dtype=wp.float32, device=device)  # noqa: E731
-        self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial = z(), z(), z(), z(), z()
+        replica_fastest = wp.get_device(device).is_cuda  # one thread per replica: coalesce across threads
+
+        def scratch(dtype):
+            """[R, span, rows]; on GPUs a view of [span, rows, R] storage."""
+            if replica_fastest:
+                storage = wp.zeros((span, rows, R), dtype=dtype, device=device)
+                self._storage.append(storage)
+                return storage.transpose((2, 0, 1))
+            return wp.zeros((R, span, rows), dtype=dtype, device=device)
+
+        self._storage = []
+        self.window_bonds = scratch(wp.uint8)
+        self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial, self.start_rate = (
+            scratch(wp.float32) for _ in range(6))
         self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
         parked = np.full((R, cols), np.nan)  # NaN: in the window, or ahead of it
         parked[:, : max(lattice.crack_length - extent.behind - 1, 0)] = 0.0
         self.parked_time = wp.array(parked, dtype=wp.float64, device=device)
 
     def device_bytes(self) -> int:
-        return sum(a.capacity for a in (self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial, self.window_tip,
+        return sum(a.capacity for a in (self.window_bonds, self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial, self.start_rate,
+                                        self.window_tip,
                                         self.parked_time))
 
     def checkpoint(self) -> dict:
