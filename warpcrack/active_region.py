@@ -73,82 +73,6 @@ class WindowExtent:
 
 
 @wp.func
-def window_rk4_stage(
-    window_bonds: wp.array3d(dtype=wp.uint8),
-    base_state: wp.array3d(dtype=wp.float32),
-    stage_in: wp.array3d(dtype=wp.float32),
-    stage_acc: wp.array3d(dtype=wp.float32),
-    stage_out: wp.array3d(dtype=wp.float32),
-    start_rate: wp.array3d(dtype=wp.float32),
-    r: int,
-    first: int,
-    last: int,
-    lo: int,
-    hi: int,
-    offset: int,
-    stage: int,
-    hf: wp.float32,
-    top: wp.float32,
-    top_rate: wp.float32,
-    relax_rate: wp.float32,
-):
-    """One RK4 stage over columns first..last; columns outside lo..hi are isolated ghost chains.
-
-    Window arrays are [R, span, rows] at local column ``i - offset``; ``base_state`` holds
-    the accepted state, ``stage_in`` the previous stage (the base at stage 0).
-    """
-    rows = window_bonds.shape[2]
-    for i in range(first, last + 1):
-        coupled = i >= lo and i <= hi
-        k = i - offset
-        has_right = coupled and i < last
-        has_left = coupled and i > first
-        u_below = wp.float32(0.0)
-        u_here = stage_in[r, k, 1]
-        below_intact = (window_bonds[r, k, 0] & BOND_UP) != wp.uint8(0)
-        for j in range(1, rows - 1):
-            u_above = top
-            if j + 2 < rows:
-                u_above = stage_in[r, k, j + 1]
-            b = window_bonds[r, k, j]
-            above_intact = (b & BOND_UP) != wp.uint8(0)
-            pull = wp.float32(0.0)
-            if above_intact:
-                pull += u_above - u_here
-            if below_intact:
-                pull += u_below - u_here
-            if has_right:
-                if (b & BOND_RIGHT) != wp.uint8(0):
-                    pull += stage_in[r, k + 1, j] - u_here
-            if has_left:
-                if (window_bonds[r, k - 1, j] & BOND_RIGHT) != wp.uint8(0):
-                    pull += stage_in[r, k - 1, j] - u_here
-            f = relax_rate * pull
-            u0 = base_state[r, k, j]
-            if stage == 0:
-                stage_acc[r, k, j] = f
-                start_rate[r, k, j] = f
-                stage_out[r, k, j] = u0 + wp.float32(0.5) * hf * f
-            elif stage == 1:
-                stage_acc[r, k, j] = stage_acc[r, k, j] + wp.float32(2.0) * f
-                stage_out[r, k, j] = u0 + wp.float32(0.5) * hf * f
-            elif stage == 2:
-                stage_acc[r, k, j] = stage_acc[r, k, j] + wp.float32(2.0) * f
-                stage_out[r, k, j] = u0 + hf * f
-            else:
-                stage_out[r, k, j] = u0 + hf / wp.float32(6.0) * (stage_acc[r, k, j] + f)
-            u_below = u_here
-            u_here = u_above
-            below_intact = above_intact
-        if stage == 0:  # the boundary rows move as prescribed
-            start_rate[r, k, 0] = wp.float32(0.0)
-            start_rate[r, k, rows - 1] = top_rate
-        if stage == 3:
-            stage_out[r, k, 0] = wp.float32(0.0)
-            stage_out[r, k, rows - 1] = top
-
-
-@wp.func
 def quadratic_crossing(e0: wp.float32, de0: wp.float32, e1: wp.float32, target: wp.float32) -> wp.float32:
     """Fraction of the step at which the strain reaches ``target`` (e0 < target < e1).
 
@@ -173,12 +97,134 @@ def quadratic_crossing(e0: wp.float32, de0: wp.float32, e1: wp.float32, target: 
 
 
 @wp.func
-def store_window(state: wp.array4d(dtype=wp.float32), base_state: wp.array3d(dtype=wp.float32), r: int,
-                 first: int, last: int, offset: int):
+def window_rk4_stage(
+    scratch: wp.array(dtype=wp.float32),
+    window_bonds: wp.array(dtype=wp.uint8),
+    r: int,
+    first: int,
+    last: int,
+    lo: int,
+    hi: int,
+    offset: int,
+    rows: int,
+    sr: int,
+    sk: int,
+    sj: int,
+    stage: int,
+    src: int,
+    dst: int,
+    base: int,
+    acc: int,
+    rate0: int,
+    hf: wp.float32,
+    top: wp.float32,
+    top_rate: wp.float32,
+    relax_rate: wp.float32,
+    breakable_row: int,
+    strain_critical: wp.float32,
+    strain_tolerance: wp.float32,
+    inv_spacing: wp.float32,
+    displacement_bound: wp.float32,
+) -> wp.vec3:
+    """One RK4 stage over columns first..last; columns outside lo..hi are isolated ghost chains.
+
+    ``scratch`` holds the window sections (base, trial, stages, accumulator, start rate) at
+    the element offsets ``src`` (stage input), ``dst`` (output), ``base`` (accepted state),
+    ``acc`` and ``rate0``; bead (r, local column k, row j) of a section is at
+    ``r*sr + k*sk + j*sj`` (``k = i - offset``). The last stage also searches its output
+    for strain crossings, column by column while it is in cache, and returns
+    (earliest crossing fraction, 1 if a spring ends at eps_c within the tolerance, 1 if unstable).
+    """
+    over = strain_critical + strain_tolerance
+    threshold = strain_critical - strain_tolerance
+    crossing = wp.float32(2.0)
+    at_critical = wp.float32(0.0)
+    unstable = wp.float32(0.0)
+    for i in range(first, last + 1):
+        coupled = i >= lo and i <= hi
+        cb = r * sr + (i - offset) * sk
+        has_right = coupled and i < last
+        has_left = coupled and i > first
+        u_below = wp.float32(0.0)
+        u_here = scratch[src + cb + sj]
+        below_intact = (window_bonds[cb] & BOND_UP) != wp.uint8(0)
+        for j in range(1, rows - 1):
+            e = cb + j * sj
+            u_above = top
+            if j + 2 < rows:
+                u_above = scratch[src + e + sj]
+            b = window_bonds[e]
+            above_intact = (b & BOND_UP) != wp.uint8(0)
+            pull = wp.float32(0.0)
+            if above_intact:
+                pull += u_above - u_here
+            if below_intact:
+                pull += u_below - u_here
+            if has_right:
+                if (b & BOND_RIGHT) != wp.uint8(0):
+                    pull += scratch[src + e + sk] - u_here
+            if has_left:
+                if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0):
+                    pull += scratch[src + e - sk] - u_here
+            f = relax_rate * pull
+            u0 = scratch[base + e]
+            if stage == 0:
+                scratch[acc + e] = f
+                scratch[rate0 + e] = f
+                scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
+            elif stage == 1:
+                scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
+                scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
+            elif stage == 2:
+                scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
+                scratch[dst + e] = u0 + hf * f
+            else:
+                scratch[dst + e] = u0 + hf / wp.float32(6.0) * (scratch[acc + e] + f)
+            u_below = u_here
+            u_here = u_above
+            below_intact = above_intact
+        if stage == 0:  # the boundary rows move as prescribed
+            scratch[rate0 + cb] = wp.float32(0.0)
+            scratch[rate0 + cb + (rows - 1) * sj] = top_rate
+        if stage == 3:
+            scratch[dst + cb] = wp.float32(0.0)
+            scratch[dst + cb + (rows - 1) * sj] = top
+            # crossings of this column's vertical springs and of the shear springs to its left
+            for j in range(rows):
+                e = cb + j * sj
+                u1 = scratch[dst + e]
+                if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
+                    unstable = wp.float32(1.0)
+                b = window_bonds[e]
+                if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
+                    e1 = (scratch[dst + e + sj] - u1) * inv_spacing
+                    if e1 >= threshold:
+                        at_critical = wp.float32(1.0)
+                        if e1 > over:
+                            e0 = (scratch[base + e + sj] - scratch[base + e]) * inv_spacing
+                            de0 = hf * (scratch[rate0 + e + sj] - scratch[rate0 + e]) * inv_spacing
+                            crossing = wp.min(crossing, quadratic_crossing(e0, de0, e1, strain_critical))
+                if i > first:
+                    if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
+                        e1 = (u1 - scratch[dst + e - sk]) * inv_spacing
+                        if wp.abs(e1) >= threshold:
+                            at_critical = wp.float32(1.0)
+                            if wp.abs(e1) > over:
+                                side = wp.sign(e1)
+                                e0 = side * (scratch[base + e] - scratch[base + e - sk]) * inv_spacing
+                                de0 = side * hf * (scratch[rate0 + e] - scratch[rate0 + e - sk]) * inv_spacing
+                                crossing = wp.min(crossing, quadratic_crossing(e0, de0, side * e1, strain_critical))
+    return wp.vec3(crossing, at_critical, unstable)
+
+
+@wp.func
+def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, r: int,
+                 first: int, last: int, offset: int, sr: int, sk: int, sj: int):
     # the accepted window goes back to the lattice state (it lives in the window between moves)
     for i in range(first, last + 1):
+        cb = r * sr + (i - offset) * sk
         for j in range(state.shape[2]):
-            state[0, r, j, i] = base_state[r, i - offset, j]
+            state[0, r, j, i] = scratch[base + cb + j * sj]
 
 
 @wp.kernel
@@ -195,13 +241,12 @@ def multi_window_iterations(
     blowup: wp.array(dtype=wp.int32),
     window_tip: wp.array(dtype=wp.int32),
     parked_time: wp.array2d(dtype=wp.float64),
-    window_bonds: wp.array3d(dtype=wp.uint8),
-    base_state: wp.array3d(dtype=wp.float32),
-    stage_a: wp.array3d(dtype=wp.float32),
-    stage_b: wp.array3d(dtype=wp.float32),
-    stage_acc: wp.array3d(dtype=wp.float32),
-    trial: wp.array3d(dtype=wp.float32),
-    start_rate: wp.array3d(dtype=wp.float32),
+    window_bonds: wp.array(dtype=wp.uint8),
+    scratch: wp.array(dtype=wp.float32),
+    section: int,
+    sr: int,
+    sk: int,
+    sj: int,
     iterations: int,
     behind: int,
     ahead: int,
@@ -224,23 +269,31 @@ def multi_window_iterations(
 ):
     """``iterations`` integrator iterations of replica r on its active region (one thread per replica).
 
-    The same iteration as the driver's brute-force path (RK4 trial step, earliest linear
-    crossing, regula-falsi shortening, breaks on the accepted state), restricted to the
-    columns ``tip - behind .. tip + ahead`` and one isolated ghost column each side.
-    ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer),
-    up to date whenever the kernel returns. ``window_bonds`` (uint8 bits), ``base_state``
-    (the accepted window), ``stage_*`` and ``trial`` [R, span, rows] float32 (length;
-    ``stage_acc`` length/time) are window scratch at local column ``i - (tip - behind - 1)``
-    (on GPUs stored replica-fastest, so neighbouring threads touch neighbouring words).
-    ``parked_time[R, cols]`` (time) is when column i left the window behind (NaN: not
-    parked). Columns ahead of the front ghost are copies of it and are never written.
+    The same iteration as the driver's brute-force path (RK4 trial step, earliest crossing,
+    regula-falsi shortening, breaks on the accepted state), restricted to the columns
+    ``tip - behind .. tip + ahead`` and one isolated ghost column each side.
+
+    ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer), up
+    to date whenever the kernel returns. Between window moves the accepted window lives in
+    ``scratch`` [6 * section] float32, six sections of R x span x rows beads: two state
+    buffers (accepted and trial, swapped on acceptance), RK4 stages a and b, the stage
+    accumulator (length/time) and the start rate (length/time); bead (r, k, j) of a section
+    is at ``r*sr + k*sk + j*sj``, local column ``k = i - (tip - behind - 1)`` (replica-fastest
+    on GPUs, so neighbouring threads touch neighbouring words). ``window_bonds`` [section]
+    uint8 mirrors the window's bond bits. ``parked_time[R, cols]`` (time) is when column i
+    left the window behind (NaN: not parked); columns ahead of the front ghost are copies
+    of it and are never written.
     """
     r = wp.tid()
     rows = state.shape[2]
     cols = state.shape[3]
-    over = strain_critical + strain_tolerance
     threshold = strain_critical - strain_tolerance
-    loaded = int(1)  # 1: the window scratch must be (re)loaded from the lattice state
+    stage_a = 2 * section
+    stage_b = 3 * section
+    acc = 4 * section
+    rate0 = 5 * section
+    held = int(0)  # which of sections 0 and 1 holds the accepted window
+    loaded = int(1)  # 1: the window must be (re)loaded from the lattice state
     for _it in range(iterations):
         tip = window_tip[r]
         lo = wp.max(tip - behind, 0)
@@ -248,76 +301,51 @@ def multi_window_iterations(
         first = wp.max(lo - 1, 0)
         last = wp.min(hi + 1, cols - 1)
         offset = tip - behind - 1
+        base = held * section
         if active[r] == 0:
             if loaded == 0:
-                store_window(state, base_state, r, first, last, offset)
+                store_window(state, scratch, base, r, first, last, offset, sr, sk, sj)
             return
         if loaded == 1:
             for i in range(first, last + 1):
+                cb = r * sr + (i - offset) * sk
                 for j in range(rows):
-                    base_state[r, i - offset, j] = state[0, r, j, i]
-                    window_bonds[r, i - offset, j] = bonds[r, j, i]
+                    scratch[base + cb + j * sj] = state[0, r, j, i]
+                    window_bonds[cb + j * sj] = bonds[r, j, i]
             loaded = 0
+        trial = (1 - held) * section
         h = step[r]
         hf = wp.float32(h)
         t = time[r]
         top_rate = wp.float32(top_speed[r])
+        found = wp.vec3()
         for stage in range(4):
             top = top_displacement(top_offset[r], top_speed[r], t + wp.float64(RK4_STAGE_TIME[stage]) * h)
+            src = stage_a
+            dst = stage_a
             if stage == 0:
-                window_rk4_stage(window_bonds, base_state, base_state, stage_acc, stage_a, start_rate, r, first, last, lo, hi,
-                                 offset, 0, hf, top, top_rate, relax_rate)
+                src = base
             elif stage == 1:
-                window_rk4_stage(window_bonds, base_state, stage_a, stage_acc, stage_b, start_rate, r, first, last, lo, hi,
-                                 offset, 1, hf, top, top_rate, relax_rate)
+                dst = stage_b
             elif stage == 2:
-                window_rk4_stage(window_bonds, base_state, stage_b, stage_acc, stage_a, start_rate, r, first, last, lo, hi,
-                                 offset, 2, hf, top, top_rate, relax_rate)
+                src = stage_b
             else:
-                window_rk4_stage(window_bonds, base_state, stage_a, stage_acc, trial, start_rate, r, first, last, lo, hi,
-                                 offset, 3, hf, top, top_rate, relax_rate)
-        # earliest crossing inside the trial step (linear interpolation of each strain); flag
-        # the springs that end it at eps_c within the tolerance (they break if it is accepted)
-        crossing = wp.float32(2.0)
-        at_critical = int(0)
-        unstable = int(0)
-        for i in range(first, last + 1):
-            k = i - offset
-            for j in range(rows):
-                u1 = trial[r, k, j]
-                if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
-                    unstable = 1
-                b = window_bonds[r, k, j]
-                if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-                    e1 = (trial[r, k, j + 1] - u1) * inv_spacing
-                    if e1 >= threshold:
-                        at_critical = 1
-                        if e1 > over:
-                            e0 = (base_state[r, k, j + 1] - base_state[r, k, j]) * inv_spacing
-                            de0 = hf * (start_rate[r, k, j + 1] - start_rate[r, k, j]) * inv_spacing
-                            crossing = wp.min(crossing, quadratic_crossing(e0, de0, e1, strain_critical))
-                if i < last and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-                    e1 = (trial[r, k + 1, j] - u1) * inv_spacing
-                    if wp.abs(e1) >= threshold:
-                        at_critical = 1
-                        if wp.abs(e1) > over:
-                            side = wp.sign(e1)
-                            e0 = side * (base_state[r, k + 1, j] - base_state[r, k, j]) * inv_spacing
-                            de0 = side * hf * (start_rate[r, k + 1, j] - start_rate[r, k, j]) * inv_spacing
-                            crossing = wp.min(crossing, quadratic_crossing(e0, de0, side * e1, strain_critical))
-        if unstable == 1:
+                dst = trial
+            found = window_rk4_stage(scratch, window_bonds, r, first, last, lo, hi, offset, rows, sr, sk, sj, stage,
+                                     src, dst, base, acc, rate0, hf, top, top_rate, relax_rate, breakable_row,
+                                     strain_critical, strain_tolerance, inv_spacing, displacement_bound)
+        crossing = found[0]
+        if found[2] > wp.float32(0.0):
             blowup[r] = 1
             active[r] = 0
-            store_window(state, base_state, r, first, last, offset)
+            store_window(state, scratch, base, r, first, last, offset, sr, sk, sj)
             return
         if crossing < wp.float32(1.0) and h > min_step:
             step[r] = wp.max(h * wp.float64(crossing), min_step)
             continue
-        # accept
-        for i in range(first, last + 1):
-            k = i - offset
-            for j in range(rows):
-                base_state[r, k, j] = trial[r, k, j]
+        # accept: the trial becomes the accepted window
+        held = 1 - held
+        base = trial
         t = t + h
         time[r] = t
         step[r] = nominal_step
@@ -326,36 +354,37 @@ def multi_window_iterations(
             step[r] = remaining
         if t >= stop_time[r]:
             active[r] = 0
-        if at_critical == 0:
+        if found[1] == wp.float32(0.0):
             continue
         # breaks on the accepted state
         for i in range(first, last + 1):
-            k = i - offset
+            cb = r * sr + (i - offset) * sk
             for j in range(rows):
-                b = window_bonds[r, k, j]
-                u = base_state[r, k, j]
+                e = cb + j * sj
+                b = window_bonds[e]
+                u = scratch[base + e]
                 nb = b
                 if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-                    if (base_state[r, k, j + 1] - u) * inv_spacing >= threshold:
+                    if (scratch[base + e + sj] - u) * inv_spacing >= threshold:
                         nb = nb & KEEP_ALL_BUT_UP
                         if j == crack_row and i + 1 >= stop_column:
                             active[r] = 0
                         record_event(r, j, i, 0, t, event_count, event_replica, event_row, event_column,
                                      event_kind, event_time)
                 if i < last and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-                    if wp.abs(base_state[r, k + 1, j] - u) * inv_spacing >= threshold:
+                    if wp.abs(scratch[base + e + sk] - u) * inv_spacing >= threshold:
                         nb = nb & KEEP_ALL_BUT_RIGHT
                         record_event(r, j, i, 1, t, event_count, event_replica, event_row, event_column,
                                      event_kind, event_time)
                 if nb != b:
                     bonds[r, j, i] = nb
-                    window_bonds[r, k, j] = nb
+                    window_bonds[e] = nb
         # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
         new_tip = tip
         while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
             new_tip += 1
         if new_tip != tip:
-            store_window(state, base_state, r, first, last, offset)
+            store_window(state, scratch, base, r, first, last, offset, sr, sk, sj)
             loaded = 1
             window_tip[r] = new_tip
             new_lo = wp.max(new_tip - behind, 0)
@@ -369,8 +398,8 @@ def multi_window_iterations(
                         bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
     if loaded == 0:
         tip = window_tip[r]
-        store_window(state, base_state, r, wp.max(wp.max(tip - behind, 0) - 1, 0),
-                     wp.min(wp.min(tip + ahead, cols - 1) + 1, cols - 1), tip - behind - 1)
+        store_window(state, scratch, held * section, r, wp.max(wp.max(tip - behind, 0) - 1, 0),
+                     wp.min(wp.min(tip + ahead, cols - 1) + 1, cols - 1), tip - behind - 1, sr, sk, sj)
 
 
 class ActiveRegion:
@@ -381,29 +410,20 @@ class ActiveRegion:
         self.lattice = lattice
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
         span = extent.span
-        replica_fastest = wp.get_device(device).is_cuda  # one thread per replica: coalesce across threads
-
-        def scratch(dtype):
-            """[R, span, rows]; on GPUs a view of [span, rows, R] storage."""
-            if replica_fastest:
-                storage = wp.zeros((span, rows, R), dtype=dtype, device=device)
-                self._storage.append(storage)
-                return storage.transpose((2, 0, 1))
-            return wp.zeros((R, span, rows), dtype=dtype, device=device)
-
-        self._storage = []
-        self.window_bonds = scratch(wp.uint8)
-        self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial, self.start_rate = (
-            scratch(wp.float32) for _ in range(6))
+        self.section = R * span * rows  # beads of one scratch section
+        if wp.get_device(device).is_cuda:  # one thread per replica: coalesce across threads
+            self.strides = (1, rows * R, R)
+        else:  # one replica's window contiguous, a column contiguous
+            self.strides = (span * rows, rows, 1)
+        self.scratch = wp.zeros(6 * self.section, dtype=wp.float32, device=device)
+        self.window_bonds = wp.zeros(self.section, dtype=wp.uint8, device=device)
         self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
         parked = np.full((R, cols), np.nan)  # NaN: in the window, or ahead of it
         parked[:, : max(lattice.crack_length - extent.behind - 1, 0)] = 0.0
         self.parked_time = wp.array(parked, dtype=wp.float64, device=device)
 
     def device_bytes(self) -> int:
-        return sum(a.capacity for a in (self.window_bonds, self.base_state, self.stage_a, self.stage_b, self.stage_acc, self.trial, self.start_rate,
-                                        self.window_tip,
-                                        self.parked_time))
+        return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time))
 
     def checkpoint(self) -> dict:
         return {"window_tip": self.window_tip.numpy().copy(), "parked_time": self.parked_time.numpy().copy()}

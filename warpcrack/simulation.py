@@ -210,8 +210,8 @@ class Simulation:
             return [wp.launch(
                 multi_window_iterations, dim=self.replica_count, device=s.device, record_cmd=True,
                 inputs=[s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
-                        s.landing_time, s.blowup, a.window_tip, a.parked_time, a.window_bonds, a.base_state, a.stage_a, a.stage_b, a.stage_acc,
-                        a.trial, a.start_rate, int(self.run_cfg.sync_steps), a.extent.behind, a.extent.ahead,
+                        s.landing_time, s.blowup, a.window_tip, a.parked_time, a.window_bonds, a.scratch, a.section,
+                        *a.strides, int(self.run_cfg.sync_steps), a.extent.behind, a.extent.ahead,
                         wp.float32(m.relax_rate), wp.float64(self.nominal_step),
                         wp.float64(1e-9 * self.nominal_step), self.breakable_row, ec, tol, inv_d,
                         wp.float32(self.displacement_bound), lat.crack_row, self.stop_column, s.event_count,
