@@ -15,6 +15,10 @@ steps it needs, marked "(est.)". Runs shorter than 5 s are timed as the best of 
 "Break event" (issue 3): the single model's cost per break event with its local equilibrium
 update against a full sparse re-solve per event, W = 1000 and 6000.
 
+The result of a static case is V of every replica; of a dynamic case, the local V(a) along
+the whole stationary window (slope over +-10 tip advances, as the analysis does), which is
+what a dynamic test measures.
+
 Cases (issue 9): multi model, static eps = 0.2 and 0.3, dynamic U = 0.001 to eps_c, a
 32-replica static sweep eps = 0.17..0.3 (standard set, W = 1000); single model, static
 eps = 0.2 at W = 1000 and 6000, the crack advancing 150 columns.
@@ -38,7 +42,8 @@ from omegaconf import OmegaConf
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from baselines import explicit  # noqa: E402
-from warpcrack.analysis import fit_velocity, replica_velocities, stationary_window  # noqa: E402
+from warpcrack.analysis import (fit_velocity, local_velocity_curve, replica_velocities,  # noqa: E402
+                                stationary_window, tip_history)
 from warpcrack.config import ModelConfig, run_settings  # noqa: E402
 from warpcrack.device import select_device  # noqa: E402
 from warpcrack.lattice import Lattice  # noqa: E402
@@ -73,8 +78,8 @@ def velocity_from_advances(times: dict, stop_column: int) -> float:
 class Case:
     """One row: a warpcrack run and the baseline runner at a given step."""
 
-    def __init__(self, label, model, R, width, warpcrack, baseline, stop_margin=EDGE, dt_start=0.1):
-        self.label, self.model, self.R, self.width = label, model, R, width
+    def __init__(self, label, model, R, width, warpcrack, baseline, stop_margin=EDGE, dt_start=0.1, result="V"):
+        self.label, self.model, self.R, self.width, self.result = label, model, R, width, result
         self.warpcrack, self.baseline, self.stop_margin, self.dt_start = warpcrack, baseline, stop_margin, dt_start
 
     @property
@@ -82,12 +87,24 @@ class Case:
         return self.width - self.stop_margin
 
 
+def local_curve(times: np.ndarray, lengths: np.ndarray, stop_column: int) -> dict:
+    """V(a) of an accelerating crack: slope over +-10 tip advances (analysis.local_window), in the window."""
+    _, a, v = local_velocity_curve(times, lengths, 10, window_of(stop_column))
+    return dict(zip(a.tolist(), v.tolist()))
+
+
 def warpcrack_run(sim: Simulation) -> dict:
     start = time.perf_counter()
     out = sim.run()
     wall = time.perf_counter() - start
     fits = replica_velocities(out.events, sim.replica_count, sim.lattice.crack_row, A0, window_of(sim.stop_column), 20)
-    return {"wall": wall, "V": np.array([f.velocity for f in fits]), "events": int(out.events["time"].size)}
+    ev = out.events
+    curves = []
+    for r in range(sim.replica_count):
+        mine = (ev["replica"] == r) & (ev["row"] == sim.lattice.crack_row) & (ev["kind"] == 0)
+        curves.append(local_curve(*tip_history(ev["time"][mine], ev["column"][mine], A0), sim.stop_column))
+    return {"wall": wall, "V": np.array([f.velocity for f in fits]), "curves": curves,
+            "events": int(ev["time"].size)}
 
 
 def multi_static(strains, width, device):
@@ -114,16 +131,36 @@ def baseline_run(case: Case, flavour: str, dt: float, max_steps: int | None = No
     start = time.perf_counter()
     times = case.baseline(flavour, dt, max_steps)
     wall = time.perf_counter() - start
-    return {"wall": wall, "V": np.array([velocity_from_advances(t, case.stop_column) for t in times]), "times": times}
+    curves = []
+    for t in times:
+        cols = np.array(sorted(t), dtype=np.int64)
+        curves.append(local_curve(np.array([t[c] for c in cols]), cols, case.stop_column))
+    return {"wall": wall, "V": np.array([velocity_from_advances(t, case.stop_column) for t in times]), "times": times,
+            "curves": curves}
 
 
-def baseline_step(case: Case, reference: np.ndarray) -> tuple[float, dict]:
-    """The largest Euler step (dt_start / 2^k) whose V is within 1% of the reference for every
-    replica, and the numba run at it (the timed one)."""
+def deviation(case: Case, run: dict, reference: dict) -> float:
+    """Largest relative error of the case's result: V of every replica, or for a dynamic test
+    the local V(a) curve at every crack length both runs measured."""
+    if case.result == "curve":
+        worst = 0.0
+        for got, ref in zip(run["curves"], reference["curves"]):
+            common = sorted(set(got) & set(ref))
+            if len(common) < 20:
+                return float("inf")
+            worst = max(worst, max(abs(got[a] / ref[a] - 1) for a in common))
+        return worst
+    return float(np.max(np.abs(run["V"] / reference["V"] - 1)))
+
+
+def baseline_step(case: Case, reference: dict) -> tuple[float, dict]:
+    """The largest Euler step (dt_start / 2^k) whose result is within 1% of the reference, and
+    the numba run at it (the timed one)."""
     dt = case.dt_start
     while dt > 1e-4:
         run = baseline_run(case, "numba", dt)
-        if np.all(np.abs(run["V"] / reference - 1) <= 0.01):
+        run["deviation"] = deviation(case, run, reference)
+        if run["deviation"] <= 0.01:
             return dt, run
         dt /= 2
     raise RuntimeError(f"{case.label}: no Euler step down to 1e-4 gives V within 1%")
@@ -149,8 +186,8 @@ def cases(quick: bool, device: str) -> list[Case]:
         return [
             Case("static eps = 0.25", "multi", 1, 300, multi_static([0.25], 300, device),
                  multi_baseline([0.25], width=300)),
-            Case("dynamic U = 0.01", "multi", 1, 300, multi_dynamic([0.01], 300, device),
-                 multi_baseline(speed=[0.01], width=300)),
+            Case("dynamic U = 0.01, V(a)", "multi", 1, 300, multi_dynamic([0.01], 300, device),
+                 multi_baseline(speed=[0.01], width=300), result="curve"),
             Case("sweep, 4 replicas", "multi", 4, 300, multi_static(sweep, 300, device),
                  multi_baseline(sweep, width=300)),
             Case("single static eps = 0.2", "single", 1, 400, single_static([0.2], 400, 120, device),
@@ -160,8 +197,8 @@ def cases(quick: bool, device: str) -> list[Case]:
     return [
         Case("static eps = 0.2", "multi", 1, 1000, multi_static([0.2], 1000, device), multi_baseline([0.2])),
         Case("static eps = 0.3", "multi", 1, 1000, multi_static([0.3], 1000, device), multi_baseline([0.3])),
-        Case("dynamic U = 0.001 to eps_c", "multi", 1, 1000, multi_dynamic([0.001], 1000, device),
-             multi_baseline(speed=[0.001])),
+        Case("dynamic U = 0.001 to eps_c, V(a)", "multi", 1, 1000, multi_dynamic([0.001], 1000, device),
+             multi_baseline(speed=[0.001]), result="curve"),
         # the sweep holds eps = 0.3, whose own case needs 0.1 / 32: the search starts there
         Case("sweep eps = 0.17..0.3, 32 replicas", "multi", 32, 1000, multi_static(sweep, 1000, device),
              multi_baseline(sweep), dt_start=0.1 / 32),
@@ -185,7 +222,7 @@ def best_of(run, first: dict, repeats: int = 3, short: float = 5.0) -> dict:
 
 def time_to_v(case: Case) -> dict:
     ours = best_of(case.warpcrack, case.warpcrack())
-    dt, numba_run = baseline_step(case, ours["V"])
+    dt, numba_run = baseline_step(case, ours)
     numba_run = best_of(lambda: baseline_run(case, "numba", dt), numba_run)
     probe = 2000
     steps = int(np.ceil(max(max(t.values()) for t in numba_run["times"] if t) / dt))
@@ -216,7 +253,14 @@ def throughput(replicas: int, width: int, launches: int, device: str, tolerance=
 
     lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
     model = default_multi() if tolerance == "default" else default_multi(far_field_tolerance=tolerance)
-    sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=200), device)
+    import warpcrack.simulation as driver
+
+    floor = driver.GPU_WINDOW_MIN_REPLICAS
+    driver.GPU_WINDOW_MIN_REPLICAS = 0  # measure the active region at every R (the driver picks by R)
+    try:
+        sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=200), device)
+    finally:
+        driver.GPU_WINDOW_MIN_REPLICAS = floor
     sim._advance_between_syncs()  # compile, capture the graph, warm up
     wp.synchronize_device(device)
     t0 = sim.state.time.numpy().copy()
@@ -233,6 +277,27 @@ def throughput(replicas: int, width: int, launches: int, device: str, tolerance=
             sim.active_region.extent.span}
 
 
+# Modelled traffic and arithmetic of one bead in one integrator iteration, counted from the
+# kernels' loads, stores and float operations at bead level (every level of the memory
+# hierarchy; not a hardware counter). Active region (warpcrack/active_region.py): four RK4
+# stages reading the stage input (the bead above; left and right neighbours), the accepted
+# state and the accumulator, writing the stage output, the accumulator and (stage 0) the
+# start rate, two bond bytes each; the crossing search reads the trial and its bond bits.
+# Every column (kernels.py): the same stages through the stage buffers, then the crossing
+# search (trial and accepted strains) and the break test.
+MODEL_BYTES = {"active region": 30 + 30 + 30 + 26 + 10, "every column": 26 + 34 + 34 + 30 + 13 + 13}
+MODEL_FLOPS = {"active region": 4 * 12 + 6, "every column": 4 * 12 + 6 + 6}
+# Card peaks (FP32 non-tensor, DRAM) for the roofline columns.
+PEAKS = {"H100": (67e12, 3.35e12), "H200": (67e12, 4.8e12)}
+
+
+def card_peaks(device: str):
+    import warp as wp
+
+    name = wp.get_device(device).name if wp.get_device(device).is_cuda else ""
+    return next((v for k, v in PEAKS.items() if k in name), None), name
+
+
 def device_bytes_per_bead(sim) -> float:
     """Device bytes of everything allocated per replica (state, bonds, scratch) over the beads."""
     s, m = sim.state, sim.model
@@ -246,17 +311,19 @@ def device_bytes_per_bead(sim) -> float:
 
 
 # -- report ----------------------------------------------------------------------------------
-def print_time_to_v(quick: bool, device: str) -> None:
+def print_time_to_v(quick: bool, device: str, only: str | None = None) -> None:
     print("## time to V: warpcrack (defaults) vs brute-force Euler baselines at their 1%-accurate step")
     print()
     print("| case | model | W | R | baseline dt | warpcrack s | numba s | numpy s | vs numba | vs numpy "
-          "| V warpcrack | V numba | target |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "| V warpcrack | V numba | baseline error | target |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     explicit.run_numba([0.25], dt=0.05, width=60, crack_length=20, max_time=5.0)  # compile outside the timings
     explicit.run_single([0.25], dt=0.05, flavour="numba", width=60, crack_length=20, max_time=1.0)
     single_static([0.2], 200, 40, device)()  # compile warpcrack's kernels outside the timings
     multi_static([0.25], 120, device)()
     for case in cases(quick, device):
+        if only is not None and only not in case.label:
+            continue
         row = time_to_v(case)
         o, nb, npy = row["ours"]["wall"], row["numba"]["wall"], row["numpy"]["wall"]
         est = " (est.)" if row["numpy"].get("estimated") else ""
@@ -268,15 +335,21 @@ def print_time_to_v(quick: bool, device: str) -> None:
             verdict = "-"
         print(f"| {case.label} | {case.model} | {case.width} | {case.R} | {row['dt']:.4g} | {o:.3g} | {nb:.3g} | "
               f"{npy:.3g}{est} | {nb / o:.1f}x | {npy / o:.1f}x | {np.nanmean(row['ours']['V']):.5g} | "
-              f"{np.nanmean(row['numba']['V']):.5g} | {verdict} |", flush=True)
+              f"{np.nanmean(row['numba']['V']):.5g} | {row['numba']['deviation']:.2%} | {verdict} |", flush=True)
 
 
 def print_throughput(quick: bool, device: str) -> None:
     print()
     print("## multi model: step-loop throughput (static eps = 0.2, standard lattice)")
     print()
-    print("| path | R | W | window columns | lattice bead-updates/s | stepped bead-updates/s | device bytes/bead |")
-    print("|---|---|---|---|---|---|---|")
+    peaks, card = card_peaks(device)
+    if card:
+        print(f"card: {card}; modelled traffic and FLOP/s from the kernels' bead-level counts "
+              f"({MODEL_BYTES} B, {MODEL_FLOPS} FLOP per stepped bead-iteration)")
+        print()
+    print("| path | R | W | window columns | lattice bead-updates/s | stepped bead-updates/s | device bytes/bead "
+          "| modelled B/s | modelled FLOP/s |")
+    print("|---|---|---|---|---|---|---|---|---|")
     if quick:
         sizes = {"default": [(4, 300, 2)], None: [(4, 300, 2)]}
     elif device == "cpu":
@@ -288,8 +361,12 @@ def print_throughput(quick: bool, device: str) -> None:
     for tolerance, path in (("default", "active region"), (None, "every column")):
         for R, width, launches in sizes[tolerance]:
             tp = throughput(R, width, launches, device, tolerance)
+            traffic, flops = tp["stepped"] * MODEL_BYTES[path], tp["stepped"] * MODEL_FLOPS[path]
+            roof = "" if peaks is None else f" ({traffic / peaks[1]:.0%} of DRAM peak)"
+            froof = "" if peaks is None else f" ({flops / peaks[0]:.1%} of FP32 peak)"
             print(f"| {path} | {R} | {width} | {tp['window'] or width + 1} | {tp['lattice']:.3g} | "
-                  f"{tp['stepped']:.3g} | {tp['bytes_per_bead']:.1f} |", flush=True)
+                  f"{tp['stepped']:.3g} | {tp['bytes_per_bead']:.1f} | {traffic:.3g}{roof} | {flops:.3g}{froof} |",
+                  flush=True)
 
 
 def print_break_events(quick: bool, device: str) -> None:
@@ -317,13 +394,14 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
     parser.add_argument("--device", default="cpu")
     parser.add_argument("--only", choices=("time", "events", "throughput"), help="one table only")
+    parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
     args = parser.parse_args(argv)
     device = select_device(args.device)
     print(f"# warpcrack bench  {datetime.date.today()}  device={device}  host={platform.node()} "
           f"python={platform.python_version()}")
     print()
     if args.only in (None, "time"):
-        print_time_to_v(args.quick, device)
+        print_time_to_v(args.quick, device, args.case)
     if args.only in (None, "events"):
         print_break_events(args.quick, device)
     if args.only in (None, "throughput"):

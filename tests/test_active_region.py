@@ -174,11 +174,26 @@ def test_dynamic_test_matches_every_column_stepping():
     assert fast.bulk_failure_time[1] == pytest.approx(full.bulk_failure_time[1], rel=1e-4)
 
 
-def test_window_path_runs_on_every_device(device):
+def test_window_path_runs_on_every_device(device, monkeypatch):
+    import warpcrack.simulation as driver
+
+    monkeypatch.setattr(driver, "GPU_WINDOW_MIN_REPLICAS", 0)  # the window path even for one replica on a GPU
     sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2)
+    assert sim.active_region is not None
     out = sim.run()
     ref = make_sim([0.25], width=160, crack_length=40, far_field_tolerance=1e-2).run()
     assert out.stop_reason[0] == StopReason.REACHED_EDGE
     a, b = crack_row_break_times(out, 0), crack_row_break_times(ref, 0)
     assert sorted(a) == sorted(b)
     assert max(abs(a[c] - b[c]) / a[c] for c in a) < 1e-5
+
+
+def test_a_gpu_steps_every_column_for_few_replicas(device):
+    """One thread per replica cannot fill a GPU: below the measured crossover the driver
+    steps every column there; on the CPU the active region is always faster."""
+    from warpcrack.simulation import GPU_WINDOW_MIN_REPLICAS
+
+    sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2)
+    on_gpu = device.startswith("cuda")
+    assert (sim.active_region is None) == on_gpu
+    assert GPU_WINDOW_MIN_REPLICAS > 1

@@ -35,6 +35,12 @@ from .lattice import Lattice
 log = logging.getLogger(__name__)
 
 
+# Active-region stepping runs one thread per replica. Measured on an H100 (scripts/bench.py,
+# docs/PERFORMANCE.md): 7.5e9 lattice bead-updates/s at R = 1024 against 8.9e9 stepping every
+# column, 3.0e10 against 9.5e9 at R = 4096. Below this count a GPU steps every column.
+GPU_WINDOW_MIN_REPLICAS = 2048
+
+
 class StopReason(IntEnum):
     RUNNING = 0
     REACHED_EDGE = 1  # the crack reached the stop column near the right edge
@@ -139,6 +145,10 @@ class Simulation:
         extent = model.active_region_extent(lattice) if hasattr(model, "active_region_extent") else None
         if extent is not None and getattr(loading, "top_free", False):
             extent = None  # a force-loaded top row is not uniform in time like a driven one: step every column
+        if extent is not None and wp.get_device(device).is_cuda and self.replica_count < GPU_WINDOW_MIN_REPLICAS:
+            extent = None  # one thread per replica leaves a GPU idle: every column, R x (W+1) threads, is faster
+            log.info("%d replicas on %s: stepping every column (active regions need >= %d replicas to fill a GPU)",
+                     self.replica_count, device, GPU_WINDOW_MIN_REPLICAS)
         self.active_region = None if extent is None else ActiveRegion(extent, lattice, self.replica_count, device)
         self.state = self._allocate(device)
         if self.active_region is None:
