@@ -36,8 +36,8 @@ import warp as wp
 from .lattice import BOND_UP as BOND_UP_HOST
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})
-from .kernels import BOND_RIGHT, BOND_UP, KEEP_ALL_BUT_RIGHT, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, is_breakable, \
-    record_event, top_displacement
+from .kernels import BOND_RIGHT, BOND_UP, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, break_bead, ends_the_run, is_breakable, \
+    top_displacement
 
 
 def _slowest_decay(springs: int, held_both_ends: bool) -> float:
@@ -363,22 +363,21 @@ def multi_window_iterations(
                 e = cb + j * sj
                 b = window_bonds[e]
                 u = scratch[base + e]
-                nb = b
-                if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-                    if (scratch[base + e + sj] - u) * inv_spacing >= threshold:
-                        nb = nb & KEEP_ALL_BUT_UP
-                        if j == crack_row and i + 1 >= stop_column:
-                            active[r] = 0
-                        record_event(r, j, i, 0, t, event_count, event_replica, event_row, event_column,
-                                     event_kind, event_time)
-                if i < last and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-                    if wp.abs(scratch[base + e + sk] - u) * inv_spacing >= threshold:
-                        nb = nb & KEEP_ALL_BUT_RIGHT
-                        record_event(r, j, i, 1, t, event_count, event_replica, event_row, event_column,
-                                     event_kind, event_time)
+                has_up = j + 1 < rows
+                has_right = i < last
+                strain_up = wp.float32(0.0)
+                strain_right = wp.float32(0.0)
+                if has_up:
+                    strain_up = (scratch[base + e + sj] - u) * inv_spacing
+                if has_right:
+                    strain_right = (scratch[base + e + sk] - u) * inv_spacing
+                nb = break_bead(r, j, i, t, b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
+                                event_count, event_replica, event_row, event_column, event_kind, event_time)
                 if nb != b:
                     bonds[r, j, i] = nb
                     window_bonds[e] = nb
+                    if ends_the_run(b, nb, j, i, crack_row, stop_column):
+                        active[r] = 0
         # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
         new_tip = tip
         while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):

@@ -298,6 +298,49 @@ def record_event(
         event_time[k] = t
 
 
+@wp.func
+def break_bead(
+    r: int,
+    j: int,
+    i: int,
+    t: wp.float64,
+    b: wp.uint8,
+    strain_up: wp.float32,
+    strain_right: wp.float32,
+    has_up: bool,
+    has_right: bool,
+    breakable_row: int,
+    threshold: wp.float32,
+    event_count: wp.array(dtype=wp.int32),
+    event_replica: wp.array(dtype=wp.int32),
+    event_row: wp.array(dtype=wp.int32),
+    event_column: wp.array(dtype=wp.int32),
+    event_kind: wp.array(dtype=wp.int32),
+    event_time: wp.array(dtype=wp.float64),
+) -> wp.uint8:
+    """Bond bits of bead (j, i) once its breakable springs at ``threshold`` are removed; logs each break.
+
+    ``strain_up`` / ``strain_right``: strains of its vertical and shear springs (read only
+    where ``has_up`` / ``has_right``, i.e. where the neighbour exists).
+    """
+    nb = b
+    if has_up and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
+        if strain_up >= threshold:
+            nb = nb & KEEP_ALL_BUT_UP
+            record_event(r, j, i, 0, t, event_count, event_replica, event_row, event_column, event_kind, event_time)
+    if has_right and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
+        if wp.abs(strain_right) >= threshold:
+            nb = nb & KEEP_ALL_BUT_RIGHT
+            record_event(r, j, i, 1, t, event_count, event_replica, event_row, event_column, event_kind, event_time)
+    return nb
+
+
+@wp.func
+def ends_the_run(b: wp.uint8, nb: wp.uint8, j: int, i: int, crack_row: int, stop_column: int) -> bool:
+    # the crack-layer spring at stop_column - 1 or beyond just broke
+    return (b & BOND_UP) != wp.uint8(0) and (nb & BOND_UP) == wp.uint8(0) and j == crack_row and i + 1 >= stop_column
+
+
 @wp.kernel
 def break_springs(
     state: wp.array4d(dtype=wp.float32),
@@ -337,21 +380,20 @@ def break_springs(
     for j in range(rows):
         b = bonds[r, j, i]
         u = state[p, r, j, i]
-        nb = b
-        if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-            if (state[p, r, j + 1, i] - u) * inv_spacing >= threshold:
-                nb = nb & KEEP_ALL_BUT_UP
-                if j == crack_row and i + 1 >= stop_column:
-                    active[r] = 0
-                record_event(r, j, i, 0, time[r], event_count, event_replica, event_row, event_column,
-                             event_kind, event_time)
-        if i + 1 < cols and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-            if wp.abs(state[p, r, j, i + 1] - u) * inv_spacing >= threshold:
-                nb = nb & KEEP_ALL_BUT_RIGHT
-                record_event(r, j, i, 1, time[r], event_count, event_replica, event_row, event_column,
-                             event_kind, event_time)
+        has_up = j + 1 < rows
+        has_right = i + 1 < cols
+        strain_up = wp.float32(0.0)
+        strain_right = wp.float32(0.0)
+        if has_up:
+            strain_up = (state[p, r, j + 1, i] - u) * inv_spacing
+        if has_right:
+            strain_right = (state[p, r, j, i + 1] - u) * inv_spacing
+        nb = break_bead(r, j, i, time[r], b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
+                        event_count, event_replica, event_row, event_column, event_kind, event_time)
         if nb != b:
             bonds[r, j, i] = nb
+            if ends_the_run(b, nb, j, i, crack_row, stop_column):
+                active[r] = 0
 
 
 @wp.kernel

@@ -12,7 +12,14 @@ Order of work in one integrator iteration (all replicas in one launch each, no h
    that replica.
 
 Break times are therefore located inside the step, not rounded up to step ends (which
-would lock the break period to whole steps). Every ``run.sync_steps`` iterations the host
+would lock the break period to whole steps).
+
+A model that offers ``active_region_extent`` (the multi model) is instead stepped on the
+columns near each crack tip only, by one fused launch that runs whole iterations per
+replica (:mod:`warpcrack.active_region`); the far field is filled in exactly whenever the
+host reads the full field (:meth:`Simulation.accepted_fields`). Every column is stepped
+when the model declines (vitrified tip), under a force-loaded top, and on a GPU for fewer
+than ``GPU_WINDOW_MIN_REPLICAS`` replicas. Every ``run.sync_steps`` iterations the host
 reads the small per-replica arrays, applies the stop rules that need it (time limit,
 arrest), hands the new samples and events to the writers, and updates the progress bar.
 """

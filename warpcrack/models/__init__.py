@@ -14,6 +14,9 @@ A model provides:
 * optional ``event_launches(state)`` (more crossing searches, before the step is resolved),
   ``after_step_launches(state)`` (after the breaks) and ``vertical_moduli(r)`` (spring
   moduli relative to E, for the arrest check), used by the vitrified tip;
+* optional ``active_region_extent(lattice)``: a :class:`warpcrack.active_region.WindowExtent`
+  (or None) to step only the columns near the tip, with the fused kernel of
+  :mod:`warpcrack.active_region` (the multi model's RK4; ``relax_rate`` gives its E/eta);
 * ``updates_after_breaks``: when True, the driver calls ``after_breaks(state, events)``
   after every iteration that broke springs, before the next step (the single model
   re-solves its equilibrium there).

@@ -7,6 +7,10 @@ only needs to resolve the smooth dynamics between breaks; its size is a fraction
 ``dt_safety`` of RK4's stability limit on the negative real axis, ``2.785 / lambda_max``,
 with ``lambda_max <= 8 E / eta`` by Gershgorin (at most four springs per bead).
 
+By default (``far_field_tolerance``) the driver steps only the columns near the tip, with
+the same RK4 fused into one kernel per replica (:mod:`warpcrack.active_region`); the launches
+below are the every-column path.
+
 With a vitrified crack tip (:mod:`warpcrack.vitrification`) the glassy springs are E_G / E
 times stiffer, which would shrink an explicit step as much everywhere. Instead the step is
 Strang-split: half a step of the exact flow of the extra stiffness E_G - E of the glassy
