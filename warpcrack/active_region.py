@@ -9,7 +9,9 @@ Why it is exact to a set tolerance. Away from the tip the lattice is uniform alo
   column just behind the window) is integrated as an isolated chain, and a column that
   falls behind it is *parked*: it evolves as an isolated chain, in closed form (its
   Laplacian eigenmodes, linear top motion included), evaluated only when the full field is
-  read (:func:`materialize`).
+  read (:meth:`ActiveRegion.materialize`). Its shear coupling to its neighbours is then
+  neglected: the wake's field is within 0.5% of the top displacement (tested), the field at
+  the tip within the tolerance.
 
 A disturbance of the tip field decays along x like ``exp(-s |x|)``: in the tip frame,
 ``s^2 + (gamma V / k) s - lambda = 0`` (the steady advection-diffusion of the lowest
@@ -23,6 +25,10 @@ One thread per replica runs ``sync_steps`` integrator iterations per launch (RK4
 crossing search, regula-falsi resolve, breaks, window shift), so a launch costs one
 kernel call however many steps it takes: on the CPU, where Warp runs a kernel on one
 thread, launch overhead and untouched far-field beads were most of the brute-force cost.
+A GPU needs thousands of replicas to fill with one thread each (the driver steps every
+column below ``simulation.GPU_WINDOW_MIN_REPLICAS``). Break times are located by a
+quadratic in time through the strain's start value, start slope and end value
+(:func:`quadratic_crossing`), one regula-falsi retry fewer per break than the chord.
 """
 
 from __future__ import annotations
@@ -33,11 +39,11 @@ from dataclasses import dataclass
 import numpy as np
 import warp as wp
 
-from .lattice import BOND_UP as BOND_UP_HOST
-
-wp.set_module_options({"enable_backward": False, "optimization_level": 3})
 from .kernels import BOND_RIGHT, BOND_UP, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, break_bead, ends_the_run, is_breakable, \
     top_displacement
+from .lattice import BOND_UP as BOND_UP_HOST
+
+wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # forward only: no adjoints to compile
 
 
 def _slowest_decay(springs: int, held_both_ends: bool) -> float:

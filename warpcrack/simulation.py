@@ -372,10 +372,8 @@ class Simulation:
         for k in self.DEVICE_FIELDS:
             getattr(s, k).assign(ckpt[f"state_{k}"])
         disp = s.displacement.numpy()
-        par = ckpt["state_parity"]
-        for r in range(self.replica_count):
-            for buffer in range(disp.shape[0]):
-                disp[buffer, r] = ckpt["state_accepted_displacement"][r]
+        for buffer in range(disp.shape[0]):  # both buffers (every column) or the single one (active region)
+            disp[buffer] = ckpt["state_accepted_displacement"]
         s.displacement.assign(disp)
         if self.active_region is not None:
             self.active_region.restore({k[7:]: v for k, v in ckpt.items() if k.startswith("region_")})
