@@ -416,6 +416,10 @@ class ActiveRegion:
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
         span = extent.span
         self.section = R * span * rows  # beads of one scratch section
+        if 6 * self.section >= 2 ** 31:  # the kernel indexes the scratch with int32
+            raise ValueError(f"{R} replicas need {6 * self.section} window scratch words, over int32 indexing: "
+                             f"run at most {(2 ** 31 - 1) // (6 * span * rows)} replicas per simulation, "
+                             "or set model.far_field_tolerance=null")
         if wp.get_device(device).is_cuda:  # one thread per replica: coalesce across threads
             self.strides = (1, rows * R, R)
         else:  # one replica's window contiguous, a column contiguous
