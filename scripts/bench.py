@@ -120,11 +120,16 @@ def multi_dynamic(speeds, width, device):
                                             run_settings(), device))
 
 
-def single_static(strains, width, advance, device):
+def single_sim(strains, width, advance, device, update="local") -> Simulation:
+    """The Kelvin-Voigt static test, stopped once the crack has advanced ``advance`` columns."""
     lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
-    edge = width - A0 - advance
-    return lambda: warpcrack_run(Simulation(SingleRelaxationModel(100.0, 80.0, STRAIN_CRITICAL), lattice,
-                                            StaticLoading(np.asarray(strains)), run_settings(edge_margin=edge), device))
+    model = SingleRelaxationModel(100.0, 80.0, STRAIN_CRITICAL, equilibrium_update=update)
+    return Simulation(model, lattice, StaticLoading(np.asarray(strains)),
+                      run_settings(edge_margin=width - A0 - advance), device)
+
+
+def single_static(strains, width, advance, device):
+    return lambda: warpcrack_run(single_sim(strains, width, advance, device))
 
 
 def baseline_run(case: Case, flavour: str, dt: float, max_steps: int | None = None) -> dict:
@@ -237,12 +242,9 @@ def time_to_v(case: Case) -> dict:
 # -- single model: cost per break event (issue 3) ---------------------------------------------
 def single_break_event(width: int, advance: int, mode: str, device: str) -> dict:
     """The Kelvin-Voigt static test (eps = 0.2) with the local or the full equilibrium update."""
-    lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
-    model = SingleRelaxationModel(100.0, 80.0, STRAIN_CRITICAL, equilibrium_update=mode)
-    sim = Simulation(model, lattice, StaticLoading(np.array([0.2])), run_settings(edge_margin=width - A0 - advance),
-                     device)
+    sim = single_sim([0.2], width, advance, device, update=mode)
     run = warpcrack_run(sim)
-    return {"wall": run["wall"], "update": model.update_seconds, "V": run["V"][0], "events": run["events"]}
+    return {"wall": run["wall"], "update": sim.model.update_seconds, "V": run["V"][0], "events": run["events"]}
 
 
 # -- throughput ------------------------------------------------------------------------------

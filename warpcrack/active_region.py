@@ -300,6 +300,9 @@ def multi_window_iterations(
     rate0 = 5 * section
     held = int(0)  # which of sections 0 and 1 holds the accepted window
     loaded = int(1)  # 1: the window must be (re)loaded from the lattice state
+    first = int(0)  # the window of the current iteration (columns first..last, local column i - offset)
+    last = int(0)
+    offset = int(0)
     for _it in range(iterations):
         tip = window_tip[r]
         lo = wp.max(tip - behind, 0)
@@ -401,10 +404,8 @@ def multi_window_iterations(
                     for j in range(rows):  # the far field ahead is the ghost; its shear springs carry no strain
                         state[0, r, j, i] = state[0, r, j, hi + 1]
                         bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
-    if loaded == 0:
-        tip = window_tip[r]
-        store_window(state, scratch, held * section, r, wp.max(wp.max(tip - behind, 0) - 1, 0),
-                     wp.min(wp.min(tip + ahead, cols - 1) + 1, cols - 1), tip - behind - 1, sr, sk, sj)
+    if loaded == 0:  # the window has not moved since the last iteration loaded it
+        store_window(state, scratch, held * section, r, first, last, offset, sr, sk, sj)
 
 
 class ActiveRegion:
@@ -501,8 +502,7 @@ def advance_isolated_chains(u: np.ndarray, bonds: np.ndarray, start: np.ndarray,
         lam, Q = np.linalg.eigh(A)
         held = lam > 1e-9
         qc = Q.T @ c
-        dt = end - start[cols]  # [k]
-        t0 = start[cols]
+        t0 = start[cols]  # [k]
         y0 = Q.T @ u[1:-1, cols]  # [m, k]
 
         def particular(t):  # [m, k] equilibrium of each held mode following u_top(t) (lagging by U/(rate lam))
@@ -511,8 +511,8 @@ def advance_isolated_chains(u: np.ndarray, bonds: np.ndarray, start: np.ndarray,
             return np.where(held[:, None], qc[:, None] * (top[None, :] / lam_safe
                                                           - top_speed / (relax_rate * lam_safe ** 2)), 0.0)
 
-        decay = np.exp(-relax_rate * lam[:, None] * dt[None, :])
-        y = particular(t0 + dt) + decay * (y0 - particular(t0))
+        decay = np.exp(-relax_rate * lam[:, None] * (end - t0)[None, :])
+        y = particular(np.full_like(t0, end)) + decay * (y0 - particular(t0))
         y = np.where(held[:, None], y, y0)
         out[1:-1, cols] = Q @ y
         out[0, cols] = 0.0

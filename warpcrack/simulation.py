@@ -328,13 +328,17 @@ class Simulation:
         float32 (length) and uint8. With active-region stepping the far field is filled in
         exactly (:meth:`ActiveRegion.materialize`); the device state is not touched."""
         s = self.state
-        disp, bonds = s.displacement.numpy(), s.bonds.numpy()
+        raw, bonds = self._accepted_buffer(), s.bonds.numpy()
         if self.active_region is not None:
             lat = self.lattice
-            return self.active_region.materialize(disp[0], bonds, s.time.numpy(), self.loading.top_offset(lat),
+            return self.active_region.materialize(raw, bonds, s.time.numpy(), self.loading.top_offset(lat),
                                                   self.loading.top_speed(lat), self.model.relax_rate)
-        par = s.parity.numpy()
-        return np.stack([disp[par[r], r] for r in range(self.replica_count)]), bonds.copy()
+        return raw, bonds.copy()
+
+    def _accepted_buffer(self) -> np.ndarray:
+        """[R, rows, cols] float32: the device buffer holding each replica's accepted state, as stored."""
+        disp, par = self.state.displacement.numpy(), self.state.parity.numpy()
+        return np.stack([disp[par[r], r] for r in range(self.replica_count)])
 
     # -- host-side stop rule: arrest ------------------------------------------------------
     def _has_arrested(self, r: int, bonds: np.ndarray, u: np.ndarray, top: float) -> bool:
@@ -355,10 +359,8 @@ class Simulation:
     def checkpoint(self) -> dict:
         """Host copies of everything the rest of the run depends on (name -> numpy array)."""
         s = self.state
-        par = s.parity.numpy()
-        disp = s.displacement.numpy()
         ckpt = {f"state_{k}": getattr(s, k).numpy().copy() for k in self.DEVICE_FIELDS}
-        ckpt["state_accepted_displacement"] = np.stack([disp[par[r], r] for r in range(self.replica_count)])
+        ckpt["state_accepted_displacement"] = self._accepted_buffer()
         ckpt.update({f"loop_{k}": np.asarray(v).copy() for k, v in self._loop.items()})
         if self.active_region is not None:  # the raw buffer above plus the window: a bitwise resume
             ckpt.update({f"region_{k}": v for k, v in self.active_region.checkpoint().items()})
