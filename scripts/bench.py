@@ -255,14 +255,7 @@ def throughput(replicas: int, width: int, launches: int, device: str, tolerance=
 
     lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
     model = default_multi() if tolerance == "default" else default_multi(far_field_tolerance=tolerance)
-    import warpcrack.simulation as driver
-
-    floor = driver.GPU_WINDOW_MIN_REPLICAS
-    driver.GPU_WINDOW_MIN_REPLICAS = 0  # measure the active region at every R (the driver picks by R)
-    try:
-        sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=200), device)
-    finally:
-        driver.GPU_WINDOW_MIN_REPLICAS = floor
+    sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=200), device)
     sim._advance_between_syncs()  # compile, capture the graph, warm up
     wp.synchronize_device(device)
     t0 = sim.state.time.numpy().copy()
@@ -276,18 +269,19 @@ def throughput(replicas: int, width: int, launches: int, device: str, tolerance=
     stepped = beads if sim.active_region is None else (lattice.row_count - 2) * sim.active_region.extent.span
     return {"wall": wall, "lattice": float(beads * steps.sum() / wall), "stepped": float(stepped * steps.sum() / wall),
             "bytes_per_bead": device_bytes_per_bead(sim), "window": None if sim.active_region is None else
-            sim.active_region.extent.span}
+            sim.active_region.extent.span, "lanes": "-" if sim.active_region is None else sim.active_region.lanes}
 
 
 # Modelled traffic and arithmetic of one bead in one integrator iteration, counted from the
 # kernels' loads, stores and float operations at bead level (every level of the memory
 # hierarchy; not a hardware counter). Active region (warpcrack/active_region.py): four RK4
-# stages reading the stage input (the bead above; left and right neighbours), the accepted
-# state and the accumulator, writing the stage output, the accumulator and (stage 0) the
-# start rate, two bond bytes each; the crossing search reads the trial and its bond bits.
+# stages, each bead reading the stage input at itself and its four neighbours, the accepted
+# state, the accumulator (stages 1-3) and three bond bytes, writing the stage output, the
+# accumulator and (stage 0) the start rate; the crossing search reads the trial at the bead,
+# above and to the left, and two bond bytes.
 # Every column (kernels.py): the same stages through the stage buffers, then the crossing
 # search (trial and accepted strains) and the break test.
-MODEL_BYTES = {"active region": 30 + 30 + 30 + 26 + 10, "every column": 26 + 34 + 34 + 30 + 13 + 13}
+MODEL_BYTES = {"active region": 39 + 39 + 39 + 35 + 14, "every column": 26 + 34 + 34 + 30 + 13 + 13}
 MODEL_FLOPS = {"active region": 4 * 12 + 6, "every column": 4 * 12 + 6 + 6}
 # Card peaks (FP32 non-tensor, DRAM) for the roofline columns.
 PEAKS = {"H100": (67e12, 3.35e12), "H200": (67e12, 4.8e12)}
@@ -349,16 +343,16 @@ def print_throughput(quick: bool, device: str) -> None:
         print(f"card: {card}; modelled traffic and FLOP/s from the kernels' bead-level counts "
               f"({MODEL_BYTES} B, {MODEL_FLOPS} FLOP per stepped bead-iteration)")
         print()
-    print("| path | R | W | window columns | lattice bead-updates/s | stepped bead-updates/s | device bytes/bead "
-          "| modelled B/s | modelled FLOP/s |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| path | R | W | window columns | lanes per replica | lattice bead-updates/s | stepped bead-updates/s "
+          "| device bytes/bead | modelled B/s | modelled FLOP/s |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     if quick:
         sizes = {"default": [(4, 300, 2)], None: [(4, 300, 2)]}
     elif device == "cpu":
         sizes = {"default": [(1, 1000, 20), (32, 1000, 5)], None: [(1, 1000, 10), (32, 1000, 2)]}
-    else:  # one thread per replica on the active region: it needs many replicas to fill a GPU
-        sizes = {"default": [(1, 1000, 5), (256, 1000, 10), (1024, 1000, 10), (4096, 1000, 10), (16384, 1000, 5),
-                             (65536, 1000, 3)],
+    else:  # both paths from one replica up (every column only where it can still compete)
+        sizes = {"default": [(1, 1000, 5), (16, 1000, 5), (64, 1000, 10), (256, 1000, 10), (1024, 1000, 10),
+                             (4096, 1000, 10), (16384, 1000, 5), (65536, 1000, 3)],
                  None: [(1, 1000, 20), (256, 1000, 20), (1024, 1000, 20), (4096, 1000, 5)]}
     for tolerance, path in (("default", "active region"), (None, "every column")):
         for R, width, launches in sizes[tolerance]:
@@ -366,7 +360,7 @@ def print_throughput(quick: bool, device: str) -> None:
             traffic, flops = tp["stepped"] * MODEL_BYTES[path], tp["stepped"] * MODEL_FLOPS[path]
             roof = "" if peaks is None else f" ({traffic / peaks[1]:.0%} of DRAM peak)"
             froof = "" if peaks is None else f" ({flops / peaks[0]:.1%} of FP32 peak)"
-            print(f"| {path} | {R} | {width} | {tp['window'] or width + 1} | {tp['lattice']:.3g} | "
+            print(f"| {path} | {R} | {width} | {tp['window'] or width + 1} | {tp['lanes']} | {tp['lattice']:.3g} | "
                   f"{tp['stepped']:.3g} | {tp['bytes_per_bead']:.1f} | {traffic:.3g}{roof} | {flops:.3g}{froof} |",
                   flush=True)
 

@@ -174,10 +174,53 @@ def test_dynamic_test_matches_every_column_stepping():
     assert fast.bulk_failure_time[1] == pytest.approx(full.bulk_failure_time[1], rel=1e-4)
 
 
-def test_window_path_runs_on_every_device(device, monkeypatch):
-    import warpcrack.simulation as driver
+def lane_runs(lanes, monkeypatch):
+    """A static and a dynamic run (with a bulk failure and breaks off the crack row), the
+    window shared by ``lanes`` = (threads, of which share a column) per replica (CPU fibers)."""
+    import warp as wp
 
-    monkeypatch.setattr(driver, "GPU_WINDOW_MIN_REPLICAS", 0)  # the window path even for one replica on a GPU
+    import warpcrack.active_region as region
+
+    monkeypatch.setattr(wp.config, "enable_cpu_blocks", lanes != (1, 1))
+    monkeypatch.setattr(region, "window_lanes", lambda span, rows, replicas, device: lanes)
+    static = make_sim([0.2, 0.3], width=200, crack_length=50, far_field_tolerance=1e-2, sync_steps=37)
+    lat = Lattice(10, 200, 1.0, 80, 5)
+    model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2)
+    dynamic = Simulation(model, lat, DynamicLoading(np.array([0.01, 0.05]), 0.32), run_settings(), "cpu")
+    assert static.active_region.lanes == dynamic.active_region.lanes == lanes[0]
+    return static.run(), dynamic.run()
+
+
+@pytest.mark.parametrize("lanes", [(11 * 18, 11), (64, 1), (10, 5)], ids=["bead", "column", "split-column"])
+def test_lanes_sharing_a_window_give_the_one_lane_result_bitwise(lanes, monkeypatch):
+    """On a GPU a block of lanes shares each replica's window, synchronised between RK4
+    stages, votes and window moves. CPU fibers run the lanes one after another up to each
+    barrier, so a missing barrier reads a neighbour's stale stage and changes the result;
+    with every barrier in place the arithmetic is the one-lane arithmetic."""
+    many = lane_runs(lanes, monkeypatch)
+    one = lane_runs((1, 1), monkeypatch)
+    for a, b in zip(many, one):
+        assert np.array_equal(a.stop_reason, b.stop_reason)
+        for key in ("replica", "row", "column", "kind", "time"):
+            assert np.array_equal(a.events[key], b.events[key]), key
+        assert np.array_equal(a.final_displacement, b.final_displacement)
+    assert list(many[1].stop_reason) == [StopReason.REACHED_EDGE, StopReason.BULK_FAILURE]
+
+
+def test_gpu_lanes_follow_the_replica_count():
+    """A lane per bead of every other column for few replicas, a lane per column once they
+    fill the card; one lane on the CPU."""
+    import warp as wp
+
+    from warpcrack.active_region import window_lanes
+
+    assert window_lanes(35, 11, 256, "cpu") == (1, 1)
+    for d in wp.get_cuda_devices():
+        assert window_lanes(35, 11, 256, str(d)) == (11 * 18, 11)
+        assert window_lanes(35, 11, 65536, str(d)) == (64, 1)
+
+
+def test_window_path_runs_on_every_device(device):
     sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2)
     assert sim.active_region is not None
     out = sim.run()
@@ -186,14 +229,3 @@ def test_window_path_runs_on_every_device(device, monkeypatch):
     a, b = crack_row_break_times(out, 0), crack_row_break_times(ref, 0)
     assert sorted(a) == sorted(b)
     assert max(abs(a[c] - b[c]) / a[c] for c in a) < 1e-5
-
-
-def test_a_gpu_steps_every_column_for_few_replicas(device):
-    """One thread per replica cannot fill a GPU: below the measured crossover the driver
-    steps every column there; on the CPU the active region is always faster."""
-    from warpcrack.simulation import GPU_WINDOW_MIN_REPLICAS
-
-    sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2)
-    on_gpu = device.startswith("cuda")
-    assert (sim.active_region is None) == on_gpu
-    assert GPU_WINDOW_MIN_REPLICAS > 1

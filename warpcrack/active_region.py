@@ -21,12 +21,14 @@ precursor ahead and for the influence of the rear boundary on the tip. So a wind
 the tip by ``tolerance`` (relative), at every crack speed. ``model.far_field_tolerance``
 sets it; null steps every column (the brute-force path).
 
-One thread per replica runs ``sync_steps`` integrator iterations per launch (RK4 step,
-crossing search, regula-falsi resolve, breaks, window shift), so a launch costs one
-kernel call however many steps it takes: on the CPU, where Warp runs a kernel on one
-thread, launch overhead and untouched far-field beads were most of the brute-force cost.
-A GPU needs thousands of replicas to fill with one thread each (the driver steps every
-column below ``simulation.GPU_WINDOW_MIN_REPLICAS``). Break times are located by a
+One block of threads per replica runs ``sync_steps`` integrator iterations per launch (RK4
+step, crossing search, regula-falsi resolve, breaks, window shift), so a launch costs one
+kernel call however many steps it takes. On a GPU the block's lanes share the window's
+beads (:func:`window_lanes`), synchronised by barriers between the RK4 stages, the block's
+votes (earliest crossing, breaks) and the window moves; so even a few replicas keep the card
+busy. On the CPU, where Warp runs a kernel on one thread, one lane walks the window: launch
+overhead and untouched far-field beads were most of the brute-force cost there. The
+lanes change the speed only, never the arithmetic. Break times are located by a
 quadratic in time through the strain's start value, start slope and end value
 (:func:`quadratic_crossing`), one regula-falsi retry fewer per break than the chord.
 """
@@ -102,11 +104,56 @@ def quadratic_crossing(e0: wp.float32, de0: wp.float32, e1: wp.float32, target: 
     return chord
 
 
+@wp.func_native("WP_TILE_SYNC();")
+def block_barrier():
+    """Every lane of the block (one replica) arrives before any goes on, and their memory
+    writes are then visible to each other (__syncthreads on GPUs; a fiber switch on the CPU
+    with ``wp.config.enable_cpu_blocks``; nothing at one lane per block)."""
+    ...
+
+
 @wp.func
-def window_rk4_stage(
+def rk4_update(scratch: wp.array(dtype=wp.float32), stage: int, e: int, f: wp.float32, src: int, dst: int,
+               base: int, acc: int, rate0: int, hf: wp.float32):
+    """Stage ``stage`` of classical RK4 at bead element ``e``, given its rate ``f`` there."""
+    u0 = scratch[base + e]
+    if stage == 0:
+        scratch[acc + e] = f
+        scratch[rate0 + e] = f
+        scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
+    elif stage == 1:
+        scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
+        scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
+    elif stage == 2:
+        scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
+        scratch[dst + e] = u0 + hf * f
+    else:
+        scratch[dst + e] = u0 + hf / wp.float32(6.0) * (scratch[acc + e] + f)
+
+
+@wp.func
+def add_shear_pull(pull: wp.float32, scratch: wp.array(dtype=wp.float32), window_bonds: wp.array(dtype=wp.uint8),
+                   src: int, e: int, sk: int, b: wp.uint8, u_here: wp.float32, has_left: bool,
+                   has_right: bool) -> wp.float32:
+    # adds the shear springs to the right and left neighbours, where intact and inside the coupled window
+    if has_right:
+        if (b & BOND_RIGHT) != wp.uint8(0):
+            pull += scratch[src + e + sk] - u_here
+    if has_left:
+        if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0):
+            pull += scratch[src + e - sk] - u_here
+    return pull
+
+
+@wp.func
+def column_walk_rk4_stage(
     scratch: wp.array(dtype=wp.float32),
     window_bonds: wp.array(dtype=wp.uint8),
     r: int,
+    lane_col: int,
+    col_lanes: int,
+    lane_row: int,
+    row_lanes: int,
     first: int,
     last: int,
     lo: int,
@@ -126,27 +173,18 @@ def window_rk4_stage(
     top: wp.float32,
     top_rate: wp.float32,
     relax_rate: wp.float32,
-    breakable_row: int,
-    strain_critical: wp.float32,
-    strain_tolerance: wp.float32,
-    inv_spacing: wp.float32,
-    displacement_bound: wp.float32,
-) -> wp.vec3:
-    """One RK4 stage over columns first..last; columns outside lo..hi are isolated ghost chains.
+):
+    """One RK4 stage over this lane's columns (first + lane_col, + col_lanes, ... <= last),
+    each walked bottom to top so that a bead's load serves the bead above too (``row_lanes``
+    is 1); columns outside lo..hi are isolated ghost chains.
 
     ``scratch`` holds the window sections (base, trial, stages, accumulator, start rate) at
     the element offsets ``src`` (stage input), ``dst`` (output), ``base`` (accepted state),
     ``acc`` and ``rate0``; bead (r, local column k, row j) of a section is at
-    ``r*sr + k*sk + j*sj`` (``k = i - offset``). The last stage also searches its output
-    for strain crossings, column by column while it is in cache, and returns
-    (earliest crossing fraction, 1 if a spring ends at eps_c within the tolerance, 1 if unstable).
+    ``r*sr + k*sk + j*sj`` (``k = i - offset``). Reads the neighbouring beads' ``src``: the
+    block must be synchronised between stages.
     """
-    over = strain_critical + strain_tolerance
-    threshold = strain_critical - strain_tolerance
-    crossing = wp.float32(2.0)
-    at_critical = wp.float32(0.0)
-    unstable = wp.float32(0.0)
-    for i in range(first, last + 1):
+    for i in range(first + lane_col, last + 1, col_lanes):
         coupled = i >= lo and i <= hi
         cb = r * sr + (i - offset) * sk
         has_right = coupled and i < last
@@ -166,26 +204,8 @@ def window_rk4_stage(
                 pull += u_above - u_here
             if below_intact:
                 pull += u_below - u_here
-            if has_right:
-                if (b & BOND_RIGHT) != wp.uint8(0):
-                    pull += scratch[src + e + sk] - u_here
-            if has_left:
-                if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0):
-                    pull += scratch[src + e - sk] - u_here
-            f = relax_rate * pull
-            u0 = scratch[base + e]
-            if stage == 0:
-                scratch[acc + e] = f
-                scratch[rate0 + e] = f
-                scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
-            elif stage == 1:
-                scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
-                scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
-            elif stage == 2:
-                scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
-                scratch[dst + e] = u0 + hf * f
-            else:
-                scratch[dst + e] = u0 + hf / wp.float32(6.0) * (scratch[acc + e] + f)
+            pull = add_shear_pull(pull, scratch, window_bonds, src, e, sk, b, u_here, has_left, has_right)
+            rk4_update(scratch, stage, e, relax_rate * pull, src, dst, base, acc, rate0, hf)
             u_below = u_here
             u_here = u_above
             below_intact = above_intact
@@ -195,217 +215,424 @@ def window_rk4_stage(
         if stage == 3:
             scratch[dst + cb] = wp.float32(0.0)
             scratch[dst + cb + (rows - 1) * sj] = top
-            # crossings of this column's vertical springs and of the shear springs to its left
-            for j in range(rows):
-                e = cb + j * sj
-                u1 = scratch[dst + e]
-                if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
-                    unstable = wp.float32(1.0)
-                b = window_bonds[e]
-                if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-                    e1 = (scratch[dst + e + sj] - u1) * inv_spacing
-                    if e1 >= threshold:
-                        at_critical = wp.float32(1.0)
-                        if e1 > over:
-                            e0 = (scratch[base + e + sj] - scratch[base + e]) * inv_spacing
-                            de0 = hf * (scratch[rate0 + e + sj] - scratch[rate0 + e]) * inv_spacing
-                            crossing = wp.min(crossing, quadratic_crossing(e0, de0, e1, strain_critical))
-                if i > first:
-                    if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-                        e1 = (u1 - scratch[dst + e - sk]) * inv_spacing
-                        if wp.abs(e1) >= threshold:
-                            at_critical = wp.float32(1.0)
-                            if wp.abs(e1) > over:
-                                side = wp.sign(e1)
-                                e0 = side * (scratch[base + e] - scratch[base + e - sk]) * inv_spacing
-                                de0 = side * hf * (scratch[rate0 + e] - scratch[rate0 + e - sk]) * inv_spacing
-                                crossing = wp.min(crossing, quadratic_crossing(e0, de0, side * e1, strain_critical))
-    return wp.vec3(crossing, at_critical, unstable)
 
 
 @wp.func
-def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, r: int,
-                 first: int, last: int, offset: int, sr: int, sk: int, sj: int):
-    # the accepted window goes back to the lattice state (it lives in the window between moves)
-    for i in range(first, last + 1):
-        cb = r * sr + (i - offset) * sk
-        for j in range(state.shape[2]):
-            state[0, r, j, i] = scratch[base + cb + j * sj]
-
-
-@wp.kernel
-def multi_window_iterations(
-    state: wp.array4d(dtype=wp.float32),
-    bonds: wp.array3d(dtype=wp.uint8),
-    active: wp.array(dtype=wp.int32),
-    time: wp.array(dtype=wp.float64),
-    step: wp.array(dtype=wp.float64),
-    top_offset: wp.array(dtype=wp.float64),
-    top_speed: wp.array(dtype=wp.float64),
-    stop_time: wp.array(dtype=wp.float64),
-    landing_time: wp.array(dtype=wp.float64),
-    blowup: wp.array(dtype=wp.int32),
-    window_tip: wp.array(dtype=wp.int32),
-    parked_time: wp.array2d(dtype=wp.float64),
-    window_bonds: wp.array(dtype=wp.uint8),
+def bead_rk4_stage(
     scratch: wp.array(dtype=wp.float32),
-    section: int,
+    window_bonds: wp.array(dtype=wp.uint8),
+    r: int,
+    lane_col: int,
+    col_lanes: int,
+    lane_row: int,
+    row_lanes: int,
+    first: int,
+    last: int,
+    lo: int,
+    hi: int,
+    offset: int,
+    rows: int,
     sr: int,
     sk: int,
     sj: int,
-    iterations: int,
-    behind: int,
-    ahead: int,
+    stage: int,
+    src: int,
+    dst: int,
+    base: int,
+    acc: int,
+    rate0: int,
+    hf: wp.float32,
+    top: wp.float32,
+    top_rate: wp.float32,
     relax_rate: wp.float32,
-    nominal_step: wp.float64,
-    min_step: wp.float64,
+):
+    """One RK4 stage over this lane's beads: rows lane_row, + row_lanes, ... of columns
+    first + lane_col, + col_lanes, ... <= last. The same arithmetic as
+    :func:`column_walk_rk4_stage`, with a load per neighbour: on a GPU few replicas need this
+    many lanes to keep the card busy.
+    """
+    for i in range(first + lane_col, last + 1, col_lanes):
+        coupled = i >= lo and i <= hi
+        cb = r * sr + (i - offset) * sk
+        has_right = coupled and i < last
+        has_left = coupled and i > first
+        for j in range(lane_row, rows, row_lanes):
+            e = cb + j * sj
+            if j == 0 or j == rows - 1:  # the boundary rows move as prescribed
+                if stage == 0:
+                    scratch[rate0 + e] = wp.where(j == 0, wp.float32(0.0), top_rate)
+                if stage == 3:
+                    scratch[dst + e] = wp.where(j == 0, wp.float32(0.0), top)
+                continue
+            u_here = scratch[src + e]
+            u_above = top
+            if j + 2 < rows:
+                u_above = scratch[src + e + sj]
+            u_below = wp.float32(0.0)
+            if j > 1:
+                u_below = scratch[src + e - sj]
+            b = window_bonds[e]
+            pull = wp.float32(0.0)
+            if (b & BOND_UP) != wp.uint8(0):
+                pull += u_above - u_here
+            if (window_bonds[e - sj] & BOND_UP) != wp.uint8(0):
+                pull += u_below - u_here
+            pull = add_shear_pull(pull, scratch, window_bonds, src, e, sk, b, u_here, has_left, has_right)
+            rk4_update(scratch, stage, e, relax_rate * pull, src, dst, base, acc, rate0, hf)
+
+
+@wp.func
+def window_crossings(
+    scratch: wp.array(dtype=wp.float32),
+    window_bonds: wp.array(dtype=wp.uint8),
+    r: int,
+    lane_col: int,
+    col_lanes: int,
+    lane_row: int,
+    row_lanes: int,
+    first: int,
+    last: int,
+    offset: int,
+    rows: int,
+    sr: int,
+    sk: int,
+    sj: int,
+    trial: int,
+    base: int,
+    rate0: int,
+    hf: wp.float32,
     breakable_row: int,
     strain_critical: wp.float32,
     strain_tolerance: wp.float32,
     inv_spacing: wp.float32,
     displacement_bound: wp.float32,
-    crack_row: int,
-    stop_column: int,
-    event_count: wp.array(dtype=wp.int32),
-    event_replica: wp.array(dtype=wp.int32),
-    event_row: wp.array(dtype=wp.int32),
-    event_column: wp.array(dtype=wp.int32),
-    event_kind: wp.array(dtype=wp.int32),
-    event_time: wp.array(dtype=wp.float64),
-):
-    """``iterations`` integrator iterations of replica r on its active region (one thread per replica).
+) -> wp.vec3:
+    """Strain crossings of the trial step at this lane's beads: the vertical spring above
+    each bead and the shear spring to its left.
 
-    The same iteration as the driver's brute-force path (RK4 trial step, earliest crossing,
-    regula-falsi shortening, breaks on the accepted state), restricted to the columns
-    ``tip - behind .. tip + ahead`` and one isolated ghost column each side.
-
-    ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer), up
-    to date whenever the kernel returns. Between window moves the accepted window lives in
-    ``scratch`` [6 * section] float32, six sections of R x span x rows beads: two state
-    buffers (accepted and trial, swapped on acceptance), RK4 stages a and b, the stage
-    accumulator (length/time) and the start rate (length/time); bead (r, k, j) of a section
-    is at ``r*sr + k*sk + j*sj``, local column ``k = i - (tip - behind - 1)`` (replica-fastest
-    on GPUs, so neighbouring threads touch neighbouring words). ``window_bonds`` [section]
-    uint8 mirrors the window's bond bits. ``parked_time[R, cols]`` (time) is when column i
-    left the window behind (NaN: not parked); columns ahead of the front ghost are copies
-    of it and are never written.
+    Returns (earliest crossing fraction of the step, or 2; 1 if a spring ends within the
+    tolerance of eps_c; 1 if the trial is unstable).
     """
-    r = wp.tid()
-    rows = state.shape[2]
-    cols = state.shape[3]
+    over = strain_critical + strain_tolerance
     threshold = strain_critical - strain_tolerance
-    stage_a = 2 * section
-    stage_b = 3 * section
-    acc = 4 * section
-    rate0 = 5 * section
-    held = int(0)  # which of sections 0 and 1 holds the accepted window
-    loaded = int(1)  # 1: the window must be (re)loaded from the lattice state
-    first = int(0)  # the window of the current iteration (columns first..last, local column i - offset)
-    last = int(0)
-    offset = int(0)
-    for _it in range(iterations):
+    crossing = wp.float32(2.0)
+    at_critical = wp.float32(0.0)
+    unstable = wp.float32(0.0)
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, rows, row_lanes):
+            e = cb + j * sj
+            u1 = scratch[trial + e]
+            if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
+                unstable = wp.float32(1.0)
+            b = window_bonds[e]
+            if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
+                e1 = (scratch[trial + e + sj] - u1) * inv_spacing
+                if e1 >= threshold:
+                    at_critical = wp.float32(1.0)
+                    if e1 > over:
+                        e0 = (scratch[base + e + sj] - scratch[base + e]) * inv_spacing
+                        de0 = hf * (scratch[rate0 + e + sj] - scratch[rate0 + e]) * inv_spacing
+                        crossing = wp.min(crossing, quadratic_crossing(e0, de0, e1, strain_critical))
+            if i > first:
+                if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
+                    e1 = (u1 - scratch[trial + e - sk]) * inv_spacing
+                    if wp.abs(e1) >= threshold:
+                        at_critical = wp.float32(1.0)
+                        if wp.abs(e1) > over:
+                            side = wp.sign(e1)
+                            e0 = side * (scratch[base + e] - scratch[base + e - sk]) * inv_spacing
+                            de0 = side * hf * (scratch[rate0 + e] - scratch[rate0 + e - sk]) * inv_spacing
+                            crossing = wp.min(crossing, quadratic_crossing(e0, de0, side * e1, strain_critical))
+    return wp.vec3(crossing, at_critical, unstable)
+
+
+@wp.func
+def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, r: int,
+                 lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
+                 sr: int, sk: int, sj: int):
+    # this lane's beads of the accepted window go back to the lattice state
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, state.shape[2], row_lanes):
+            state[0, r, j, i] = scratch[base + cb + j * sj]
+
+
+# the block's votes of one iteration, reduced with atomics: [slot, replica, VOTE_*]
+VOTE_CROSSING = wp.constant(0)  # earliest crossing fraction (min; 2 = none)
+VOTE_AT_CRITICAL = wp.constant(1)  # a spring ends within the tolerance of eps_c (max)
+VOTE_UNSTABLE = wp.constant(2)  # the trial is not finite or out of bounds (max)
+VOTE_ENDED = wp.constant(3)  # a break ended the run (max)
+VOTES = 4
+
+
+@wp.func
+def clear_votes(votes: wp.array3d(dtype=wp.float32), slot: int, r: int):
+    votes[slot, r, VOTE_CROSSING] = wp.float32(2.0)
+    votes[slot, r, VOTE_AT_CRITICAL] = wp.float32(0.0)
+    votes[slot, r, VOTE_UNSTABLE] = wp.float32(0.0)
+    votes[slot, r, VOTE_ENDED] = wp.float32(0.0)
+
+
+def _window_iterations_kernel(column_walk: bool):
+    """The fused iteration kernel, its RK4 stages walking whole columns or a bead per lane
+    (two compiled variants: the unused stage is not in the code)."""
+
+    @wp.kernel
+    def multi_window_iterations(
+        state: wp.array4d(dtype=wp.float32),
+        bonds: wp.array3d(dtype=wp.uint8),
+        active: wp.array(dtype=wp.int32),
+        time: wp.array(dtype=wp.float64),
+        step: wp.array(dtype=wp.float64),
+        top_offset: wp.array(dtype=wp.float64),
+        top_speed: wp.array(dtype=wp.float64),
+        stop_time: wp.array(dtype=wp.float64),
+        landing_time: wp.array(dtype=wp.float64),
+        blowup: wp.array(dtype=wp.int32),
+        window_tip: wp.array(dtype=wp.int32),
+        parked_time: wp.array2d(dtype=wp.float64),
+        window_bonds: wp.array(dtype=wp.uint8),
+        scratch: wp.array(dtype=wp.float32),
+        votes: wp.array3d(dtype=wp.float32),
+        section: int,
+        sr: int,
+        sk: int,
+        sj: int,
+        row_lanes: int,
+        iterations: int,
+        behind: int,
+        ahead: int,
+        relax_rate: wp.float32,
+        nominal_step: wp.float64,
+        min_step: wp.float64,
+        breakable_row: int,
+        strain_critical: wp.float32,
+        strain_tolerance: wp.float32,
+        inv_spacing: wp.float32,
+        displacement_bound: wp.float32,
+        crack_row: int,
+        stop_column: int,
+        event_count: wp.array(dtype=wp.int32),
+        event_replica: wp.array(dtype=wp.int32),
+        event_row: wp.array(dtype=wp.int32),
+        event_column: wp.array(dtype=wp.int32),
+        event_kind: wp.array(dtype=wp.int32),
+        event_time: wp.array(dtype=wp.float64),
+    ):
+        """``iterations`` integrator iterations of replica r on its active region: one block per
+        replica, its lanes sharing the window's columns (launch dim (R, lanes), block_dim lanes;
+        one lane on the CPU runs the whole window).
+
+        The same iteration as the driver's brute-force path (RK4 trial step, earliest crossing,
+        regula-falsi shortening, breaks on the accepted state), restricted to the columns
+        ``tip - behind .. tip + ahead`` and one isolated ghost column each side. Every lane keeps
+        its own copy of the replica's time, step and tip, updated identically from the block's
+        votes; lane 0 writes them back.
+
+        ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer), up
+        to date whenever the kernel returns. Between window moves the accepted window lives in
+        ``scratch`` [6 * section] float32, six sections of R x span x rows beads: two state
+        buffers (accepted and trial, swapped on acceptance), RK4 stages a and b, the stage
+        accumulator (length/time) and the start rate (length/time); bead (r, k, j) of a section
+        is at ``r*sr + k*sk + j*sj``, local column ``k = i - (tip - behind - 1)`` (column-fastest
+        on GPUs, so neighbouring lanes touch neighbouring words). ``window_bonds`` [section]
+        uint8 mirrors the window's bond bits. ``parked_time[R, cols]`` (time) is when column i
+        left the window behind (NaN: not parked); columns ahead of the front ghost are copies
+        of it and are never written. ``votes`` [2, R, VOTES] float32: the block's reductions,
+        double-buffered by iteration parity so one slot is cleared while the other is read.
+        """
+        r, lane = wp.tid()
+        lanes = wp.block_dim()
+        lane_row = lane % row_lanes  # this lane's beads: rows lane_row + k row_lanes of columns lane_col + k col_lanes
+        lane_col = lane / row_lanes
+        col_lanes = lanes / row_lanes
+        rows = state.shape[2]
+        cols = state.shape[3]
+        threshold = strain_critical - strain_tolerance
+        stage_a = 2 * section
+        stage_b = 3 * section
+        acc = 4 * section
+        rate0 = 5 * section
         tip = window_tip[r]
-        lo = wp.max(tip - behind, 0)
-        hi = wp.min(tip + ahead, cols - 1)
-        first = wp.max(lo - 1, 0)
-        last = wp.min(hi + 1, cols - 1)
-        offset = tip - behind - 1
-        base = held * section
-        if active[r] == 0:
-            if loaded == 0:
-                store_window(state, scratch, base, r, first, last, offset, sr, sk, sj)
-            return
-        if loaded == 1:
-            for i in range(first, last + 1):
-                cb = r * sr + (i - offset) * sk
-                for j in range(rows):
-                    scratch[base + cb + j * sj] = state[0, r, j, i]
-                    window_bonds[cb + j * sj] = bonds[r, j, i]
-            loaded = 0
-        trial = (1 - held) * section
-        h = step[r]
-        hf = wp.float32(h)
+        running = active[r] != 0
         t = time[r]
-        top_rate = wp.float32(top_speed[r])
-        found = wp.vec3()
-        for stage in range(4):
-            top = top_displacement(top_offset[r], top_speed[r], t + wp.float64(RK4_STAGE_TIME[stage]) * h)
-            src = stage_a
-            dst = stage_a
-            if stage == 0:
-                src = base
-            elif stage == 1:
-                dst = stage_b
-            elif stage == 2:
-                src = stage_b
-            else:
-                dst = trial
-            found = window_rk4_stage(scratch, window_bonds, r, first, last, lo, hi, offset, rows, sr, sk, sj, stage,
-                                     src, dst, base, acc, rate0, hf, top, top_rate, relax_rate, breakable_row,
-                                     strain_critical, strain_tolerance, inv_spacing, displacement_bound)
-        crossing = found[0]
-        if found[2] > wp.float32(0.0):
-            blowup[r] = 1
-            active[r] = 0
-            store_window(state, scratch, base, r, first, last, offset, sr, sk, sj)
-            return
-        if crossing < wp.float32(1.0) and h > min_step:
-            step[r] = wp.max(h * wp.float64(crossing), min_step)
-            continue
-        # accept: the trial becomes the accepted window
-        held = 1 - held
-        base = trial
-        t = t + h
-        time[r] = t
-        step[r] = nominal_step
-        remaining = landing_time[r] - t
-        if remaining > min_step and remaining < nominal_step:
-            step[r] = remaining
-        if t >= stop_time[r]:
-            active[r] = 0
-        if found[1] == wp.float32(0.0):
-            continue
-        # breaks on the accepted state
-        for i in range(first, last + 1):
-            cb = r * sr + (i - offset) * sk
-            for j in range(rows):
-                e = cb + j * sj
-                b = window_bonds[e]
-                u = scratch[base + e]
-                has_up = j + 1 < rows
-                has_right = i < last
-                strain_up = wp.float32(0.0)
-                strain_right = wp.float32(0.0)
-                if has_up:
-                    strain_up = (scratch[base + e + sj] - u) * inv_spacing
-                if has_right:
-                    strain_right = (scratch[base + e + sk] - u) * inv_spacing
-                nb = break_bead(r, j, i, t, b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
-                                event_count, event_replica, event_row, event_column, event_kind, event_time)
-                if nb != b:
-                    bonds[r, j, i] = nb
-                    window_bonds[e] = nb
-                    if ends_the_run(b, nb, j, i, crack_row, stop_column):
-                        active[r] = 0
-        # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
-        new_tip = tip
-        while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
-            new_tip += 1
-        if new_tip != tip:
-            store_window(state, scratch, base, r, first, last, offset, sr, sk, sj)
-            loaded = 1
-            window_tip[r] = new_tip
-            new_lo = wp.max(new_tip - behind, 0)
-            for i in range(first, new_lo - 1):  # the old rear ghost and the columns that left the window
-                parked_time[r, i] = t
-            new_hi = wp.min(new_tip + ahead, cols - 1)
-            if hi < cols - 1:
-                for i in range(hi + 2, wp.min(new_hi + 1, cols - 1) + 1):
-                    for j in range(rows):  # the far field ahead is the ghost; its shear springs carry no strain
-                        state[0, r, j, i] = state[0, r, j, hi + 1]
-                        bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
-    if loaded == 0:  # the window has not moved since the last iteration loaded it
-        store_window(state, scratch, held * section, r, first, last, offset, sr, sk, sj)
+        h = step[r]
+        if lane == 0:  # lane 0 writes the scalars only after the first iteration's load barrier
+            clear_votes(votes, 0, r)
+        held = int(0)  # which of sections 0 and 1 holds the accepted window
+        loaded = int(1)  # 1: the window must be (re)loaded from the lattice state
+        first = int(0)  # the window of the current iteration (columns first..last, local column i - offset)
+        last = int(0)
+        offset = int(0)
+        for it in range(iterations):
+            slot = it % 2
+            lo = wp.max(tip - behind, 0)
+            hi = wp.min(tip + ahead, cols - 1)
+            first = wp.max(lo - 1, 0)
+            last = wp.min(hi + 1, cols - 1)
+            offset = tip - behind - 1
+            base = held * section
+            if not running:
+                if loaded == 0:
+                    store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first,
+                                 last, offset, sr, sk, sj)
+                return
+            if loaded == 1:
+                for i in range(first + lane_col, last + 1, col_lanes):
+                    cb = r * sr + (i - offset) * sk
+                    for j in range(lane_row, rows, row_lanes):
+                        scratch[base + cb + j * sj] = state[0, r, j, i]
+                        window_bonds[cb + j * sj] = bonds[r, j, i]
+                loaded = 0
+                block_barrier()
+            trial = (1 - held) * section
+            hf = wp.float32(h)
+            top_rate = wp.float32(top_speed[r])
+            for stage in range(4):
+                top = top_displacement(top_offset[r], top_speed[r], t + wp.float64(RK4_STAGE_TIME[stage]) * h)
+                src = stage_a
+                dst = stage_a
+                if stage == 0:
+                    src = base
+                elif stage == 1:
+                    dst = stage_b
+                elif stage == 2:
+                    src = stage_b
+                else:
+                    dst = trial
+                if wp.static(column_walk):
+                    column_walk_rk4_stage(scratch, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes,
+                                          first, last, lo, hi, offset, rows, sr, sk, sj, stage, src, dst, base, acc,
+                                          rate0, hf, top, top_rate, relax_rate)
+                else:
+                    bead_rk4_stage(scratch, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
+                                   hi, offset, rows, sr, sk, sj, stage, src, dst, base, acc, rate0, hf, top, top_rate,
+                                   relax_rate)
+                block_barrier()
+                if stage == 0 and lane == 0:  # the other slot's last reads were before this barrier
+                    clear_votes(votes, 1 - slot, r)
+            mine = window_crossings(scratch, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first,
+                                    last, offset, rows, sr, sk, sj, trial, base, rate0, hf, breakable_row,
+                                    strain_critical, strain_tolerance, inv_spacing, displacement_bound)
+            if mine[0] < wp.float32(2.0):
+                wp.atomic_min(votes, slot, r, VOTE_CROSSING, mine[0])
+            if mine[1] > wp.float32(0.0):
+                wp.atomic_max(votes, slot, r, VOTE_AT_CRITICAL, mine[1])
+            if mine[2] > wp.float32(0.0):
+                wp.atomic_max(votes, slot, r, VOTE_UNSTABLE, mine[2])
+            block_barrier()
+            crossing = votes[slot, r, VOTE_CROSSING]
+            if votes[slot, r, VOTE_UNSTABLE] > wp.float32(0.0):
+                if lane == 0:
+                    blowup[r] = 1
+                    active[r] = 0
+                store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first,
+                             last, offset, sr, sk, sj)
+                return
+            if crossing < wp.float32(1.0) and h > min_step:
+                h = wp.max(h * wp.float64(crossing), min_step)
+                if lane == 0:
+                    step[r] = h
+                continue
+            # accept: the trial becomes the accepted window
+            held = 1 - held
+            base = trial
+            t = t + h
+            h = nominal_step
+            remaining = landing_time[r] - t
+            if remaining > min_step and remaining < nominal_step:
+                h = remaining
+            if t >= stop_time[r]:
+                running = False
+            if lane == 0:
+                time[r] = t
+                step[r] = h
+                if not running:
+                    active[r] = 0
+            if votes[slot, r, VOTE_AT_CRITICAL] == wp.float32(0.0):
+                continue
+            # breaks on the accepted state, this lane's beads
+            for i in range(first + lane_col, last + 1, col_lanes):
+                cb = r * sr + (i - offset) * sk
+                for j in range(lane_row, rows, row_lanes):
+                    e = cb + j * sj
+                    b = window_bonds[e]
+                    u = scratch[base + e]
+                    has_up = j + 1 < rows
+                    has_right = i < last
+                    strain_up = wp.float32(0.0)
+                    strain_right = wp.float32(0.0)
+                    if has_up:
+                        strain_up = (scratch[base + e + sj] - u) * inv_spacing
+                    if has_right:
+                        strain_right = (scratch[base + e + sk] - u) * inv_spacing
+                    nb = break_bead(r, j, i, t, b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
+                                    event_count, event_replica, event_row, event_column, event_kind, event_time)
+                    if nb != b:
+                        bonds[r, j, i] = nb
+                        window_bonds[e] = nb
+                        if ends_the_run(b, nb, j, i, crack_row, stop_column):
+                            wp.atomic_max(votes, slot, r, VOTE_ENDED, wp.float32(1.0))
+            block_barrier()
+            if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
+                running = False
+                if lane == 0:
+                    active[r] = 0
+            # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
+            new_tip = tip
+            while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
+                new_tip += 1
+            if new_tip != tip:
+                store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first,
+                             last, offset, sr, sk, sj)
+                block_barrier()  # the front ghost is stored before it is copied ahead
+                new_lo = wp.max(new_tip - behind, 0)
+                for i in range(first + lane, new_lo - 1, lanes):  # the old rear ghost and the columns that left
+                    parked_time[r, i] = t
+                new_hi = wp.min(new_tip + ahead, cols - 1)
+                if hi < cols - 1:
+                    for i in range(hi + 2 + lane_col, wp.min(new_hi + 1, cols - 1) + 1, col_lanes):
+                        # the far field ahead is the ghost; its shear springs carry no strain
+                        for j in range(lane_row, rows, row_lanes):
+                            state[0, r, j, i] = state[0, r, j, hi + 1]
+                            bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
+                tip = new_tip
+                loaded = 1
+                if lane == 0:
+                    window_tip[r] = tip
+                block_barrier()  # the new front is filled before any lane loads it (a fiber schedule cannot show it)
+        if loaded == 0:  # the window has not moved since the last iteration loaded it
+            store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first,
+                         last, offset, sr, sk, sj)
+
+    return multi_window_iterations
+
+
+# by row_lanes == 1: lanes that own whole columns walk them (the CPU's single lane included)
+WINDOW_ITERATIONS = {True: _window_iterations_kernel(True), False: _window_iterations_kernel(False)}
+
+
+def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int, int]:
+    """(threads per replica block, of which share a column) for active-region stepping.
+
+    The lanes change only the speed: the result is the same bitwise (tested). On a GPU, few
+    replicas need many lanes each to hide the latency between barriers: a lane per bead of
+    every other column. Once the replicas fill the card with a lane per column (a warp or
+    two each), that is faster: fewer barriers per unit of work. Measured on an H100
+    (docs/PERFORMANCE.md): at R = 256, 2.4e11 against 1.1e11 lattice bead-updates/s; from
+    R = 1024 on, 3.2e11 against 2.4e11. On the CPU Warp runs a block's threads one after
+    another, so one lane walks the window (``wp.config.enable_cpu_blocks`` lets the tests
+    run many lanes there, as fibers, to check the barriers).
+    """
+    d = wp.get_device(device)
+    if not (d.is_cuda or wp.config.enable_cpu_blocks):
+        return 1, 1
+    column_lanes = min(32 * math.ceil(span / 32), 1024)
+    if replicas * column_lanes >= 512 * (d.sm_count if d.is_cuda else 1):
+        return column_lanes, 1
+    row_lanes = min(rows, 1024)
+    return row_lanes * max(1, min(math.ceil(span / 2), 1024 // row_lanes)), row_lanes
 
 
 class ActiveRegion:
@@ -421,19 +648,22 @@ class ActiveRegion:
             raise ValueError(f"{R} replicas need {6 * self.section} window scratch words, over int32 indexing: "
                              f"run at most {(2 ** 31 - 1) // (6 * span * rows)} replicas per simulation, "
                              "or set model.far_field_tolerance=null")
-        if wp.get_device(device).is_cuda:  # one thread per replica: coalesce across threads
-            self.strides = (1, rows * R, R)
-        else:  # one replica's window contiguous, a column contiguous
+        self.lanes, self.row_lanes = window_lanes(span, rows, R, device)
+        self.kernel = WINDOW_ITERATIONS[self.row_lanes == 1]
+        if self.lanes > 1 and self.row_lanes == 1:  # a lane per column: a row contiguous
+            self.strides = (span * rows, 1, span)
+        else:  # a lane per bead, or one lane walking column by column: a column contiguous
             self.strides = (span * rows, rows, 1)
         self.scratch = wp.zeros(6 * self.section, dtype=wp.float32, device=device)
         self.window_bonds = wp.zeros(self.section, dtype=wp.uint8, device=device)
+        self.votes = wp.zeros((2, R, VOTES), dtype=wp.float32, device=device)
         self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
         parked = np.full((R, cols), np.nan)  # NaN: in the window, or ahead of it
         parked[:, : max(lattice.crack_length - extent.behind - 1, 0)] = 0.0
         self.parked_time = wp.array(parked, dtype=wp.float64, device=device)
 
     def device_bytes(self) -> int:
-        return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time))
+        return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time, self.votes))
 
     def checkpoint(self) -> dict:
         return {"window_tip": self.window_tip.numpy().copy(), "parked_time": self.parked_time.numpy().copy()}

@@ -15,11 +15,11 @@ Break times are therefore located inside the step, not rounded up to step ends (
 would lock the break period to whole steps).
 
 A model that offers ``active_region_extent`` (the multi model) is instead stepped on the
-columns near each crack tip only, by one fused launch that runs whole iterations per
-replica (:mod:`warpcrack.active_region`); the far field is filled in exactly whenever the
-host reads the full field (:meth:`Simulation.accepted_fields`). Every column is stepped
-when the model declines (vitrified tip), under a force-loaded top, and on a GPU for fewer
-than ``GPU_WINDOW_MIN_REPLICAS`` replicas. Every ``run.sync_steps`` iterations the host
+columns near each crack tip only, by one fused launch that runs whole iterations, a block
+of threads per replica (:mod:`warpcrack.active_region`); the far field is filled in exactly
+whenever the host reads the full field (:meth:`Simulation.accepted_fields`). Every column
+is stepped when the model declines (vitrified tip) and under a force-loaded top. Every
+``run.sync_steps`` iterations the host
 reads the small per-replica arrays, applies the stop rules that need it (time limit,
 arrest), hands the new samples and events to the writers, and updates the progress bar.
 """
@@ -35,17 +35,13 @@ import numpy as np
 import warp as wp
 
 from . import kernels
-from .active_region import ActiveRegion, multi_window_iterations
+from .active_region import ActiveRegion
 from .equilibrium import equilibrium_displacement, max_breakable_strain
 from .lattice import Lattice
 
 log = logging.getLogger(__name__)
 
 
-# Active-region stepping runs one thread per replica. Measured on an H100 (scripts/bench.py,
-# docs/PERFORMANCE.md): 7.5e9 lattice bead-updates/s at R = 1024 against 8.9e9 stepping every
-# column, 3.0e10 against 9.5e9 at R = 4096. Below this count a GPU steps every column.
-GPU_WINDOW_MIN_REPLICAS = 2048
 
 
 class StopReason(IntEnum):
@@ -152,10 +148,6 @@ class Simulation:
         extent = model.active_region_extent(lattice) if hasattr(model, "active_region_extent") else None
         if extent is not None and getattr(loading, "top_free", False):
             extent = None  # a force-loaded top row is not uniform in time like a driven one: step every column
-        if extent is not None and wp.get_device(device).is_cuda and self.replica_count < GPU_WINDOW_MIN_REPLICAS:
-            extent = None  # one thread per replica leaves a GPU idle: every column, R x (W+1) threads, is faster
-            log.info("%d replicas on %s: stepping every column (active regions need >= %d replicas to fill a GPU)",
-                     self.replica_count, device, GPU_WINDOW_MIN_REPLICAS)
         self.active_region = None if extent is None else ActiveRegion(extent, lattice, self.replica_count, device)
         self.state = self._allocate(device)
         if self.active_region is None:
@@ -225,10 +217,12 @@ class Simulation:
             a = self.active_region
             self._column_launches = []
             return [wp.launch(
-                multi_window_iterations, dim=self.replica_count, device=s.device, record_cmd=True,
+                a.kernel, dim=(self.replica_count, a.lanes), block_dim=a.lanes, device=s.device,
+                record_cmd=True,
                 inputs=[s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
-                        s.landing_time, s.blowup, a.window_tip, a.parked_time, a.window_bonds, a.scratch, a.section,
-                        *a.strides, int(self.run_cfg.sync_steps), a.extent.behind, a.extent.ahead,
+                        s.landing_time, s.blowup, a.window_tip, a.parked_time, a.window_bonds, a.scratch, a.votes,
+                        a.section,
+                        *a.strides, a.row_lanes, int(self.run_cfg.sync_steps), a.extent.behind, a.extent.ahead,
                         wp.float32(m.relax_rate), wp.float64(self.nominal_step),
                         wp.float64(1e-9 * self.nominal_step), self.breakable_row, ec, tol, inv_d,
                         wp.float32(self.displacement_bound), lat.crack_row, self.stop_column, s.event_count,
