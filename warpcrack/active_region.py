@@ -628,11 +628,15 @@ def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int,
     d = wp.get_device(device)
     if not (d.is_cuda or wp.config.enable_cpu_blocks):
         return 1, 1
-    column_lanes = min(32 * math.ceil(span / 32), 1024)
+    column_lanes = min(32 * math.ceil(span / 32), MAX_LANES)
     if replicas * column_lanes >= 512 * (d.sm_count if d.is_cuda else 1):
         return column_lanes, 1
-    row_lanes = min(rows, 1024)
-    return row_lanes * max(1, min(math.ceil(span / 2), 1024 // row_lanes)), row_lanes
+    row_lanes = min(rows, MAX_LANES)
+    return row_lanes * max(1, min(math.ceil(span / 2), MAX_LANES // row_lanes)), row_lanes
+
+
+# a block of at most 256 threads always launches: 64k registers per block at up to 255 per thread
+MAX_LANES = 256
 
 
 class ActiveRegion:
