@@ -176,7 +176,7 @@ def column_walk_rk4_stage(
 ):
     """One RK4 stage over this lane's columns (first + lane_col, + col_lanes, ... <= last),
     each walked bottom to top so that a bead's load serves the bead above too (``row_lanes``
-    is 1); columns outside lo..hi are isolated ghost chains.
+    must be 1: the CPU's single lane); columns outside lo..hi are isolated ghost chains.
 
     ``scratch`` holds the window sections (base, trial, stages, accumulator, start rate) at
     the element offsets ``src`` (stage input), ``dst`` (output), ``base`` (accepted state),
@@ -248,8 +248,7 @@ def bead_rk4_stage(
 ):
     """One RK4 stage over this lane's beads: rows lane_row, + row_lanes, ... of columns
     first + lane_col, + col_lanes, ... <= last. The same arithmetic as
-    :func:`column_walk_rk4_stage`, with a load per neighbour: on a GPU few replicas need this
-    many lanes to keep the card busy.
+    :func:`column_walk_rk4_stage`, with a load per neighbour (a block of lanes on a GPU).
     """
     for i in range(first + lane_col, last + 1, col_lanes):
         coupled = i >= lo and i <= hi
@@ -609,7 +608,8 @@ def _window_iterations_kernel(column_walk: bool):
     return multi_window_iterations
 
 
-# by row_lanes == 1: lanes that own whole columns walk them (the CPU's single lane included)
+# by lanes == 1: a single lane (the CPU's) walks whole columns; a block of lanes (a GPU's) loads
+# each neighbour, which measured faster there than the column walk in every lane layout
 WINDOW_ITERATIONS = {True: _window_iterations_kernel(True), False: _window_iterations_kernel(False)}
 
 
@@ -653,7 +653,7 @@ class ActiveRegion:
                              f"run at most {(2 ** 31 - 1) // (6 * span * rows)} replicas per simulation, "
                              "or set model.far_field_tolerance=null")
         self.lanes, self.row_lanes = window_lanes(span, rows, R, device)
-        self.kernel = WINDOW_ITERATIONS[self.row_lanes == 1]
+        self.kernel = WINDOW_ITERATIONS[self.lanes == 1]
         if self.lanes > 1 and self.row_lanes == 1:  # a lane per column: a row contiguous
             self.strides = (span * rows, 1, span)
         else:  # a lane per bead, or one lane walking column by column: a column contiguous
