@@ -420,8 +420,8 @@ def _window_iterations_kernel(column_walk: bool):
         event_time: wp.array(dtype=wp.float64),
     ):
         """``iterations`` integrator iterations of replica r on its active region: one block per
-        replica, its lanes sharing the window's columns (launch dim (R, lanes), block_dim lanes;
-        one lane on the CPU runs the whole window).
+        replica, its lanes sharing the window's beads (launch dim (R, lanes), block_dim lanes,
+        ``row_lanes`` of them per column group; one lane on the CPU runs the whole window).
 
         The same iteration as the driver's brute-force path (RK4 trial step, earliest crossing,
         regula-falsi shortening, breaks on the accepted state), restricted to the columns
@@ -434,8 +434,8 @@ def _window_iterations_kernel(column_walk: bool):
         ``scratch`` [6 * section] float32, six sections of R x span x rows beads: two state
         buffers (accepted and trial, swapped on acceptance), RK4 stages a and b, the stage
         accumulator (length/time) and the start rate (length/time); bead (r, k, j) of a section
-        is at ``r*sr + k*sk + j*sj``, local column ``k = i - (tip - behind - 1)`` (column-fastest
-        on GPUs, so neighbouring lanes touch neighbouring words). ``window_bonds`` [section]
+        is at ``r*sr + k*sk + j*sj``, local column ``k = i - (tip - behind - 1)`` (laid out so
+        that neighbouring lanes touch neighbouring words). ``window_bonds`` [section]
         uint8 mirrors the window's bond bits. ``parked_time[R, cols]`` (time) is when column i
         left the window behind (NaN: not parked); columns ahead of the front ghost are copies
         of it and are never written. ``votes`` [2, R, VOTES] float32: the block's reductions,
