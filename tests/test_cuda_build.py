@@ -1,0 +1,23 @@
+"""The CUDA build of every kernel module, through NVRTC: no GPU is needed, so the GPU-only
+paths (block barriers, the lane layouts) are compiled on CPU-only CI too.
+
+Warp builds the CPU and CUDA code from one source; this checks the CUDA half compiles. What
+runs there is checked on a GPU machine (tests/test_active_region.py, ../shared/gpu/README.md).
+"""
+
+import importlib
+
+import pytest
+import warp as wp
+
+from warp._src.context import runtime
+
+KERNEL_MODULES = ["warpcrack.kernels", "warpcrack.active_region"]
+
+
+@pytest.mark.skipif(not getattr(runtime, "nvrtc_supported_archs", None), reason="this Warp build has no NVRTC")
+@pytest.mark.parametrize("name", KERNEL_MODULES)
+def test_cuda_kernels_compile_for_an_h100(name, tmp_path):
+    importlib.import_module(name)
+    artifacts = wp.compile_aot_module(name, arch=90, module_dir=tmp_path)
+    assert artifacts and all(path.stat().st_size > 0 for path in artifacts)
