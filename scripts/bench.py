@@ -350,13 +350,15 @@ def print_throughput(quick: bool, device: str) -> None:
         sizes = {"default": [(4, 300, 2)], None: [(4, 300, 2)]}
     elif device == "cpu":
         sizes = {"default": [(1, 1000, 20), (32, 1000, 5)], None: [(1, 1000, 10), (32, 1000, 2)]}
-    else:  # both paths from one replica up (every column only where it can still compete)
-        sizes = {"default": [(1, 1000, 5), (16, 1000, 5), (64, 1000, 10), (256, 1000, 10), (1024, 1000, 10),
-                             (4096, 1000, 10), (16384, 1000, 5), (65536, 1000, 3)],
-                 None: [(1, 1000, 20), (256, 1000, 20), (1024, 1000, 20), (4096, 1000, 5)]}
+    else:  # both paths from one replica up (every column only up to where it saturates)
+        sizes = {"default": [(1, 1000, 5), (5, 1000, 5), (16, 1000, 5), (64, 1000, 10), (256, 1000, 10),
+                             (512, 1000, 10), (1024, 1000, 10), (4096, 1000, 10), (16384, 1000, 5), (65536, 1000, 3)],
+                 None: [(1, 1000, 10), (5, 1000, 10), (16, 1000, 10), (64, 1000, 10), (256, 1000, 10)]}
+    repeats = 1 if quick or device == "cpu" else 2  # a GPU's clocks settle: the better of two
     for tolerance, path in (("default", "active region"), (None, "every column")):
         for R, width, launches in sizes[tolerance]:
-            tp = throughput(R, width, launches, device, tolerance)
+            tp = max((throughput(R, width, launches, device, tolerance) for _ in range(repeats)),
+                     key=lambda run: run["lattice"])
             traffic, flops = tp["stepped"] * MODEL_BYTES[path], tp["stepped"] * MODEL_FLOPS[path]
             roof = "" if peaks is None else f" ({traffic / peaks[1]:.0%} of DRAM peak)"
             froof = "" if peaks is None else f" ({flops / peaks[0]:.1%} of FP32 peak)"

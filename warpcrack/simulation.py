@@ -19,9 +19,9 @@ columns near each crack tip only, by one fused launch that runs whole iterations
 of threads per replica (:mod:`warpcrack.active_region`); the far field is filled in exactly
 whenever the host reads the full field (:meth:`Simulation.accepted_fields`). Every column
 is stepped when the model declines (vitrified tip) and under a force-loaded top. Every
-``run.sync_steps`` iterations the host
-reads the small per-replica arrays, applies the stop rules that need it (time limit,
-arrest), hands the new samples and events to the writers, and updates the progress bar.
+``run.sync_steps`` iterations the host reads the small per-replica arrays, applies the stop
+rules that need it (time limit, arrest), hands the new samples and events to the writers,
+and updates the progress bar.
 """
 
 from __future__ import annotations
@@ -40,8 +40,6 @@ from .equilibrium import equilibrium_displacement, max_breakable_strain
 from .lattice import Lattice
 
 log = logging.getLogger(__name__)
-
-
 
 
 class StopReason(IntEnum):
