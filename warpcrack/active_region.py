@@ -152,8 +152,6 @@ def column_walk_rk4_stage(
     r: int,
     lane_col: int,
     col_lanes: int,
-    lane_row: int,
-    row_lanes: int,
     first: int,
     last: int,
     lo: int,
@@ -175,8 +173,8 @@ def column_walk_rk4_stage(
     relax_rate: wp.float32,
 ):
     """One RK4 stage over this lane's columns (first + lane_col, + col_lanes, ... <= last),
-    each walked bottom to top so that a bead's load serves the bead above too (``row_lanes``
-    must be 1: the CPU's single lane); columns outside lo..hi are isolated ghost chains.
+    each walked bottom to top so that a bead's load serves the bead above too (the CPU's
+    single lane owns whole columns); columns outside lo..hi are isolated ghost chains.
 
     ``scratch`` holds the window sections (base, trial, stages, accumulator, start rate) at
     the element offsets ``src`` (stage input), ``dst`` (output), ``base`` (accepted state),
@@ -501,9 +499,9 @@ def _window_iterations_kernel(column_walk: bool):
                 else:
                     dst = trial
                 if wp.static(column_walk):
-                    column_walk_rk4_stage(scratch, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes,
-                                          first, last, lo, hi, offset, rows, sr, sk, sj, stage, src, dst, base, acc,
-                                          rate0, hf, top, top_rate, relax_rate)
+                    column_walk_rk4_stage(scratch, window_bonds, r, lane_col, col_lanes, first, last, lo, hi,
+                                          offset, rows, sr, sk, sj, stage, src, dst, base, acc, rate0, hf, top,
+                                          top_rate, relax_rate)
                 else:
                     bead_rk4_stage(scratch, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
                                    hi, offset, rows, sr, sk, sj, stage, src, dst, base, acc, rate0, hf, top, top_rate,
@@ -613,6 +611,10 @@ def _window_iterations_kernel(column_walk: bool):
 WINDOW_ITERATIONS = {True: _window_iterations_kernel(True), False: _window_iterations_kernel(False)}
 
 
+# a block of at most 256 threads always launches: 64k registers per block at up to 255 per thread
+MAX_LANES = 256
+
+
 def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int, int]:
     """(threads per replica block, of which share a column) for active-region stepping.
 
@@ -620,10 +622,11 @@ def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int,
     replicas need many lanes each to hide the latency between barriers: a lane per bead of
     every other column. Once the replicas fill the card with a lane per column (a warp or
     two each), that is faster: fewer barriers per unit of work. Measured on an H100
-    (docs/PERFORMANCE.md): at R = 256, 2.4e11 against 1.1e11 lattice bead-updates/s; from
-    R = 1024 on, 3.2e11 against 2.4e11. On the CPU Warp runs a block's threads one after
-    another, so one lane walks the window (``wp.config.enable_cpu_blocks`` lets the tests
-    run many lanes there, as fibers, to check the barriers).
+    (docs/PERFORMANCE.md), in lattice bead-updates/s: at R = 256, 2.4e11 for 198 lanes
+    against 1.1e11 for 64; from R = 4096 on, 2.7-2.9e11 for 64 against 2.4-2.5e11 for 198.
+    On the CPU Warp runs a block's threads one after another, so one lane walks the window
+    (``wp.config.enable_cpu_blocks`` lets the tests run many lanes there, as fibers, to
+    check the barriers).
     """
     d = wp.get_device(device)
     if not (d.is_cuda or wp.config.enable_cpu_blocks):
@@ -634,9 +637,6 @@ def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int,
     row_lanes = min(rows, MAX_LANES)
     return row_lanes * max(1, min(math.ceil(span / 2), MAX_LANES // row_lanes)), row_lanes
 
-
-# a block of at most 256 threads always launches: 64k registers per block at up to 255 per thread
-MAX_LANES = 256
 
 
 class ActiveRegion:
