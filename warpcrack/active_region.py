@@ -371,6 +371,109 @@ def clear_votes(votes: wp.array3d(dtype=wp.float32), slot: int, r: int):
     votes[slot, r, VOTE_ENDED] = wp.float32(0.0)
 
 
+@wp.func
+def load_window(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
+                scratch: wp.array(dtype=wp.float32), window_bonds: wp.array(dtype=wp.uint8), base: int, r: int,
+                lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
+                sr: int, sk: int, sj: int):
+    # this lane's beads of the lattice state and bonds into the window
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, state.shape[2], row_lanes):
+            scratch[base + cb + j * sj] = state[0, r, j, i]
+            window_bonds[cb + j * sj] = bonds[r, j, i]
+
+
+@wp.func
+def break_window_springs(
+    bonds: wp.array3d(dtype=wp.uint8),
+    window_bonds: wp.array(dtype=wp.uint8),
+    scratch: wp.array(dtype=wp.float32),
+    votes: wp.array3d(dtype=wp.float32),
+    slot: int,
+    base: int,
+    r: int,
+    lane_col: int,
+    col_lanes: int,
+    lane_row: int,
+    row_lanes: int,
+    first: int,
+    last: int,
+    offset: int,
+    rows: int,
+    sr: int,
+    sk: int,
+    sj: int,
+    t: wp.float64,
+    breakable_row: int,
+    threshold: wp.float32,
+    inv_spacing: wp.float32,
+    crack_row: int,
+    stop_column: int,
+    event_count: wp.array(dtype=wp.int32),
+    event_replica: wp.array(dtype=wp.int32),
+    event_row: wp.array(dtype=wp.int32),
+    event_column: wp.array(dtype=wp.int32),
+    event_kind: wp.array(dtype=wp.int32),
+    event_time: wp.array(dtype=wp.float64),
+):
+    """Breaks the over-strained springs of this lane's beads in the accepted window ``base``
+    at time ``t``; votes VOTE_ENDED when a break ends the run."""
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, rows, row_lanes):
+            e = cb + j * sj
+            b = window_bonds[e]
+            u = scratch[base + e]
+            has_up = j + 1 < rows
+            has_right = i < last
+            strain_up = wp.float32(0.0)
+            strain_right = wp.float32(0.0)
+            if has_up:
+                strain_up = (scratch[base + e + sj] - u) * inv_spacing
+            if has_right:
+                strain_right = (scratch[base + e + sk] - u) * inv_spacing
+            nb = break_bead(r, j, i, t, b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
+                            event_count, event_replica, event_row, event_column, event_kind, event_time)
+            if nb != b:
+                bonds[r, j, i] = nb
+                window_bonds[e] = nb
+                if ends_the_run(b, nb, j, i, crack_row, stop_column):
+                    wp.atomic_max(votes, slot, r, VOTE_ENDED, wp.float32(1.0))
+
+
+@wp.func
+def follow_tip(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
+               scratch: wp.array(dtype=wp.float32), parked_time: wp.array2d(dtype=wp.float64), base: int, r: int,
+               lane: int, lanes: int, lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int,
+               last: int, offset: int, hi: int, sr: int, sk: int, sj: int, t: wp.float64, tip: int, behind: int,
+               ahead: int, crack_row: int) -> int:
+    """The crack tip after this iteration's breaks. When it has moved, the accepted window
+    ``base`` goes back to the lattice state, the columns that fall behind the rear ghost are
+    parked at ``t``, and the new front is filled from the ghost (the caller reloads)."""
+    rows = state.shape[2]
+    cols = state.shape[3]
+    new_tip = tip
+    while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
+        new_tip += 1
+    if new_tip == tip:
+        return tip
+    store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last, offset, sr, sk, sj)
+    block_barrier()  # the front ghost is stored before it is copied ahead
+    new_lo = wp.max(new_tip - behind, 0)
+    for i in range(first + lane, new_lo - 1, lanes):  # the old rear ghost and the columns that left
+        parked_time[r, i] = t
+    new_hi = wp.min(new_tip + ahead, cols - 1)
+    if hi < cols - 1:
+        for i in range(hi + 2 + lane_col, wp.min(new_hi + 1, cols - 1) + 1, col_lanes):
+            # the far field ahead is the ghost; its shear springs carry no strain
+            for j in range(lane_row, rows, row_lanes):
+                state[0, r, j, i] = state[0, r, j, hi + 1]
+                bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
+    block_barrier()  # the new front is filled before any lane loads it (a fiber schedule cannot show it)
+    return new_tip
+
+
 def _window_iterations_kernel(column_walk: bool):
     """The fused iteration kernel, its RK4 stages walking whole columns or a bead per lane
     (two compiled variants: the unused stage is not in the code)."""
@@ -476,11 +579,8 @@ def _window_iterations_kernel(column_walk: bool):
                                  last, offset, sr, sk, sj)
                 return
             if loaded == 1:
-                for i in range(first + lane_col, last + 1, col_lanes):
-                    cb = r * sr + (i - offset) * sk
-                    for j in range(lane_row, rows, row_lanes):
-                        scratch[base + cb + j * sj] = state[0, r, j, i]
-                        window_bonds[cb + j * sj] = bonds[r, j, i]
+                load_window(state, bonds, scratch, window_bonds, base, r, lane_col, col_lanes, lane_row, row_lanes,
+                            first, last, offset, sr, sk, sj)
                 loaded = 0
                 block_barrier()
             trial = (1 - held) * section
@@ -549,56 +649,24 @@ def _window_iterations_kernel(column_walk: bool):
                     active[r] = 0
             if votes[slot, r, VOTE_AT_CRITICAL] == wp.float32(0.0):
                 continue
-            # breaks on the accepted state, this lane's beads
-            for i in range(first + lane_col, last + 1, col_lanes):
-                cb = r * sr + (i - offset) * sk
-                for j in range(lane_row, rows, row_lanes):
-                    e = cb + j * sj
-                    b = window_bonds[e]
-                    u = scratch[base + e]
-                    has_up = j + 1 < rows
-                    has_right = i < last
-                    strain_up = wp.float32(0.0)
-                    strain_right = wp.float32(0.0)
-                    if has_up:
-                        strain_up = (scratch[base + e + sj] - u) * inv_spacing
-                    if has_right:
-                        strain_right = (scratch[base + e + sk] - u) * inv_spacing
-                    nb = break_bead(r, j, i, t, b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
-                                    event_count, event_replica, event_row, event_column, event_kind, event_time)
-                    if nb != b:
-                        bonds[r, j, i] = nb
-                        window_bonds[e] = nb
-                        if ends_the_run(b, nb, j, i, crack_row, stop_column):
-                            wp.atomic_max(votes, slot, r, VOTE_ENDED, wp.float32(1.0))
+            break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes, lane_row,
+                                 row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row, threshold,
+                                 inv_spacing, crack_row, stop_column, event_count, event_replica, event_row,
+                                 event_column, event_kind, event_time)
             block_barrier()
             if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
                 running = False
                 if lane == 0:
                     active[r] = 0
             # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
-            new_tip = tip
-            while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
-                new_tip += 1
+            new_tip = follow_tip(state, bonds, scratch, parked_time, base, r, lane, lanes, lane_col, col_lanes,
+                                 lane_row, row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead,
+                                 crack_row)
             if new_tip != tip:
-                store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first,
-                             last, offset, sr, sk, sj)
-                block_barrier()  # the front ghost is stored before it is copied ahead
-                new_lo = wp.max(new_tip - behind, 0)
-                for i in range(first + lane, new_lo - 1, lanes):  # the old rear ghost and the columns that left
-                    parked_time[r, i] = t
-                new_hi = wp.min(new_tip + ahead, cols - 1)
-                if hi < cols - 1:
-                    for i in range(hi + 2 + lane_col, wp.min(new_hi + 1, cols - 1) + 1, col_lanes):
-                        # the far field ahead is the ghost; its shear springs carry no strain
-                        for j in range(lane_row, rows, row_lanes):
-                            state[0, r, j, i] = state[0, r, j, hi + 1]
-                            bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
                 tip = new_tip
                 loaded = 1
                 if lane == 0:
                     window_tip[r] = tip
-                block_barrier()  # the new front is filled before any lane loads it (a fiber schedule cannot show it)
         if loaded == 0:  # the window has not moved since the last iteration loaded it
             store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first,
                          last, offset, sr, sk, sj)
@@ -642,23 +710,39 @@ def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int,
 class ActiveRegion:
     """Device arrays and host helpers of active-region stepping for R replicas."""
 
-    def __init__(self, extent: WindowExtent, lattice, replica_count: int, device: str):
+    def __init__(self, extent: WindowExtent, lattice, replica_count: int, device: str, integrator: str = "rk4"):
         self.extent = extent
         self.lattice = lattice
+        self.integrator = integrator
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
         span = extent.span
         self.section = R * span * rows  # beads of one scratch section
-        if 6 * self.section >= 2 ** 31:  # the kernel indexes the scratch with int32
-            raise ValueError(f"{R} replicas need {6 * self.section} window scratch words, over int32 indexing: "
-                             f"run at most {(2 ** 31 - 1) // (6 * span * rows)} replicas per simulation, "
-                             "or set model.far_field_tolerance=null")
+        if integrator == "chebyshev":
+            from . import chebyshev
+            sections = 3 + chebyshev.MAX_ORDER  # accepted, trial, bound, v_1..v_MAX_ORDER
+            self.series = wp.zeros((R, chebyshev.SERIES_ROWS, chebyshev.MAX_ORDER + 1), dtype=wp.float64,
+                                   device=device)
+            self.weights = wp.zeros(self.section, dtype=wp.vec4, device=device)  # per window bead, 1/time
+            self.samples = wp.zeros((R, chebyshev.MAX_ORDER + 1), dtype=chebyshev.sample_vector, device=device)
+            self.order = wp.zeros(R, dtype=wp.int32, device=device)
+            # [R, 2] (time): the last tip advance (-1: none yet) and the interval before it (0: unknown)
+            self.advance = wp.array(np.tile([-1.0, 0.0], (R, 1)), dtype=wp.float64, device=device)
+        else:
+            sections = 6  # accepted, trial, RK4 stages a and b, accumulator, start rate
+        if sections * self.section >= 2 ** 31:  # the kernel indexes the scratch with int32
+            raise ValueError(f"{R} replicas need {sections * self.section} window scratch words, over int32 "
+                             f"indexing: run at most {(2 ** 31 - 1) // (sections * span * rows)} replicas per "
+                             "simulation, or set model.far_field_tolerance=null")
         self.lanes, self.row_lanes = window_lanes(span, rows, R, device)
-        self.kernel = WINDOW_ITERATIONS[self.lanes == 1]
+        if integrator == "chebyshev":
+            self.kernel = chebyshev.chebyshev_kernel(self.lanes == 1, rows)
+        else:
+            self.kernel = WINDOW_ITERATIONS[self.lanes == 1]
         if self.lanes > 1 and self.row_lanes == 1:  # a lane per column: a row contiguous
             self.strides = (span * rows, 1, span)
         else:  # a lane per bead, or one lane walking column by column: a column contiguous
             self.strides = (span * rows, rows, 1)
-        self.scratch = wp.zeros(6 * self.section, dtype=wp.float32, device=device)
+        self.scratch = wp.zeros(sections * self.section, dtype=wp.float32, device=device)
         self.window_bonds = wp.zeros(self.section, dtype=wp.uint8, device=device)
         self.votes = wp.zeros((2, R, VOTES), dtype=wp.float32, device=device)
         self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
@@ -666,15 +750,64 @@ class ActiveRegion:
         parked[:, : max(lattice.crack_length - extent.behind - 1, 0)] = 0.0
         self.parked_time = wp.array(parked, dtype=wp.float64, device=device)
 
+    def first_step(self, model, nominal_step: float) -> float:
+        """The length of each replica's first step (time)."""
+        return self.longest_step(model) if self.integrator == "chebyshev" else nominal_step
+
+    def longest_step(self, model) -> float:
+        from . import chebyshev
+        return chebyshev.longest_step(model.spectral_radius, model.series_tolerance)
+
+    def record_launch(self, s, model, iterations: int, nominal_step: float, breakable_row: int,
+                      strain_tolerance: float, displacement_bound: float, stop_column: int):
+        """The one launch that runs ``iterations`` whole iterations of every replica (recorded)."""
+        lat = self.lattice
+        head = [s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
+                s.landing_time, s.blowup, self.window_tip, self.parked_time]
+        tail = [breakable_row, wp.float32(model.strain_critical), wp.float32(strain_tolerance),
+                wp.float32(1.0 / lat.spacing), wp.float32(displacement_bound), lat.crack_row, stop_column,
+                s.event_count, s.event_replica, s.event_row, s.event_column, s.event_kind, s.event_time]
+        geometry = [self.section, *self.strides, self.row_lanes, int(iterations), self.extent.behind,
+                    self.extent.ahead, wp.float32(model.relax_rate)]
+        if self.integrator == "chebyshev":
+            from . import chebyshev
+            if self.lanes == 1:  # the scratch and weights seen a column at a time (a column is contiguous)
+                column = wp.types.vector(length=lat.row_count, dtype=wp.float32)
+                self._columns = wp.array(ptr=self.scratch.ptr, dtype=column, shape=(self.scratch.size // lat.row_count,),
+                                         device=self.scratch.device)
+                self._column_weights = wp.zeros((self.section // lat.row_count, 4), dtype=column,
+                                                device=self.scratch.device)
+            else:
+                self._columns = self.scratch
+                self._column_weights = wp.zeros((1, 1), dtype=wp.float32, device=self.scratch.device)
+            inputs = [*head, self.advance, self.window_bonds, self.weights, self.scratch, self._columns,
+                      self._column_weights, self.votes, self.series, self.samples,
+                      self.order,
+                      *geometry, wp.float64(model.spectral_radius), wp.float64(self.longest_step(model)),
+                      wp.float64(1e-9 * nominal_step), chebyshev.MAX_ORDER, wp.float64(model.series_tolerance), *tail]
+        else:
+            inputs = [*head, self.window_bonds, self.scratch, self.votes, *geometry, wp.float64(nominal_step),
+                      wp.float64(1e-9 * nominal_step), *tail]
+        return wp.launch(self.kernel, dim=(s.time.shape[0], self.lanes), block_dim=self.lanes, device=s.device,
+                         record_cmd=True, inputs=inputs)
+
     def device_bytes(self) -> int:
-        return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time, self.votes))
+        extra = (self.weights, self.series, self.samples, self.order, self.advance) if self.integrator == "chebyshev" else ()
+        return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time, self.votes,
+                                        *extra))
+
+    def _persistent(self) -> dict:
+        arrays = {"window_tip": self.window_tip, "parked_time": self.parked_time}
+        if self.integrator == "chebyshev":
+            arrays["advance"] = self.advance
+        return arrays
 
     def checkpoint(self) -> dict:
-        return {"window_tip": self.window_tip.numpy().copy(), "parked_time": self.parked_time.numpy().copy()}
+        return {name: a.numpy().copy() for name, a in self._persistent().items()}
 
     def restore(self, arrays: dict) -> None:
-        self.window_tip.assign(arrays["window_tip"])
-        self.parked_time.assign(arrays["parked_time"])
+        for name, a in self._persistent().items():
+            a.assign(arrays[name])
 
     def materialize(self, raw: np.ndarray, bonds: np.ndarray, time: np.ndarray, top_offset: np.ndarray,
                     top_speed: np.ndarray, relax_rate: float) -> tuple[np.ndarray, np.ndarray]:
