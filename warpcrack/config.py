@@ -40,6 +40,9 @@ class ModelConfig:
     # multi: step only the columns where the tip's disturbance exceeds this fraction (warpcrack/active_region.py);
     # None steps every column (brute force)
     far_field_tolerance: Optional[float] = 1e-2
+    # multi, active region: "chebyshev" exponential steps between breaks (warpcrack/chebyshev.py), or "rk4"
+    window_integrator: str = "chebyshev"
+    series_tolerance: float = 1e-6  # multi, chebyshev: the dropped tail of each step's series (relative)
 
 
 @dataclass
@@ -209,6 +212,7 @@ class Config:
 MODELS = ("multi", "single")
 PROTOCOLS = ("static", "dynamic")
 BREAK_SCOPES = ("all", "crack_layer")
+WINDOW_INTEGRATORS = ("chebyshev", "rk4")
 TASKS = ("curve", "threshold", "jump", "rheology", "advise", "paper")
 TRIGGERS = ("global", "local")
 
@@ -269,6 +273,10 @@ def validate(cfg: Any) -> None:
     _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
           m.equilibrium_tolerance, "0 < tolerance < 1e-3")
 
+    _need(m.window_integrator in WINDOW_INTEGRATORS, "model.window_integrator", m.window_integrator,
+          " | ".join(WINDOW_INTEGRATORS))
+    _need(_finite(m.series_tolerance) and 1e-12 <= m.series_tolerance <= 1e-3, "model.series_tolerance",
+          m.series_tolerance, "1e-12 <= tolerance <= 1e-3")
     if m.far_field_tolerance is not None:
         _need(_finite(m.far_field_tolerance) and 0 < m.far_field_tolerance <= 0.1, "model.far_field_tolerance",
               m.far_field_tolerance, "0 < tolerance <= 0.1, or null (step every column)")

@@ -146,7 +146,8 @@ class Simulation:
         extent = model.active_region_extent(lattice) if hasattr(model, "active_region_extent") else None
         if extent is not None and getattr(loading, "top_free", False):
             extent = None  # a force-loaded top row is not uniform in time like a driven one: step every column
-        self.active_region = None if extent is None else ActiveRegion(extent, lattice, self.replica_count, device)
+        self.active_region = None if extent is None else \
+            ActiveRegion(extent, lattice, self.replica_count, device, getattr(model, "window_integrator", "rk4"))
         self.state = self._allocate(device)
         if self.active_region is None:
             model.bind(self.state, lattice)
@@ -181,7 +182,9 @@ class Simulation:
             bonds=wp.array(bonds, dtype=wp.uint8, device=device),
             active=wp.array(np.ones(R, np.int32), dtype=wp.int32, device=device),
             time=z(wp.float64),
-            step=wp.array(np.full(R, self.nominal_step), dtype=wp.float64, device=device),
+            step=wp.array(np.full(R, self.nominal_step if self.active_region is None else
+                                  self.active_region.first_step(self.model, self.nominal_step)),
+                          dtype=wp.float64, device=device),
             top_offset=wp.array(self.loading.top_offset(lat), dtype=wp.float64, device=device),
             top_speed=wp.array(self.loading.top_speed(lat), dtype=wp.float64, device=device),
             top_load=wp.array(self._top_load(), dtype=wp.float64, device=device),
@@ -212,19 +215,10 @@ class Simulation:
         ec = wp.float32(m.strain_critical)
         tol = wp.float32(self.strain_tolerance)
         if self.active_region is not None:  # one launch runs sync_steps whole iterations per replica
-            a = self.active_region
             self._column_launches = []
-            return [wp.launch(
-                a.kernel, dim=(self.replica_count, a.lanes), block_dim=a.lanes, device=s.device,
-                record_cmd=True,
-                inputs=[s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
-                        s.landing_time, s.blowup, a.window_tip, a.parked_time, a.window_bonds, a.scratch, a.votes,
-                        a.section,
-                        *a.strides, a.row_lanes, int(self.run_cfg.sync_steps), a.extent.behind, a.extent.ahead,
-                        wp.float32(m.relax_rate), wp.float64(self.nominal_step),
-                        wp.float64(1e-9 * self.nominal_step), self.breakable_row, ec, tol, inv_d,
-                        wp.float32(self.displacement_bound), lat.crack_row, self.stop_column, s.event_count,
-                        s.event_replica, s.event_row, s.event_column, s.event_kind, s.event_time])]
+            return [self.active_region.record_launch(s, m, self.run_cfg.sync_steps, self.nominal_step,
+                                                     self.breakable_row, self.strain_tolerance,
+                                                     self.displacement_bound, self.stop_column)]
         trial = m.trial_step_launches(s)
         model_events = m.event_launches(s) if hasattr(m, "event_launches") else []
         after_step = m.after_step_launches(s) if hasattr(m, "after_step_launches") else []

@@ -1,4 +1,4 @@
-# Model with multi relaxation times (paper Eq. 5): friction on every bead, RK4 in time.
+# Model with multi relaxation times (paper Eq. 5): friction on every bead.
 defaults:
   - model_schema
 name: multi
@@ -6,6 +6,11 @@ E: 100.0               # elastic modulus (k = E d)
 eta: 80.0              # viscosity (gamma = eta d)
 strain_critical: 0.32  # eps_c
 break_scope: all       # all | crack_layer
-dt_safety: 0.35        # step = dt_safety * RK4 stability limit (converged: see tests/test_convergence.py)
+dt_safety: 0.35        # RK4 (every column, or window_integrator=rk4): step = dt_safety * RK4 stability
+                       # limit (converged: see tests/test_convergence.py)
 far_field_tolerance: 0.01  # step only the columns near the tip, where its disturbance exceeds this fraction;
                            # null: every column (V moves by < 2e-5: see tests/test_active_region.py)
+window_integrator: chebyshev  # the active region's stepper: chebyshev (exponential steps between breaks,
+                              # break times located exactly; warpcrack/chebyshev.py) | rk4 (uses dt_safety)
+series_tolerance: 1.0e-6      # chebyshev: dropped tail of each step's series (converged: V moves by
+                              # < 2e-5; see tests/test_chebyshev.py)

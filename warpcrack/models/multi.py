@@ -2,14 +2,17 @@
 
     gamma du_m/dt = k * sum over intact springs (u_m' - u_m),   k = E d, gamma = eta d.
 
-Integrated with classical RK4. The driver locates each break inside a step, so the step
-only needs to resolve the smooth dynamics between breaks; its size is a fraction
-``dt_safety`` of RK4's stability limit on the negative real axis, ``2.785 / lambda_max``,
-with ``lambda_max <= 8 E / eta`` by Gershgorin (at most four springs per bead).
+By default (``far_field_tolerance``) the driver steps only the columns near the tip
+(:mod:`warpcrack.active_region`), and steps them from break to break with the exact
+Chebyshev expansion of the linear flow between breaks (``window_integrator = chebyshev``,
+:mod:`warpcrack.chebyshev`): no time step, a series tolerance instead.
 
-By default (``far_field_tolerance``) the driver steps only the columns near the tip, with
-the same RK4 fused into one kernel per replica (:mod:`warpcrack.active_region`); the launches
-below are the every-column path.
+Every-column stepping (``far_field_tolerance = null``), ``window_integrator = rk4`` and the
+vitrified tip use classical RK4; the launches below are the every-column path. The driver
+locates each break inside a step, so the step only needs to resolve the smooth dynamics
+between breaks; its size is a fraction ``dt_safety`` of RK4's stability limit on the
+negative real axis, ``2.785 / lambda_max``, with ``lambda_max <= 8 E / eta`` by Gershgorin
+(at most four springs per bead).
 
 With a vitrified crack tip (:mod:`warpcrack.vitrification`) the glassy springs are E_G / E
 times stiffer, which would shrink an explicit step as much everywhere. Instead the step is
@@ -42,6 +45,8 @@ class MultiRelaxationModel:
     break_scope: str = "all"
     vitrification: TipVitrification | None = None
     far_field_tolerance: float | None = None  # active-region stepping (warpcrack.active_region); None: every column
+    window_integrator: str = "chebyshev"  # the active region's stepper: "chebyshev" (warpcrack.chebyshev) or "rk4"
+    series_tolerance: float = 1e-6  # chebyshev: dropped tail of each step's series
 
     name = "multi"
     updates_after_breaks = False
@@ -50,12 +55,18 @@ class MultiRelaxationModel:
     def from_config(cls, cfg, vitrification: TipVitrification | None = None) -> "MultiRelaxationModel":
         tol = cfg.get("far_field_tolerance", None)
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), float(cfg.dt_safety),
-                   str(cfg.break_scope), vitrification, None if tol is None else float(tol))
+                   str(cfg.break_scope), vitrification, None if tol is None else float(tol),
+                   str(cfg.get("window_integrator", "chebyshev")), float(cfg.get("series_tolerance", 1e-6)))
 
     @property
     def relax_rate(self) -> float:
         """k / gamma = E / eta, units 1/time."""
         return self.E / self.eta
+
+    @property
+    def spectral_radius(self) -> float:
+        """lambda = 8 E / eta >= the largest rate of the lattice's modes (Gershgorin), 1/time."""
+        return 8.0 * self.relax_rate
 
     def stable_step(self) -> float:
         return RK4_REAL_STABILITY / (8.0 * self.relax_rate)

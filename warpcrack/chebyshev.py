@@ -1,0 +1,871 @@
+"""Chebyshev exponential stepping of the multi model's active region, with exact break times.
+
+Between two breaks the multi model is linear with constant coefficients: du/dt = L u, with
+L the window's rate operator (the lattice Laplacian times E/eta; the top row moves at its
+prescribed speed, a constant rate folded into L as a homogeneous coordinate). Its spectrum
+lies in [-lambda, 0] with lambda = 8 E / eta (Gershgorin). So one step of any length h is
+
+    u(t + theta h) = sum_n c_n(theta) T_n(X) u(t),    X = I + (2 / lambda) L,
+    c_n(theta) = eps_n exp(-theta z) I_n(theta z),   z = lambda h / 2,  eps_0 = 1, eps_n = 2,
+
+the Chebyshev expansion of exp(theta h L) (modified Bessel functions I_n). The coefficients
+fall off faster than exponentially once n > z, so ``order`` = z + O(sqrt z) terms reach a
+tolerance: a step as long as the time between two breaks costs about lambda h / 2 + a few
+operator applications, against 4 h / dt for RK4, whose step the stability limit caps.
+
+The vectors v_n = T_n(X) u(t) (three-term recurrence, one stencil pass each) are kept, so
+the state at every theta in the step is a sum over them: the *dense output* that locates the
+breaks. Their rates L v_n bound every spring's change over the whole step,
+
+    |u_i(theta) - u_i(0)| <= beta_i = sum_n dhat_n |L v_n|_i,   dhat_n = h int_0^1 c_n,
+
+so only springs whose bound reaches eps_c need a look (a handful near the tip); each is
+sampled on a grid of theta and its first crossing refined by regula falsi on the series. The
+step ends at the earliest crossing, exactly; no step is redone.
+
+The truncated series is normalised so that its coefficients sum to 1: a uniform field (the
+far field, the held rows of a static test) is then carried exactly, and the truncation error
+is left to the field's variation, which is what lets a tolerance of 1e-6 converge V (tested).
+
+The step length follows the crack: ``PREDICTION_MARGIN`` times the last interval between
+tip advances, so that a break usually lands in the first step after the previous one.
+
+On the CPU one lane takes the window a column at a time, each column one Warp vector of its
+beads, so that the compiler emits SIMD arithmetic; blocks of GPU lanes take a bead each.
+Both do the same arithmetic per bead, in the same order (tested bitwise).
+"""
+
+import functools
+import math
+
+import numpy as np
+import warp as wp
+
+from .active_region import (VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier,
+                            break_window_springs, clear_votes, follow_tip, load_window, store_window)
+from .kernels import BOND_RIGHT, BOND_UP, is_breakable, top_displacement
+
+wp.set_module_options({"enable_backward": False, "optimization_level": 3})
+
+MAX_ORDER = 24  # stored Chebyshev vectors: the longest step is the one whose series needs this many
+SAMPLES = 8  # theta grid on which a spring that may break is looked at, before refinement
+PREDICTION_MARGIN = 1.05  # a step aims past the predicted next tip advance by this factor
+SHORTEST_FRACTION = 0.25  # and is never shorter than this fraction of the last interval
+# series table rows per replica: SAMPLES rows c_n((j + 1) / SAMPLES), then dhat_n, then c_n(theta*)
+DHAT_ROW = SAMPLES
+BREAK_ROW = SAMPLES + 1
+SERIES_ROWS = SAMPLES + 2
+sample_vector = wp.types.vector(length=SAMPLES, dtype=wp.float64)  # c_n at the SAMPLES theta, one n
+order_vector = wp.types.vector(length=MAX_ORDER + 1, dtype=wp.float32)  # c_n, n = 0..MAX_ORDER
+
+
+# -- host reference of the series (scipy) -----------------------------------------------------
+
+def series_coefficients(z: float, count: int) -> np.ndarray:
+    """c_n = eps_n exp(-z) I_n(z), n < count: the Chebyshev coefficients of exp(z (x - 1))."""
+    from scipy.special import ive
+    c = ive(np.arange(count), z)
+    c[1:] *= 2.0
+    return c
+
+
+def series_order(z: float, tolerance: float) -> int:
+    """The smallest order m whose dropped tail sum_{n > m} c_n(z) is below ``tolerance``."""
+    c = series_coefficients(z, int(z + 12 * math.sqrt(z + 1) + 40))
+    tail = np.concatenate([np.cumsum(c[::-1])[::-1][1:], [0.0]])  # tail[m] = sum_{n > m} c_n
+    return int(np.argmax(tail < tolerance))
+
+
+@functools.lru_cache(maxsize=64)
+def longest_step(spectral_radius: float, tolerance: float, max_order: int = MAX_ORDER) -> float:
+    """The longest step (time) whose series reaches ``tolerance`` within ``max_order`` terms."""
+    lo, hi = 0.0, 4.0 * max_order
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if series_order(mid, tolerance) <= max_order else (lo, mid)
+    return 2.0 * lo / spectral_radius
+
+
+# -- device side ------------------------------------------------------------------------------
+
+@wp.func
+def _series_start(x: wp.float64, m: int) -> int:
+    # the backward recurrence of I_n / I_{n-1} starts where the terms are far below the tail kept
+    # (m + 10 + x: within 5e-12 of scipy's ive for x <= 14, m <= 24; tested)
+    return m + 10 + int(x)
+
+
+@wp.func
+def store_series(series: wp.array3d(dtype=wp.float64), r: int, row: int, x: wp.float64, m: int, normalised: bool):
+    """series[r, row, n] = eps_n exp(-x) I_n(x), n = 0..m (float64, dimensionless).
+
+    Miller's method on the ratios q_n = I_n / I_{n-1} (backward, q_n = 1 / (2n/x + q_{n+1}),
+    never overflows), normalised by sum_n eps_n exp(-x) I_n(x) = 1 over every n, or, if
+    ``normalised``, over n <= m: the truncated series then keeps a uniform field exactly."""
+    if x <= wp.float64(1e-300):
+        series[r, row, 0] = wp.float64(1.0)
+        for n in range(1, m + 1):
+            series[r, row, n] = wp.float64(0.0)
+        return
+    q = wp.float64(0.0)
+    tail = wp.float64(0.0)  # sum_{k >= n} prod_{i = n..k} q_i (over k <= m if normalised)
+    two_over_x = wp.float64(2.0) / x
+    for k in range(_series_start(x, m), 0, -1):
+        q = wp.float64(1.0) / (wp.float64(float(k)) * two_over_x + q)
+        if k <= m or not normalised:
+            tail = q * (wp.float64(1.0) + tail)
+        if k <= m:
+            series[r, row, k] = q
+    f = wp.float64(1.0) / (wp.float64(1.0) + wp.float64(2.0) * tail)
+    series[r, row, 0] = f
+    for n in range(1, m + 1):
+        f = f * series[r, row, n]
+        series[r, row, n] = wp.float64(2.0) * f
+
+
+@wp.func
+def strain_at(scratch: wp.array(dtype=wp.float32), a: int, b: int, vector0: int, section: int, m: int,
+              x: wp.float64) -> wp.float64:
+    """(u_b - u_a)(theta) of the dense output, theta = x / z: sum_n c_n(x) (v_n[b] - v_n[a]),
+    summed inside the backward ratio recurrence (no table; length)."""
+    s0 = wp.float64(scratch[vector0 + b] - scratch[vector0 + a])
+    if x <= wp.float64(1e-300):
+        return s0
+    q = wp.float64(0.0)
+    tail = wp.float64(0.0)  # normalised over n <= m, as the tables
+    weighted = wp.float64(0.0)  # sum_{k >= n} prod_{i = n..k} q_i S_k
+    two_over_x = wp.float64(2.0) / x
+    for k in range(_series_start(x, m), 0, -1):
+        q = wp.float64(1.0) / (wp.float64(float(k)) * two_over_x + q)
+        if k <= m:
+            v = (2 + k) * section
+            tail = q * (wp.float64(1.0) + tail)
+            weighted = q * (wp.float64(scratch[v + b] - scratch[v + a]) + weighted)
+    return (s0 + wp.float64(2.0) * weighted) / (wp.float64(1.0) + wp.float64(2.0) * tail)
+
+
+@wp.func
+def fill_series(series: wp.array3d(dtype=wp.float64), samples: wp.array2d(dtype=sample_vector),
+                order: wp.array(dtype=wp.int32), r: int, z: wp.float64, spectral_radius: wp.float64, max_order: int,
+                tolerance: wp.float64) -> int:
+    """One step's tables (lane 0): its order m, c_n at the sample points (also packed by n
+    into ``samples``), and dhat_n. Returns m."""
+    last = SAMPLES - 1  # the sample row of theta = 1
+    store_series(series, r, last, z, max_order, False)
+    m = max_order
+    kept = wp.float64(0.0)
+    for n in range(max_order + 1):
+        kept += series[r, last, n]
+        if wp.float64(1.0) - kept < tolerance:
+            m = n
+            break
+    order[r] = m
+    # dhat_n = (2 / lambda) eps_n F_n(z), F_n = int_0^z exp(-x) I_n(x) dx, from
+    # f_n' = (f_{n-1} + f_{n+1}) / 2 - f_n (f_n = exp(-x) I_n): F_0 = z (f_0 + f_1),
+    # F_1 = F_0 + f_0 - 1, F_{n+1} = 2 (f_n + F_n) - F_{n-1} (errors grow only linearly in n)
+    # (the exact integrals of the infinite series, widened by the dropped tail for the normalised one)
+    scale = wp.float64(2.0) / spectral_radius * (wp.float64(1.0) + wp.float64(4.0) * tolerance)
+    f0 = series[r, last, 0]
+    f1 = wp.float64(0.5) * series[r, last, 1]
+    previous = z * (f0 + f1)
+    series[r, DHAT_ROW, 0] = scale * previous
+    if m >= 1:
+        current = previous + f0 - wp.float64(1.0)
+        series[r, DHAT_ROW, 1] = scale * wp.float64(2.0) * wp.max(current, wp.float64(0.0))
+        for n in range(1, m):
+            following = wp.float64(2.0) * (wp.float64(0.5) * series[r, last, n] + current) - previous
+            previous = current
+            current = following
+            series[r, DHAT_ROW, n + 1] = scale * wp.float64(2.0) * wp.max(current, wp.float64(0.0))
+    for j in range(SAMPLES):
+        store_series(series, r, j, z * wp.float64(float(j + 1) / float(SAMPLES)), m, True)
+    for n in range(m + 1):
+        packed = sample_vector()
+        for j in range(SAMPLES):
+            packed[j] = series[r, j, n]
+        samples[r, n] = packed
+    return m
+
+
+@wp.func
+def vector_section(n: int, base: int, section: int) -> int:
+    """Element offset of v_n: v_0 is the accepted window ``base``, v_n (n >= 1) section 2 + n."""
+    if n == 0:
+        return base
+    return (2 + n) * section
+
+
+@wp.func
+def set_weights(weights: wp.array(dtype=wp.vec4), window_bonds: wp.array(dtype=wp.uint8), r: int, lane_col: int,
+                col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, lo: int, hi: int, offset: int,
+                rows: int, sr: int, sk: int, sj: int, scale: wp.float32):
+    """weights[e] = (up, down, right, left) spring rates of this lane's interior beads, times
+    (2 / lambda) E / eta where the spring is intact and coupled, else 0 (the ghost columns are
+    isolated chains). A lane reads only its own beads' weights: no barrier needed."""
+    for i in range(first + lane_col, last + 1, col_lanes):
+        coupled = i >= lo and i <= hi
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, rows, row_lanes):
+            if j == 0 or j == rows - 1:
+                continue
+            e = cb + j * sj
+            b = window_bonds[e]
+            w = wp.vec4(0.0)
+            if (b & BOND_UP) != wp.uint8(0):
+                w[0] = scale
+            if (window_bonds[e - sj] & BOND_UP) != wp.uint8(0):
+                w[1] = scale
+            if coupled and i < last and (b & BOND_RIGHT) != wp.uint8(0):
+                w[2] = scale
+            if coupled and i > first and (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0):
+                w[3] = scale
+            weights[e] = w
+
+
+@wp.func
+def scaled_rate(scratch: wp.array(dtype=wp.float32), w: wp.vec4, src: int, e: int, sk: int, u_here: wp.float32,
+                u_above: wp.float32, u_below: wp.float32, has_left: bool, has_right: bool) -> wp.float32:
+    # (2 / lambda) (L v)_e from the weights; the shear neighbours are read only inside the window
+    q = w[0] * (u_above - u_here) + w[1] * (u_below - u_here)
+    if has_right:
+        q += w[2] * (scratch[src + e + sk] - u_here)
+    if has_left:
+        q += w[3] * (scratch[src + e - sk] - u_here)
+    return q
+
+
+@wp.func
+def recurrence_update(scratch: wp.array(dtype=wp.float32), e: int, n: int, m: int, u_here: wp.float32,
+                      q: wp.float32, prev: int, dst: int, bound: int, bound_scale: wp.float32):
+    # v_{n+1} = 2 (v_n + q) - v_{n-1} (v_1 = v_0 + q), q = (2 / lambda) L v_n, and beta += dhat_n |L v_n|
+    if n == 0:
+        scratch[bound + e] = bound_scale * wp.abs(q)
+        if m > 0:
+            scratch[dst + e] = u_here + q
+    else:
+        scratch[bound + e] = scratch[bound + e] + bound_scale * wp.abs(q)
+        if n < m:
+            scratch[dst + e] = wp.float32(2.0) * (u_here + q) - scratch[prev + e]
+
+
+@wp.func
+def held_rows_update(scratch: wp.array(dtype=wp.float32), cb: int, rows: int, sj: int, n: int, m: int, prev: int,
+                     src: int, dst: int, bound: int, bound_scale: wp.float32, top_step: wp.float32):
+    # the bottom row's rate is 0; the top row's is its speed U, q = (2 / lambda) U (the homogeneous coordinate)
+    recurrence_update(scratch, cb, n, m, scratch[src + cb], wp.float32(0.0), prev, dst, bound, bound_scale)
+    top = cb + (rows - 1) * sj
+    recurrence_update(scratch, top, n, m, scratch[src + top], top_step, prev, dst, bound, bound_scale)
+
+
+@wp.func
+def bead_chebyshev_pass(
+    scratch: wp.array(dtype=wp.float32),
+    weights: wp.array(dtype=wp.vec4),
+    r: int,
+    lane_col: int,
+    col_lanes: int,
+    lane_row: int,
+    row_lanes: int,
+    first: int,
+    last: int,
+    lo: int,
+    hi: int,
+    offset: int,
+    rows: int,
+    sr: int,
+    sk: int,
+    sj: int,
+    n: int,
+    m: int,
+    base: int,
+    section: int,
+    bound: int,
+    bound_scale: wp.float32,
+    top_step: wp.float32,
+):
+    """Pass n of the recurrence at this lane's beads, a load per neighbour (a block of lanes on
+    a GPU): v_{n+1} and the bound. The same arithmetic as the single lane's column pass
+    (:func:`_column_functions`). Reads the neighbours' v_n: the block must be synchronised
+    between passes."""
+    src = vector_section(n, base, section)
+    prev = vector_section(n - 1, base, section)
+    dst = (3 + n) * section
+    for i in range(first + lane_col, last + 1, col_lanes):
+        coupled = i >= lo and i <= hi
+        cb = r * sr + (i - offset) * sk
+        has_right = coupled and i < last
+        has_left = coupled and i > first
+        if lane_row == 0:
+            held_rows_update(scratch, cb, rows, sj, n, m, prev, src, dst, bound, bound_scale, top_step)
+        for j in range(lane_row, rows - 1, row_lanes):
+            if j == 0:
+                continue
+            e = cb + j * sj
+            u_here = scratch[src + e]
+            q = scaled_rate(scratch, weights[e], src, e, sk, u_here, scratch[src + e + sj], scratch[src + e - sj],
+                            has_left, has_right)
+            recurrence_update(scratch, e, n, m, u_here, q, prev, dst, bound, bound_scale)
+
+
+@wp.func
+def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtype=sample_vector), r: int, a: int,
+                   b: int, base: int, section: int, m: int, z: wp.float64, two_sided: bool, s0: wp.float64,
+                   critical: wp.float64, threshold: wp.float64, inv_spacing: wp.float64,
+                   resolution: wp.float64) -> wp.vec2:
+    """The first theta in (0, 1] at which the strain of spring (a -> b) reaches ``critical``
+    (``two_sided``: in magnitude), or 2 for none; and 1 if the step ends with it within the
+    tolerance band below ``critical`` (``threshold``), else 0. Sampled on the SAMPLES grid,
+    then refined by regula falsi (Illinois) on the series to ``resolution`` in strain,
+    returning the end of the bracket at or past the crossing."""
+    strains = sample_vector()
+    for n in range(m + 1):
+        v = vector_section(n, base, section)
+        strains += samples[r, n] * wp.float64(scratch[v + b] - scratch[v + a])
+    strains = strains * inv_spacing
+    lo = wp.float64(0.0)
+    previous = s0
+    for j in range(SAMPLES):
+        s = strains[j]
+        side = wp.float64(1.0)
+        if two_sided and s < wp.float64(0.0):
+            side = wp.float64(-1.0)
+        g = side * s - critical
+        if g >= wp.float64(0.0):
+            hi = wp.float64(float(j + 1) / float(SAMPLES))
+            g_hi = g
+            g_lo = side * previous - critical
+            kept = int(0)  # which end the last update kept (Illinois halves the stale end's value)
+            for _ in range(60):
+                if g_hi <= resolution or hi - lo <= wp.float64(1e-12):
+                    break
+                mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+                if mid <= lo or mid >= hi:
+                    mid = wp.float64(0.5) * (lo + hi)
+                g_mid = side * strain_at(scratch, a, b, base, section, m, mid * z) * inv_spacing - critical
+                if g_mid >= wp.float64(0.0):
+                    hi = mid
+                    g_hi = g_mid
+                    if kept == 1:
+                        g_lo = wp.float64(0.5) * g_lo
+                    kept = 1
+                else:
+                    lo = mid
+                    g_lo = g_mid
+                    if kept == -1:
+                        g_hi = wp.float64(0.5) * g_hi
+                    kept = -1
+            return wp.vec2(wp.float32(hi), wp.float32(1.0))
+        lo = wp.float64(float(j + 1) / float(SAMPLES))
+        previous = s
+    end = strains[SAMPLES - 1]
+    if two_sided:
+        end = wp.abs(end)
+    return wp.vec2(wp.float32(2.0), wp.where(end >= threshold, wp.float32(1.0), wp.float32(0.0)))
+
+
+@wp.func
+def chebyshev_crossings(
+    scratch: wp.array(dtype=wp.float32),
+    window_bonds: wp.array(dtype=wp.uint8),
+    samples: wp.array2d(dtype=sample_vector),
+    r: int,
+    lane_col: int,
+    col_lanes: int,
+    lane_row: int,
+    row_lanes: int,
+    first: int,
+    last: int,
+    offset: int,
+    rows: int,
+    sr: int,
+    sk: int,
+    sj: int,
+    base: int,
+    section: int,
+    bound: int,
+    m: int,
+    z: wp.float64,
+    breakable_row: int,
+    strain_critical: wp.float32,
+    strain_tolerance: wp.float32,
+    inv_spacing: wp.float32,
+    slack: wp.float32,
+) -> wp.vec2:
+    """The step's earliest break at this lane's beads (the vertical spring above each bead and
+    the shear spring to its left): (theta of the earliest crossing, or 2; 1 if a spring ends
+    the step within the tolerance band of eps_c). Only springs whose bound reaches the band
+    can break in the step, so only they are looked at; ``slack`` (strain) widens the bound by
+    what the truncated series may add."""
+    threshold = strain_critical - strain_tolerance
+    watch = threshold - slack
+    critical = wp.float64(strain_critical)
+    band = wp.float64(threshold)
+    resolution = wp.float64(0.25) * wp.float64(strain_tolerance)
+    inv_d = wp.float64(inv_spacing)
+    crossing = wp.float32(2.0)
+    at_critical = wp.float32(0.0)
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, rows, row_lanes):
+            e = cb + j * sj
+            b = window_bonds[e]
+            if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
+                s0 = (scratch[base + e + sj] - scratch[base + e]) * inv_spacing
+                if s0 >= threshold:
+                    crossing = wp.float32(0.0)
+                elif s0 + (scratch[bound + e] + scratch[bound + e + sj]) * inv_spacing >= watch:
+                    found = first_crossing(scratch, samples, r, e, e + sj, base, section, m, z, False,
+                                           wp.float64(s0), critical, band, inv_d, resolution)
+                    crossing = wp.min(crossing, found[0])
+                    at_critical = wp.max(at_critical, found[1])
+            if i > first:
+                if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
+                    s0 = (scratch[base + e] - scratch[base + e - sk]) * inv_spacing
+                    if wp.abs(s0) >= threshold:
+                        crossing = wp.float32(0.0)
+                    elif wp.abs(s0) + (scratch[bound + e] + scratch[bound + e - sk]) * inv_spacing >= watch:
+                        found = first_crossing(scratch, samples, r, e - sk, e, base, section, m, z, True,
+                                               wp.float64(s0), critical, band, inv_d, resolution)
+                        crossing = wp.min(crossing, found[0])
+                        at_critical = wp.max(at_critical, found[1])
+    return wp.vec2(crossing, at_critical)
+
+
+@wp.func
+def combined_value(scratch: wp.array(dtype=wp.float32), c: order_vector, base: int, section: int, e: int,
+                   m: int) -> wp.float32:
+    # sum_n c_n v_n at bead element e, in two interleaved partial sums (independent chains overlap)
+    even = c[0] * scratch[base + e]
+    odd = wp.float32(0.0)
+    v = 3 * section + e
+    n = int(1)
+    while n + 1 <= m:
+        odd += c[n] * scratch[v]
+        even += c[n + 1] * scratch[v + section]
+        v += 2 * section
+        n += 2
+    if n <= m:
+        odd += c[n] * scratch[v]
+    return even + odd
+
+
+@wp.func
+def held_row_value(u: wp.float32, j: int, rows: int, top: wp.float32) -> wp.float32:
+    # the held rows sit exactly where the loading puts them (the series carries them to its tolerance)
+    if j == 0:
+        return wp.float32(0.0)
+    if j == rows - 1:
+        return top
+    return u
+
+
+@wp.func
+def combine_series(scratch: wp.array(dtype=wp.float32), series: wp.array3d(dtype=wp.float64), r: int,
+                   lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
+                   rows: int, sr: int, sk: int, sj: int, base: int, section: int, trial: int, m: int,
+                   top: wp.float32, displacement_bound: wp.float32) -> wp.float32:
+    """trial = sum_n c_n(theta) v_n at this lane's beads, the state where the step ends.
+    Returns 1 if it is not finite or out of bounds."""
+    c = order_vector()
+    for n in range(m + 1):
+        c[n] = wp.float32(series[r, BREAK_ROW, n])
+    unstable = wp.float32(0.0)
+    if col_lanes == 1 and row_lanes == 1:  # one lane: unit-stride loops, which compile tighter
+        for i in range(first, last + 1):
+            cb = r * sr + (i - offset) * sk
+            for j in range(rows):
+                e = cb + j * sj
+                u = held_row_value(combined_value(scratch, c, base, section, e, m), j, rows, top)
+                if not wp.isfinite(u) or wp.abs(u) > displacement_bound:
+                    unstable = wp.float32(1.0)
+                scratch[trial + e] = u
+    else:
+        for i in range(first + lane_col, last + 1, col_lanes):
+            cb = r * sr + (i - offset) * sk
+            for j in range(lane_row, rows, row_lanes):
+                e = cb + j * sj
+                u = held_row_value(combined_value(scratch, c, base, section, e, m), j, rows, top)
+                if not wp.isfinite(u) or wp.abs(u) > displacement_bound:
+                    unstable = wp.float32(1.0)
+                scratch[trial + e] = u
+    return unstable
+
+
+def _column_functions(rows: int):
+    """The single lane's column-vector functions for lattices of ``rows`` rows: a column's beads
+    are one Warp vector, so each pass, combination and weight update is vector arithmetic
+    (the CPU compiler turns it into SIMD; measured 7x faster than a bead at a time). The
+    arithmetic per bead is that of the scalar functions used by blocks of lanes."""
+    column = wp.types.vector(length=rows, dtype=wp.float32)
+
+    @wp.func
+    def shifted_up(v: column) -> column:
+        # out[j] = v[j + 1]: the bead above (the top row's entry is never used: its weight is 0)
+        out = column()
+        for j in range(wp.static(rows - 1)):
+            out[j] = v[j + 1]
+        return out
+
+    @wp.func
+    def shifted_down(v: column) -> column:
+        out = column()
+        for j in range(1, wp.static(rows)):
+            out[j] = v[j - 1]
+        return out
+
+    @wp.func
+    def column_pass(columns: wp.array(dtype=column), column_weights: wp.array2d(dtype=column), r: int, span: int,
+                    first: int, last: int, lo: int, hi: int, offset: int, n: int, m: int, base: int, section: int,
+                    bound: int, bound_scale: wp.float32, top_step: wp.float32):
+        """Pass n over the window, a column at a time (offsets in columns, not beads)."""
+        src = base
+        if n > 0:
+            src = (2 + n) * section
+        prev = base
+        if n > 1:
+            prev = (1 + n) * section
+        dst = (3 + n) * section
+        c0 = r * span - offset
+        left = columns[src + c0 + first]
+        for i in range(first, last + 1):
+            c = c0 + i
+            here = columns[src + c]
+            coupled = i >= lo and i <= hi
+            right = here
+            if coupled and i < last:
+                right = columns[src + c + 1]
+            if not (coupled and i > first):
+                left = here
+            q = wp.cw_mul(column_weights[c, 0], shifted_up(here) - here) \
+                + wp.cw_mul(column_weights[c, 1], shifted_down(here) - here) \
+                + wp.cw_mul(column_weights[c, 2], right - here) + wp.cw_mul(column_weights[c, 3], left - here)
+            q[0] = wp.float32(0.0)
+            q[wp.static(rows - 1)] = top_step
+            size = column()
+            for j in range(wp.static(rows)):
+                size[j] = wp.abs(q[j])
+            if n == 0:
+                columns[bound + c] = bound_scale * size
+                if m > 0:
+                    columns[dst + c] = here + q
+            else:
+                columns[bound + c] = columns[bound + c] + bound_scale * size
+                if n < m:
+                    columns[dst + c] = wp.float32(2.0) * (here + q) - columns[prev + c]
+            left = here
+
+    @wp.func
+    def column_combine(columns: wp.array(dtype=column), series: wp.array3d(dtype=wp.float64), r: int, span: int,
+                       first: int, last: int, offset: int, m: int, base: int, section: int, trial: int,
+                       top: wp.float32, displacement_bound: wp.float32) -> wp.float32:
+        """trial = sum_n c_n(theta) v_n a column at a time; 1 if not finite or out of bounds."""
+        c = order_vector()
+        for n in range(m + 1):
+            c[n] = wp.float32(series[r, BREAK_ROW, n])
+        unstable = wp.float32(0.0)
+        c0 = r * span - offset
+        for i in range(first, last + 1):
+            k = c0 + i
+            even = c[0] * columns[base + k]
+            odd = column()
+            v = 3 * section + k
+            n = int(1)
+            while n + 1 <= m:
+                odd += c[n] * columns[v]
+                even += c[n + 1] * columns[v + section]
+                v += 2 * section
+                n += 2
+            if n <= m:
+                odd += c[n] * columns[v]
+            u = even + odd
+            u[0] = wp.float32(0.0)
+            u[wp.static(rows - 1)] = top
+            for j in range(wp.static(rows)):
+                if not wp.isfinite(u[j]) or wp.abs(u[j]) > displacement_bound:
+                    unstable = wp.float32(1.0)
+            columns[trial + k] = u
+        return unstable
+
+    @wp.func
+    def column_set_weights(column_weights: wp.array2d(dtype=column), window_bonds: wp.array(dtype=wp.uint8),
+                           r: int, span: int, first: int, last: int, lo: int, hi: int, offset: int, scale: wp.float32):
+        """The weights of :func:`set_weights`, a column vector each."""
+        c0 = r * span - offset
+        for i in range(first, last + 1):
+            c = c0 + i
+            coupled = i >= lo and i <= hi
+            e = c * wp.static(rows)
+            up = column()
+            down = column()
+            right = column()
+            left = column()
+            for j in range(1, wp.static(rows - 1)):
+                b = window_bonds[e + j]
+                if (b & BOND_UP) != wp.uint8(0):
+                    up[j] = scale
+                if (window_bonds[e + j - 1] & BOND_UP) != wp.uint8(0):
+                    down[j] = scale
+                if coupled and i < last and (b & BOND_RIGHT) != wp.uint8(0):
+                    right[j] = scale
+                if coupled and i > first and (window_bonds[e + j - wp.static(rows)] & BOND_RIGHT) != wp.uint8(0):
+                    left[j] = scale
+            column_weights[c, 0] = up
+            column_weights[c, 1] = down
+            column_weights[c, 2] = right
+            column_weights[c, 3] = left
+
+    return column, column_pass, column_combine, column_set_weights
+
+
+
+def _chebyshev_kernel(rows: int | None):
+    """The fused Chebyshev kernel: for one lane on lattices of ``rows`` rows, its passes take a
+    column at a time; for ``rows = None`` (blocks of lanes), a bead per lane."""
+    by_column = rows is not None
+    if by_column:
+        column, column_pass, column_combine, column_set_weights = _column_functions(rows)
+    else:
+        column = wp.float32  # the column arrays are unused: placeholders
+
+    @wp.kernel(enable_backward=False, module="unique")
+    def multi_window_chebyshev(
+        state: wp.array4d(dtype=wp.float32),
+        bonds: wp.array3d(dtype=wp.uint8),
+        active: wp.array(dtype=wp.int32),
+        time: wp.array(dtype=wp.float64),
+        step: wp.array(dtype=wp.float64),
+        top_offset: wp.array(dtype=wp.float64),
+        top_speed: wp.array(dtype=wp.float64),
+        stop_time: wp.array(dtype=wp.float64),
+        landing_time: wp.array(dtype=wp.float64),
+        blowup: wp.array(dtype=wp.int32),
+        window_tip: wp.array(dtype=wp.int32),
+        parked_time: wp.array2d(dtype=wp.float64),
+        advance: wp.array2d(dtype=wp.float64),
+        window_bonds: wp.array(dtype=wp.uint8),
+        weights: wp.array(dtype=wp.vec4),
+        scratch: wp.array(dtype=wp.float32),
+        columns: wp.array(dtype=column),
+        column_weights: wp.array2d(dtype=column),
+        votes: wp.array3d(dtype=wp.float32),
+        series: wp.array3d(dtype=wp.float64),
+        samples: wp.array2d(dtype=sample_vector),
+        order: wp.array(dtype=wp.int32),
+        section: int,
+        sr: int,
+        sk: int,
+        sj: int,
+        row_lanes: int,
+        iterations: int,
+        behind: int,
+        ahead: int,
+        relax_rate: wp.float32,
+        spectral_radius: wp.float64,
+        longest: wp.float64,
+        min_step: wp.float64,
+        max_order: int,
+        series_tolerance: wp.float64,
+        breakable_row: int,
+        strain_critical: wp.float32,
+        strain_tolerance: wp.float32,
+        inv_spacing: wp.float32,
+        displacement_bound: wp.float32,
+        crack_row: int,
+        stop_column: int,
+        event_count: wp.array(dtype=wp.int32),
+        event_replica: wp.array(dtype=wp.int32),
+        event_row: wp.array(dtype=wp.int32),
+        event_column: wp.array(dtype=wp.int32),
+        event_kind: wp.array(dtype=wp.int32),
+        event_time: wp.array(dtype=wp.float64),
+    ):
+        """``iterations`` Chebyshev steps of replica r on its active region, each ending at the
+        earliest break inside it or at its end; one block per replica, as
+        :func:`warpcrack.active_region.multi_window_iterations`, whose window, breaks and
+        window moves it shares.
+
+        ``scratch`` [(3 + max_order) * section] float32 (length): sections 0 and 1 the accepted
+        and trial windows (swapped on acceptance), 2 the bound beta, 3.. the vectors
+        v_1..v_max_order. ``series`` [R, SERIES_ROWS, max_order + 1] float64 and ``samples``
+        [R, max_order + 1] (SAMPLES float64 each): the step's coefficient tables; ``order`` [R]
+        its order. ``advance`` [R, 2] float64 (time): the last tip advance (-1: none yet) and
+        the interval before it (0: unknown), from which ``step[r]``, the next step's length, is
+        predicted.
+        """
+        r, lane = wp.tid()
+        lanes = wp.block_dim()
+        lane_row = lane % row_lanes
+        lane_col = lane / row_lanes
+        col_lanes = lanes / row_lanes
+        rows = state.shape[2]
+        cols = state.shape[3]
+        span = sr / rows  # columns of a replica's window section (one lane: a column is contiguous)
+        threshold = strain_critical - strain_tolerance
+        bound = 2 * section
+        two_over_lambda = wp.float32(wp.float64(2.0) / spectral_radius)
+        half_lambda = wp.float32(wp.float64(0.5) * spectral_radius)
+        top_step = two_over_lambda * wp.float32(top_speed[r])
+        tip = window_tip[r]
+        running = active[r] != 0
+        t = time[r]
+        planned = step[r]  # every lane keeps the replica's scalars, updated alike; lane 0 writes them back
+        last_advance = advance[r, 0]
+        interval = advance[r, 1]
+        if lane == 0:
+            clear_votes(votes, 0, r)
+        held = int(0)
+        loaded = int(1)
+        first = int(0)
+        last = int(0)
+        offset = int(0)
+        for it in range(iterations):
+            slot = it % 2
+            lo = wp.max(tip - behind, 0)
+            hi = wp.min(tip + ahead, cols - 1)
+            first = wp.max(lo - 1, 0)
+            last = wp.min(hi + 1, cols - 1)
+            offset = tip - behind - 1
+            base = held * section
+            if not running:
+                if loaded == 0:
+                    store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
+                                 offset, sr, sk, sj)
+                return
+            if loaded == 1:
+                load_window(state, bonds, scratch, window_bonds, base, r, lane_col, col_lanes, lane_row, row_lanes,
+                            first, last, offset, sr, sk, sj)
+                block_barrier()  # the weights read the neighbours' bonds
+                if wp.static(by_column):
+                    column_set_weights(column_weights, window_bonds, r, span, first, last, lo, hi, offset,
+                                       relax_rate * two_over_lambda)
+                else:
+                    set_weights(weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
+                                hi, offset, rows, sr, sk, sj, relax_rate * two_over_lambda)
+                loaded = 0
+            trial = (1 - held) * section
+            h = wp.min(planned, longest)
+            remaining = landing_time[r] - t
+            if remaining > min_step and remaining < h:
+                h = remaining
+            remaining = stop_time[r] - t
+            if remaining > min_step and remaining < h:
+                h = remaining
+            z = wp.float64(0.5) * spectral_radius * h
+            if lane == 0:
+                fill_series(series, samples, order, r, z, spectral_radius, max_order, series_tolerance)
+            block_barrier()  # the window is loaded and the tables are written
+            m = order[r]
+            # the truncated series errs by at most 2 tolerance max|u| per bead, and |u| <= the top's travel
+            travel = wp.float64(wp.abs(top_displacement(top_offset[r], top_speed[r], t + h)))
+            slack = wp.float32(wp.float64(4.0) * series_tolerance * travel) * inv_spacing
+            for n in range(m + 1):
+                bound_scale = wp.float32(series[r, DHAT_ROW, n]) * half_lambda
+                if wp.static(by_column):
+                    column_pass(columns, column_weights, r, span, first, last, lo, hi, offset, n, m, base / rows,
+                                section / rows, bound / rows, bound_scale, top_step)
+                else:
+                    bead_chebyshev_pass(scratch, weights, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
+                                        hi, offset, rows, sr, sk, sj, n, m, base, section, bound, bound_scale,
+                                        top_step)
+                block_barrier()
+                if n == 0 and lane == 0:  # the other slot's last reads were before this barrier
+                    clear_votes(votes, 1 - slot, r)
+            mine = chebyshev_crossings(scratch, window_bonds, samples, r, lane_col, col_lanes, lane_row, row_lanes,
+                                       first, last, offset, rows, sr, sk, sj, base, section, bound, m, z,
+                                       breakable_row, strain_critical, strain_tolerance, inv_spacing, slack)
+            if mine[0] < wp.float32(2.0):
+                wp.atomic_min(votes, slot, r, VOTE_CROSSING, mine[0])
+            if mine[1] > wp.float32(0.0):
+                wp.atomic_max(votes, slot, r, VOTE_AT_CRITICAL, mine[1])
+            block_barrier()
+            theta = wp.float64(1.0)
+            crossing = votes[slot, r, VOTE_CROSSING]
+            broke = votes[slot, r, VOTE_AT_CRITICAL] > wp.float32(0.0)
+            if crossing <= wp.float32(1.0):
+                theta = wp.float64(crossing)
+                broke = True
+            if lane == 0:
+                store_series(series, r, BREAK_ROW, theta * z, m, True)
+            block_barrier()
+            t_end = t + theta * h
+            top = wp.float32(top_displacement(top_offset[r], top_speed[r], t_end))
+            if wp.static(by_column):
+                unstable = column_combine(columns, series, r, span, first, last, offset, m, base / rows,
+                                          section / rows, trial / rows, top, displacement_bound)
+            else:
+                unstable = combine_series(scratch, series, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
+                                          offset, rows, sr, sk, sj, base, section, trial, m, top, displacement_bound)
+            if unstable > wp.float32(0.0):
+                wp.atomic_max(votes, slot, r, VOTE_UNSTABLE, wp.float32(1.0))
+            block_barrier()  # the step's end state is complete before the breaks read neighbours
+            if votes[slot, r, VOTE_UNSTABLE] > wp.float32(0.0):
+                if lane == 0:
+                    blowup[r] = 1
+                    active[r] = 0
+                store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
+                             offset, sr, sk, sj)
+                return
+            # accept: the trial becomes the accepted window
+            held = 1 - held
+            base = trial
+            t = t_end
+            if t >= stop_time[r]:
+                running = False
+            if lane == 0:
+                time[r] = t
+                if not running:
+                    active[r] = 0
+            new_tip = tip
+            if broke:
+                break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes,
+                                     lane_row, row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row,
+                                     threshold, inv_spacing, crack_row, stop_column, event_count, event_replica,
+                                     event_row, event_column, event_kind, event_time)
+                block_barrier()
+                if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
+                    running = False
+                    if lane == 0:
+                        active[r] = 0
+                if wp.static(by_column):
+                    column_set_weights(column_weights, window_bonds, r, span, first, last, lo, hi, offset,
+                                       relax_rate * two_over_lambda)
+                else:
+                    set_weights(weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
+                                hi, offset, rows, sr, sk, sj, relax_rate * two_over_lambda)
+                new_tip = follow_tip(state, bonds, scratch, parked_time, base, r, lane, lanes, lane_col, col_lanes,
+                                     lane_row, row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead,
+                                     crack_row)
+            # the next step aims just past the predicted next tip advance
+            if new_tip != tip:
+                if last_advance >= wp.float64(0.0):
+                    interval = t - last_advance
+                last_advance = t
+                tip = new_tip
+                loaded = 1
+            planned = longest
+            if interval > wp.float64(0.0):
+                planned = wp.min(wp.max(last_advance + wp.float64(PREDICTION_MARGIN) * interval - t,
+                                        wp.float64(SHORTEST_FRACTION) * interval), longest)
+            if lane == 0:
+                window_tip[r] = tip
+                advance[r, 0] = last_advance
+                advance[r, 1] = interval
+                step[r] = planned
+        if loaded == 0:
+            store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
+                         offset, sr, sk, sj)
+
+    return multi_window_chebyshev
+
+
+_KERNELS = {}
+
+
+def chebyshev_kernel(single_lane: bool, rows: int):
+    """The kernel for one lane (the CPU's: a column at a time, compiled per row count) or for
+    blocks of lanes (a GPU's: a bead per lane)."""
+    key = rows if single_lane else None
+    if key not in _KERNELS:
+        _KERNELS[key] = _chebyshev_kernel(key)
+        _KERNELS[key].module.options["optimization_level"] = 3
+    return _KERNELS[key]
