@@ -1,8 +1,11 @@
 """Active-region stepping (warpcrack/active_region.py) against every-column stepping and closed forms.
 
 The brute-force path (far_field_tolerance = None) is the independent solution: the same
-lattice, every column stepped. The window must reproduce its break sequence and V, with an
-error that shrinks with the tolerance; the far-field pieces have closed forms of their own.
+lattice, every column stepped with RK4. With the same integrator in the window
+(``window_integrator="rk4"``) it must reproduce the break sequence and V, with an error that
+shrinks with the tolerance; the far-field pieces have closed forms of their own. The
+Chebyshev window integrator has its own tests (tests/test_chebyshev.py); the lane tests
+here cover both.
 """
 
 import numpy as np
@@ -24,7 +27,8 @@ WIDTH, A0 = 300, 100
 
 
 def static_run(tolerance, device="cpu"):
-    sim = make_sim(STRAINS, device=device, width=WIDTH, crack_length=A0, far_field_tolerance=tolerance)
+    sim = make_sim(STRAINS, device=device, width=WIDTH, crack_length=A0, far_field_tolerance=tolerance,
+                   window_integrator="rk4")
     out = sim.run()
     window = stationary_window(A0, sim.stop_column, 10, 5.0, 3.0)
     fits = replica_velocities(out.events, len(STRAINS), sim.lattice.crack_row, A0, window, 20)
@@ -163,7 +167,7 @@ def test_dynamic_test_matches_every_column_stepping():
     runs = {}
     for tol in (None, 1e-2):
         lat = Lattice(10, 250, 1.0, 100, 5)
-        model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=tol)
+        model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=tol, window_integrator="rk4")
         runs[tol] = Simulation(model, lat, DynamicLoading(np.array([0.01, 0.05]), 0.32), run_settings(), "cpu").run()
     full, fast = runs[None], runs[1e-2]
     assert list(full.stop_reason) == [StopReason.REACHED_EDGE, StopReason.BULK_FAILURE]
@@ -174,7 +178,7 @@ def test_dynamic_test_matches_every_column_stepping():
     assert fast.bulk_failure_time[1] == pytest.approx(full.bulk_failure_time[1], rel=1e-4)
 
 
-def lane_runs(lanes, monkeypatch):
+def lane_runs(lanes, integrator, monkeypatch):
     """A static and a dynamic run (with a bulk failure and breaks off the crack row), the
     window shared by ``lanes`` = (threads, of which share a column) per replica (CPU fibers)."""
     import warp as wp
@@ -183,22 +187,28 @@ def lane_runs(lanes, monkeypatch):
 
     monkeypatch.setattr(wp.config, "enable_cpu_blocks", lanes != (1, 1))
     monkeypatch.setattr(region, "window_lanes", lambda span, rows, replicas, device: lanes)
-    static = make_sim([0.2, 0.3], width=200, crack_length=50, far_field_tolerance=1e-2, sync_steps=37)
+    static = make_sim([0.2, 0.3], width=200, crack_length=50, far_field_tolerance=1e-2, sync_steps=37,
+                      window_integrator=integrator)
     lat = Lattice(10, 200, 1.0, 80, 5)
-    model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2)
+    model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2, window_integrator=integrator)
     dynamic = Simulation(model, lat, DynamicLoading(np.array([0.01, 0.05]), 0.32), run_settings(), "cpu")
     assert static.active_region.lanes == dynamic.active_region.lanes == lanes[0]
     return static.run(), dynamic.run()
 
 
-@pytest.mark.parametrize("lanes", [(11 * 18, 11), (64, 1), (10, 5)], ids=["bead", "column", "split-column"])
-def test_lanes_sharing_a_window_give_the_one_lane_result_bitwise(lanes, monkeypatch):
+@pytest.mark.parametrize("integrator", ["rk4", "chebyshev"])
+@pytest.mark.parametrize("lanes", [(11 * 18, 11), (64, 1), (10, 5), (2, 1)],
+                         ids=["bead", "column", "split-column", "interleaved-columns"])
+def test_lanes_sharing_a_window_give_the_one_lane_result_bitwise(lanes, integrator, monkeypatch):
     """On a GPU a block of lanes shares each replica's window, synchronised between RK4
-    stages, votes and window moves. CPU fibers run the lanes one after another up to each
-    barrier, so a missing barrier reads a neighbour's stale stage and changes the result;
-    with every barrier in place the arithmetic is the one-lane arithmetic."""
-    many = lane_runs(lanes, monkeypatch)
-    one = lane_runs((1, 1), monkeypatch)
+    stages or Chebyshev passes, votes and window moves. CPU fibers run the lanes one after
+    another up to each barrier, so a missing barrier reads a neighbour's stale stage and
+    changes the result; with every barrier in place the arithmetic is the one-lane
+    arithmetic (for Chebyshev, the one lane takes a column vector at a time: the same
+    arithmetic per bead). Interleaved columns put a column's neighbours on a later lane, so a
+    read of their bonds or beads before a barrier sees stale data."""
+    many = lane_runs(lanes, integrator, monkeypatch)
+    one = lane_runs((1, 1), integrator, monkeypatch)
     for a, b in zip(many, one):
         assert np.array_equal(a.stop_reason, b.stop_reason)
         for key in ("replica", "row", "column", "kind", "time"):
@@ -220,11 +230,13 @@ def test_gpu_lanes_follow_the_replica_count():
         assert window_lanes(35, 11, 65536, str(d)) == (64, 1)
 
 
-def test_window_path_runs_on_every_device(device):
-    sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2)
+@pytest.mark.parametrize("integrator", ["rk4", "chebyshev"])
+def test_window_path_runs_on_every_device(device, integrator):
+    sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2,
+                   window_integrator=integrator)
     assert sim.active_region is not None
     out = sim.run()
-    ref = make_sim([0.25], width=160, crack_length=40, far_field_tolerance=1e-2).run()
+    ref = make_sim([0.25], width=160, crack_length=40, far_field_tolerance=1e-2, window_integrator=integrator).run()
     assert out.stop_reason[0] == StopReason.REACHED_EDGE
     a, b = crack_row_break_times(out, 0), crack_row_break_times(ref, 0)
     assert sorted(a) == sorted(b)

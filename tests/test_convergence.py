@@ -2,9 +2,10 @@
 
 Break times are located inside the step, so V converges with the integrator's order
 instead of locking to V = 1/(n dt). The fast crack at eps = 0.3 (a column every ~2 steps)
-is where coarse steps fail. The runs take the production path (active-region stepping at
-the default far-field tolerance; tests/test_active_region.py checks it against every-column
-stepping)."""
+is where coarse steps fail. The runs step the active region with RK4
+(``window_integrator="rk4"``, the same RK4 as every-column stepping, which
+tests/test_active_region.py checks it against). The default window integrator, Chebyshev,
+has no step to converge: its series tolerance is converged in tests/test_chebyshev.py."""
 
 import numpy as np
 import pytest
@@ -17,7 +18,8 @@ STRAINS = [0.2, 0.3]
 
 
 def velocities(dt_safety):
-    sim = make_sim(STRAINS, width=300, crack_length=100, dt_safety=dt_safety, far_field_tolerance=1e-2)
+    sim = make_sim(STRAINS, width=300, crack_length=100, dt_safety=dt_safety, far_field_tolerance=1e-2,
+                   window_integrator="rk4")
     out = sim.run()
     window = stationary_window(100, sim.stop_column, 10, 5.0, 3.0)
     fits = replica_velocities(out.events, len(STRAINS), sim.lattice.crack_row, 100, window, 20)

@@ -12,12 +12,19 @@ import warp as wp
 
 from warp._src.context import runtime
 
-KERNEL_MODULES = ["warpcrack.kernels", "warpcrack.active_region"]
+KERNEL_MODULES = ["warpcrack.kernels", "warpcrack.active_region", "chebyshev blocks of lanes"]
+
+
+def module_of(name):
+    if name == "chebyshev blocks of lanes":  # a kernel factory's own module (the GPU variant)
+        from warpcrack.chebyshev import chebyshev_kernel
+        return chebyshev_kernel(False, 11).module
+    importlib.import_module(name)
+    return name
 
 
 @pytest.mark.skipif(not getattr(runtime, "nvrtc_supported_archs", None), reason="this Warp build has no NVRTC")
 @pytest.mark.parametrize("name", KERNEL_MODULES)
 def test_cuda_kernels_compile_for_an_h100(name, tmp_path):
-    importlib.import_module(name)
-    artifacts = wp.compile_aot_module(name, arch=90, module_dir=tmp_path)
+    artifacts = wp.compile_aot_module(module_of(name), arch=90, module_dir=tmp_path)
     assert artifacts and all(path.stat().st_size > 0 for path in artifacts)

@@ -16,12 +16,15 @@ from warpcrack.store import open_results
 
 from test_cli import cli
 
-COMMON = ["lattice.width=400", "lattice.crack_length=50", "run.progress=false", "run.device=cpu",
+COMMON = ["lattice.crack_length=50", "run.progress=false", "run.device=cpu",
           "run.sync_steps=50", "output.flush_seconds=0.2", "output.plots=false"]
-# The multi model's active-region runs take well under a second of compute here: frequent host
-# reads (and a slow pull) keep them alive long enough to be killed mid-run.
-MODELS = {"multi": ["load.strain=[0.16,0.2]", "run.sync_steps=5"], "single": ["model=single", "load.strain=[0.17,0.2]"],
-          "dynamic": ["load=dynamic", "load.U=[0.001]", "analysis.compare_static=false", "run.sync_steps=5"]}
+# The multi model's active-region runs take well under a second of compute here: a host read after
+# every Chebyshev step (about one a break), a long lattice and a slow pull keep them alive long enough
+# to be killed mid-run.
+MODELS = {"multi": ["lattice.width=2000", "load.strain=[0.16,0.2]", "run.sync_steps=1"],
+          "single": ["lattice.width=400", "model=single", "load.strain=[0.17,0.2]"],
+          "dynamic": ["lattice.width=1500", "load=dynamic", "load.U=[0.0005]", "analysis.compare_static=false",
+                      "run.sync_steps=1"]}
 
 
 def launch(args, out):
