@@ -55,9 +55,14 @@ HEIGHT, A0, EDGE = 10, 100, 20
 STRAIN_CRITICAL = 0.32
 
 
+WINDOW_INTEGRATOR = {"name": None}  # --window-integrator: None keeps the schema default
+
+
 def default_multi(**overrides) -> MultiRelaxationModel:
     """The multi model at the schema defaults (conf/model/multi.yaml holds the same values)."""
     cfg = OmegaConf.structured(ModelConfig(name="multi"))
+    if WINDOW_INTEGRATOR["name"] is not None:
+        cfg.window_integrator = WINDOW_INTEGRATOR["name"]
     for key, value in overrides.items():
         cfg[key] = value
     return MultiRelaxationModel.from_config(cfg)
@@ -248,17 +253,25 @@ def single_break_event(width: int, advance: int, mode: str, device: str) -> dict
 
 
 # -- throughput ------------------------------------------------------------------------------
-def throughput(replicas: int, width: int, launches: int, device: str, tolerance="default") -> dict:
+def throughput(replicas: int, width: int, launches: int, device: str, path: str) -> dict:
     """Bead-updates per second of the multi model's step loop (R replicas, static eps = 0.2):
-    R x (N - 1) x (W + 1) lattice beads x accepted steps / wall, and the device bytes per bead."""
+    R x (N - 1) x (W + 1) lattice beads x simulated time / RK4's nominal step / wall (RK4-step
+    equivalents, so the integrators compare on the same simulated work), the stencil passes
+    over stepped beads per second, and the device bytes per bead."""
     import warp as wp
 
     lattice = Lattice(HEIGHT, width, 1.0, A0, HEIGHT // 2)
-    model = default_multi() if tolerance == "default" else default_multi(far_field_tolerance=tolerance)
-    sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=200), device)
+    model = {"active region, chebyshev": lambda: default_multi(window_integrator="chebyshev"),
+             "active region, rk4": lambda: default_multi(window_integrator="rk4"),
+             "every column": lambda: default_multi(far_field_tolerance=None)}[path]()
+    # a Chebyshev iteration spans a break (an RK4 one a step): launches of comparable simulated time
+    sync = 20 if model.window_integrator == "chebyshev" and model.far_field_tolerance is not None else 200
+    sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=sync), device)
     sim._advance_between_syncs()  # compile, capture the graph, warm up
     wp.synchronize_device(device)
     t0 = sim.state.time.numpy().copy()
+    chebyshev = sim.active_region is not None and sim.active_region.integrator == "chebyshev"
+    p0 = sim.active_region.passes.numpy().sum() if chebyshev else 0.0
     start = time.perf_counter()
     for _ in range(launches):
         sim._advance_between_syncs()
@@ -267,7 +280,9 @@ def throughput(replicas: int, width: int, launches: int, device: str, tolerance=
     steps = (sim.state.time.numpy() - t0) / sim.nominal_step  # accepted steps, in nominal-step units
     beads = (lattice.row_count - 2) * lattice.column_count
     stepped = beads if sim.active_region is None else (lattice.row_count - 2) * sim.active_region.extent.span
-    return {"wall": wall, "lattice": float(beads * steps.sum() / wall), "stepped": float(stepped * steps.sum() / wall),
+    # bead-passes: RK4 iterations (one per accepted nominal step) or Chebyshev stencil passes
+    passes = (sim.active_region.passes.numpy().sum() - p0) if chebyshev else steps.sum()
+    return {"wall": wall, "lattice": float(beads * steps.sum() / wall), "stepped": float(stepped * passes / wall),
             "bytes_per_bead": device_bytes_per_bead(sim), "window": None if sim.active_region is None else
             sim.active_region.extent.span, "lanes": "-" if sim.active_region is None else sim.active_region.lanes}
 
@@ -281,8 +296,13 @@ def throughput(replicas: int, width: int, launches: int, device: str, tolerance=
 # above and to the left, and two bond bytes.
 # Every column (kernels.py): the same stages through the stage buffers, then the crossing
 # search (trial and accepted strains) and the break test.
-MODEL_BYTES = {"active region": 39 + 39 + 39 + 35 + 14, "every column": 26 + 34 + 34 + 30 + 13 + 13}
-MODEL_FLOPS = {"active region": 4 * 12 + 6, "every column": 4 * 12 + 6 + 6}
+# Chebyshev (chebyshev.py), per stencil pass (the unit of its "stepped" rate): v_n at the
+# bead and its four neighbours, the bead's four weights, v_{n-1} and the bound read, the
+# bound and v_{n+1} written; 11 FLOP of stencil, 3 of recurrence, 2 of bound. Its
+# per-step tables, crossings and combination are not counted.
+MODEL_BYTES = {"active region, rk4": 39 + 39 + 39 + 35 + 14, "every column": 26 + 34 + 34 + 30 + 13 + 13,
+               "active region, chebyshev": 5 * 4 + 16 + 4 + 4 + 4 + 4}
+MODEL_FLOPS = {"active region, rk4": 4 * 12 + 6, "every column": 4 * 12 + 6 + 6, "active region, chebyshev": 16}
 # Card peaks (FP32 non-tensor, DRAM) for the roofline columns.
 PEAKS = {"H100": (67e12, 3.35e12), "H200": (67e12, 4.8e12)}
 
@@ -341,23 +361,25 @@ def print_throughput(quick: bool, device: str) -> None:
     peaks, card = card_peaks(device)
     if card:
         print(f"card: {card}; modelled traffic and FLOP/s from the kernels' bead-level counts "
-              f"({MODEL_BYTES} B, {MODEL_FLOPS} FLOP per stepped bead-iteration)")
+              f"({MODEL_BYTES} B, {MODEL_FLOPS} FLOP per stepped bead-iteration, or bead-pass for Chebyshev)")
         print()
-    print("| path | R | W | window columns | lanes per replica | lattice bead-updates/s | stepped bead-updates/s "
-          "| device bytes/bead | modelled B/s | modelled FLOP/s |")
+    print("| path | R | W | window columns | lanes per replica | lattice bead-updates/s (RK4-step equivalent) "
+          "| stepped bead-iterations or passes/s | device bytes/bead | modelled B/s | modelled FLOP/s |")
     print("|---|---|---|---|---|---|---|---|---|---|")
+    window = [(1, 1000, 5), (5, 1000, 5), (16, 1000, 5), (64, 1000, 10), (256, 1000, 10), (512, 1000, 10),
+              (1024, 1000, 10), (4096, 1000, 10), (16384, 1000, 5), (65536, 1000, 3)]
     if quick:
-        sizes = {"default": [(4, 300, 2)], None: [(4, 300, 2)]}
+        sizes = dict.fromkeys(MODEL_BYTES, [(4, 300, 2)])
     elif device == "cpu":
-        sizes = {"default": [(1, 1000, 20), (32, 1000, 5)], None: [(1, 1000, 10), (32, 1000, 2)]}
-    else:  # both paths from one replica up (every column only up to where it saturates)
-        sizes = {"default": [(1, 1000, 5), (5, 1000, 5), (16, 1000, 5), (64, 1000, 10), (256, 1000, 10),
-                             (512, 1000, 10), (1024, 1000, 10), (4096, 1000, 10), (16384, 1000, 5), (65536, 1000, 3)],
-                 None: [(1, 1000, 10), (5, 1000, 10), (16, 1000, 10), (64, 1000, 10), (256, 1000, 10)]}
+        sizes = {"active region, chebyshev": [(1, 1000, 5), (32, 1000, 2)],
+                 "active region, rk4": [(1, 1000, 20), (32, 1000, 5)], "every column": [(1, 1000, 10), (32, 1000, 2)]}
+    else:  # every path from one replica up (every column only up to where it saturates)
+        sizes = {"active region, chebyshev": window, "active region, rk4": window,
+                 "every column": [(1, 1000, 10), (5, 1000, 10), (16, 1000, 10), (64, 1000, 10), (256, 1000, 10)]}
     repeats = 1 if quick or device == "cpu" else 2  # a GPU's clocks settle: the better of two
-    for tolerance, path in (("default", "active region"), (None, "every column")):
-        for R, width, launches in sizes[tolerance]:
-            tp = max((throughput(R, width, launches, device, tolerance) for _ in range(repeats)),
+    for path in ("active region, chebyshev", "active region, rk4", "every column"):
+        for R, width, launches in sizes[path]:
+            tp = max((throughput(R, width, launches, device, path) for _ in range(repeats)),
                      key=lambda run: run["lattice"])
             traffic, flops = tp["stepped"] * MODEL_BYTES[path], tp["stepped"] * MODEL_FLOPS[path]
             roof = "" if peaks is None else f" ({traffic / peaks[1]:.0%} of DRAM peak)"
@@ -393,7 +415,10 @@ def main(argv=None) -> int:
     parser.add_argument("--device", default="cpu")
     parser.add_argument("--only", choices=("time", "events", "throughput"), help="one table only")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
+    parser.add_argument("--window-integrator", choices=("chebyshev", "rk4"),
+                        help="warpcrack's multi-model window integrator in the time-to-V table (default: the schema's)")
     args = parser.parse_args(argv)
+    WINDOW_INTEGRATOR["name"] = args.window_integrator
     device = select_device(args.device)
     print(f"# warpcrack bench  {datetime.date.today()}  device={device}  host={platform.node()} "
           f"python={platform.python_version()}")

@@ -722,9 +722,9 @@ class ActiveRegion:
             sections = 3 + chebyshev.MAX_ORDER  # accepted, trial, bound, v_1..v_MAX_ORDER
             self.series = wp.zeros((R, chebyshev.SERIES_ROWS, chebyshev.MAX_ORDER + 1), dtype=wp.float64,
                                    device=device)
-            self.weights = wp.zeros(self.section, dtype=wp.vec4, device=device)  # per window bead, 1/time
             self.samples = wp.zeros((R, chebyshev.MAX_ORDER + 1), dtype=chebyshev.sample_vector, device=device)
             self.order = wp.zeros(R, dtype=wp.int32, device=device)
+            self.passes = wp.zeros(R, dtype=wp.float64, device=device)  # stencil passes made, per replica
             # [R, 2] (time): the last tip advance (-1: none yet) and the interval before it (0: unknown)
             self.advance = wp.array(np.tile([-1.0, 0.0], (R, 1)), dtype=wp.float64, device=device)
         else:
@@ -743,6 +743,17 @@ class ActiveRegion:
         else:  # a lane per bead, or one lane walking column by column: a column contiguous
             self.strides = (span * rows, rows, 1)
         self.scratch = wp.zeros(sections * self.section, dtype=wp.float32, device=device)
+        if integrator == "chebyshev":
+            if self.lanes == 1:  # one lane sees the scratch and weights a column at a time (a column is contiguous)
+                column = wp.types.vector(length=rows, dtype=wp.float32)
+                self._columns = wp.array(ptr=self.scratch.ptr, dtype=column, shape=(self.scratch.size // rows,),
+                                         device=device)
+                self._column_weights = wp.zeros((self.section // rows, 4), dtype=column, device=device)  # 1/time
+                self.weights = wp.zeros(1, dtype=wp.vec4, device=device)  # unused by one lane
+            else:  # blocks of lanes take a bead each: the column views are placeholders
+                self.weights = wp.zeros(self.section, dtype=wp.vec4, device=device)  # per window bead, 1/time
+                self._columns = self.scratch
+                self._column_weights = wp.zeros((1, 1), dtype=wp.float32, device=device)
         self.window_bonds = wp.zeros(self.section, dtype=wp.uint8, device=device)
         self.votes = wp.zeros((2, R, VOTES), dtype=wp.float32, device=device)
         self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
@@ -771,18 +782,8 @@ class ActiveRegion:
                     self.extent.ahead, wp.float32(model.relax_rate)]
         if self.integrator == "chebyshev":
             from . import chebyshev
-            if self.lanes == 1:  # the scratch and weights seen a column at a time (a column is contiguous)
-                column = wp.types.vector(length=lat.row_count, dtype=wp.float32)
-                self._columns = wp.array(ptr=self.scratch.ptr, dtype=column, shape=(self.scratch.size // lat.row_count,),
-                                         device=self.scratch.device)
-                self._column_weights = wp.zeros((self.section // lat.row_count, 4), dtype=column,
-                                                device=self.scratch.device)
-            else:
-                self._columns = self.scratch
-                self._column_weights = wp.zeros((1, 1), dtype=wp.float32, device=self.scratch.device)
             inputs = [*head, self.advance, self.window_bonds, self.weights, self.scratch, self._columns,
-                      self._column_weights, self.votes, self.series, self.samples,
-                      self.order,
+                      self._column_weights, self.votes, self.series, self.samples, self.order, self.passes,
                       *geometry, wp.float64(model.spectral_radius), wp.float64(self.longest_step(model)),
                       wp.float64(1e-9 * nominal_step), chebyshev.MAX_ORDER, wp.float64(model.series_tolerance), *tail]
         else:
@@ -792,7 +793,8 @@ class ActiveRegion:
                          record_cmd=True, inputs=inputs)
 
     def device_bytes(self) -> int:
-        extra = (self.weights, self.series, self.samples, self.order, self.advance) if self.integrator == "chebyshev" else ()
+        extra = (self.weights, self._column_weights, self.series, self.samples, self.order, self.advance,
+                 self.passes) if self.integrator == "chebyshev" else ()
         return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time, self.votes,
                                         *extra))
 

@@ -651,6 +651,7 @@ def _chebyshev_kernel(rows: int | None):
         series: wp.array3d(dtype=wp.float64),
         samples: wp.array2d(dtype=sample_vector),
         order: wp.array(dtype=wp.int32),
+        passes: wp.array(dtype=wp.float64),
         section: int,
         sr: int,
         sk: int,
@@ -688,7 +689,7 @@ def _chebyshev_kernel(rows: int | None):
         and trial windows (swapped on acceptance), 2 the bound beta, 3.. the vectors
         v_1..v_max_order. ``series`` [R, SERIES_ROWS, max_order + 1] float64 and ``samples``
         [R, max_order + 1] (SAMPLES float64 each): the step's coefficient tables; ``order`` [R]
-        its order. ``advance`` [R, 2] float64 (time): the last tip advance (-1: none yet) and
+        its order; ``passes`` [R] float64 counts the stencil passes made (a diagnostic). ``advance`` [R, 2] float64 (time): the last tip advance (-1: none yet) and
         the interval before it (0: unknown), from which ``step[r]``, the next step's length, is
         predicted.
         """
@@ -755,6 +756,8 @@ def _chebyshev_kernel(rows: int | None):
                 fill_series(series, samples, order, r, z, spectral_radius, max_order, series_tolerance)
             block_barrier()  # the window is loaded and the tables are written
             m = order[r]
+            if lane == 0:
+                passes[r] = passes[r] + wp.float64(float(m + 1))
             # the truncated series errs by at most 2 tolerance max|u| per bead, and |u| <= the top's travel
             travel = wp.float64(wp.abs(top_displacement(top_offset[r], top_speed[r], t + h)))
             slack = wp.float32(wp.float64(4.0) * series_tolerance * travel) * inv_spacing
