@@ -209,9 +209,9 @@ def cases(quick: bool, device: str) -> list[Case]:
         Case("static eps = 0.3", "multi", 1, 1000, multi_static([0.3], 1000, device), multi_baseline([0.3])),
         Case("dynamic U = 0.001 to eps_c, V(a)", "multi", 1, 1000, multi_dynamic([0.001], 1000, device),
              multi_baseline(speed=[0.001]), result="curve"),
-        # the sweep holds eps = 0.3, whose own case needs 0.1 / 32: the search starts there
+        # the sweep holds eps = 0.3, whose own case needs 0.1 / 16: the search starts there
         Case("sweep eps = 0.17..0.3, 32 replicas", "multi", 32, 1000, multi_static(sweep, 1000, device),
-             multi_baseline(sweep), dt_start=0.1 / 32),
+             multi_baseline(sweep), dt_start=0.1 / 16),
         Case("single static eps = 0.2", "single", 1, 1000, single_static([0.2], 1000, 150, device),
              single_baseline([0.2], 1000, 150), stop_margin=1000 - A0 - 150),
         Case("single static eps = 0.2", "single", 1, 6000, single_static([0.2], 6000, 150, device),
