@@ -129,8 +129,7 @@ def launch_break(sim, u, tol=1e-6):
     wp.launch(kernels.break_springs, dim=(sim.replica_count, sim.lattice.column_count), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
                       wp.float32(sim.model.strain_critical), wp.float32(tol), wp.float32(1.0 / sim.lattice.spacing),
-                      sim.lattice.crack_row, sim.stop_column, s.event_count, s.event_replica, s.event_row,
-                      s.event_column, s.event_kind, s.event_time, 0])
+                      sim.lattice.crack_row, sim.stop_column, s.events, 0])
     return sim._drain_events()
 
 
@@ -174,8 +173,7 @@ def test_crack_layer_scope_breaks_only_the_crack_layer(device):
     s.accepted.assign(np.ones(1, np.int32))
     wp.launch(kernels.break_springs, dim=(1, 11), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
-                      wp.float32(ec), wp.float32(1e-6), wp.float32(1.0), 1, 9, s.event_count, s.event_replica,
-                      s.event_row, s.event_column, s.event_kind, s.event_time, 0])
+                      wp.float32(ec), wp.float32(1e-6), wp.float32(1.0), 1, 9, s.events, 0])
     ev = sim._drain_events()
     assert list(zip(ev["row"], ev["column"], ev["kind"])) == [(1, 5, 0)]
     assert sim._crack_lengths()[0] == 3  # column 3..4 intact: the tip did not move

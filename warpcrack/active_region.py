@@ -41,8 +41,8 @@ from dataclasses import dataclass
 import numpy as np
 import warp as wp
 
-from .kernels import BOND_RIGHT, BOND_UP, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, break_bead, ends_the_run, is_breakable, \
-    top_displacement
+from .kernels import BOND_RIGHT, BOND_UP, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, EventLog, break_bead, ends_the_run, \
+    is_breakable, top_displacement
 from .lattice import BOND_UP as BOND_UP_HOST
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # forward only: no adjoints to compile
@@ -410,12 +410,7 @@ def break_window_springs(
     inv_spacing: wp.float32,
     crack_row: int,
     stop_column: int,
-    event_count: wp.array(dtype=wp.int32),
-    event_replica: wp.array(dtype=wp.int32),
-    event_row: wp.array(dtype=wp.int32),
-    event_column: wp.array(dtype=wp.int32),
-    event_kind: wp.array(dtype=wp.int32),
-    event_time: wp.array(dtype=wp.float64),
+    events: EventLog,
 ):
     """Breaks the over-strained springs of this lane's beads in the accepted window ``base``
     at time ``t``; votes VOTE_ENDED when a break ends the run."""
@@ -434,7 +429,7 @@ def break_window_springs(
             if has_right:
                 strain_right = (scratch[base + e + sk] - u) * inv_spacing
             nb = break_bead(r, j, i, t, b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
-                            event_count, event_replica, event_row, event_column, event_kind, event_time)
+                            events)
             if nb != b:
                 bonds[r, j, i] = nb
                 window_bonds[e] = nb
@@ -513,12 +508,7 @@ def _window_iterations_kernel(column_walk: bool):
         displacement_bound: wp.float32,
         crack_row: int,
         stop_column: int,
-        event_count: wp.array(dtype=wp.int32),
-        event_replica: wp.array(dtype=wp.int32),
-        event_row: wp.array(dtype=wp.int32),
-        event_column: wp.array(dtype=wp.int32),
-        event_kind: wp.array(dtype=wp.int32),
-        event_time: wp.array(dtype=wp.float64),
+        events: EventLog,
     ):
         """``iterations`` integrator iterations of replica r on its active region: one block per
         replica, its lanes sharing the window's beads (launch dim (R, lanes), block_dim lanes,
@@ -651,8 +641,7 @@ def _window_iterations_kernel(column_walk: bool):
                 continue
             break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes, lane_row,
                                  row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row, threshold,
-                                 inv_spacing, crack_row, stop_column, event_count, event_replica, event_row,
-                                 event_column, event_kind, event_time)
+                                 inv_spacing, crack_row, stop_column, events)
             block_barrier()
             if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
                 running = False
@@ -777,7 +766,7 @@ class ActiveRegion:
                 s.landing_time, s.blowup, self.window_tip, self.parked_time]
         tail = [breakable_row, wp.float32(model.strain_critical), wp.float32(strain_tolerance),
                 wp.float32(1.0 / lat.spacing), wp.float32(displacement_bound), lat.crack_row, stop_column,
-                s.event_count, s.event_replica, s.event_row, s.event_column, s.event_kind, s.event_time]
+                s.events]
         geometry = [self.section, *self.strides, self.row_lanes, int(iterations), self.extent.behind,
                     self.extent.ahead, wp.float32(model.relax_rate)]
         if self.integrator == "chebyshev":

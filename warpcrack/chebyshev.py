@@ -37,13 +37,14 @@ Both do the same arithmetic per bead, in the same order (tested bitwise).
 
 import functools
 import math
+from typing import Any
 
 import numpy as np
 import warp as wp
 
 from .active_region import (VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier,
                             break_window_springs, clear_votes, follow_tip, load_window, store_window)
-from .kernels import BOND_RIGHT, BOND_UP, is_breakable, top_displacement
+from .kernels import BOND_RIGHT, BOND_UP, EventLog, is_breakable, top_displacement
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})
 
@@ -432,20 +433,22 @@ def chebyshev_crossings(
 
 
 @wp.func
-def combined_value(scratch: wp.array(dtype=wp.float32), c: order_vector, base: int, section: int, e: int,
-                   m: int) -> wp.float32:
-    # sum_n c_n v_n at bead element e, in two interleaved partial sums (independent chains overlap)
-    even = c[0] * scratch[base + e]
-    odd = wp.float32(0.0)
-    v = 3 * section + e
-    n = int(1)
+def combined_value(values: wp.array(dtype=Any), c: order_vector, base: int, section: int, e: int, m: int):
+    """sum_n c_n v_n at element e of ``values`` (a bead, or a column vector of beads), in two
+    interleaved partial sums, whose independent chains overlap."""
+    even = c[0] * values[base + e]
+    if m == 0:
+        return even
+    odd = c[1] * values[3 * section + e]
+    v = 4 * section + e
+    n = int(2)
     while n + 1 <= m:
-        odd += c[n] * scratch[v]
-        even += c[n + 1] * scratch[v + section]
+        even += c[n] * values[v]
+        odd += c[n + 1] * values[v + section]
         v += 2 * section
         n += 2
     if n <= m:
-        odd += c[n] * scratch[v]
+        even += c[n] * values[v]
     return even + odd
 
 
@@ -566,18 +569,7 @@ def _column_functions(rows: int):
         c0 = r * span - offset
         for i in range(first, last + 1):
             k = c0 + i
-            even = c[0] * columns[base + k]
-            odd = column()
-            v = 3 * section + k
-            n = int(1)
-            while n + 1 <= m:
-                odd += c[n] * columns[v]
-                even += c[n + 1] * columns[v + section]
-                v += 2 * section
-                n += 2
-            if n <= m:
-                odd += c[n] * columns[v]
-            u = even + odd
+            u = combined_value(columns, c, base, section, k, m)
             u[0] = wp.float32(0.0)
             u[wp.static(rows - 1)] = top
             for j in range(wp.static(rows)):
@@ -673,12 +665,7 @@ def _chebyshev_kernel(rows: int | None):
         displacement_bound: wp.float32,
         crack_row: int,
         stop_column: int,
-        event_count: wp.array(dtype=wp.int32),
-        event_replica: wp.array(dtype=wp.int32),
-        event_row: wp.array(dtype=wp.int32),
-        event_column: wp.array(dtype=wp.int32),
-        event_kind: wp.array(dtype=wp.int32),
-        event_time: wp.array(dtype=wp.float64),
+        events: EventLog,
     ):
         """``iterations`` Chebyshev steps of replica r on its active region, each ending at the
         earliest break inside it or at its end; one block per replica, as
@@ -822,8 +809,7 @@ def _chebyshev_kernel(rows: int | None):
             if broke:
                 break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes,
                                      lane_row, row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row,
-                                     threshold, inv_spacing, crack_row, stop_column, event_count, event_replica,
-                                     event_row, event_column, event_kind, event_time)
+                                     threshold, inv_spacing, crack_row, stop_column, events)
                 block_barrier()
                 if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
                     running = False

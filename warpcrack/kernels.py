@@ -24,6 +24,21 @@ KEEP_ALL_BUT_RIGHT = wp.constant(wp.uint8(0xFD))
 RK4_STAGE_TIME = wp.constant(wp.vec4f(0.0, 0.5, 0.5, 1.0))
 
 
+@wp.struct
+class EventLog:
+    """The break events the kernels append, in order of their atomic slot: ``count`` [1] int32
+    (events since the host last drained it); ``replica``, ``row``, ``column``, ``kind`` (0 the
+    vertical spring above the bead, 1 the shear spring to its right) [capacity] int32; ``time``
+    [capacity] float64 (time). Slots past the capacity are counted but not written."""
+
+    count: wp.array(dtype=wp.int32)
+    replica: wp.array(dtype=wp.int32)
+    row: wp.array(dtype=wp.int32)
+    column: wp.array(dtype=wp.int32)
+    kind: wp.array(dtype=wp.int32)
+    time: wp.array(dtype=wp.float64)
+
+
 @wp.func
 def top_displacement(top_offset: wp.float64, top_speed: wp.float64, t: wp.float64) -> wp.float32:
     return wp.float32(top_offset + top_speed * t)
@@ -282,20 +297,15 @@ def record_event(
     i: int,
     kind: int,
     t: wp.float64,
-    event_count: wp.array(dtype=wp.int32),
-    event_replica: wp.array(dtype=wp.int32),
-    event_row: wp.array(dtype=wp.int32),
-    event_column: wp.array(dtype=wp.int32),
-    event_kind: wp.array(dtype=wp.int32),
-    event_time: wp.array(dtype=wp.float64),
+    events: EventLog,
 ):
-    k = wp.atomic_add(event_count, 0, 1)
-    if k < event_time.shape[0]:
-        event_replica[k] = r
-        event_row[k] = j
-        event_column[k] = i
-        event_kind[k] = kind
-        event_time[k] = t
+    k = wp.atomic_add(events.count, 0, 1)
+    if k < events.time.shape[0]:
+        events.replica[k] = r
+        events.row[k] = j
+        events.column[k] = i
+        events.kind[k] = kind
+        events.time[k] = t
 
 
 @wp.func
@@ -311,12 +321,7 @@ def break_bead(
     has_right: bool,
     breakable_row: int,
     threshold: wp.float32,
-    event_count: wp.array(dtype=wp.int32),
-    event_replica: wp.array(dtype=wp.int32),
-    event_row: wp.array(dtype=wp.int32),
-    event_column: wp.array(dtype=wp.int32),
-    event_kind: wp.array(dtype=wp.int32),
-    event_time: wp.array(dtype=wp.float64),
+    events: EventLog,
 ) -> wp.uint8:
     """Bond bits of bead (j, i) once its breakable springs at ``threshold`` are removed; logs each break.
 
@@ -327,11 +332,11 @@ def break_bead(
     if has_up and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
         if strain_up >= threshold:
             nb = nb & KEEP_ALL_BUT_UP
-            record_event(r, j, i, 0, t, event_count, event_replica, event_row, event_column, event_kind, event_time)
+            record_event(r, j, i, 0, t, events)
     if has_right and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
         if wp.abs(strain_right) >= threshold:
             nb = nb & KEEP_ALL_BUT_RIGHT
-            record_event(r, j, i, 1, t, event_count, event_replica, event_row, event_column, event_kind, event_time)
+            record_event(r, j, i, 1, t, events)
     return nb
 
 
@@ -355,12 +360,7 @@ def break_springs(
     inv_spacing: wp.float32,
     crack_row: int,
     stop_column: int,
-    event_count: wp.array(dtype=wp.int32),
-    event_replica: wp.array(dtype=wp.int32),
-    event_row: wp.array(dtype=wp.int32),
-    event_column: wp.array(dtype=wp.int32),
-    event_kind: wp.array(dtype=wp.int32),
-    event_time: wp.array(dtype=wp.float64),
+    events: EventLog,
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """Remove for good every breakable spring whose strain reached strain_critical.
@@ -389,7 +389,7 @@ def break_springs(
         if has_right:
             strain_right = (state[p, r, j, i + 1] - u) * inv_spacing
         nb = break_bead(r, j, i, time[r], b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
-                        event_count, event_replica, event_row, event_column, event_kind, event_time)
+                        events)
         if nb != b:
             bonds[r, j, i] = nb
             if ends_the_run(b, nb, j, i, crack_row, stop_column):

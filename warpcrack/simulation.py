@@ -84,6 +84,14 @@ class SimState:
     strain_tolerance: float = 0.0  # band of the break test, from float32 rounding (dimensionless)
     top_free: int = 0  # 1: the top row is free and loaded (creep test), not driven
 
+    @property
+    def events(self) -> "kernels.EventLog":
+        """The six event arrays as the one struct the kernels take."""
+        log = kernels.EventLog()
+        log.count, log.replica, log.row = self.event_count, self.event_replica, self.event_row
+        log.column, log.kind, log.time = self.event_column, self.event_kind, self.event_time
+        return log
+
 
 @dataclass
 class Snapshot:
@@ -233,8 +241,7 @@ class Simulation:
         brk = wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
                         inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
                                 self.breakable_row, ec, tol, inv_d, lat.crack_row, self.stop_column,
-                                s.event_count, s.event_replica, s.event_row, s.event_column, s.event_kind,
-                                s.event_time, 0])
+                                s.events, 0])
         self._column_launches = trial + [locate, brk]  # launched over (replica, column)
         return trial + [locate, *model_events, resolve, brk, *after_step]
 
