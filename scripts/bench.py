@@ -415,7 +415,7 @@ def main(argv=None) -> int:
     parser.add_argument("--device", default="cpu")
     parser.add_argument("--only", choices=("time", "events", "throughput"), help="one table only")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
-    parser.add_argument("--window-integrator", choices=("chebyshev", "rk4"),
+    parser.add_argument("--window-integrator", choices=("auto", "chebyshev", "rk4"),
                         help="warpcrack's multi-model window integrator in the time-to-V table (default: the schema's)")
     args = parser.parse_args(argv)
     WINDOW_INTEGRATOR["name"] = args.window_integrator

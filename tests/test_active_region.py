@@ -230,6 +230,24 @@ def test_gpu_lanes_follow_the_replica_count():
         assert window_lanes(35, 11, 65536, str(d)) == (64, 1)
 
 
+def test_auto_integrator_takes_the_faster_on_each_device():
+    """Chebyshev on the CPU and on a GPU full of replicas (a lane per column); RK4 on a GPU
+    with few replicas, where its blocks measured faster. Named integrators pass through."""
+    import warp as wp
+
+    from warpcrack.active_region import window_integrator_for
+
+    assert window_integrator_for("auto", 35, 11, 256, "cpu") == "chebyshev"
+    assert window_integrator_for("rk4", 35, 11, 256, "cpu") == "rk4"
+    for d in wp.get_cuda_devices():
+        assert window_integrator_for("auto", 35, 11, 256, str(d)) == "rk4"
+        assert window_integrator_for("auto", 35, 11, 65536, str(d)) == "chebyshev"
+        assert window_integrator_for("chebyshev", 35, 11, 256, str(d)) == "chebyshev"
+    model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2)  # the default: auto
+    sim = Simulation(model, Lattice(10, 200, 1.0, 50, 5), DynamicLoading(np.array([0.01]), 0.32), run_settings(), "cpu")
+    assert model.window_integrator == "auto" and sim.active_region.integrator == "chebyshev"
+
+
 @pytest.mark.parametrize("integrator", ["rk4", "chebyshev"])
 def test_window_path_runs_on_every_device(device, integrator):
     sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2,

@@ -696,15 +696,33 @@ def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int,
 
 
 
+def window_integrator_for(name: str, span: int, rows: int, replicas: int, device: str) -> str:
+    """The window integrator that ``model.window_integrator = name`` runs ("auto": the faster).
+
+    Both are converged (tests/test_chebyshev.py), so "auto" is a speed setting. On the CPU the
+    Chebyshev steps are 8x faster than RK4. On a GPU they are faster once the replicas fill the
+    card with a lane per column: measured on an H200 (docs/PERFORMANCE.md), 3.4e11 against
+    2.9e11 lattice bead-updates/s at R = 4096 and 65536. With fewer replicas a block's lanes
+    wait on the step's serial coefficient tables, and RK4 is faster: 2.3e11 against 1.6e11 at
+    R = 256.
+    """
+    if name != "auto":
+        return name
+    if not wp.get_device(device).is_cuda:
+        return "chebyshev"
+    _, row_lanes = window_lanes(span, rows, replicas, device)
+    return "chebyshev" if row_lanes == 1 else "rk4"
+
+
 class ActiveRegion:
     """Device arrays and host helpers of active-region stepping for R replicas."""
 
     def __init__(self, extent: WindowExtent, lattice, replica_count: int, device: str, integrator: str = "rk4"):
         self.extent = extent
         self.lattice = lattice
-        self.integrator = integrator
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
         span = extent.span
+        self.integrator = integrator = window_integrator_for(integrator, span, rows, R, device)
         self.section = R * span * rows  # beads of one scratch section
         if integrator == "chebyshev":
             from . import chebyshev

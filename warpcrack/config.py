@@ -40,8 +40,9 @@ class ModelConfig:
     # multi: step only the columns where the tip's disturbance exceeds this fraction (warpcrack/active_region.py);
     # None steps every column (brute force)
     far_field_tolerance: Optional[float] = 1e-2
-    # multi, active region: "chebyshev" exponential steps between breaks (warpcrack/chebyshev.py), or "rk4"
-    window_integrator: str = "chebyshev"
+    # multi, active region: "chebyshev" exponential steps between breaks (warpcrack/chebyshev.py), "rk4", or
+    # "auto": the faster on the device (active_region.window_integrator_for)
+    window_integrator: str = "auto"
     series_tolerance: float = 1e-6  # multi, chebyshev: the dropped tail of each step's series (relative)
 
 
@@ -212,7 +213,7 @@ class Config:
 MODELS = ("multi", "single")
 PROTOCOLS = ("static", "dynamic")
 BREAK_SCOPES = ("all", "crack_layer")
-WINDOW_INTEGRATORS = ("chebyshev", "rk4")
+WINDOW_INTEGRATORS = ("auto", "chebyshev", "rk4")
 TASKS = ("curve", "threshold", "jump", "rheology", "advise", "paper")
 TRIGGERS = ("global", "local")
 

@@ -10,7 +10,8 @@ dt_safety: 0.35        # RK4 (every column, or window_integrator=rk4): step = dt
                        # limit (converged: see tests/test_convergence.py)
 far_field_tolerance: 0.01  # step only the columns near the tip, where its disturbance exceeds this fraction;
                            # null: every column (V moves by < 2e-5: see tests/test_active_region.py)
-window_integrator: chebyshev  # the active region's stepper: chebyshev (exponential steps between breaks,
-                              # break times located exactly; warpcrack/chebyshev.py) | rk4 (uses dt_safety)
+window_integrator: auto  # the active region's stepper: chebyshev (exponential steps between breaks, break
+                         # times located exactly; warpcrack/chebyshev.py) | rk4 (uses dt_safety) | auto: the
+                         # faster on the device (chebyshev on CPUs and on GPUs full of replicas, else rk4)
 series_tolerance: 1.0e-6      # chebyshev: dropped tail of each step's series (converged: V moves by
                               # < 2e-5; see tests/test_chebyshev.py)

@@ -5,7 +5,8 @@
 By default (``far_field_tolerance``) the driver steps only the columns near the tip
 (:mod:`warpcrack.active_region`), and steps them from break to break with the exact
 Chebyshev expansion of the linear flow between breaks (``window_integrator = chebyshev``,
-:mod:`warpcrack.chebyshev`): no time step, a series tolerance instead.
+:mod:`warpcrack.chebyshev`): no time step, a series tolerance instead. ``auto`` (the default)
+takes it wherever it is the faster (:func:`warpcrack.active_region.window_integrator_for`).
 
 Every-column stepping (``far_field_tolerance = null``), ``window_integrator = rk4`` and the
 vitrified tip use classical RK4; the launches below are the every-column path. The driver
@@ -45,7 +46,7 @@ class MultiRelaxationModel:
     break_scope: str = "all"
     vitrification: TipVitrification | None = None
     far_field_tolerance: float | None = None  # active-region stepping (warpcrack.active_region); None: every column
-    window_integrator: str = "chebyshev"  # the active region's stepper: "chebyshev" (warpcrack.chebyshev) or "rk4"
+    window_integrator: str = "auto"  # the active region's stepper: "chebyshev" (warpcrack.chebyshev), "rk4" or "auto"
     series_tolerance: float = 1e-6  # chebyshev: dropped tail of each step's series
 
     name = "multi"
@@ -56,7 +57,7 @@ class MultiRelaxationModel:
         tol = cfg.get("far_field_tolerance", None)
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), float(cfg.dt_safety),
                    str(cfg.break_scope), vitrification, None if tol is None else float(tol),
-                   str(cfg.get("window_integrator", "chebyshev")), float(cfg.get("series_tolerance", 1e-6)))
+                   str(cfg.get("window_integrator", "auto")), float(cfg.get("series_tolerance", 1e-6)))
 
     @property
     def relax_rate(self) -> float:
