@@ -727,10 +727,12 @@ class ActiveRegion:
         if integrator == "chebyshev":
             from . import chebyshev
             sections = 3 + chebyshev.MAX_ORDER  # accepted, trial, bound, v_1..v_MAX_ORDER
+            # [R, SERIES_ROWS, MAX_ORDER + 1] float64, dimensionless: each step's series coefficients
             self.series = wp.zeros((R, chebyshev.SERIES_ROWS, chebyshev.MAX_ORDER + 1), dtype=wp.float64,
                                    device=device)
+            # [R, MAX_ORDER + 1] of SAMPLES float64: the coefficients at the sample times, by term
             self.samples = wp.zeros((R, chebyshev.MAX_ORDER + 1), dtype=chebyshev.sample_vector, device=device)
-            self.order = wp.zeros(R, dtype=wp.int32, device=device)
+            self.order = wp.zeros(R, dtype=wp.int32, device=device)  # [R]: the current step's last term
             self.passes = wp.zeros(R, dtype=wp.float64, device=device)  # stencil passes made, per replica
             # [R, 2] (time): the last tip advance (-1: none yet) and the interval before it (0: unknown)
             self.advance = wp.array(np.tile([-1.0, 0.0], (R, 1)), dtype=wp.float64, device=device)

@@ -21,7 +21,10 @@ breaks. Their rates L v_n bound every spring's change over the whole step,
 
 so only springs whose bound reaches eps_c need a look (a handful near the tip); each is
 sampled on a grid of theta and its first crossing refined by regula falsi on the series. The
-step ends at the earliest crossing, exactly; no step is redone.
+step ends at the earliest crossing, exactly; no step is redone. The grid is h / SAMPLES (0.18
+time units at eps = 0.2, about twice RK4's step there): a strain that rose past eps_c and fell
+back between two samples would be missed, as between two RK4 step ends; in this overdamped
+lattice a near-tip strain rises until its spring breaks.
 
 The truncated series is normalised so that its coefficients sum to 1: a uniform field (the
 far field, the held rows of a static test) is then carried exactly, and the truncation error
