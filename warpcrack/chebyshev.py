@@ -466,34 +466,36 @@ def held_row_value(u: wp.float32, j: int, rows: int, top: wp.float32) -> wp.floa
 
 
 @wp.func
+def break_coefficients(series: wp.array3d(dtype=wp.float64), r: int, m: int) -> order_vector:
+    # c_n(theta*), n = 0..m, in the state's precision
+    c = order_vector()
+    for n in range(m + 1):
+        c[n] = wp.float32(series[r, BREAK_ROW, n])
+    return c
+
+
+@wp.func
+def out_of_bounds(u: wp.float32, displacement_bound: wp.float32) -> bool:
+    return not wp.isfinite(u) or wp.abs(u) > displacement_bound
+
+
+@wp.func
 def combine_series(scratch: wp.array(dtype=wp.float32), series: wp.array3d(dtype=wp.float64), r: int,
                    lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
                    rows: int, sr: int, sk: int, sj: int, base: int, section: int, trial: int, m: int,
                    top: wp.float32, displacement_bound: wp.float32) -> wp.float32:
     """trial = sum_n c_n(theta) v_n at this lane's beads, the state where the step ends.
     Returns 1 if it is not finite or out of bounds."""
-    c = order_vector()
-    for n in range(m + 1):
-        c[n] = wp.float32(series[r, BREAK_ROW, n])
+    c = break_coefficients(series, r, m)
     unstable = wp.float32(0.0)
-    if col_lanes == 1 and row_lanes == 1:  # one lane: unit-stride loops, which compile tighter
-        for i in range(first, last + 1):
-            cb = r * sr + (i - offset) * sk
-            for j in range(rows):
-                e = cb + j * sj
-                u = held_row_value(combined_value(scratch, c, base, section, e, m), j, rows, top)
-                if not wp.isfinite(u) or wp.abs(u) > displacement_bound:
-                    unstable = wp.float32(1.0)
-                scratch[trial + e] = u
-    else:
-        for i in range(first + lane_col, last + 1, col_lanes):
-            cb = r * sr + (i - offset) * sk
-            for j in range(lane_row, rows, row_lanes):
-                e = cb + j * sj
-                u = held_row_value(combined_value(scratch, c, base, section, e, m), j, rows, top)
-                if not wp.isfinite(u) or wp.abs(u) > displacement_bound:
-                    unstable = wp.float32(1.0)
-                scratch[trial + e] = u
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, rows, row_lanes):
+            e = cb + j * sj
+            u = held_row_value(combined_value(scratch, c, base, section, e, m), j, rows, top)
+            if out_of_bounds(u, displacement_bound):
+                unstable = wp.float32(1.0)
+            scratch[trial + e] = u
     return unstable
 
 
@@ -524,12 +526,8 @@ def _column_functions(rows: int):
                     first: int, last: int, lo: int, hi: int, offset: int, n: int, m: int, base: int, section: int,
                     bound: int, bound_scale: wp.float32, top_step: wp.float32):
         """Pass n over the window, a column at a time (offsets in columns, not beads)."""
-        src = base
-        if n > 0:
-            src = (2 + n) * section
-        prev = base
-        if n > 1:
-            prev = (1 + n) * section
+        src = vector_section(n, base, section)
+        prev = vector_section(n - 1, base, section)
         dst = (3 + n) * section
         c0 = r * span - offset
         left = columns[src + c0 + first]
@@ -565,9 +563,7 @@ def _column_functions(rows: int):
                        first: int, last: int, offset: int, m: int, base: int, section: int, trial: int,
                        top: wp.float32, displacement_bound: wp.float32) -> wp.float32:
         """trial = sum_n c_n(theta) v_n a column at a time; 1 if not finite or out of bounds."""
-        c = order_vector()
-        for n in range(m + 1):
-            c[n] = wp.float32(series[r, BREAK_ROW, n])
+        c = break_coefficients(series, r, m)
         unstable = wp.float32(0.0)
         c0 = r * span - offset
         for i in range(first, last + 1):
@@ -576,7 +572,7 @@ def _column_functions(rows: int):
             u[0] = wp.float32(0.0)
             u[wp.static(rows - 1)] = top
             for j in range(wp.static(rows)):
-                if not wp.isfinite(u[j]) or wp.abs(u[j]) > displacement_bound:
+                if out_of_bounds(u[j], displacement_bound):
                     unstable = wp.float32(1.0)
             columns[trial + k] = u
         return unstable
@@ -612,7 +608,6 @@ def _column_functions(rows: int):
     return column, column_pass, column_combine, column_set_weights
 
 
-
 def _chebyshev_kernel(rows: int | None):
     """The fused Chebyshev kernel: for one lane on lattices of ``rows`` rows, its passes take a
     column at a time; for ``rows = None`` (blocks of lanes), a bead per lane."""
@@ -621,6 +616,18 @@ def _chebyshev_kernel(rows: int | None):
         column, column_pass, column_combine, column_set_weights = _column_functions(rows)
     else:
         column = wp.float32  # the column arrays are unused: placeholders
+
+    @wp.func
+    def update_weights(weights: wp.array(dtype=wp.vec4), column_weights: wp.array2d(dtype=column),
+                       window_bonds: wp.array(dtype=wp.uint8), r: int, lane_col: int, col_lanes: int, lane_row: int,
+                       row_lanes: int, first: int, last: int, lo: int, hi: int, offset: int, rows: int, sr: int,
+                       sk: int, sj: int, span: int, scale: wp.float32):
+        # the spring weights of the window's bonds, in this variant's layout
+        if wp.static(by_column):
+            column_set_weights(column_weights, window_bonds, r, span, first, last, lo, hi, offset, scale)
+        else:
+            set_weights(weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo, hi,
+                        offset, rows, sr, sk, sj, scale)
 
     @wp.kernel(enable_backward=False, module="unique")
     def multi_window_chebyshev(
@@ -679,9 +686,9 @@ def _chebyshev_kernel(rows: int | None):
         and trial windows (swapped on acceptance), 2 the bound beta, 3.. the vectors
         v_1..v_max_order. ``series`` [R, SERIES_ROWS, max_order + 1] float64 and ``samples``
         [R, max_order + 1] (SAMPLES float64 each): the step's coefficient tables; ``order`` [R]
-        its order; ``passes`` [R] float64 counts the stencil passes made (a diagnostic). ``advance`` [R, 2] float64 (time): the last tip advance (-1: none yet) and
-        the interval before it (0: unknown), from which ``step[r]``, the next step's length, is
-        predicted.
+        its order; ``passes`` [R] float64 counts the stencil passes made (a diagnostic).
+        ``advance`` [R, 2] float64 (time): the last tip advance (-1: none yet) and the interval
+        before it (0: unknown), from which ``step[r]``, the next step's length, is predicted.
         """
         r, lane = wp.tid()
         lanes = wp.block_dim()
@@ -695,6 +702,7 @@ def _chebyshev_kernel(rows: int | None):
         bound = 2 * section
         two_over_lambda = wp.float32(wp.float64(2.0) / spectral_radius)
         half_lambda = wp.float32(wp.float64(0.5) * spectral_radius)
+        spring_weight = relax_rate * two_over_lambda  # (2 / lambda) E / eta, of an intact spring
         top_step = two_over_lambda * wp.float32(top_speed[r])
         tip = window_tip[r]
         running = active[r] != 0
@@ -726,12 +734,8 @@ def _chebyshev_kernel(rows: int | None):
                 load_window(state, bonds, scratch, window_bonds, base, r, lane_col, col_lanes, lane_row, row_lanes,
                             first, last, offset, sr, sk, sj)
                 block_barrier()  # the weights read the neighbours' bonds
-                if wp.static(by_column):
-                    column_set_weights(column_weights, window_bonds, r, span, first, last, lo, hi, offset,
-                                       relax_rate * two_over_lambda)
-                else:
-                    set_weights(weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
-                                hi, offset, rows, sr, sk, sj, relax_rate * two_over_lambda)
+                update_weights(weights, column_weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes,
+                               first, last, lo, hi, offset, rows, sr, sk, sj, span, spring_weight)
                 loaded = 0
             trial = (1 - held) * section
             h = wp.min(planned, longest)
@@ -818,12 +822,8 @@ def _chebyshev_kernel(rows: int | None):
                     running = False
                     if lane == 0:
                         active[r] = 0
-                if wp.static(by_column):
-                    column_set_weights(column_weights, window_bonds, r, span, first, last, lo, hi, offset,
-                                       relax_rate * two_over_lambda)
-                else:
-                    set_weights(weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
-                                hi, offset, rows, sr, sk, sj, relax_rate * two_over_lambda)
+                update_weights(weights, column_weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes,
+                               first, last, lo, hi, offset, rows, sr, sk, sj, span, spring_weight)
                 new_tip = follow_tip(state, bonds, scratch, parked_time, base, r, lane, lanes, lane_col, col_lanes,
                                      lane_row, row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead,
                                      crack_row)

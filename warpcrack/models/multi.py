@@ -70,7 +70,7 @@ class MultiRelaxationModel:
         return 8.0 * self.relax_rate
 
     def stable_step(self) -> float:
-        return RK4_REAL_STABILITY / (8.0 * self.relax_rate)
+        return RK4_REAL_STABILITY / self.spectral_radius
 
     def nominal_step(self) -> float:
         return self.dt_safety * self.stable_step()
