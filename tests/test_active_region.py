@@ -61,10 +61,12 @@ def test_window_reproduces_every_column_break_sequence(static_runs):
 
 
 def test_velocity_converges_with_the_far_field_tolerance(static_runs):
-    """Against a tight window (1e-6), the truncation error falls fast with the tolerance."""
+    """Against a tight window (1e-6), the truncation error falls fast with the tolerance. (The
+    window never reaches less than N + 2 columns each side, the bulk-failure distance, which
+    caps the coarsest window's error.)"""
     v_ref = static_runs[1e-6][2]
     err = {tol: np.abs(static_runs[tol][2] / v_ref - 1).max() for tol in (1e-1, 1e-2, 1e-3)}
-    assert err[1e-1] > 1e-3, err  # the coarse window is visibly approximate: the test can fail
+    assert err[1e-1] > 1e-4, err  # the coarse window is visibly approximate: the test can fail
     assert err[1e-2] < 1e-4, err  # the default: far below the step's own error (~1e-3 at eps = 0.3)
     assert err[1e-3] < 1e-7, err
     assert err[1e-3] < err[1e-2] < err[1e-1], err

@@ -10,6 +10,7 @@ import warp as wp
 
 from warpcrack import kernels
 from warpcrack.equilibrium import _bond_pairs
+from warpcrack.simulation import StopReason
 from warpcrack.lattice import BOND_RIGHT, BOND_UP
 
 from conftest import make_sim
@@ -129,7 +130,8 @@ def launch_break(sim, u, tol=1e-6):
     wp.launch(kernels.break_springs, dim=(sim.replica_count, sim.lattice.column_count), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
                       wp.float32(sim.model.strain_critical), wp.float32(tol), wp.float32(1.0 / sim.lattice.spacing),
-                      sim.lattice.crack_row, sim.stop_column, s.events, 0])
+                      sim.lattice.crack_row, sim.stop_column, s.tip, sim.lattice.height, s.stop_reason, s.events,
+                      0])
     return sim._drain_events()
 
 
@@ -173,10 +175,41 @@ def test_crack_layer_scope_breaks_only_the_crack_layer(device):
     s.accepted.assign(np.ones(1, np.int32))
     wp.launch(kernels.break_springs, dim=(1, 11), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
-                      wp.float32(ec), wp.float32(1e-6), wp.float32(1.0), 1, 9, s.events, 0])
+                      wp.float32(ec), wp.float32(1e-6), wp.float32(1.0), 1, 9, s.tip, 4, s.stop_reason, s.events,
+                      0])
     ev = sim._drain_events()
     assert list(zip(ev["row"], ev["column"], ev["kind"])) == [(1, 5, 0)]
     assert sim._crack_lengths()[0] == 3  # column 3..4 intact: the tip did not move
+
+
+@pytest.mark.parametrize("column, row, expected", [
+    (3 + 4, 3, StopReason.RUNNING),  # one lattice height ahead of the tip: part of the crack's advance
+    (3 + 5, 3, StopReason.BULK_FAILURE),  # beyond it: detached from the crack, the bulk fails
+    (9, 1, StopReason.BULK_FAILURE),  # the crack layer far ahead: detached too, though at the stop column
+    (3, 1, StopReason.RUNNING),  # the tip spring itself
+])
+def test_a_break_detached_from_the_tip_stops_the_replica_where_it_happens(device, column, row, expected):
+    """kernels.is_detached: a break more than one lattice height (4 columns here) from the tip
+    (column 3) is bulk failure; the replica stops in the kernel, with its reason."""
+    sim = make_sim([0.0], device=device, height=4, width=12, crack_length=3, crack_row=1, edge_margin=2)
+    assert sim.stop_column == 10
+    s = sim.state
+    u = np.zeros((1, 5, 13), np.float32)
+    u[0, row + 1:, column] = 2.0 * sim.model.strain_critical  # the vertical spring above (row, column) breaks
+    ev = launch_break(sim, u)
+    assert list(zip(ev["row"].tolist(), ev["column"].tolist(), ev["kind"].tolist()))[:1] == [(row, column, 0)]
+    assert s.stop_reason.numpy()[0] == expected
+    assert s.active.numpy()[0] == (0 if expected else 1)
+
+
+def test_a_crack_layer_break_at_the_stop_column_reaches_the_edge(device):
+    sim = make_sim([0.0], device=device, height=4, width=10, crack_length=6, crack_row=1, edge_margin=3)
+    assert sim.stop_column == 7
+    u = np.zeros((1, 5, 11), np.float32)
+    u[0, 2:, 6] = 2.0 * sim.model.strain_critical  # the tip spring, at stop_column - 1
+    ev = launch_break(sim, u)
+    assert (ev["row"][0], ev["column"][0]) == (1, 6)
+    assert sim.state.stop_reason.numpy()[0] == StopReason.REACHED_EDGE and sim.state.active.numpy()[0] == 0
 
 
 def test_crossing_fraction_is_the_linear_interpolant(device):

@@ -159,15 +159,16 @@ def test_global_trigger_under_pulling_lands_a_step_on_t_J():
     U = 0.37
     t_j = 0.2 * lat.sample_height / U
     vit = TipVitrification(0.2, 100.0)
-    sim = Simulation(MultiRelaxationModel(E, ETA, EC, 0.35, vitrification=vit), lat,
+    # only the crack layer may break: pulled this fast, the top springs would fail before t_J
+    sim = Simulation(MultiRelaxationModel(E, ETA, EC, 0.35, "crack_layer", vitrification=vit), lat,
                      DynamicLoading(np.array([U]), 0.3), run_config(), "cpu")
     times = []
-    while sim.state.time.numpy()[0] < t_j + 1.0:
+    while sim.state.time.numpy()[0] < t_j + 1.0 and sim.state.active.numpy()[0]:
         sim._iterate()
         times.append((float(sim.state.time.numpy()[0]), bool(vit.glassy_columns()[0].any())))
     before = [g for t, g in times if t < t_j * (1 - 1e-12)]
     after = [g for t, g in times if t >= t_j * (1 - 1e-12)]
-    assert not any(before) and all(after)
+    assert not any(before) and after and all(after)
     assert min(abs(t - t_j) for t, _ in times) < 1e-12 * t_j
 
 

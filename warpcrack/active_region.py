@@ -41,9 +41,10 @@ from dataclasses import dataclass
 import numpy as np
 import warp as wp
 
-from .kernels import BOND_RIGHT, BOND_UP, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, EventLog, break_bead, ends_the_run, \
-    is_breakable, top_displacement
+from .kernels import BOND_RIGHT, BOND_UP, FIRST_STEP_FRACTION, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, STOP_BULK_FAILURE, \
+    STOP_TIME_LIMIT, EventLog, break_bead, capped_step, is_breakable, stop_code, top_displacement
 from .lattice import BOND_UP as BOND_UP_HOST
+from .wake import Wake, examine_initial_wake, examine_parked_column, tear_flaps
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # forward only: no adjoints to compile
 
@@ -71,8 +72,10 @@ class WindowExtent:
         # the wake: the crack layer splits a column into a chain held at the bottom and one held at the top
         lower, upper = lattice.crack_row, lattice.height - lattice.crack_row - 1
         s_behind = min(_slowest_decay(lower, False), _slowest_decay(upper, False))
-        # ahead reaches past one lattice height: the driver's bulk-failure rule looks there
-        return cls(int(math.ceil(decades / s_behind)), max(int(math.ceil(decades / s_ahead)), lattice.height + 2))
+        # both sides reach past one lattice height, the bulk-failure distance (kernels.is_detached):
+        # a break in the front ghost or in a parked column is then always detached from the tip
+        reach = lattice.height + 2
+        return cls(max(int(math.ceil(decades / s_behind)), reach), max(int(math.ceil(decades / s_ahead)), reach))
 
     @property
     def span(self) -> int:
@@ -410,11 +413,21 @@ def break_window_springs(
     inv_spacing: wp.float32,
     crack_row: int,
     stop_column: int,
+    hi: int,
+    tip: int,
+    reach: int,
     events: EventLog,
 ):
     """Breaks the over-strained springs of this lane's beads in the accepted window ``base``
-    at time ``t``; votes VOTE_ENDED when a break ends the run."""
+    at time ``t``; votes VOTE_ENDED with the stop code when a break ends the run (the crack
+    reached the stop column, or a break detached from the tip: bulk failure). A vertical
+    break in the front ghost (column hi + 1) happens at once in every column ahead of it,
+    which the ghost stands for: one event spans them."""
+    cols = bonds.shape[2]
     for i in range(first + lane_col, last + 1, col_lanes):
+        span = int(1)
+        if i > hi:
+            span = cols - i
         cb = r * sr + (i - offset) * sk
         for j in range(lane_row, rows, row_lanes):
             e = cb + j * sj
@@ -429,23 +442,25 @@ def break_window_springs(
             if has_right:
                 strain_right = (scratch[base + e + sk] - u) * inv_spacing
             nb = break_bead(r, j, i, t, b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
-                            events)
+                            span, events)
             if nb != b:
                 bonds[r, j, i] = nb
                 window_bonds[e] = nb
-                if ends_the_run(b, nb, j, i, crack_row, stop_column):
-                    wp.atomic_max(votes, slot, r, VOTE_ENDED, wp.float32(1.0))
+                code = stop_code(b, nb, j, i, crack_row, stop_column, tip, reach)
+                if code != 0:
+                    wp.atomic_max(votes, slot, r, VOTE_ENDED, wp.float32(code))
 
 
 @wp.func
 def follow_tip(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
-               scratch: wp.array(dtype=wp.float32), parked_time: wp.array2d(dtype=wp.float64), base: int, r: int,
-               lane: int, lanes: int, lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int,
-               last: int, offset: int, hi: int, sr: int, sk: int, sj: int, t: wp.float64, tip: int, behind: int,
-               ahead: int, crack_row: int) -> int:
+               scratch: wp.array(dtype=wp.float32), wake: Wake, base: int, r: int, lane: int, lanes: int,
+               lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
+               hi: int, sr: int, sk: int, sj: int, t: wp.float64, tip: int, behind: int, ahead: int, crack_row: int,
+               top_offset: wp.float64, top_speed: wp.float64, t_end: wp.float64) -> int:
     """The crack tip after this iteration's breaks. When it has moved, the accepted window
     ``base`` goes back to the lattice state, the columns that fall behind the rear ghost are
-    parked at ``t``, and the new front is filled from the ghost (the caller reloads)."""
+    parked at ``t`` (and their flaps examined, :mod:`warpcrack.wake`), and the new front is
+    filled from the ghost (the caller reloads)."""
     rows = state.shape[2]
     cols = state.shape[3]
     new_tip = tip
@@ -454,10 +469,13 @@ def follow_tip(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.u
     if new_tip == tip:
         return tip
     store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last, offset, sr, sk, sj)
-    block_barrier()  # the front ghost is stored before it is copied ahead
+    block_barrier()  # the front ghost is stored before it is copied ahead, the rear before it is examined
     new_lo = wp.max(new_tip - behind, 0)
     for i in range(first + lane, new_lo - 1, lanes):  # the old rear ghost and the columns that left
-        parked_time[r, i] = t
+        wake.parked_time[r, i] = t
+    if lane == 0 and top_speed != wp.float64(0.0):  # under a fixed grip a parked column cannot break
+        for i in range(first, new_lo - 1):
+            examine_parked_column(state, bonds, wake, r, i, t, t_end, top_offset, top_speed)
     new_hi = wp.min(new_tip + ahead, cols - 1)
     if hi < cols - 1:
         for i in range(hi + 2 + lane_col, wp.min(new_hi + 1, cols - 1) + 1, col_lanes):
@@ -467,6 +485,21 @@ def follow_tip(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.u
                 bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
     block_barrier()  # the new front is filled before any lane loads it (a fiber schedule cannot show it)
     return new_tip
+
+
+@wp.func
+def clamp_step(h: wp.float64, t: wp.float64, until: wp.float64, min_step: wp.float64) -> wp.float64:
+    # a step that would pass a scheduled time ``until`` ends on it
+    remaining = until - t
+    if remaining > min_step and remaining < h:
+        return remaining
+    return h
+
+
+@wp.func
+def flaps_tear_now(wake: Wake, r: int, t: wp.float64, min_step: wp.float64) -> bool:
+    # the replica has reached its earliest parked flap break (a step was clamped to land on it)
+    return t >= wake.failure[r] - min_step
 
 
 def _window_iterations_kernel(column_walk: bool):
@@ -486,7 +519,9 @@ def _window_iterations_kernel(column_walk: bool):
         landing_time: wp.array(dtype=wp.float64),
         blowup: wp.array(dtype=wp.int32),
         window_tip: wp.array(dtype=wp.int32),
-        parked_time: wp.array2d(dtype=wp.float64),
+        stop_reason: wp.array(dtype=wp.int32),
+        wake: Wake,
+        advance: wp.array2d(dtype=wp.float64),
         window_bonds: wp.array(dtype=wp.uint8),
         scratch: wp.array(dtype=wp.float32),
         votes: wp.array3d(dtype=wp.float32),
@@ -501,6 +536,7 @@ def _window_iterations_kernel(column_walk: bool):
         relax_rate: wp.float32,
         nominal_step: wp.float64,
         min_step: wp.float64,
+        steps_per_advance: wp.float64,
         breakable_row: int,
         strain_critical: wp.float32,
         strain_tolerance: wp.float32,
@@ -508,6 +544,7 @@ def _window_iterations_kernel(column_walk: bool):
         displacement_bound: wp.float32,
         crack_row: int,
         stop_column: int,
+        reach: int,
         events: EventLog,
     ):
         """``iterations`` integrator iterations of replica r on its active region: one block per
@@ -527,10 +564,16 @@ def _window_iterations_kernel(column_walk: bool):
         accumulator (length/time) and the start rate (length/time); bead (r, k, j) of a section
         is at ``r*sr + k*sk + j*sj``, local column ``k = i - (tip - behind - 1)`` (laid out so
         that neighbouring lanes touch neighbouring words). ``window_bonds`` [section]
-        uint8 mirrors the window's bond bits. ``parked_time[R, cols]`` (time) is when column i
-        left the window behind (NaN: not parked); columns ahead of the front ghost are copies
-        of it and are never written. ``votes`` [2, R, VOTES] float32: the block's reductions,
+        uint8 mirrors the window's bond bits. ``wake`` holds the parked columns behind the
+        window (:class:`warpcrack.wake.Wake`); columns ahead of the front ghost are copies of
+        it and are never written. A replica stops where its stop rule fires, inside the launch,
+        with ``stop_reason[r]`` saying why (kernels.STOP_*): the crack at the stop column, a
+        break detached from the tip (``reach`` columns, bulk failure) in the window, the ghost
+        or a parked flap, or its stop time. ``votes`` [2, R, VOTES] float32: the block's reductions,
         double-buffered by iteration parity so one slot is cleared while the other is read.
+        ``advance`` [R, 2] float64 (time): the last tip advance (the crack's creation, t = 0, before
+        the first) and the interval before it; a step is at most 1 / ``steps_per_advance`` of the
+        time the next advance is expected to take (as :func:`warpcrack.kernels.advance_crack_tips`).
         """
         r, lane = wp.tid()
         lanes = wp.block_dim()
@@ -548,6 +591,8 @@ def _window_iterations_kernel(column_walk: bool):
         running = active[r] != 0
         t = time[r]
         h = step[r]
+        last_advance = advance[r, 0]
+        interval = advance[r, 1]
         if lane == 0:  # lane 0 writes the scalars only after the first iteration's load barrier
             clear_votes(votes, 0, r)
         held = int(0)  # which of sections 0 and 1 holds the accepted window
@@ -574,6 +619,9 @@ def _window_iterations_kernel(column_walk: bool):
                 loaded = 0
                 block_barrier()
             trial = (1 - held) * section
+            h = clamp_step(h, t, wake.failure[r], min_step)
+            h = capped_step(h, t, last_advance, interval, steps_per_advance,
+                            nominal_step * wp.float64(FIRST_STEP_FRACTION))
             hf = wp.float32(h)
             top_rate = wp.float32(top_speed[r])
             for stage in range(4):
@@ -626,36 +674,44 @@ def _window_iterations_kernel(column_walk: bool):
             held = 1 - held
             base = trial
             t = t + h
-            h = nominal_step
-            remaining = landing_time[r] - t
-            if remaining > min_step and remaining < nominal_step:
-                h = remaining
-            if t >= stop_time[r]:
+            h = clamp_step(clamp_step(nominal_step, t, landing_time[r], min_step), t, stop_time[r], min_step)
+            torn = flaps_tear_now(wake, r, t, min_step)  # a parked flap tears at the grip: bulk failure
+            if t >= stop_time[r] or torn:
                 running = False
             if lane == 0:
                 time[r] = t
                 step[r] = h
+                if torn:
+                    tear_flaps(bonds, wake, r, events)
+                    stop_reason[r] = wp.max(stop_reason[r], STOP_BULK_FAILURE)
+                if t >= stop_time[r]:
+                    stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
                 if not running:
                     active[r] = 0
             if votes[slot, r, VOTE_AT_CRITICAL] == wp.float32(0.0):
                 continue
             break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes, lane_row,
                                  row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row, threshold,
-                                 inv_spacing, crack_row, stop_column, events)
+                                 inv_spacing, crack_row, stop_column, hi, tip, reach, events)
             block_barrier()
             if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
                 running = False
                 if lane == 0:
                     active[r] = 0
+                    stop_reason[r] = wp.max(stop_reason[r], int(votes[slot, r, VOTE_ENDED]))
             # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
-            new_tip = follow_tip(state, bonds, scratch, parked_time, base, r, lane, lanes, lane_col, col_lanes,
-                                 lane_row, row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead,
-                                 crack_row)
+            new_tip = follow_tip(state, bonds, scratch, wake, base, r, lane, lanes, lane_col, col_lanes, lane_row,
+                                 row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead, crack_row,
+                                 top_offset[r], top_speed[r], stop_time[r])
             if new_tip != tip:
+                interval = t - last_advance
+                last_advance = t
                 tip = new_tip
                 loaded = 1
                 if lane == 0:
                     window_tip[r] = tip
+                    advance[r, 0] = last_advance
+                    advance[r, 1] = interval
         if loaded == 0:  # the window has not moved since the last iteration loaded it
             store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first,
                          last, offset, sr, sk, sj)
@@ -734,8 +790,6 @@ class ActiveRegion:
             self.samples = wp.zeros((R, chebyshev.MAX_ORDER + 1), dtype=chebyshev.sample_vector, device=device)
             self.order = wp.zeros(R, dtype=wp.int32, device=device)  # [R]: the current step's last term
             self.passes = wp.zeros(R, dtype=wp.float64, device=device)  # stencil passes made, per replica
-            # [R, 2] (time): the last tip advance (-1: none yet) and the interval before it (0: unknown)
-            self.advance = wp.array(np.tile([-1.0, 0.0], (R, 1)), dtype=wp.float64, device=device)
         else:
             sections = 6  # accepted, trial, RK4 stages a and b, accumulator, start rate
         if sections * self.section >= 2 ** 31:  # the kernel indexes the scratch with int32
@@ -765,14 +819,41 @@ class ActiveRegion:
                 self._column_weights = wp.zeros((1, 1), dtype=wp.float32, device=device)
         self.window_bonds = wp.zeros(self.section, dtype=wp.uint8, device=device)
         self.votes = wp.zeros((2, R, VOTES), dtype=wp.float32, device=device)
+        # [R, 2] (time): the last tip advance and the interval before it (0: unknown); before the first
+        # advance, the Chebyshev window's predictor has none (-1), the RK4 window's step cap the crack's
+        # creation at t = 0
+        first = -1.0 if integrator == "chebyshev" else 0.0
+        self.advance = wp.array(np.tile([first, 0.0], (R, 1)), dtype=wp.float64, device=device)
         self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
         parked = np.full((R, cols), np.nan)  # NaN: in the window, or ahead of it
         parked[:, : max(lattice.crack_length - extent.behind - 1, 0)] = 0.0
         self.parked_time = wp.array(parked, dtype=wp.float64, device=device)
+        self.parked_break_time = wp.array(np.full((R, cols), np.nan), dtype=wp.float64, device=device)
+        self.parked_break_row = wp.array(np.full((R, cols), -1, np.int32), dtype=wp.int32, device=device)
+        self.flap_failure = wp.array(np.full(R, np.inf), dtype=wp.float64, device=device)
+        self._device = device
 
-    def first_step(self, model, nominal_step: float) -> float:
-        """The length of each replica's first step (time)."""
-        return self.longest_step(model) if self.integrator == "chebyshev" else nominal_step
+    def bind(self, state, model, breakable_row: int) -> None:
+        """The parked wake's arrays for this state, and the first breaks of the columns parked
+        before the first step (:mod:`warpcrack.wake`). Under a fixed grip, or when only the
+        crack layer may break, no parked spring can break: nothing to examine."""
+        R, rows = state.time.shape[0], self.lattice.row_count
+        pulled = bool(np.any(state.top_speed.numpy() != 0.0)) and breakable_row < 0
+        wake = Wake()
+        wake.parked_time, wake.break_time, wake.break_row = self.parked_time, self.parked_break_time, \
+            self.parked_break_row
+        wake.failure = self.flap_failure
+        wake.work = wp.zeros((R, rows + 2, rows) if pulled else (1, 1, 1), dtype=wp.float64, device=self._device)
+        wake.relax_rate = wp.float64(model.relax_rate)
+        wake.inv_spacing = wp.float64(1.0 / self.lattice.spacing)
+        wake.strain_critical = wp.float64(model.strain_critical)
+        wake.breakable_row = breakable_row
+        self.wake = wake
+        if not pulled:
+            self.parked_break_time.fill_(np.inf)
+            return
+        wp.launch(examine_initial_wake, dim=R, device=self._device,
+                  inputs=[state.displacement, state.bonds, wake, state.stop_time, state.top_offset, state.top_speed])
 
     def longest_step(self, model) -> float:
         from . import chebyshev
@@ -783,10 +864,10 @@ class ActiveRegion:
         """The one launch that runs ``iterations`` whole iterations of every replica (recorded)."""
         lat = self.lattice
         head = [s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
-                s.landing_time, s.blowup, self.window_tip, self.parked_time]
+                s.landing_time, s.blowup, self.window_tip, s.stop_reason, self.wake]
         tail = [breakable_row, wp.float32(model.strain_critical), wp.float32(strain_tolerance),
                 wp.float32(1.0 / lat.spacing), wp.float32(displacement_bound), lat.crack_row, stop_column,
-                s.events]
+                lat.height, s.events]
         geometry = [self.section, *self.strides, self.row_lanes, int(iterations), self.extent.behind,
                     self.extent.ahead, wp.float32(model.relax_rate)]
         if self.integrator == "chebyshev":
@@ -796,21 +877,23 @@ class ActiveRegion:
                       *geometry, wp.float64(model.spectral_radius), wp.float64(self.longest_step(model)),
                       wp.float64(1e-9 * nominal_step), chebyshev.MAX_ORDER, wp.float64(model.series_tolerance), *tail]
         else:
-            inputs = [*head, self.window_bonds, self.scratch, self.votes, *geometry, wp.float64(nominal_step),
-                      wp.float64(1e-9 * nominal_step), *tail]
+            inputs = [*head, self.advance, self.window_bonds, self.scratch, self.votes, *geometry,
+                      wp.float64(nominal_step), wp.float64(1e-9 * nominal_step),
+                      wp.float64(getattr(model, "steps_per_advance", 0.0)), *tail]
         return wp.launch(self.kernel, dim=(s.time.shape[0], self.lanes), block_dim=self.lanes, device=s.device,
                          record_cmd=True, inputs=inputs)
 
     def device_bytes(self) -> int:
-        extra = (self.weights, self._column_weights, self.series, self.samples, self.order, self.advance,
+        extra = (self.weights, self._column_weights, self.series, self.samples, self.order,
                  self.passes) if self.integrator == "chebyshev" else ()
-        return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time, self.votes,
-                                        *extra))
+        return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time,
+                                        self.parked_break_time, self.parked_break_row, self.flap_failure,
+                                        self.wake.work, self.votes, self.advance, *extra))
 
     def _persistent(self) -> dict:
-        arrays = {"window_tip": self.window_tip, "parked_time": self.parked_time}
-        if self.integrator == "chebyshev":
-            arrays["advance"] = self.advance
+        arrays = {"window_tip": self.window_tip, "parked_time": self.parked_time,
+                  "parked_break_time": self.parked_break_time, "parked_break_row": self.parked_break_row,
+                  "flap_failure": self.flap_failure, "advance": self.advance}
         return arrays
 
     def checkpoint(self) -> dict:
@@ -826,11 +909,13 @@ class ActiveRegion:
 
         ``raw``, ``bonds``: the device arrays as stored (single displacement buffer). Columns
         ahead of the front ghost get the ghost's values and vertical bonds; parked columns
-        are advanced in closed form from their parking time to ``time[r]`` as isolated chains."""
+        are advanced in closed form from their parking time to ``time[r]`` as isolated chains,
+        a torn flap (:mod:`warpcrack.wake`) with its spring intact until it broke."""
         out = np.array(raw, dtype=np.float32, copy=True)
         bonds = np.array(bonds, copy=True)
         tips = self.window_tip.numpy()
         parked = self.parked_time.numpy()
+        break_time, break_row = self.parked_break_time.numpy(), self.parked_break_row.numpy()
         cols = self.lattice.column_count
         for r in range(out.shape[0]):
             ghost = min(int(tips[r]) + self.extent.ahead + 1, cols - 1)
@@ -838,10 +923,21 @@ class ActiveRegion:
             bonds[r, :, ghost + 1:] = (bonds[r, :, ghost + 1:] & ~np.uint8(BOND_UP_HOST)) \
                 | (bonds[r, :, ghost: ghost + 1] & np.uint8(BOND_UP_HOST))
             idle = np.flatnonzero(np.isfinite(parked[r]))
-            if idle.size:
-                out[r][:, idle] = advance_isolated_chains(
-                    raw[r][:, idle].astype(np.float64), bonds[r][:, idle], parked[r, idle], float(time[r]),
-                    float(top_offset[r]), float(top_speed[r]), relax_rate)
+            if not idle.size:
+                continue
+            u = raw[r][:, idle].astype(np.float64)
+            start = parked[r, idle].copy()
+            intact = bonds[r][:, idle].copy()
+            torn = np.flatnonzero((break_row[r, idle] >= 0) & (break_time[r, idle] <= time[r]))
+            for tb in np.unique(break_time[r, idle[torn]]):  # up to its break, a torn flap hangs from the grip
+                k = torn[break_time[r, idle[torn]] == tb]
+                pre = intact[:, k].copy()
+                pre[break_row[r, idle[k]], np.arange(k.size)] |= np.uint8(BOND_UP_HOST)
+                u[:, k] = advance_isolated_chains(u[:, k], pre, start[k], float(tb), float(top_offset[r]),
+                                                  float(top_speed[r]), relax_rate)
+                start[k] = tb
+            out[r][:, idle] = advance_isolated_chains(u, intact, start, float(time[r]), float(top_offset[r]),
+                                                      float(top_speed[r]), relax_rate)
         return out, bonds
 
 

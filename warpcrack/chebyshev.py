@@ -19,12 +19,14 @@ breaks. Their rates L v_n bound every spring's change over the whole step,
 
     |u_i(theta) - u_i(0)| <= beta_i = sum_n dhat_n |L v_n|_i,   dhat_n = h int_0^1 c_n,
 
-so only springs whose bound reaches eps_c need a look (a handful near the tip); each is
-sampled on a grid of theta and its first crossing refined by regula falsi on the series. The
-step ends at the earliest crossing, exactly; no step is redone. The grid is h / SAMPLES (0.18
-time units at eps = 0.2, about twice RK4's step there): a strain that rose past eps_c and fell
-back between two samples would be missed, as between two RK4 step ends; in this overdamped
-lattice a near-tip strain rises until its spring breaks.
+so only springs whose bound reaches eps_c need a look (a handful near the tip). Each is
+evaluated on a grid of SAMPLES theta, and every stretch between two grid points is *certified*:
+each c_n(theta) is unimodal, so its variation over the stretch bounds how far the strain can
+move there, and a stretch is cleared only if that keeps it below eps_c. A stretch that is not
+cleared is marched through in finer pieces (:func:`first_crossing`), so the first crossing is
+found even when a strain rises past eps_c and falls back between two grid points (it does,
+after a break under fast pulling; the differential tests found one), and is refined by regula
+falsi on the series. The step ends at the earliest crossing, exactly; no step is redone.
 
 The truncated series is normalised so that its coefficients sum to 1: a uniform field (the
 far field, the held rows of a static test) is then carried exactly, and the truncation error
@@ -46,8 +48,11 @@ import numpy as np
 import warp as wp
 
 from .active_region import (VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier,
-                            break_window_springs, clear_votes, follow_tip, load_window, store_window)
-from .kernels import BOND_RIGHT, BOND_UP, EventLog, is_breakable, top_displacement
+                            break_window_springs, clamp_step, clear_votes, flaps_tear_now, follow_tip, load_window,
+                            store_window)
+from .kernels import BOND_RIGHT, BOND_UP, STOP_BULK_FAILURE, STOP_TIME_LIMIT, EventLog, is_breakable, \
+    top_displacement
+from .wake import Wake, tear_flaps
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})
 
@@ -61,6 +66,28 @@ BREAK_ROW = SAMPLES + 1
 SERIES_ROWS = SAMPLES + 2
 sample_vector = wp.types.vector(length=SAMPLES, dtype=wp.float64)  # c_n at the SAMPLES theta, one n
 order_vector = wp.types.vector(length=MAX_ORDER + 1, dtype=wp.float32)  # c_n, n = 0..MAX_ORDER
+term_vector = wp.types.vector(length=MAX_ORDER + 1, dtype=wp.float64)  # one value per term n = 0..MAX_ORDER
+
+
+def coefficient_peaks(count: int = MAX_ORDER + 1) -> tuple[np.ndarray, np.ndarray]:
+    """Where f_n(x) = exp(-x) I_n(x) peaks, x_n (f_0 decreases from x = 0), and eps_n f_n(x_n):
+    each c_n(theta) = eps_n f_n(theta z) rises to that peak and falls after it, which bounds its
+    variation over any interval of theta (:func:`variation_bound`)."""
+    from scipy.optimize import brentq
+    from scipy.special import ive
+
+    xs, cs = np.zeros(count), np.ones(count)
+    for n in range(1, count):  # f_n' = exp(-x) ((I_{n-1} + I_{n+1}) / 2 - I_n)
+        slope = lambda x: 0.5 * (ive(n - 1, x) + ive(n + 1, x)) - ive(n, x)  # noqa: E731
+        xs[n] = brentq(slope, 1e-3, 1e4)
+        cs[n] = 2.0 * ive(n, xs[n])
+    return xs, cs
+
+
+_PEAK_X, _PEAK_C = coefficient_peaks()
+PEAK_X = wp.constant(term_vector(*_PEAK_X.tolist()))  # x_n at which c_n peaks (theta_n = x_n / z)
+PEAK_C = wp.constant(term_vector(*_PEAK_C.tolist()))  # the peak value of c_n (dimensionless)
+MARCH_GUARD = 1024  # pieces of one stretch's march: a guard; a stretch has at most z / 2 + 1 fine pieces
 
 
 # -- host reference of the series (scipy) -----------------------------------------------------
@@ -312,58 +339,151 @@ def bead_chebyshev_pass(
 
 
 @wp.func
+def series_at(x: wp.float64, m: int) -> term_vector:
+    """c_n(theta) = eps_n exp(-x) I_n(x), x = theta z, n = 0..m, normalised over n <= m as the
+    step's tables are (:func:`store_series`), as one vector (dimensionless)."""
+    c = term_vector()
+    if x <= wp.float64(1e-300):
+        c[0] = wp.float64(1.0)
+        return c
+    ratios = term_vector()
+    q = wp.float64(0.0)
+    tail = wp.float64(0.0)
+    two_over_x = wp.float64(2.0) / x
+    for k in range(_series_start(x, m), 0, -1):
+        q = wp.float64(1.0) / (wp.float64(float(k)) * two_over_x + q)
+        if k <= m:
+            tail = q * (wp.float64(1.0) + tail)
+            ratios[k] = q
+    f = wp.float64(1.0) / (wp.float64(1.0) + wp.float64(2.0) * tail)
+    c[0] = f
+    for n in range(1, m + 1):
+        f = f * ratios[n]
+        c[n] = wp.float64(2.0) * f
+    return c
+
+
+@wp.func
+def spring_strain(c: term_vector, strain_terms: term_vector, m: int, two_sided: bool) -> wp.float64:
+    # the spring's strain sum_n c_n S_n (its magnitude for a shear spring)
+    s = wp.float64(0.0)
+    for n in range(m + 1):
+        s += c[n] * strain_terms[n]
+    if two_sided:
+        return wp.abs(s)
+    return s
+
+
+@wp.func
+def variation_bound(ca: term_vector, cb: term_vector, xa: wp.float64, xb: wp.float64, strain_terms: term_vector,
+                    m: int, tolerance: wp.float64) -> wp.float64:
+    """How far the spring's strain can move between theta_a and theta_b (x = theta z): each c_n
+    is unimodal in x, so its variation there is |c_n(b) - c_n(a)|, or up to its peak and back
+    when the peak lies between; the normalised tables differ from c_n by the tail (tolerance)."""
+    bound = wp.float64(0.0)
+    for n in range(m + 1):
+        lo = wp.min(ca[n], cb[n])
+        hi = wp.max(ca[n], cb[n])
+        if n > 0 and PEAK_X[n] > xa and PEAK_X[n] < xb:
+            hi = wp.max(hi, PEAK_C[n])
+        variation = (hi - lo) + (hi - wp.max(ca[n], cb[n]))  # up to the peak and back
+        bound += ((wp.float64(1.0) + wp.float64(2.0) * tolerance) * variation + wp.float64(2.0) * tolerance) \
+            * wp.abs(strain_terms[n])
+    return bound
+
+
+@wp.func
 def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtype=sample_vector), r: int, a: int,
                    b: int, base: int, section: int, m: int, z: wp.float64, two_sided: bool, s0: wp.float64,
                    critical: wp.float64, threshold: wp.float64, inv_spacing: wp.float64,
-                   resolution: wp.float64) -> wp.vec2:
+                   resolution: wp.float64, tolerance: wp.float64) -> wp.vec2:
     """The first theta in (0, 1] at which the strain of spring (a -> b) reaches ``critical``
     (``two_sided``: in magnitude), or 2 for none; and 1 if the step ends with it within the
-    tolerance band below ``critical`` (``threshold``), else 0. Sampled on the SAMPLES grid,
-    then refined by regula falsi (Illinois) on the series to ``resolution`` in strain,
-    returning the end of the bracket at or past the crossing."""
-    strains = sample_vector()
+    tolerance band below ``critical`` (``threshold``), else 0.
+
+    Each stretch between two of the SAMPLES theta is cleared when the strain's value at its
+    start plus the most the series can move it there (:func:`variation_bound`) stays below
+    ``critical``: then no crossing hides inside. A stretch that is not cleared is marched
+    through in pieces of an eighth of the fastest time scale (x = 1/8, i.e. eta / (64 E)), or
+    longer ones the bound clears, so a strain that rises past eps_c and falls back between two
+    samples is found unless it does so within one such piece. The first piece that ends at or
+    past ``critical`` brackets the crossing; regula falsi (Illinois) refines it on the series to
+    ``resolution`` in strain, returning the end of the bracket at or past the crossing.
+    ``tolerance``: the series'."""
+    strain_terms = term_vector()
     for n in range(m + 1):
         v = vector_section(n, base, section)
-        strains += samples[r, n] * wp.float64(scratch[v + b] - scratch[v + a])
-    strains = strains * inv_spacing
-    lo = wp.float64(0.0)
-    previous = s0
-    for j in range(SAMPLES):
-        s = strains[j]
-        side = wp.float64(1.0)
-        if two_sided and s < wp.float64(0.0):
-            side = wp.float64(-1.0)
-        g = side * s - critical
-        if g >= wp.float64(0.0):
-            hi = wp.float64(float(j + 1) / float(SAMPLES))
-            g_hi = g
-            g_lo = side * previous - critical
-            kept = int(0)  # which end the last update kept (Illinois halves the stale end's value)
-            for _ in range(60):
-                if g_hi <= resolution or hi - lo <= wp.float64(1e-12):
-                    break
-                mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
-                if mid <= lo or mid >= hi:
-                    mid = wp.float64(0.5) * (lo + hi)
-                g_mid = side * strain_at(scratch, a, b, base, section, m, mid * z) * inv_spacing - critical
-                if g_mid >= wp.float64(0.0):
-                    hi = mid
-                    g_hi = g_mid
-                    if kept == 1:
-                        g_lo = wp.float64(0.5) * g_lo
-                    kept = 1
-                else:
-                    lo = mid
-                    g_lo = g_mid
-                    if kept == -1:
-                        g_hi = wp.float64(0.5) * g_hi
-                    kept = -1
-            return wp.vec2(wp.float32(hi), wp.float32(1.0))
-        lo = wp.float64(float(j + 1) / float(SAMPLES))
-        previous = s
-    end = strains[SAMPLES - 1]
+        strain_terms[n] = wp.float64(scratch[v + b] - scratch[v + a]) * inv_spacing
+    fine = wp.float64(0.125) / wp.max(z, wp.float64(1.0))  # theta of an eighth of the fastest time scale
+    piece = fine * wp.float64(1.000001)  # a fine piece, whatever (ta + fine) - ta rounds to
+    ta = wp.float64(0.0)
+    ca = term_vector()
+    ca[0] = wp.float64(1.0)
+    sa = s0
     if two_sided:
-        end = wp.abs(end)
+        sa = wp.abs(s0)
+    lo = wp.float64(-1.0)  # a certified bracket of the first crossing: lo below, hi at or past it
+    hi = wp.float64(-1.0)
+    g_lo = wp.float64(0.0)
+    g_hi = wp.float64(0.0)
+    for j in range(SAMPLES):
+        if lo < wp.float64(0.0):
+            tb = wp.float64(float(j + 1) / float(SAMPLES))
+            cb = term_vector()
+            for n in range(m + 1):
+                cb[n] = samples[r, n][j]
+            sb = spring_strain(cb, strain_terms, m, two_sided)
+            if sb < critical and sa + variation_bound(ca, cb, ta * z, tb * z, strain_terms, m, tolerance) < critical:
+                ta = tb  # cleared
+                ca = cb
+                sa = sb
+            else:  # march through the stretch (ta, tb], a fine piece at a time, or a cleared longer one
+                w = fine
+                for _ in range(MARCH_GUARD):
+                    if lo < wp.float64(0.0) and ta < tb:
+                        tq = wp.min(ta + w, tb)
+                        cq = series_at(tq * z, m)
+                        sq = spring_strain(cq, strain_terms, m, two_sided)
+                        if sq >= critical and tq - ta <= piece:
+                            lo = ta
+                            hi = tq
+                            g_lo = sa - critical
+                            g_hi = sq - critical
+                        elif sq < critical and (tq - ta <= piece or sa + variation_bound(
+                                ca, cq, ta * z, tq * z, strain_terms, m, tolerance) < critical):
+                            ta = tq  # cleared: a fine piece whose end is below eps_c, or a certified one
+                            ca = cq
+                            sa = sq
+                            w = wp.float64(2.0) * w
+                        else:
+                            w = fine
+                if lo < wp.float64(0.0):
+                    ta = tb  # the march reached the sample: continue from its table values
+                    ca = cb
+                    sa = sb
+    if lo >= wp.float64(0.0):
+        kept = int(0)  # which end the last update kept (Illinois halves the stale end's value)
+        for _ in range(60):
+            if g_hi <= resolution or hi - lo <= wp.float64(1e-12):
+                break
+            mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
+            if mid <= lo or mid >= hi:
+                mid = wp.float64(0.5) * (lo + hi)
+            g_mid = spring_strain(series_at(mid * z, m), strain_terms, m, two_sided) - critical
+            if g_mid >= wp.float64(0.0):
+                hi = mid
+                g_hi = g_mid
+                if kept == 1:
+                    g_lo = wp.float64(0.5) * g_lo
+                kept = 1
+            else:
+                lo = mid
+                g_lo = g_mid
+                if kept == -1:
+                    g_hi = wp.float64(0.5) * g_hi
+                kept = -1
+        return wp.vec2(wp.float32(hi), wp.float32(1.0))
+    end = sa  # the step's end (theta = 1)
     return wp.vec2(wp.float32(2.0), wp.where(end >= threshold, wp.float32(1.0), wp.float32(0.0)))
 
 
@@ -394,6 +514,7 @@ def chebyshev_crossings(
     strain_tolerance: wp.float32,
     inv_spacing: wp.float32,
     slack: wp.float32,
+    series_tolerance: wp.float64,
 ) -> wp.vec2:
     """The step's earliest break at this lane's beads (the vertical spring above each bead and
     the shear spring to its left): (theta of the earliest crossing, or 2; 1 if a spring ends
@@ -419,7 +540,7 @@ def chebyshev_crossings(
                     crossing = wp.float32(0.0)
                 elif s0 + (scratch[bound + e] + scratch[bound + e + sj]) * inv_spacing >= watch:
                     found = first_crossing(scratch, samples, r, e, e + sj, base, section, m, z, False,
-                                           wp.float64(s0), critical, band, inv_d, resolution)
+                                           wp.float64(s0), critical, band, inv_d, resolution, series_tolerance)
                     crossing = wp.min(crossing, found[0])
                     at_critical = wp.max(at_critical, found[1])
             if i > first:
@@ -429,7 +550,8 @@ def chebyshev_crossings(
                         crossing = wp.float32(0.0)
                     elif wp.abs(s0) + (scratch[bound + e] + scratch[bound + e - sk]) * inv_spacing >= watch:
                         found = first_crossing(scratch, samples, r, e - sk, e, base, section, m, z, True,
-                                               wp.float64(s0), critical, band, inv_d, resolution)
+                                               wp.float64(s0), critical, band, inv_d, resolution,
+                                               series_tolerance)
                         crossing = wp.min(crossing, found[0])
                         at_critical = wp.max(at_critical, found[1])
     return wp.vec2(crossing, at_critical)
@@ -642,7 +764,8 @@ def _chebyshev_kernel(rows: int | None):
         landing_time: wp.array(dtype=wp.float64),
         blowup: wp.array(dtype=wp.int32),
         window_tip: wp.array(dtype=wp.int32),
-        parked_time: wp.array2d(dtype=wp.float64),
+        stop_reason: wp.array(dtype=wp.int32),
+        wake: Wake,
         advance: wp.array2d(dtype=wp.float64),
         window_bonds: wp.array(dtype=wp.uint8),
         weights: wp.array(dtype=wp.vec4),
@@ -675,6 +798,7 @@ def _chebyshev_kernel(rows: int | None):
         displacement_bound: wp.float32,
         crack_row: int,
         stop_column: int,
+        reach: int,
         events: EventLog,
     ):
         """``iterations`` Chebyshev steps of replica r on its active region, each ending at the
@@ -738,13 +862,9 @@ def _chebyshev_kernel(rows: int | None):
                                first, last, lo, hi, offset, rows, sr, sk, sj, span, spring_weight)
                 loaded = 0
             trial = (1 - held) * section
-            h = wp.min(planned, longest)
-            remaining = landing_time[r] - t
-            if remaining > min_step and remaining < h:
-                h = remaining
-            remaining = stop_time[r] - t
-            if remaining > min_step and remaining < h:
-                h = remaining
+            h = clamp_step(wp.min(planned, longest), t, landing_time[r], min_step)
+            h = clamp_step(h, t, stop_time[r], min_step)
+            h = clamp_step(h, t, wake.failure[r], min_step)
             z = wp.float64(0.5) * spectral_radius * h
             if lane == 0:
                 fill_series(series, samples, order, r, z, spectral_radius, max_order, series_tolerance)
@@ -769,7 +889,8 @@ def _chebyshev_kernel(rows: int | None):
                     clear_votes(votes, 1 - slot, r)
             mine = chebyshev_crossings(scratch, window_bonds, samples, r, lane_col, col_lanes, lane_row, row_lanes,
                                        first, last, offset, rows, sr, sk, sj, base, section, bound, m, z,
-                                       breakable_row, strain_critical, strain_tolerance, inv_spacing, slack)
+                                       breakable_row, strain_critical, strain_tolerance, inv_spacing, slack,
+                                       series_tolerance)
             if mine[0] < wp.float32(2.0):
                 wp.atomic_min(votes, slot, r, VOTE_CROSSING, mine[0])
             if mine[1] > wp.float32(0.0):
@@ -806,27 +927,34 @@ def _chebyshev_kernel(rows: int | None):
             held = 1 - held
             base = trial
             t = t_end
-            if t >= stop_time[r]:
+            torn = flaps_tear_now(wake, r, t, min_step)  # a parked flap tears at the grip: bulk failure
+            if t >= stop_time[r] or torn:
                 running = False
             if lane == 0:
                 time[r] = t
+                if torn:
+                    tear_flaps(bonds, wake, r, events)
+                    stop_reason[r] = wp.max(stop_reason[r], STOP_BULK_FAILURE)
+                if t >= stop_time[r]:
+                    stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
                 if not running:
                     active[r] = 0
             new_tip = tip
             if broke:
                 break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes,
                                      lane_row, row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row,
-                                     threshold, inv_spacing, crack_row, stop_column, events)
+                                     threshold, inv_spacing, crack_row, stop_column, hi, tip, reach, events)
                 block_barrier()
                 if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
                     running = False
                     if lane == 0:
                         active[r] = 0
+                        stop_reason[r] = wp.max(stop_reason[r], int(votes[slot, r, VOTE_ENDED]))
                 update_weights(weights, column_weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes,
                                first, last, lo, hi, offset, rows, sr, sk, sj, span, spring_weight)
-                new_tip = follow_tip(state, bonds, scratch, parked_time, base, r, lane, lanes, lane_col, col_lanes,
+                new_tip = follow_tip(state, bonds, scratch, wake, base, r, lane, lanes, lane_col, col_lanes,
                                      lane_row, row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead,
-                                     crack_row)
+                                     crack_row, top_offset[r], top_speed[r], stop_time[r])
             # the next step aims just past the predicted next tip advance
             if new_tip != tip:
                 if last_advance >= wp.float64(0.0):

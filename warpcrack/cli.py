@@ -61,6 +61,7 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
         "config": config,
         "stop_reason_names": {int(s): s.name.lower() for s in StopReason},
         "nominal_step": sim.nominal_step,
+        "strain_tolerance": float(sim.strain_tolerance),  # the break band: a spring breaks at eps_c - this
         "stop_column": sim.stop_column,
         "units": {"length": "d (lattice spacing)", "time": "eta/E for d = 1", "velocity": "d per time unit"},
     }
@@ -178,14 +179,21 @@ def format_table(summary: dict) -> str:
     if summary["protocol"] == "dynamic":
         ratio = "U/U_c,m" if summary["model"] == "multi" else "U/U_c"
         lines = [f"{'U':>9} {ratio:>8} {'eps_min':>8} {'eps_max':>8} {'Delta_min':>9} {'Delta_max':>9}  stop"]
+        marks = []
         for k, u in enumerate(summary["speed"]):
             r = summary["relevant_speed_ratio"][k]
-            mark = " " if summary["epsilon_max_observed"][k] else "*"
+            mark = " "
+            if not summary["epsilon_max_observed"][k]:
+                mark = "*" if summary["stop_reason"][k] == "reached_edge" else "+"
+            marks.append(mark)
             lines.append(f"{u:9.4g} {r:8.4g} {summary['epsilon_min'][k]:8.4f} {summary['epsilon_max'][k]:7.4f}{mark} "
                          f"{summary['delta_min'][k]:9.4f} {summary['delta_max'][k]:9.4f}  {summary['stop_reason'][k]}")
-        if not all(summary["epsilon_max_observed"]):
+        if "*" in marks:
             lines.append("* no bulk failure seen (the tip reached the edge first): eps_max = eps_c is the bound the "
                          "breaking rule implies, not a measurement; a wider lattice observes it")
+        if "+" in marks:
+            lines.append("+ no bulk failure before the run stopped (time limit or arrest): eps_max = eps_c is implied, "
+                         "not measured; raise run.max_time or load.strain_cap")
         lines.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m over all U:  "
                      f"c2(min) = {summary['c2_min']:.3f} +- {summary['c2_min_stderr']:.3f},  "
                      f"c2(max) = {summary['c2_max']:.3f} +- {summary['c2_max_stderr']:.3f}")

@@ -33,6 +33,7 @@ class ModelConfig:
     strain_critical: float = 0.32  # epsilon_c: a spring breaks when its strain reaches this
     break_scope: str = "all"  # "all" springs may break, or only the "crack_layer" vertical ones
     dt_safety: float = 0.35  # multi: RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
+    steps_per_advance: float = 8.0  # RK4 (multi, single general): at least this many steps between two tip advances
     search_step: float = 1.0  # single: exact step length in units of tau = eta / E (results do not depend on it)
     equilibrium_tolerance: float = 1e-10  # single: local equilibrium re-solve, largest change left at the window edge
     equilibrium_update: str = "local"  # single: "local" window re-solve after a break, or "full" (baseline)
@@ -268,6 +269,8 @@ def validate(cfg: Any) -> None:
     _need(_finite(m.strain_critical) and m.strain_critical > 0, "model.strain_critical", m.strain_critical, "> 0")
     _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
     _need(_finite(m.dt_safety) and 0 < m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "0 < dt_safety <= 1")
+    _need(_finite(m.steps_per_advance) and 0 <= m.steps_per_advance <= 1e4, "model.steps_per_advance",
+          m.steps_per_advance, "0 <= steps <= 1e4 (0: the step is capped by stability only)")
     _need(_finite(m.search_step) and m.search_step > 0, "model.search_step", m.search_step, "> 0")
     _need(m.integrator in ("exact", "general"), "model.integrator", m.integrator, "exact | general")
     _need(m.equilibrium_update in ("local", "full"), "model.equilibrium_update", m.equilibrium_update, "local | full")

@@ -23,25 +23,46 @@ KEEP_ALL_BUT_RIGHT = wp.constant(wp.uint8(0xFD))
 # Stage-time fractions of classical RK4, indexed by the stage that *reads* the buffer.
 RK4_STAGE_TIME = wp.constant(wp.vec4f(0.0, 0.5, 0.5, 1.0))
 
+# The first RK4 step of a capped run, and the shortest capped step, as a fraction of the nominal one.
+FIRST_STEP_FRACTION = 1.0 / 64.0
+
+# Why a replica stops, written by the kernels where it happens (warpcrack.simulation.StopReason
+# mirrors these codes; when two coincide at one instant the larger code is kept).
+STOP_REACHED_EDGE = wp.constant(1)  # a crack-layer break at the stop column
+STOP_TIME_LIMIT = wp.constant(3)  # the replica's stop time (run.max_time, or the dynamic strain cap)
+STOP_BULK_FAILURE = wp.constant(4)  # a break detached from the crack (:func:`is_detached`)
+
 
 @wp.struct
 class EventLog:
     """The break events the kernels append, in order of their atomic slot: ``count`` [1] int32
     (events since the host last drained it); ``replica``, ``row``, ``column``, ``kind`` (0 the
-    vertical spring above the bead, 1 the shear spring to its right) [capacity] int32; ``time``
-    [capacity] float64 (time). Slots past the capacity are counted but not written."""
+    vertical spring above the bead, 1 the shear spring to its right) [capacity] int32; ``span``
+    [capacity] int32, the columns one event stands for (``column .. column + span - 1``, the
+    same spring breaking in identical far-field columns at once; the host expands it);
+    ``time`` [capacity] float64 (time). Slots past the capacity are counted but not written."""
 
     count: wp.array(dtype=wp.int32)
     replica: wp.array(dtype=wp.int32)
     row: wp.array(dtype=wp.int32)
     column: wp.array(dtype=wp.int32)
     kind: wp.array(dtype=wp.int32)
+    span: wp.array(dtype=wp.int32)
     time: wp.array(dtype=wp.float64)
 
 
 @wp.func
 def top_displacement(top_offset: wp.float64, top_speed: wp.float64, t: wp.float64) -> wp.float32:
     return wp.float32(top_offset + top_speed * t)
+
+
+@wp.func
+def is_detached(i: int, tip: int, reach: int) -> bool:
+    """A break in column i is detached from the crack tip at column ``tip``: more than ``reach``
+    columns (one lattice height L / d) ahead of it or behind it. The tip's field decays along x
+    at least as exp(-pi |x| / L), so there the load of the bulk broke the spring, not the tip's
+    stress concentration: the sample fails in bulk (the dynamic test's eps_max)."""
+    return i > tip + reach or i < tip - reach
 
 
 @wp.func
@@ -260,6 +281,7 @@ def resolve_steps(
     min_step: wp.float64,
     stop_time: wp.array(dtype=wp.float64),
     landing_time: wp.array(dtype=wp.float64),
+    stop_reason: wp.array(dtype=wp.int32),
 ):
     """Accept each replica's trial step, or shorten it to land on its earliest crossing.
 
@@ -267,7 +289,8 @@ def resolve_steps(
     converges quadratically on the break time; ``min_step`` bounds the iteration. A replica
     whose time reaches ``stop_time[r]`` stops (``active = 0``). The step after an accepted
     one is the nominal step, shortened to end on ``landing_time[r]`` if that lies inside it
-    (a scheduled change of the model, e.g. the onset of vitrification under pulling).
+    (a scheduled change of the model, e.g. the onset of vitrification under pulling), and on
+    ``stop_time[r]``: a replica stops exactly there.
     """
     r = wp.tid()
     accepted[r] = 0
@@ -283,11 +306,15 @@ def resolve_steps(
     parity[r] = 1 - parity[r]
     step[r] = nominal_step
     remaining = landing_time[r] - time[r]
-    if remaining > min_step and remaining < nominal_step:
+    if remaining > min_step and remaining < step[r]:
+        step[r] = remaining
+    remaining = stop_time[r] - time[r]
+    if remaining > min_step and remaining < step[r]:
         step[r] = remaining
     accepted[r] = 1
     if time[r] >= stop_time[r]:
         active[r] = 0
+        stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
 
 
 @wp.func
@@ -296,15 +323,18 @@ def record_event(
     j: int,
     i: int,
     kind: int,
+    span: int,
     t: wp.float64,
     events: EventLog,
 ):
+    # the spring of this kind at bead (j, i), and in the span - 1 identical columns after it, broke at t
     k = wp.atomic_add(events.count, 0, 1)
     if k < events.time.shape[0]:
         events.replica[k] = r
         events.row[k] = j
         events.column[k] = i
         events.kind[k] = kind
+        events.span[k] = span
         events.time[k] = t
 
 
@@ -321,22 +351,24 @@ def break_bead(
     has_right: bool,
     breakable_row: int,
     threshold: wp.float32,
+    span: int,
     events: EventLog,
 ) -> wp.uint8:
     """Bond bits of bead (j, i) once its breakable springs at ``threshold`` are removed; logs each break.
 
     ``strain_up`` / ``strain_right``: strains of its vertical and shear springs (read only
-    where ``has_up`` / ``has_right``, i.e. where the neighbour exists).
+    where ``has_up`` / ``has_right``, i.e. where the neighbour exists). ``span``: the columns
+    whose vertical springs this bead stands for (1, or the far field a ghost column copies).
     """
     nb = b
     if has_up and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
         if strain_up >= threshold:
             nb = nb & KEEP_ALL_BUT_UP
-            record_event(r, j, i, 0, t, events)
+            record_event(r, j, i, 0, span, t, events)
     if has_right and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
         if wp.abs(strain_right) >= threshold:
             nb = nb & KEEP_ALL_BUT_RIGHT
-            record_event(r, j, i, 1, t, events)
+            record_event(r, j, i, 1, 1, t, events)
     return nb
 
 
@@ -344,6 +376,21 @@ def break_bead(
 def ends_the_run(b: wp.uint8, nb: wp.uint8, j: int, i: int, crack_row: int, stop_column: int) -> bool:
     # the crack-layer spring at stop_column - 1 or beyond just broke
     return (b & BOND_UP) != wp.uint8(0) and (nb & BOND_UP) == wp.uint8(0) and j == crack_row and i + 1 >= stop_column
+
+
+@wp.func
+def stop_code(b: wp.uint8, nb: wp.uint8, j: int, i: int, crack_row: int, stop_column: int, tip: int,
+              reach: int) -> int:
+    """Why the breaks of bead (j, i) (bits b -> nb) stop the replica, at the instant of the
+    breaks: STOP_BULK_FAILURE for a break detached from the tip, STOP_REACHED_EDGE when the
+    crack-layer spring at the stop column broke, else 0. ``tip``: the crack length before them."""
+    if nb == b:
+        return 0
+    if is_detached(i, tip, reach):
+        return STOP_BULK_FAILURE
+    if ends_the_run(b, nb, j, i, crack_row, stop_column):
+        return STOP_REACHED_EDGE
+    return 0
 
 
 @wp.kernel
@@ -360,6 +407,9 @@ def break_springs(
     inv_spacing: wp.float32,
     crack_row: int,
     stop_column: int,
+    tip: wp.array(dtype=wp.int32),
+    reach: int,
+    stop_reason: wp.array(dtype=wp.int32),
     events: EventLog,
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
@@ -367,7 +417,9 @@ def break_springs(
 
     Runs on the state just accepted; each bead owns its up and right bonds, so the bit
     updates never race. Event kind 0 = vertical (tensile), 1 = horizontal (shear). A break
-    of the crack-layer spring at ``stop_column - 1`` or beyond ends the replica.
+    of the crack-layer spring at ``stop_column - 1`` or beyond ends the replica, and so does a
+    break more than ``reach`` columns from the crack tip ``tip[r]`` (bulk failure), at the
+    time of the breaks; ``stop_reason[r]`` records why (the larger code when both coincide).
     """
     r, local_column = wp.tid()
     i = column_offset + local_column
@@ -389,11 +441,67 @@ def break_springs(
         if has_right:
             strain_right = (state[p, r, j, i + 1] - u) * inv_spacing
         nb = break_bead(r, j, i, time[r], b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
-                        events)
+                        1, events)
         if nb != b:
             bonds[r, j, i] = nb
-            if ends_the_run(b, nb, j, i, crack_row, stop_column):
+            code = stop_code(b, nb, j, i, crack_row, stop_column, tip[r], reach)
+            if code != 0:
+                wp.atomic_max(stop_reason, r, code)
                 active[r] = 0
+
+
+@wp.kernel
+def advance_crack_tips(
+    bonds: wp.array3d(dtype=wp.uint8),
+    crack_row: int,
+    accepted: wp.array(dtype=wp.int32),
+    time: wp.array(dtype=wp.float64),
+    tip: wp.array(dtype=wp.int32),
+    advance: wp.array2d(dtype=wp.float64),
+    step: wp.array(dtype=wp.float64),
+    landing_time: wp.array(dtype=wp.float64),
+    steps_per_advance: wp.float64,
+    shortest_step: wp.float64,
+):
+    """Crack length per replica after an accepted step's breaks, from its last value (a tip only
+    moves forward): the column of the first intact crack-layer vertical spring; one thread per
+    replica. ``advance`` [R, 2] float64 (time): the last tip advance (the crack's creation at
+    t = 0 before the first) and the interval before it (0: unknown).
+
+    The next step is capped at 1 / ``steps_per_advance`` of the time the next advance is
+    expected to take (the last interval, or the time since the last advance once that is
+    longer), and never below ``shortest_step``: RK4 then resolves every stretch between two
+    breaks with that many steps at least, and the transient of the freshly cut crack with
+    steps that grow with the time since it (0: no cap). A step that landed on
+    ``landing_time[r]`` (a scheduled change of the model, such as a vitrified tip switching on)
+    starts such a transient too.
+    """
+    r = wp.tid()
+    if accepted[r] == 0:
+        return
+    cols = bonds.shape[2]
+    c = tip[r]
+    while c < cols and (bonds[r, crack_row, c] & BOND_UP) == wp.uint8(0):
+        c += 1
+    t = time[r]
+    if c != tip[r]:
+        advance[r, 1] = t - advance[r, 0]
+        advance[r, 0] = t
+        tip[r] = c
+    elif wp.abs(t - landing_time[r]) <= shortest_step * wp.float64(1e-6):
+        advance[r, 0] = t  # the model changed: its transient starts now, its next advance is unknown
+        advance[r, 1] = wp.float64(0.0)
+    step[r] = capped_step(step[r], t, advance[r, 0], advance[r, 1], steps_per_advance, shortest_step)
+
+
+@wp.func
+def capped_step(h: wp.float64, t: wp.float64, last_advance: wp.float64, interval: wp.float64,
+                steps_per_advance: wp.float64, shortest_step: wp.float64) -> wp.float64:
+    # a step is at most 1 / steps_per_advance of the expected time to the next tip advance
+    if steps_per_advance <= wp.float64(0.0):
+        return h
+    expected = wp.max(interval, t - last_advance)
+    return wp.min(h, wp.max(expected / steps_per_advance, shortest_step))
 
 
 @wp.kernel

@@ -60,3 +60,16 @@ class Lattice:
         """Remove the crack-layer vertical springs at columns < a0, in place; returns ``bonds``."""
         bonds[:, self.crack_row, : self.crack_length] &= ~np.uint8(BOND_UP)
         return bonds
+
+    def bonds_after(self, events: dict, replica_count: int) -> np.ndarray:
+        """Bond bits [R, rows, cols] uint8 of the initial cracked lattice with every spring of
+        ``events`` removed (dict of [n] arrays replica, row, column, kind: 0 vertical, 1
+        shear). Every broken spring is an event, so this is the lattice at any time of a
+        run, from its event log alone (tested equal to the stored final bonds)."""
+        bonds = self.cut_initial_crack(self.intact_bonds(replica_count))
+        kind = np.asarray(events["kind"])
+        index = (np.asarray(events["replica"]), np.asarray(events["row"]), np.asarray(events["column"]))
+        for k, bit in ((0, BOND_UP), (1, BOND_RIGHT)):
+            sel = kind == k
+            bonds[tuple(a[sel] for a in index)] &= ~np.uint8(bit)
+        return bonds

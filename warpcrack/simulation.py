@@ -9,19 +9,25 @@ Order of work in one integrator iteration (all replicas in one launch each, no h
    (regula falsi, converging on the break time); otherwise it accepts the trial;
 4. ``break_springs``: on accepted states, springs at ``strain_critical`` (within the
    strain tolerance) are removed and logged as events; a break at the stop column ends
-   that replica.
+   that replica, and so does a break more than a lattice height from the crack tip (bulk
+   failure, :func:`kernels.is_detached`), at the time of the break;
+5. ``advance_crack_tips``: the crack tip after the breaks.
 
 Break times are therefore located inside the step, not rounded up to step ends (which
-would lock the break period to whole steps).
+would lock the break period to whole steps). Every stop rule but arrest fires in the kernels
+at its instant and writes ``stop_reason``: a replica never runs on past its stop between two
+host reads.
 
 A model that offers ``active_region_extent`` (the multi model) is instead stepped on the
 columns near each crack tip only, by one fused launch that runs whole iterations, a block
 of threads per replica (:mod:`warpcrack.active_region`); the far field is filled in exactly
-whenever the host reads the full field (:meth:`Simulation.accepted_fields`). Every column
-is stepped when the model declines (vitrified tip) and under a force-loaded top. Every
-``run.sync_steps`` iterations the host reads the small per-replica arrays, applies the stop
-rules that need it (time limit, arrest), hands the new samples and events to the writers,
-and updates the progress bar.
+whenever the host reads the full field (:meth:`Simulation.accepted_fields`); a break there (a
+ghost column standing for the far field, a parked flap) is an event like any other
+(:mod:`warpcrack.wake`). Every column is stepped when the model declines (vitrified tip) and
+under a force-loaded top. Every ``run.sync_steps`` iterations the host reads the small
+per-replica arrays, takes the stop reasons the kernels wrote, applies the one stop rule that
+needs the host (arrest), hands the new samples and events to the writers, and updates the
+progress bar.
 """
 
 from __future__ import annotations
@@ -43,11 +49,18 @@ log = logging.getLogger(__name__)
 
 
 class StopReason(IntEnum):
+    """Why a replica stopped. The kernels write the codes they detect (``kernels.STOP_*``) at
+    the instant it happens; arrest is the host's rule."""
+
     RUNNING = 0
     REACHED_EDGE = 1  # the crack reached the stop column near the right edge
     ARRESTED = 2  # quiet, and the equilibrium of the present crack breaks nothing more
     TIME_LIMIT = 3  # run.max_time reached, or (dynamic) the strain cap
-    BULK_FAILURE = 4  # a spring broke more than a lattice height ahead of the crack tip
+    BULK_FAILURE = 4  # a spring broke more than a lattice height from the crack tip (kernels.is_detached)
+
+
+assert (StopReason.REACHED_EDGE, StopReason.TIME_LIMIT, StopReason.BULK_FAILURE) == \
+    (kernels.STOP_REACHED_EDGE, kernels.STOP_TIME_LIMIT, kernels.STOP_BULK_FAILURE)
 
 
 class NumericalInstabilityError(RuntimeError):
@@ -73,12 +86,15 @@ class SimState:
     crossing: wp.array  # [R] float32, earliest crossing fraction in the trial step (>= 1: none)
     accepted: wp.array  # [R] int32, 1 where the last trial was accepted
     blowup: wp.array  # [R] int32, 1 once a non-finite or unbounded value appeared
-    tip: wp.array  # [R] int32, crack length (first intact crack-layer spring)
+    tip: wp.array  # [R] int32, crack length (first intact crack-layer spring), kept by every-column stepping
+    stop_reason: wp.array  # [R] int32, why the kernels stopped the replica (StopReason; 0 running)
+    advance: wp.array  # [R, 2] float64 (time): the last tip advance (-1: none) and the interval before it
     event_count: wp.array  # [1] int32, events logged since the last host read
     event_replica: wp.array  # [capacity] int32
     event_row: wp.array  # [capacity] int32
     event_column: wp.array  # [capacity] int32
     event_kind: wp.array  # [capacity] int32, 0 vertical, 1 horizontal
+    event_span: wp.array  # [capacity] int32, columns the event stands for (kernels.EventLog)
     event_time: wp.array  # [capacity] float64
     nominal_step: float = 0.0  # the step the model asked for (time)
     strain_tolerance: float = 0.0  # band of the break test, from float32 rounding (dimensionless)
@@ -89,7 +105,8 @@ class SimState:
         """The six event arrays as the one struct the kernels take."""
         log = kernels.EventLog()
         log.count, log.replica, log.row = self.event_count, self.event_replica, self.event_row
-        log.column, log.kind, log.time = self.event_column, self.event_kind, self.event_time
+        log.column, log.kind, log.span, log.time = self.event_column, self.event_kind, self.event_span, \
+            self.event_time
         return log
 
 
@@ -111,7 +128,7 @@ class ReplicaOutcome:
     final_crack_length: np.ndarray  # [R] int32
     final_displacement: np.ndarray  # [R, rows, cols] float32
     final_bonds: np.ndarray  # [R, rows, cols] uint8
-    bulk_failure_time: np.ndarray = None  # [R] float64, first break far ahead of the tip (NaN: none)
+    bulk_failure_time: np.ndarray = None  # [R] float64, the first break detached from the tip (NaN: none)
     events: dict = field(default_factory=dict)  # all events of the run, sorted by (replica, time)
     wall_seconds: float = 0.0
     iterations: int = 0
@@ -159,9 +176,12 @@ class Simulation:
         self.state = self._allocate(device)
         if self.active_region is None:
             model.bind(self.state, lattice)
-        landing = self.state.landing_time.numpy()
-        if ((landing > 0) & (landing < self.nominal_step)).any():  # the first step, too, ends on a landing time
-            self.state.step.assign(np.where((landing > 0) & (landing < self.nominal_step), landing, self.nominal_step))
+        else:
+            self.active_region.bind(self.state, model, self.breakable_row)
+        first = self.state.step.numpy()  # the first step, too, ends on a landing time and on the stop time
+        for until in (self.state.landing_time.numpy(), self.stop_time):
+            first = np.where((until > 0) & (until < first), until, first)
+        self.state.step.assign(first)
         self._launches = self._record_iteration()
         self._columns = (0, lattice.column_count - 1)
         if hasattr(model, "active_columns"):
@@ -190,9 +210,7 @@ class Simulation:
             bonds=wp.array(bonds, dtype=wp.uint8, device=device),
             active=wp.array(np.ones(R, np.int32), dtype=wp.int32, device=device),
             time=z(wp.float64),
-            step=wp.array(np.full(R, self.nominal_step if self.active_region is None else
-                                  self.active_region.first_step(self.model, self.nominal_step)),
-                          dtype=wp.float64, device=device),
+            step=wp.array(np.full(R, self._first_step()), dtype=wp.float64, device=device),
             top_offset=wp.array(self.loading.top_offset(lat), dtype=wp.float64, device=device),
             top_speed=wp.array(self.loading.top_speed(lat), dtype=wp.float64, device=device),
             top_load=wp.array(self._top_load(), dtype=wp.float64, device=device),
@@ -201,18 +219,36 @@ class Simulation:
             crossing=wp.array(np.full(R, 2.0, np.float32), dtype=wp.float32, device=device),
             accepted=z(wp.int32),
             blowup=z(wp.int32),
-            tip=z(wp.int32),
+            tip=wp.array(self._first_intact(bonds), dtype=wp.int32, device=device),
+            stop_reason=z(wp.int32),
+            advance=wp.zeros((R, 2), dtype=wp.float64, device=device),  # the crack was made at t = 0
             event_count=z(wp.int32, 1),
             event_replica=z(wp.int32, capacity),
             event_row=z(wp.int32, capacity),
             event_column=z(wp.int32, capacity),
             event_kind=z(wp.int32, capacity),
+            event_span=z(wp.int32, capacity),
             event_time=z(wp.float64, capacity),
             nominal_step=self.nominal_step,
             strain_tolerance=float(self.strain_tolerance),
             top_free=int(getattr(self.loading, "top_free", False)),
         )
         return state
+
+    def _first_step(self) -> float:
+        """The first step (time): the Chebyshev window's longest; an RK4 step capped between tip
+        advances starts short on the freshly cut crack's transient (kernels.capped_step)."""
+        if self.active_region is not None and self.active_region.integrator == "chebyshev":
+            return self.active_region.longest_step(self.model)
+        if getattr(self.model, "steps_per_advance", 0) > 0:
+            return self.nominal_step * kernels.FIRST_STEP_FRACTION
+        return self.nominal_step
+
+    def _first_intact(self, bonds: np.ndarray) -> np.ndarray:
+        """[R] int32 crack lengths of host bonds [R, rows, cols]: the first intact crack-layer
+        spring of each replica (the column count if none)."""
+        intact = (bonds[:, self.lattice.crack_row, :] & int(kernels.BOND_UP)) != 0
+        return np.where(intact.any(axis=1), np.argmax(intact, axis=1), bonds.shape[2]).astype(np.int32)
 
     # -- one iteration -------------------------------------------------------------------
     def _record_iteration(self) -> list:
@@ -237,13 +273,17 @@ class Simulation:
         resolve = wp.launch(kernels.resolve_steps, dim=self.replica_count, device=s.device, record_cmd=True,
                             inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
                                     wp.float64(self.nominal_step), wp.float64(1e-9 * self.nominal_step),
-                                    s.stop_time, s.landing_time])
+                                    s.stop_time, s.landing_time, s.stop_reason])
         brk = wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
                         inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
                                 self.breakable_row, ec, tol, inv_d, lat.crack_row, self.stop_column,
-                                s.events, 0])
+                                s.tip, lat.height, s.stop_reason, s.events, 0])
+        tips = wp.launch(kernels.advance_crack_tips, dim=self.replica_count, device=s.device, record_cmd=True,
+                         inputs=[s.bonds, lat.crack_row, s.accepted, s.time, s.tip, s.advance, s.step,
+                                 s.landing_time, wp.float64(getattr(m, "steps_per_advance", 0)),
+                                 wp.float64(self.nominal_step * kernels.FIRST_STEP_FRACTION)])
         self._column_launches = trial + [locate, brk]  # launched over (replica, column)
-        return trial + [locate, *model_events, resolve, brk, *after_step]
+        return trial + [locate, *model_events, resolve, brk, tips, *after_step]
 
     def _restrict_columns(self, columns) -> None:
         """Launch the column kernels over columns (first, last) only (None: all columns)."""
@@ -290,23 +330,30 @@ class Simulation:
         wp.capture_launch(self._graph)
 
     def _crack_lengths(self) -> np.ndarray:
-        s = self.state
-        s.tip.fill_(self.lattice.column_count)
-        wp.launch(kernels.find_crack_tips, dim=(self.replica_count, self.lattice.column_count), device=s.device,
-                  inputs=[s.bonds, self.lattice.crack_row, s.tip])
-        return s.tip.numpy().copy()
+        """[R] int32: the crack length of every replica now, from its bonds."""
+        if not hasattr(self, "_tip_read"):
+            self._tip_read = wp.zeros(self.replica_count, dtype=wp.int32, device=self.state.device)
+        self._tip_read.fill_(self.lattice.column_count)
+        wp.launch(kernels.find_crack_tips, dim=(self.replica_count, self.lattice.column_count),
+                  device=self.state.device, inputs=[self.state.bonds, self.lattice.crack_row, self._tip_read])
+        return self._tip_read.numpy().copy()
 
     def _read_events(self, start: int, stop: int) -> dict:
+        """Events ``start..stop`` of the device buffer, one per broken spring (a span is expanded
+        into its columns); dict of [n] arrays."""
         s = self.state
         if stop > s.event_time.shape[0]:
             raise RuntimeError(f"{stop} spring breaks between two host reads overflowed the event buffer "
                                f"({s.event_time.shape[0]}); lower run.sync_steps")
+        span = s.event_span[start:stop].numpy()
+        expand = lambda a: np.repeat(a[start:stop].numpy(), span)  # noqa: E731
+        first = np.repeat(np.cumsum(span) - span, span)  # where each expanded run starts
         return {
-            "replica": s.event_replica[start:stop].numpy().copy(),
-            "row": s.event_row[start:stop].numpy().copy(),
-            "column": s.event_column[start:stop].numpy().copy(),
-            "kind": s.event_kind[start:stop].numpy().copy(),
-            "time": s.event_time[start:stop].numpy().copy(),
+            "replica": expand(s.event_replica),
+            "row": expand(s.event_row),
+            "column": (expand(s.event_column) + np.arange(first.size) - first).astype(np.int32),
+            "kind": expand(s.event_kind),
+            "time": expand(s.event_time),
         }
 
     def _drain_events(self) -> dict:
@@ -347,7 +394,7 @@ class Simulation:
     # A checkpoint is taken at a host read, after the stop rules: the accepted state, the
     # driver's host-side loop state and the model's own state. Restored, the run repeats the
     # uninterrupted run's iterations exactly (bitwise on the CPU): nothing else carries over.
-    DEVICE_FIELDS = ("parity", "bonds", "active", "time", "step")
+    DEVICE_FIELDS = ("parity", "bonds", "active", "time", "step", "tip", "stop_reason", "advance")
 
     def checkpoint(self) -> dict:
         """Host copies of everything the rest of the run depends on (name -> numpy array)."""
@@ -421,18 +468,15 @@ class Simulation:
                         f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
                         "parameters - lower model.dt_safety")
                 for r in np.unique(events["replica"]):
-                    mine = events["replica"] == r
-                    last_break[r] = events["time"][mine].max()
-                    # bulk failure: a break detached from the crack, over a lattice height ahead of its tip
-                    ahead = mine & (events["column"] > tips[r] + lat.height)
-                    if ahead.any() and np.isnan(bulk_failure_time[r]) and status[r] == StopReason.RUNNING:
-                        bulk_failure_time[r] = events["time"][ahead].min()
-                        status[r] = StopReason.BULK_FAILURE
-                        active[r] = 0
-                        s.active.assign(active)
-                # device-side stops: reached the stop column or the time limit
+                    last_break[r] = events["time"][events["replica"] == r].max()
+                # device-side stops, each at its instant: the stop column, bulk failure, the time limit
+                codes = s.stop_reason.numpy()
                 for r in np.flatnonzero(running_before & (active == 0) & (status == StopReason.RUNNING)):
-                    status[r] = StopReason.TIME_LIMIT if t[r] >= self.stop_time[r] else StopReason.REACHED_EDGE
+                    if codes[r] == StopReason.RUNNING:
+                        raise RuntimeError(f"replica {r} stopped at t = {t[r]:.6g} with no stop reason (a bug)")
+                    status[r] = codes[r]
+                    if status[r] == StopReason.BULK_FAILURE:
+                        bulk_failure_time[r] = t[r]
                 # host-side stop: arrest, checked at most once per quiet period
                 due = running_before & can_arrest & (active == 1) & (t - last_break >= self.arrest_quiet_time) \
                     & (t - last_arrest_check >= self.arrest_quiet_time)
@@ -475,7 +519,7 @@ class Simulation:
         outcome = ReplicaOutcome(
             stop_reason=status,
             final_time=s.time.numpy().copy(),
-            final_crack_length=self._crack_lengths(),
+            final_crack_length=self._first_intact(bonds_final),  # the far field's copies included
             final_displacement=field_final,
             final_bonds=bonds_final,
             bulk_failure_time=bulk_failure_time,

@@ -8,6 +8,8 @@ strain_critical: 0.32  # eps_c
 break_scope: all       # all | crack_layer
 dt_safety: 0.35        # RK4 (every column, or window_integrator=rk4): step = dt_safety * RK4 stability
                        # limit (converged: see tests/test_convergence.py)
+steps_per_advance: 8   # RK4: and at most 1/8 of the time between two tip advances, so a fast crack's
+                       # breaks are resolved too (V converged to 1e-5; a vitrified tip's split step to 1e-4)
 far_field_tolerance: 0.01  # step only the columns near the tip, where its disturbance exceeds this fraction;
                            # null: every column (V moves by < 2e-5: see tests/test_active_region.py)
 window_integrator: auto  # the active region's stepper: chebyshev (exponential steps between breaks, break

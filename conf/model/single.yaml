@@ -7,6 +7,7 @@ eta: 80.0              # viscosity (gamma = eta d); tau = eta / E
 strain_critical: 0.32  # eps_c
 break_scope: all       # all | crack_layer
 dt_safety: 0.1         # integrator=general: RK4 step fraction (0.35 errs by 3e-3 in V; 0.1 by 5e-5)
+steps_per_advance: 8   # integrator=general: and at most 1/8 of the time between two tip advances
 search_step: 1.0       # exact step length in units of tau (results do not depend on it)
 equilibrium_tolerance: 1.0e-10
 equilibrium_update: local   # local window re-solve after a break | full sparse direct re-solve (baseline)

@@ -13,7 +13,9 @@ vitrified tip use classical RK4; the launches below are the every-column path. T
 locates each break inside a step, so the step only needs to resolve the smooth dynamics
 between breaks; its size is a fraction ``dt_safety`` of RK4's stability limit on the
 negative real axis, ``2.785 / lambda_max``, with ``lambda_max <= 8 E / eta`` by Gershgorin
-(at most four springs per bead).
+(at most four springs per bead), and at most 1 / ``steps_per_advance`` of the time between
+two tip advances (:func:`warpcrack.kernels.capped_step`): a fast crack breaks a spring every
+two or three stability-limited steps, which alone errs by 1e-3 in V at eps = 0.3.
 
 With a vitrified crack tip (:mod:`warpcrack.vitrification`) the glassy springs are E_G / E
 times stiffer, which would shrink an explicit step as much everywhere. Instead the step is
@@ -48,6 +50,7 @@ class MultiRelaxationModel:
     far_field_tolerance: float | None = None  # active-region stepping (warpcrack.active_region); None: every column
     window_integrator: str = "auto"  # the active region's stepper: "chebyshev" (warpcrack.chebyshev), "rk4" or "auto"
     series_tolerance: float = 1e-6  # chebyshev: dropped tail of each step's series
+    steps_per_advance: float = 8.0  # RK4: at least this many steps between two tip advances (0: no such cap)
 
     name = "multi"
     updates_after_breaks = False
@@ -57,7 +60,8 @@ class MultiRelaxationModel:
         tol = cfg.get("far_field_tolerance", None)
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), float(cfg.dt_safety),
                    str(cfg.break_scope), vitrification, None if tol is None else float(tol),
-                   str(cfg.get("window_integrator", "auto")), float(cfg.get("series_tolerance", 1e-6)))
+                   str(cfg.get("window_integrator", "auto")), float(cfg.get("series_tolerance", 1e-6)),
+                   float(cfg.get("steps_per_advance", 8.0)))
 
     @property
     def relax_rate(self) -> float:

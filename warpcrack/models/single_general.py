@@ -52,6 +52,7 @@ class GeneralSingleRelaxationModel:
     strain_critical: float
     break_scope: str = "all"
     dt_safety: float = 0.35
+    steps_per_advance: float = 8.0  # at least this many RK4 steps between two tip advances (0: no such cap)
     modulus_up: np.ndarray | None = field(default=None, repr=False)  # [rows, cols] E of each vertical spring
     modulus_right: np.ndarray | None = field(default=None, repr=False)  # [rows, cols] E of each shear spring
     vitrification: TipVitrification | None = None
@@ -62,7 +63,7 @@ class GeneralSingleRelaxationModel:
     @classmethod
     def from_config(cls, cfg, vitrification: TipVitrification | None = None) -> "GeneralSingleRelaxationModel":
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), str(cfg.break_scope),
-                   float(cfg.dt_safety), vitrification=vitrification)
+                   float(cfg.dt_safety), float(cfg.get("steps_per_advance", 8.0)), vitrification=vitrification)
 
     def _max_modulus(self) -> float:
         return max([self.E] + [float(np.max(m)) for m in (self.modulus_up, self.modulus_right) if m is not None])

@@ -1,0 +1,87 @@
+"""The fast path gives the same science as the exact path (warpcrack/crosscheck.py).
+
+Generated configurations (tests/crosscheck_cases.py, Hypothesis: derandomized, so every run
+draws the same cases; no example database; no shrinking, each case being two simulations)
+run their default path and their exact path (every column, a quarter RK4 step, full
+equilibrium re-solves) and compare everything a user reads: the broken springs and their
+times, stop reasons, crack lengths, V, eps_min, eps_max and the final field (tolerances in
+warpcrack/crosscheck.py). A failure prints the one command that reproduces it. Explicit
+regressions cover the cases that once went wrong: the far field ahead of a W = 1000 lattice
+failing under pulling, and the paper's Fig. 3 sweep.
+"""
+
+import shutil
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+
+from warpcrack.crosscheck import check, command, compare, compose, run_both
+from warpcrack.simulation import StopReason
+
+from crosscheck_cases import configurations
+
+GENERATED = dict(deadline=None, database=None, derandomize=True, phases=[Phase.generate],
+                 suppress_health_check=list(HealthCheck))
+
+
+def assert_agrees(overrides, folder):
+    result = check(overrides, folder)
+    shutil.rmtree(folder, ignore_errors=True)
+    assert result.agree, "\n".join([f"reproduce: {command(overrides)}", *result.problems])
+    return result
+
+
+@settings(max_examples=36, **GENERATED)
+@given(overrides=configurations("ci"))
+def test_generated_configurations_agree(overrides, tmp_path_factory):
+    assert_agrees(overrides, tmp_path_factory.mktemp("case"))
+
+
+@pytest.mark.slow
+@settings(max_examples=300, **GENERATED)
+@given(overrides=configurations("slow"))
+def test_generated_configurations_agree_at_full_size(overrides, tmp_path_factory):
+    assert_agrees(overrides, tmp_path_factory.mktemp("case"))
+
+
+def test_far_field_failure_under_pulling_on_the_paper_lattice(tmp_path):
+    """The paper's lattice (N = 10), U = 0.003 and 0.01 (multi), on W = 2000 so that both fail in
+    bulk before the tip reaches the edge: the front ghost column, standing for the columns ahead,
+    breaks its top spring; the replica stops there, and every broken spring is logged. (The fast
+    path once logged about 20 of 700 such breaks at W = 1000, U = 0.01, and ran on to the time
+    limit on a detached sample.) The exact path runs at the default step here, converged for
+    these speeds to ~1e-5, to keep the default suite short; the generated cases use a quarter."""
+    overrides = ["+experiment=dynamic", "load.U=[0.003,0.01]", "lattice.width=2000"]
+    fast, exact = run_both(overrides, tmp_path, step_divisor=1.0)
+    result = compare(fast, exact)
+    assert result.agree, "\n".join([f"reproduce: {command(overrides)}", *result.problems])
+    assert list(fast["stop_reason"].values) == [StopReason.BULK_FAILURE] * 2
+    np.testing.assert_allclose(fast["epsilon_max"].values, exact["epsilon_max"].values, rtol=1e-5)
+    ahead = (fast["event_row"].values == 9) & (fast["event_column"].values > 1100)
+    assert ahead.sum() > 1500  # the far field's top springs, one event each
+
+
+def test_sync_cadence_changes_nothing(tmp_path):
+    """run.sync_steps only sets when the host reads: the events are bitwise the same (CPU)."""
+    base = ["+experiment=dynamic", "load.U=[0.01]", "lattice.width=400", "output.plots=false",
+            "run.progress=false", "analysis.compare_static=false"]
+    from warpcrack.cli import run
+    from warpcrack.store import open_results
+
+    stores = []
+    for integrator in ("chebyshev", "rk4"):
+        for steps in (1, 200):
+            cfg = compose([*base, f"model.window_integrator={integrator}", f"run.sync_steps={steps}"])
+            stores.append(open_results(run(cfg, tmp_path / f"{integrator}{steps}")["store"]))
+    for a, b in (stores[:2], stores[2:]):
+        for name in ("event_time", "event_row", "event_column", "event_kind", "bonds", "displacement"):
+            np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)
+
+
+@pytest.mark.slow
+def test_paper_fig3_sweep(tmp_path):
+    """+experiment=fig3 (W = 6000, U = 0.001 .. 0.1): the table of eps_min, eps_max and stop
+    reasons is the exact path's."""
+    overrides = ["+experiment=fig3"]
+    assert_agrees(overrides, tmp_path)

@@ -1,0 +1,318 @@
+"""Differential check: a configuration's fast path against its exact path.
+
+    python -m warpcrack.crosscheck [key=value ...]      # the overrides of python -m warpcrack
+
+The *fast path* is the configuration as given. The *exact path* is the same physics with
+every approximation switched off:
+
+* multi model: every column stepped (``model.far_field_tolerance = null``, no ghost columns,
+  no parked wake) by RK4 at a quarter of the step (``model.dt_safety / 4``: RK4's error falls
+  256-fold);
+* single model: the equilibrium re-solved in full after every break
+  (``model.equilibrium_update = full``); with the general integrator, also a quarter step.
+
+Both run through :func:`warpcrack.cli.run` into stores of their own and are compared from the
+stores (:func:`compare`), so the writer and the reader are checked too:
+
+* each path's final bonds are the initial lattice less its logged breaks (every broken
+  spring is an event, :meth:`warpcrack.lattice.Lattice.bonds_after`);
+* the same broken springs (replica, row, column, kind), each at the same time within
+  ``BREAK_TIME_RTOL`` of the time plus the break band (:func:`break_band`), and so in the
+  same order up to ties within that tolerance;
+* the same stop reasons and final crack lengths; the final times of in-kernel stops, within
+  the same tolerance;
+* V (static), eps_min and eps_max (dynamic) within ``OBSERVABLE_RTOL`` (plus the break band);
+* the final displacement within the bound of active-region stepping: ``far_field_tolerance``
+  of the top displacement (the window's truncation and the parked wake's neglected shear both
+  err at the tolerance's order; :func:`field_bound`), 1e-4 where both paths step every column.
+  Arrested replicas stop at a host read, whose time depends on the read cadence, so their
+  final time and field are not compared.
+
+Near the static threshold eps_0 the crack speed is ill-conditioned: V falls continuously to 0
+there, so any small error of the field acts like a shift of the strain and moves V by
+d ln V / d ln eps ~ eps / (eps - eps_0) times more. The relative tolerances of a static
+replica's V and break times are multiplied by ``1 + eps / (eps - eps_0)`` (:func:`conditioning`).
+
+Where the paths stop at a break, the springs that break at that last instant may differ by
+those that sit inside the break band in one path and just outside it in the other; such a
+spring is accepted when the other path's final strain there is within the field bound of
+eps_c (stated by :func:`compare` and checked).
+"""
+
+from __future__ import annotations
+
+import shlex
+import sys
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+BREAK_TIME_RTOL = 1e-4  # relative agreement of break times (V's own error is ~1e-5 in the standard set)
+OBSERVABLE_RTOL = 1e-4  # V, eps_min and eps_max
+FIELD_EXACT = 1e-4  # final displacement over the top displacement, where both paths step every column
+TIP_COLUMNS = 5  # the columns each side of the tip reported apart (field_near_tip)
+
+
+@dataclass
+class Comparison:
+    """What :func:`compare` found: ``problems`` (one line each; none: the paths agree) and the
+    largest deviations it measured (name -> value), for reports."""
+
+    problems: list = field(default_factory=list)
+    measured: dict = field(default_factory=dict)
+
+    @property
+    def agree(self) -> bool:
+        return not self.problems
+
+    def note(self, name: str, value: float) -> None:
+        self.measured[name] = max(self.measured.get(name, 0.0), float(value))
+
+
+def exact_overrides(cfg, step_divisor: float = 4.0) -> list[str]:
+    """The overrides that turn ``cfg`` (a composed config) into its exact path, whose RK4 step
+    is the default's over ``step_divisor``."""
+    m = cfg.model
+    reads = ["run.sync_steps=200"]  # the host read cadence changes no result (tests/test_crosscheck.py)
+    step = [f"model.dt_safety={m.dt_safety / step_divisor!r}"]
+    if m.name == "multi":
+        return ["model.far_field_tolerance=null", *step, *reads]
+    return ["model.equilibrium_update=full", *(step if m.integrator == "general" else []), *reads]
+
+
+QUIET = ["output.plots=false", "run.progress=false", "analysis.compare_static=false"]
+
+
+def compose(overrides: list[str]):
+    from hydra import compose as hydra_compose, initialize_config_dir
+
+    from .cli import CONFIG_DIR
+
+    with initialize_config_dir(config_dir=CONFIG_DIR, version_base="1.3"):
+        return hydra_compose(config_name="config", overrides=list(overrides))
+
+
+def run_both(overrides: list[str], folder: Path, step_divisor: float = 4.0):
+    """Run the fast and the exact path of ``overrides`` into ``folder``/fast and /exact; their stores."""
+    from .cli import run
+    from .store import open_results
+
+    fast_cfg = compose([*overrides, *QUIET])
+    exact_cfg = compose([*overrides, *QUIET, *exact_overrides(fast_cfg, step_divisor)])
+    stores = []
+    for name, cfg in (("fast", fast_cfg), ("exact", exact_cfg)):
+        summary = run(cfg, folder / name)
+        stores.append(open_results(summary["store"]))
+    return stores
+
+
+def break_band(ds) -> float:
+    """How far in time (units of the run) a break may move inside its strain band: a kernel
+    accepts a break anywhere within the strain tolerance of eps_c, so its time is uncertain by
+    about (tolerance) / (the strain rate there). The rate taken is a slow one: eps_c E / eta
+    (relaxation), or U / L where the test pulls more slowly than that."""
+    cfg = ds.attrs["config"]
+    m, lat = cfg["model"], cfg["lattice"]
+    tol = float(ds.attrs["strain_tolerance"])
+    rate = m["E"] / m["eta"] * m["strain_critical"]
+    if cfg["load"]["protocol"] == "dynamic":
+        rate = min(rate, min(cfg["load"]["U"]) / (lat["height"] * lat["spacing"]))
+    return 4.0 * tol / rate
+
+
+def _events(ds) -> dict:
+    return {k: ds[f"event_{k}"].values for k in ("replica", "row", "column", "kind", "time")}
+
+
+def _lattice(ds):
+    from .lattice import Lattice
+
+    lat = ds.attrs["config"]["lattice"]
+    return Lattice(lat["height"], lat["width"], lat["spacing"], lat["crack_length"],
+                   lat["height"] // 2 if lat["crack_row"] is None else lat["crack_row"])
+
+
+def _strain_at(ds, r: int, row: int, column: int, kind: int) -> float:
+    """The final strain of one spring of replica r (vertical: kind 0; shear: |strain|)."""
+    u = ds["displacement"].values[r].astype(np.float64)
+    d = ds.attrs["config"]["lattice"]["spacing"]
+    if kind == 0:
+        return (u[row + 1, column] - u[row, column]) / d
+    return abs(u[row, column + 1] - u[row, column]) / d
+
+
+def _top_displacement(ds, r: int) -> float:
+    cfg = ds.attrs["config"]
+    L = cfg["lattice"]["height"] * cfg["lattice"]["spacing"]
+    if cfg["load"]["protocol"] == "static":
+        return abs(cfg["load"]["strain"][r]) * L
+    return cfg["load"]["U"][r] * float(ds["final_time"].values[r])
+
+
+def field_bound(ds) -> float:
+    """The final displacement's allowed difference over the top displacement, for the fast
+    path ``ds``: its ``far_field_tolerance`` when it steps an active region, else FIELD_EXACT."""
+    m = ds.attrs["config"]["model"]
+    window = m["name"] == "multi" and m.get("far_field_tolerance") is not None \
+        and not ds.attrs["config"]["vitrification"]["enabled"]
+    return float(m["far_field_tolerance"]) if window else FIELD_EXACT
+
+
+def conditioning(ds, r: int) -> float:
+    """How much a small error is amplified in replica r's V: 1 + eps / (eps - eps_0) for a static
+    strain eps above the threshold eps_0 = eps_c / K (the equilibrium criterion), 1 otherwise."""
+    from .equilibrium import stress_concentration
+
+    cfg = ds.attrs["config"]
+    if cfg["load"]["protocol"] != "static":
+        return 1.0
+    eps = float(cfg["load"]["strain"][r])
+    eps0 = float(cfg["model"]["strain_critical"]) / stress_concentration(_lattice(ds))
+    return 1.0 + eps / (eps - eps0) if eps > eps0 else np.inf
+
+
+def compare(fast, exact) -> Comparison:
+    """Compare two results stores of one configuration (``warpcrack.store.open_results``)."""
+    from .simulation import StopReason
+
+    out = Comparison()
+    for name, ds in (("fast", fast), ("exact", exact)):  # the event log is the whole record
+        bonds = _lattice(ds).bonds_after(_events(ds), ds.sizes["replica"])
+        wrong = int(np.count_nonzero(bonds != ds["bonds"].values))
+        if wrong:
+            out.problems.append(f"{name} path: {wrong} bead bonds differ from the lattice less its logged breaks")
+    band = max(break_band(fast), break_band(exact))
+    ef, ee = _events(fast), _events(exact)
+    reasons_f, reasons_e = fast["stop_reason"].values, exact["stop_reason"].values
+    final_f, final_e = fast["final_time"].values, exact["final_time"].values
+    d = fast.attrs["config"]["lattice"]["spacing"]
+    for r in range(fast.sizes["replica"]):
+        amplified = conditioning(exact, r)
+        tol = lambda t: BREAK_TIME_RTOL * amplified * np.abs(t) + band  # noqa: E731
+        top = max(_top_displacement(fast, r), _top_displacement(exact, r))
+        key_f, key_e = _keyed(ef, r), _keyed(ee, r)
+        stop_f, stop_e = StopReason(int(reasons_f[r])), StopReason(int(reasons_e[r]))
+        if stop_f != stop_e:
+            out.problems.append(f"replica {r}: stop reason {stop_f.name.lower()} (fast) != {stop_e.name.lower()} "
+                                "(exact)")
+        for only, mine, other, ds_other, t_stop, t_other in (("fast", key_f, key_e, exact, final_f[r], final_e[r]),
+                                                              ("exact", key_e, key_f, fast, final_e[r], final_f[r])):
+            for k in sorted(set(mine) - set(other)):
+                t = mine[k]
+                # the last instant of both runs: a spring in the band on one path, just outside on the other
+                last = abs(t - t_stop) <= tol(t_stop) and abs(t_stop - t_other) <= tol(t_stop) \
+                    and stop_f == stop_e != StopReason.ARRESTED
+                slack = field_bound(fast) * top / d + 4.0 * float(ds_other.attrs["strain_tolerance"])
+                strain = _strain_at(ds_other, r, *k)
+                if last and strain >= float(ds_other.attrs["config"]["model"]["strain_critical"]) - slack:
+                    out.note("last_instant_band_springs", out.measured.get("last_instant_band_springs", 0) + 1)
+                    continue
+                out.problems.append(f"replica {r}: spring (row {k[0]}, column {k[1]}, kind {k[2]}) broke at "
+                                    f"t = {t:.8g} only on the {only} path (strain there on the other: {strain:.6g})")
+        common = sorted(set(key_f) & set(key_e), key=lambda k: key_e[k])
+        if common:
+            tf = np.array([key_f[k] for k in common])
+            te = np.array([key_e[k] for k in common])
+            off = np.abs(tf - te)
+            out.note("break_time_rel", np.max(off / np.maximum(np.abs(te), band)))
+            out.note("break_time_over_tolerance", np.max(off / tol(te)))
+            bad = off > tol(te)
+            if bad.any():
+                k = int(np.argmax(off - tol(te)))
+                out.problems.append(f"replica {r}: {int(bad.sum())} break times differ; worst {common[k]} at "
+                                    f"{tf[k]:.9g} (fast) vs {te[k]:.9g} (exact)")
+            # the order: in exact order, the fast times never fall back by more than the tolerance
+            back = np.maximum.accumulate(tf) - tf
+            if (back > 2 * tol(te)).any():
+                out.problems.append(f"replica {r}: the break order differs beyond the time tolerance")
+        if fast["final_crack_length"].values[r] != exact["final_crack_length"].values[r]:
+            out.problems.append(f"replica {r}: final crack length {fast['final_crack_length'].values[r]} (fast) != "
+                                f"{exact['final_crack_length'].values[r]} (exact)")
+        if stop_f == stop_e and stop_f != StopReason.ARRESTED:
+            off = abs(final_f[r] - final_e[r])
+            out.note("final_time_rel", off / max(abs(final_e[r]), band))
+            if off > tol(final_e[r]):
+                out.problems.append(f"replica {r}: final time {final_f[r]:.9g} (fast) vs {final_e[r]:.9g} (exact)")
+            _compare_field(fast, exact, r, top, out)
+        _compare_observables(fast, exact, r, band, amplified, out)
+    return out
+
+
+def _keyed(events: dict, r: int) -> dict:
+    sel = events["replica"] == r
+    keys = zip(events["row"][sel].tolist(), events["column"][sel].tolist(), events["kind"][sel].tolist())
+    return dict(zip(keys, events["time"][sel].tolist()))
+
+
+def _compare_field(fast, exact, r: int, top: float, out: Comparison) -> None:
+    uf = fast["displacement"].values[r].astype(np.float64)
+    ue = exact["displacement"].values[r].astype(np.float64)
+    diff = np.abs(uf - ue).max(axis=0) / max(top, 1e-30)  # [cols]
+    tip = int(exact["final_crack_length"].values[r])
+    near = diff[max(tip - TIP_COLUMNS, 0): tip + TIP_COLUMNS + 1]
+    out.note("field_near_tip", near.max() if near.size else 0.0)
+    out.note("field_elsewhere", diff.max())
+    bound = field_bound(fast)
+    out.note("field_over_bound", diff.max() / bound)
+    if diff.max() > bound:
+        out.problems.append(f"replica {r}: final field differs by {diff.max():.3g} of the top displacement at column "
+                            f"{int(np.argmax(diff))} (bound {bound:g})")
+
+
+def _compare_observables(fast, exact, r: int, band: float, amplified: float, out: Comparison) -> None:
+    names = ("velocity",) if fast.attrs["protocol"] == "static" else ("epsilon_min", "epsilon_max")
+    cfg = fast.attrs["config"]
+    for name in names:
+        x, y = float(fast[name].values[r]), float(exact[name].values[r])
+        if np.isnan(x) and np.isnan(y):
+            continue
+        if np.isnan(x) != np.isnan(y):
+            out.problems.append(f"replica {r}: {name} = {x:.8g} (fast) vs {y:.8g} (exact)")
+            continue
+        rel = abs(x - y) / max(abs(y), 1e-300)
+        out.note(f"{name}_rel", rel)
+        slack = OBSERVABLE_RTOL * amplified
+        if name != "velocity":  # a strain U t / L: the break band in time moves it too
+            L = cfg["lattice"]["height"] * cfg["lattice"]["spacing"]
+            slack += cfg["load"]["U"][r] * band / L / max(abs(y), 1e-300)
+        if rel > slack:
+            out.problems.append(f"replica {r}: {name} = {x:.8g} (fast) vs {y:.8g} (exact), relative {rel:.2g}")
+
+
+def command(overrides: list[str]) -> str:
+    """The one line that reproduces a comparison."""
+    return "python -m warpcrack.crosscheck " + " ".join(shlex.quote(o) for o in overrides)
+
+
+def check(overrides: list[str], folder: Path | None = None, step_divisor: float = 4.0) -> Comparison:
+    """Run both paths of ``overrides`` and compare them (a temporary folder unless given)."""
+    if folder is not None:
+        return compare(*run_both(overrides, Path(folder), step_divisor))
+    with tempfile.TemporaryDirectory(prefix="warpcrack-crosscheck-") as tmp:
+        return compare(*run_both(overrides, Path(tmp), step_divisor))
+
+
+def main(argv: list[str] | None = None) -> int:
+    from .config import ConfigError
+
+    overrides = list(sys.argv[1:] if argv is None else argv)
+    try:
+        result = check(overrides)
+    except ConfigError as exc:
+        print(f"warpcrack.crosscheck: error: {exc}", file=sys.stderr)
+        return 2
+    for name, value in sorted(result.measured.items()):
+        print(f"  {name:28s} {value:.3g}")
+    if result.agree:
+        print("the fast path agrees with the exact path")
+        return 0
+    print(f"the fast path differs from the exact path ({len(result.problems)}):")
+    for line in result.problems:
+        print(f"  {line}")
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
