@@ -95,7 +95,8 @@ def examine(u, bonds, top_speed, t0, span, device):
     wake.break_row = wp.array(np.full((1, count), -1, np.int32), dtype=wp.int32, device=device)
     wake.failure = wp.array([np.inf], dtype=wp.float64, device=device)
     wake.work = wp.zeros((1, rows + 2, rows), dtype=wp.float64, device=device)
-    wake.relax_rate, wake.inv_spacing, wake.strain_critical = wp.float64(RATE), wp.float64(1.0), wp.float64(EC)
+    wake.relax_rate, wake.inv_spacing = wp.float64(RATE), wp.float64(1.0)
+    wake.threshold = wake.critical = wp.float64(EC)
     wake.breakable_row = -1
     top = u[-1, 0]
     state = wp.array(u[None, None].astype(np.float32), dtype=wp.float32, device=device)
@@ -128,7 +129,10 @@ def test_first_flap_break_matches_the_exact_chain(device, N, drag):
         found += 1
         assert rows[i] == row, (i, rows[i], row)
         assert times[i] - t0 == pytest.approx(tau, abs=1e-8 * span), i
-    assert failure == (np.min(times) if np.isfinite(times).any() else np.inf)
+    if np.isfinite(times).any():  # (with threshold = eps_c here, the landing is the break, to the resolution)
+        assert failure == pytest.approx(np.min(times), abs=1e-8 * span)
+    else:
+        assert failure == np.inf
     if drag == 0.0:
         assert found == 0  # a fixed grip: the wake only relaxes
     elif drag > 1.0:

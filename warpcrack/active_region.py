@@ -502,6 +502,14 @@ def flaps_tear_now(wake: Wake, r: int, t: wp.float64, min_step: wp.float64) -> b
     return t >= wake.failure[r] - min_step
 
 
+@wp.func
+def finish_replica(bonds: wp.array3d(dtype=wp.uint8), wake: Wake, stop_reason: wp.array(dtype=wp.int32), r: int,
+                   t: wp.float64, min_step: wp.float64, events: EventLog):
+    # a replica that stopped in this launch (lane 0): the parked flaps at the threshold by now break with it
+    if tear_flaps(bonds, wake, r, t, min_step, events) > 0:
+        stop_reason[r] = wp.max(stop_reason[r], STOP_BULK_FAILURE)
+
+
 def _window_iterations_kernel(column_walk: bool):
     """The fused iteration kernel, its RK4 stages walking whole columns or a bead per lane
     (two compiled variants: the unused stage is not in the code)."""
@@ -589,6 +597,7 @@ def _window_iterations_kernel(column_walk: bool):
         rate0 = 5 * section
         tip = window_tip[r]
         running = active[r] != 0
+        entered = running  # a replica that stops in this launch finishes here (its parked flaps)
         t = time[r]
         h = step[r]
         last_advance = advance[r, 0]
@@ -609,6 +618,8 @@ def _window_iterations_kernel(column_walk: bool):
             offset = tip - behind - 1
             base = held * section
             if not running:
+                if lane == 0 and entered:
+                    finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
                 if loaded == 0:
                     store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first,
                                  last, offset, sr, sk, sj)
@@ -681,9 +692,6 @@ def _window_iterations_kernel(column_walk: bool):
             if lane == 0:
                 time[r] = t
                 step[r] = h
-                if torn:
-                    tear_flaps(bonds, wake, r, events)
-                    stop_reason[r] = wp.max(stop_reason[r], STOP_BULK_FAILURE)
                 if t >= stop_time[r]:
                     stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
                 if not running:
@@ -712,6 +720,8 @@ def _window_iterations_kernel(column_walk: bool):
                     window_tip[r] = tip
                     advance[r, 0] = last_advance
                     advance[r, 1] = interval
+        if lane == 0 and entered and not running:
+            finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
         if loaded == 0:  # the window has not moved since the last iteration loaded it
             store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first,
                          last, offset, sr, sk, sj)
@@ -833,7 +843,7 @@ class ActiveRegion:
         self.flap_failure = wp.array(np.full(R, np.inf), dtype=wp.float64, device=device)
         self._device = device
 
-    def bind(self, state, model, breakable_row: int) -> None:
+    def bind(self, state, model, breakable_row: int, strain_tolerance: float) -> None:
         """The parked wake's arrays for this state, and the first breaks of the columns parked
         before the first step (:mod:`warpcrack.wake`). Under a fixed grip, or when only the
         crack layer may break, no parked spring can break: nothing to examine."""
@@ -846,7 +856,8 @@ class ActiveRegion:
         wake.work = wp.zeros((R, rows + 2, rows) if pulled else (1, 1, 1), dtype=wp.float64, device=self._device)
         wake.relax_rate = wp.float64(model.relax_rate)
         wake.inv_spacing = wp.float64(1.0 / self.lattice.spacing)
-        wake.strain_critical = wp.float64(model.strain_critical)
+        wake.threshold = wp.float64(model.strain_critical) - wp.float64(strain_tolerance)
+        wake.critical = wp.float64(model.strain_critical)
         wake.breakable_row = breakable_row
         self.wake = wake
         if not pulled:
@@ -863,6 +874,7 @@ class ActiveRegion:
                       strain_tolerance: float, displacement_bound: float, stop_column: int):
         """The one launch that runs ``iterations`` whole iterations of every replica (recorded)."""
         lat = self.lattice
+        self.min_step = 1e-9 * nominal_step  # the kernels' landing precision (time)
         head = [s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
                 s.landing_time, s.blowup, self.window_tip, s.stop_reason, self.wake]
         tail = [breakable_row, wp.float32(model.strain_critical), wp.float32(strain_tolerance),
@@ -875,10 +887,10 @@ class ActiveRegion:
             inputs = [*head, self.advance, self.window_bonds, self.weights, self.scratch, self._columns,
                       self._column_weights, self.votes, self.series, self.samples, self.order, self.passes,
                       *geometry, wp.float64(model.spectral_radius), wp.float64(self.longest_step(model)),
-                      wp.float64(1e-9 * nominal_step), chebyshev.MAX_ORDER, wp.float64(model.series_tolerance), *tail]
+                      wp.float64(self.min_step), chebyshev.MAX_ORDER, wp.float64(model.series_tolerance), *tail]
         else:
             inputs = [*head, self.advance, self.window_bonds, self.scratch, self.votes, *geometry,
-                      wp.float64(nominal_step), wp.float64(1e-9 * nominal_step),
+                      wp.float64(nominal_step), wp.float64(self.min_step),
                       wp.float64(getattr(model, "steps_per_advance", 0.0)), *tail]
         return wp.launch(self.kernel, dim=(s.time.shape[0], self.lanes), block_dim=self.lanes, device=s.device,
                          record_cmd=True, inputs=inputs)
@@ -910,7 +922,7 @@ class ActiveRegion:
         ``raw``, ``bonds``: the device arrays as stored (single displacement buffer). Columns
         ahead of the front ghost get the ghost's values and vertical bonds; parked columns
         are advanced in closed form from their parking time to ``time[r]`` as isolated chains,
-        a torn flap (:mod:`warpcrack.wake`) with its spring intact until it broke."""
+        a torn flap (:mod:`warpcrack.wake`) with its spring intact: it broke at that instant."""
         out = np.array(raw, dtype=np.float32, copy=True)
         bonds = np.array(bonds, copy=True)
         tips = self.window_tip.numpy()
@@ -925,19 +937,13 @@ class ActiveRegion:
             idle = np.flatnonzero(np.isfinite(parked[r]))
             if not idle.size:
                 continue
-            u = raw[r][:, idle].astype(np.float64)
-            start = parked[r, idle].copy()
-            intact = bonds[r][:, idle].copy()
-            torn = np.flatnonzero((break_row[r, idle] >= 0) & (break_time[r, idle] <= time[r]))
-            for tb in np.unique(break_time[r, idle[torn]]):  # up to its break, a torn flap hangs from the grip
-                k = torn[break_time[r, idle[torn]] == tb]
-                pre = intact[:, k].copy()
-                pre[break_row[r, idle[k]], np.arange(k.size)] |= np.uint8(BOND_UP_HOST)
-                u[:, k] = advance_isolated_chains(u[:, k], pre, start[k], float(tb), float(top_offset[r]),
-                                                  float(top_speed[r]), relax_rate)
-                start[k] = tb
-            out[r][:, idle] = advance_isolated_chains(u, intact, start, float(time[r]), float(top_offset[r]),
-                                                      float(top_speed[r]), relax_rate)
+            chains = bonds[r][:, idle].copy()
+            # a torn flap broke as the replica stopped (wake.tear_flaps): until then it hung from the grip
+            torn = np.flatnonzero((break_row[r, idle] >= 0) & (break_time[r, idle] <= time[r] + self.min_step))
+            chains[break_row[r, idle[torn]], torn] |= np.uint8(BOND_UP_HOST)
+            out[r][:, idle] = advance_isolated_chains(raw[r][:, idle].astype(np.float64), chains, parked[r, idle],
+                                                      float(time[r]), float(top_offset[r]), float(top_speed[r]),
+                                                      relax_rate)
         return out, bonds
 
 

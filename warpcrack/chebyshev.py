@@ -48,11 +48,10 @@ import numpy as np
 import warp as wp
 
 from .active_region import (VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier,
-                            break_window_springs, clamp_step, clear_votes, flaps_tear_now, follow_tip, load_window,
-                            store_window)
-from .kernels import BOND_RIGHT, BOND_UP, STOP_BULK_FAILURE, STOP_TIME_LIMIT, EventLog, is_breakable, \
-    top_displacement
-from .wake import Wake, tear_flaps
+                            break_window_springs, clamp_step, clear_votes, finish_replica, flaps_tear_now,
+                            follow_tip, load_window, store_window)
+from .kernels import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, EventLog, is_breakable, top_displacement
+from .wake import Wake
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})
 
@@ -830,6 +829,7 @@ def _chebyshev_kernel(rows: int | None):
         top_step = two_over_lambda * wp.float32(top_speed[r])
         tip = window_tip[r]
         running = active[r] != 0
+        entered = running  # a replica that stops in this launch finishes here (its parked flaps)
         t = time[r]
         planned = step[r]  # every lane keeps the replica's scalars, updated alike; lane 0 writes them back
         last_advance = advance[r, 0]
@@ -850,6 +850,8 @@ def _chebyshev_kernel(rows: int | None):
             offset = tip - behind - 1
             base = held * section
             if not running:
+                if lane == 0 and entered:
+                    finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
                 if loaded == 0:
                     store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
                                  offset, sr, sk, sj)
@@ -932,9 +934,6 @@ def _chebyshev_kernel(rows: int | None):
                 running = False
             if lane == 0:
                 time[r] = t
-                if torn:
-                    tear_flaps(bonds, wake, r, events)
-                    stop_reason[r] = wp.max(stop_reason[r], STOP_BULK_FAILURE)
                 if t >= stop_time[r]:
                     stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
                 if not running:
@@ -971,6 +970,8 @@ def _chebyshev_kernel(rows: int | None):
                 advance[r, 0] = last_advance
                 advance[r, 1] = interval
                 step[r] = planned
+        if lane == 0 and entered and not running:
+            finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
         if loaded == 0:
             store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
                          offset, sr, sk, sj)

@@ -177,7 +177,7 @@ class Simulation:
         if self.active_region is None:
             model.bind(self.state, lattice)
         else:
-            self.active_region.bind(self.state, model, self.breakable_row)
+            self.active_region.bind(self.state, model, self.breakable_row, self.strain_tolerance)
         first = self.state.step.numpy()  # the first step, too, ends on a landing time and on the stop time
         for until in (self.state.landing_time.numpy(), self.stop_time):
             first = np.where((until > 0) & (until < first), until, first)

@@ -23,10 +23,12 @@ stays below eps_c holds no crossing, and the march goes on with twice the width;
 bound reaches it is halved, down to ``resolution`` in time. The first crossing is therefore
 never skipped, and is located to that resolution.
 
-A parked column lies more than a lattice height behind the tip (the active region's rear
-extent), so a flap break is a bulk failure: the replica stops at its time, and the break of
-every parked column that tears at that instant (bitwise-equal columns, e.g. the initial
-crack's) is an event.
+The march finds when a flap first reaches the break threshold (eps_c less the break band),
+the strain at which every spring breaks, and when it then reaches eps_c, where a step lands
+as it lands on the window's breaks. A parked column lies more than a lattice height behind the tip (the
+active region's rear extent), so a flap break is a bulk failure: the replica stops at the
+first such time, and whenever a replica stops, every parked flap at the threshold by then
+breaks too, each an event (as every spring in the band breaks at a stop instant elsewhere).
 """
 
 import warp as wp
@@ -40,11 +42,13 @@ WIDEST_MARCH = 1 << 16  # iterations of the certified march: a guard; a real sea
 class Wake:
     """The parked columns of every replica and how they may break (device arrays, float64
     times): ``parked_time`` [R, cols], when column i left the window (NaN: not parked);
-    ``break_time`` [R, cols], its flap's first break (inf: none; NaN: not examined yet);
-    ``break_row`` [R, cols] int32, that spring's row (-1: none); ``failure`` [R], the
-    replica's earliest flap break (inf: none); ``work`` [R, rows + 2, rows], the examination's
+    ``break_time`` [R, cols], when its flap first reaches the break threshold (inf: never; NaN:
+    not examined yet); ``break_row`` [R, cols] int32, that spring's row (-1: none); ``failure``
+    [R], the replica's earliest flap crossing of eps_c (inf: none), where its steps land;
+    ``work`` [R, rows + 2, rows], the examination's
     scratch (a placeholder when no flap can break). Scalars: ``relax_rate`` E / eta (1/time),
-    ``inv_spacing`` 1 / d, ``strain_critical`` eps_c, ``breakable_row`` (-1: every spring)."""
+    ``inv_spacing`` 1 / d, ``threshold`` the strain at which a spring breaks (eps_c less the
+    break band, as everywhere), ``critical`` eps_c, ``breakable_row`` (-1: every spring)."""
 
     parked_time: wp.array2d(dtype=wp.float64)
     break_time: wp.array2d(dtype=wp.float64)
@@ -53,8 +57,51 @@ class Wake:
     work: wp.array3d(dtype=wp.float64)
     relax_rate: wp.float64
     inv_spacing: wp.float64
-    strain_critical: wp.float64
+    threshold: wp.float64
+    critical: wp.float64
     breakable_row: int
+
+
+@wp.func
+def flap_march(work: wp.array3d(dtype=wp.float64), r: int, n: int, drag: wp.float64, inv_spacing: wp.float64,
+               rows: int, tau_start: wp.float64, span: wp.float64, target: wp.float64, resolution: wp.float64):
+    """(tau, p): the first tau in (tau_start, span] at which flap spring p's strain reaches
+    ``target`` (the certified march of the module docstring), or (inf, -1). ``work`` holds the
+    flap's modes (:func:`flap_first_break`)."""
+    tau0 = tau_start
+    w = wp.min(wp.float64(1.0) / work[r, 0, n - 1], span - tau_start)  # the fastest mode's time, 1 / mu_max
+    e0 = rows
+    e1 = rows + 1
+    for m in range(n):
+        work[r, e0, m] = wp.exp(-work[r, 0, m] * tau0)
+    for _ in range(WIDEST_MARCH):
+        tau1 = wp.min(tau0 + w, span)
+        for m in range(n):
+            work[r, e1, m] = wp.exp(-work[r, 0, m] * tau1)
+        hit = int(-1)
+        for p in range(1, n + 1):
+            if hit < 0:
+                bound = drag * wp.float64(n - p + 1) * inv_spacing
+                for m in range(n):
+                    g = work[r, p, m]
+                    if g > wp.float64(0.0):
+                        bound += g * work[r, e0, m]
+                    else:
+                        bound += g * work[r, e1, m]
+                if bound >= target:
+                    hit = p
+        if hit < 0:
+            if tau1 >= span:
+                return wp.float64(wp.inf), -1
+            tau0 = tau1
+            for m in range(n):
+                work[r, e0, m] = work[r, e1, m]
+            w = wp.float64(2.0) * w
+        elif tau1 - tau0 <= resolution:
+            return tau1, hit
+        else:
+            w = wp.float64(0.5) * (tau1 - tau0)
+    return tau0, 1  # not reached: the march ends long before its guard
 
 
 @wp.func
@@ -70,11 +117,14 @@ def flap_first_break(
     top_speed: wp.float64,
     relax_rate: wp.float64,
     inv_spacing: wp.float64,
-    strain_critical: wp.float64,
+    threshold: wp.float64,
+    critical: wp.float64,
     breakable_row: int,
 ):
-    """(time, row) of the first break of parked column i's flap in (t0, t_end], from its
-    state ``state[0, r, :, i]`` (length) at its parking time t0; (inf, -1) for none.
+    """(t_threshold, t_critical, row): when parked column i's flap first reaches the break
+    threshold in (t0, t_end], the spring that does (its row), and when a flap spring first
+    reaches eps_c (``critical``) after that, as the window's breaks land on eps_c; from the
+    column's state ``state[0, r, :, i]`` (length) at its parking time t0. (inf, inf, -1): none.
 
     ``work`` [R, rows + 2, rows] float64 is this replica's scratch: row 0 the mode rates
     mu_m (1/time), rows 1..n the strain weights g_pm (dimensionless), rows rows and rows + 1
@@ -84,13 +134,13 @@ def flap_first_break(
     top_row = rows - 1
     none_time = wp.float64(wp.inf)
     if top_speed == wp.float64(0.0) or breakable_row >= 0:
-        return none_time, -1  # a fixed grip relaxes the wake; crack-layer scope: no flap spring breaks
+        return none_time, none_time, -1  # a fixed grip relaxes the wake; crack-layer scope: no flap spring breaks
     c = top_row - 1  # the highest broken vertical spring: the flap is the free beads above it
     while c >= 0 and (bonds[r, c, i] & BOND_UP) != wp.uint8(0):
         c -= 1
     n = top_row - 1 - c
     if c < 0 or n < 1:
-        return none_time, -1
+        return none_time, none_time, -1
     pi = wp.float64(3.141592653589793)
     width = wp.float64(2 * n + 1)
     norm = wp.sqrt(wp.float64(4.0) / width)
@@ -115,58 +165,34 @@ def flap_first_break(
         bound = drag * wp.float64(n - p + 1) * inv_spacing
         for m in range(n):
             bound += wp.max(work[r, p, m], wp.float64(0.0))
-        if bound >= strain_critical:
+        if bound >= threshold:
             reachable = True
     span = t_end - t0
     if not reachable or span <= wp.float64(0.0):
-        return none_time, -1
+        return none_time, none_time, -1
     resolution = wp.float64(1e-10) * (wp.abs(t0) + span) + wp.float64(1e-12) / relax_rate
-    tau0 = wp.float64(0.0)
-    w = wp.min(wp.float64(0.25) / relax_rate, span)  # the fastest mode's time scale: mu < 4 E / eta
-    e0 = rows
-    e1 = rows + 1
-    for m in range(n):
-        work[r, e0, m] = wp.float64(1.0)
-    for _ in range(WIDEST_MARCH):
-        tau1 = wp.min(tau0 + w, span)
-        for m in range(n):
-            work[r, e1, m] = wp.exp(-work[r, 0, m] * tau1)
-        hit = int(-1)
-        for p in range(1, n + 1):
-            if hit < 0:
-                bound = drag * wp.float64(n - p + 1) * inv_spacing
-                for m in range(n):
-                    g = work[r, p, m]
-                    if g > wp.float64(0.0):
-                        bound += g * work[r, e0, m]
-                    else:
-                        bound += g * work[r, e1, m]
-                if bound >= strain_critical:
-                    hit = p
-        if hit < 0:
-            if tau1 >= span:
-                return none_time, -1
-            tau0 = tau1
-            for m in range(n):
-                work[r, e0, m] = work[r, e1, m]
-            w = wp.float64(2.0) * w
-        elif tau1 - tau0 <= resolution:
-            return t0 + tau1, top_row - hit  # spring p joins rows top - p and top - p + 1
-        else:
-            w = wp.float64(0.5) * (tau1 - tau0)
-    return t0 + tau0, top_row - 1  # not reached: the march ends long before its guard
+    tau_threshold, p = flap_march(work, r, n, drag, inv_spacing, rows, wp.float64(0.0), span, threshold, resolution)
+    if p < 0:
+        return none_time, none_time, -1
+    tau_critical, q = flap_march(work, r, n, drag, inv_spacing, rows, tau_threshold, span, critical, resolution)
+    t_critical = none_time
+    if q > 0:
+        t_critical = t0 + tau_critical
+    return t0 + tau_threshold, t_critical, top_row - p  # spring p joins rows top - p and top - p + 1
 
 
 @wp.func
 def examine_parked_column(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8), wake: Wake, r: int,
                           i: int, t0: wp.float64, t_end: wp.float64, top_offset: wp.float64, top_speed: wp.float64):
-    """The first flap break of column i, parked at t0 (until t_end), and the replica's earliest one."""
-    t_break, row = flap_first_break(state, bonds, wake.work, r, i, t0, t_end, top_offset, top_speed, wake.relax_rate,
-                                    wake.inv_spacing, wake.strain_critical, wake.breakable_row)
+    """The first flap break of column i, parked at t0 (until t_end), and the replica's earliest
+    landing on one (the eps_c crossing, where a step lands as on the window's breaks)."""
+    t_break, t_land, row = flap_first_break(state, bonds, wake.work, r, i, t0, t_end, top_offset, top_speed,
+                                            wake.relax_rate, wake.inv_spacing, wake.threshold, wake.critical,
+                                            wake.breakable_row)
     wake.break_time[r, i] = t_break
     wake.break_row[r, i] = row
-    if t_break < wake.failure[r]:
-        wake.failure[r] = t_break
+    if t_land < wake.failure[r]:
+        wake.failure[r] = t_land
 
 
 @wp.kernel
@@ -189,23 +215,28 @@ def examine_initial_wake(
 
 
 @wp.func
-def tear_flaps(bonds: wp.array3d(dtype=wp.uint8), wake: Wake, r: int, events: EventLog):
-    """The flap breaks of replica r at its failure time ``wake.failure[r]``: every parked column
-    whose first flap break is then (bitwise ties: identical columns) loses that spring; runs of
-    adjacent columns breaking the same row are one event with a span. One lane."""
+def tear_flaps(bonds: wp.array3d(dtype=wp.uint8), wake: Wake, r: int, t: wp.float64, slack: wp.float64,
+               events: EventLog) -> int:
+    """The flap breaks of replica r at its stop time t: every parked column whose flap reached the
+    break threshold by t (within ``slack``, the step's landing precision) loses that spring (the
+    band rule of every break: all springs at the threshold break at the stop instant); runs of
+    adjacent columns breaking the same row are one event with a span, at time t. Returns the
+    number of columns torn. One lane, once per replica."""
     cols = bonds.shape[2]
-    t_fail = wake.failure[r]
+    torn = int(0)
     start = int(-1)
     start_row = int(-1)
     for i in range(cols + 1):
         row = int(-1)
         if i < cols:
-            if wake.break_time[r, i] == t_fail:
+            if wake.break_time[r, i] <= t + slack:
                 row = wake.break_row[r, i]
                 bonds[r, row, i] = bonds[r, row, i] & KEEP_ALL_BUT_UP
+                torn += 1
         if start >= 0 and (row != start_row or i == cols):
-            record_event(r, start_row, start, 0, i - start, t_fail, events)
+            record_event(r, start_row, start, 0, i - start, t, events)
             start = -1
         if row >= 0 and start < 0:
             start = i
             start_row = row
+    return torn
