@@ -62,7 +62,7 @@ def test_force_equals_graph_laplacian_and_obeys_third_law(device):
 
 
 def test_homogeneous_strain_without_crack_is_an_equilibrium(device):
-    sim = make_sim([0.05, 0.3], device=device, height=10, width=40, crack_length=0)
+    sim = make_sim([0.05, 0.3], device=device, height=10, width=40, crack_length=0, steps_per_advance=0.0)
     u0 = sim.state.displacement.numpy()[0].copy()
     for _ in range(200):
         sim._iterate()
@@ -75,8 +75,10 @@ def test_homogeneous_strain_without_crack_is_an_equilibrium(device):
 
 def chain_relaxation_sim(device, dt_safety, u_start, **kw):
     """N = 2 lattice with its free row's shear springs cut: each free bead hangs between the
-    clamped bottom (0) and the top (u_top = 0.2) and relaxes at rate 2 E/eta towards u_top/2."""
+    clamped bottom (0) and the top (u_top = 0.2) and relaxes at rate 2 E/eta towards u_top/2.
+    The step is the nominal one throughout (no cap between tip advances): the kernel's RK4."""
     kw.setdefault("strain_critical", 10.0)
+    kw.setdefault("steps_per_advance", 0.0)
     sim = make_sim([0.1], device=device, height=2, width=8, crack_length=0, dt_safety=dt_safety, **kw)
     bonds = sim.state.bonds.numpy()
     bonds[:, 1, :] &= ~np.uint8(BOND_RIGHT)

@@ -40,14 +40,18 @@ def events_of(model):
 
 
 def test_uniform_moduli_reproduce_the_exact_model():
-    """Same springs in the same order; break times converge at RK4's 4th order onto the exact
-    ones, down to the float32 floor of the break test (~1e-5)."""
+    """Same springs in the same order; with the step capped by stability alone, break times
+    converge at RK4's 4th order onto the exact ones, down to the float32 floor of the break test
+    (~1e-5, and up to 1e-4 for the first, early breaks); the default (also at most 1/8 of the
+    time between tip advances) is at that floor."""
     exact = events_of(SingleRelaxationModel(100.0, 80.0, 0.32))
     errors = {}
-    for dt_safety in (0.2, 0.1, 0.05):
-        general = events_of(GeneralSingleRelaxationModel(100.0, 80.0, 0.32, dt_safety=dt_safety))
+    for dt_safety, steps in ((0.2, 0.0), (0.1, 0.0), (0.05, 0.0), (0.1, 8.0)):
+        general = events_of(GeneralSingleRelaxationModel(100.0, 80.0, 0.32, dt_safety=dt_safety,
+                                                         steps_per_advance=steps))
         for key in ("replica", "row", "column", "kind"):
             np.testing.assert_array_equal(exact[key], general[key])
-        errors[dt_safety] = np.abs(general["time"] - exact["time"]) / exact["time"]
-    assert errors[0.2][0] / errors[0.1][0] > 10  # 4th order: 16
-    assert errors[0.05].max() < 1e-4
+        errors[dt_safety, steps] = np.abs(general["time"] - exact["time"]) / exact["time"]
+    assert errors[0.2, 0.0][0] / errors[0.1, 0.0][0] > 10  # 4th order: 16
+    assert errors[0.05, 0.0].max() < 1e-4
+    assert errors[0.1, 8.0].max() < 1e-4 and np.median(errors[0.1, 8.0]) < 2e-5
