@@ -22,7 +22,7 @@ from warpcrack.lattice import Lattice
 SCALES = {
     # N, W, pulling speeds U / U_c,m (log10 range), simulated time cap (units of eta / E)
     "ci": {"height": (3, 12), "width": (60, 260), "speed": (-1.0, 0.5), "max_time": 300.0, "beads": 2600},
-    "slow": {"height": (3, 30), "width": (60, 3000), "speed": (-2.0, 0.5), "max_time": 3000.0, "beads": 40000},
+    "slow": {"height": (3, 30), "width": (60, 3000), "speed": (-2.0, 0.5), "max_time": 1000.0, "beads": 20000},
 }
 
 

@@ -70,3 +70,22 @@ def test_slow_pulling_reproduces_the_static_curve(tmp_path, model, U):
     again = analyze_store(ds)
     np.testing.assert_array_equal(again["curve"]["velocity"], ds["curve_velocity"].values)
     np.testing.assert_array_equal(again["per_replica"]["epsilon_min"], ds["epsilon_min"].values)
+
+
+def test_the_table_marks_only_unobserved_bounds_with_their_reason():
+    """eps_max = eps_c is a measurement only where the bulk failed: a row whose tip reached the
+    edge gets '*', one that hit its time limit '+', each with its own footnote."""
+    from warpcrack.cli import format_table
+
+    summary = {"protocol": "dynamic", "model": "multi", "speed": [0.001, 0.01, 0.03],
+               "relevant_speed_ratio": [0.008, 0.08, 0.24], "epsilon_min": [0.1515, 0.1553, 0.1637],
+               "epsilon_max": [0.32, 0.2972, 0.32], "epsilon_max_observed": [False, True, False],
+               "delta_min": [0.0028, 0.0277, 0.0833], "delta_max": [0.0, 0.0713, 0.0],
+               "stop_reason": ["reached_edge", "bulk_failure", "time_limit"], "epsilon_0": 0.1511,
+               "c2_min": 0.35, "c2_min_stderr": 0.0, "c2_max": 0.89, "c2_max_stderr": 0.0, "linear_regime": 0.3,
+               "c2_min_linear": 0.35, "c2_min_linear_stderr": 0.0, "c2_max_linear": 0.89,
+               "c2_max_linear_stderr": 0.0}
+    rows = format_table(summary).splitlines()
+    assert "0.3200*" in rows[1] and "0.2972 " in rows[2] and "0.3200+" in rows[3]
+    notes = [r for r in rows if r[:2] in ("* ", "+ ")]
+    assert [n[0] for n in notes] == ["*", "+"] and "edge" in notes[0] and "time limit" in notes[1]

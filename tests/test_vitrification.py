@@ -114,8 +114,9 @@ def vitrified_run(model, *, dt_safety, strain=0.2, width=120, crack_length=30):
 def test_split_integrator_matches_plain_small_step_rk4():
     """Multi model, eps = eps_J = 0.2: the Strang-split step (soft RK4 + exact glassy flow)
     against plain RK4 with E_G in the tip column at a step 1/20 of its stability limit. Under
-    the fast crack every step is cut to the break period (~0.003), so the split error is set
-    there: 3e-4 relative at the default; it falls at second order as the step is capped lower."""
+    the fast crack every step is cut to an eighth of the break period (~0.003), so the split
+    error is set there: 7e-5 relative at the default; it falls at second order as the step is
+    capped lower."""
     reference = tip_advance_times(0.2, width=120, crack_length=30, step=0.0005)
     last = max(reference)
     errors = {}
@@ -123,7 +124,7 @@ def test_split_integrator_matches_plain_small_step_rk4():
         got = vitrified_run("multi", dt_safety=dt_safety)
         assert set(got) == set(reference)
         errors[dt_safety] = abs(got[last] - reference[last]) / reference[last]
-    assert errors[0.35] < 1e-3
+    assert errors[0.35] < 2e-4
     assert errors[0.005] / errors[0.0025] > 3.0  # second order: 4
     assert reference[last] > 0 and (last - 30) / reference[last] > 100 * (E / ETA)  # the crack jumped
 
