@@ -362,7 +362,7 @@ def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp
 VOTE_CROSSING = wp.constant(0)  # earliest crossing fraction (min; 2 = none)
 VOTE_AT_CRITICAL = wp.constant(1)  # a spring ends within the tolerance of eps_c (max)
 VOTE_UNSTABLE = wp.constant(2)  # the trial is not finite or out of bounds (max)
-VOTE_ENDED = wp.constant(3)  # a break ended the run (max)
+VOTE_ENDED = wp.constant(3)  # a break ended the run: its stop code (kernels.STOP_*; max)
 VOTES = 4
 
 
