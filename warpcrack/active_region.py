@@ -42,7 +42,8 @@ import numpy as np
 import warp as wp
 
 from .kernels import BOND_RIGHT, BOND_UP, FIRST_STEP_FRACTION, KEEP_ALL_BUT_UP, RK4_STAGE_TIME, STOP_BULK_FAILURE, \
-    STOP_TIME_LIMIT, EventLog, break_bead, capped_step, is_breakable, stop_code, top_displacement
+    STOP_TIME_LIMIT, EventLog, break_bead, capped_step, clamp_step, crack_tip_from, is_breakable, stop_code, \
+    top_displacement
 from .lattice import BOND_UP as BOND_UP_HOST
 from .wake import Wake, examine_initial_wake, examine_parked_column, tear_flaps
 
@@ -463,9 +464,7 @@ def follow_tip(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.u
     filled from the ghost (the caller reloads)."""
     rows = state.shape[2]
     cols = state.shape[3]
-    new_tip = tip
-    while new_tip < cols and (bonds[r, crack_row, new_tip] & BOND_UP) == wp.uint8(0):
-        new_tip += 1
+    new_tip = crack_tip_from(bonds, r, crack_row, tip)
     if new_tip == tip:
         return tip
     store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last, offset, sr, sk, sj)
@@ -485,15 +484,6 @@ def follow_tip(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.u
                 bonds[r, j, i] = (bonds[r, j, i] & KEEP_ALL_BUT_UP) | (bonds[r, j, hi + 1] & BOND_UP)
     block_barrier()  # the new front is filled before any lane loads it (a fiber schedule cannot show it)
     return new_tip
-
-
-@wp.func
-def clamp_step(h: wp.float64, t: wp.float64, until: wp.float64, min_step: wp.float64) -> wp.float64:
-    # a step that would pass a scheduled time ``until`` ends on it
-    remaining = until - t
-    if remaining > min_step and remaining < h:
-        return remaining
-    return h
 
 
 @wp.func

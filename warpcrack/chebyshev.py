@@ -48,9 +48,9 @@ import numpy as np
 import warp as wp
 
 from .active_region import (VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier,
-                            break_window_springs, clamp_step, clear_votes, finish_replica, flaps_tear_now,
-                            follow_tip, load_window, store_window)
-from .kernels import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, EventLog, is_breakable, top_displacement
+                            break_window_springs, clear_votes, finish_replica, flaps_tear_now, follow_tip, load_window,
+                            store_window)
+from .kernels import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, EventLog, clamp_step, is_breakable, top_displacement
 from .wake import Wake
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})
@@ -392,6 +392,49 @@ def variation_bound(ca: term_vector, cb: term_vector, xa: wp.float64, xb: wp.flo
 
 
 @wp.func
+def interpolated_peak(y0: wp.float64, d0: wp.float64, y1: wp.float64, d1: wp.float64, width: wp.float64,
+                      two_sided: bool) -> wp.float64:
+    """The largest value (magnitude, if ``two_sided``) over a stretch of the cubic through the
+    strain's values y0, y1 and slopes d0, d1 (per unit theta) at its ends, ``width`` long."""
+    c = width * d0
+    b = wp.float64(3.0) * (y1 - y0) - width * (wp.float64(2.0) * d0 + d1)
+    a = wp.float64(2.0) * (y0 - y1) + width * (d0 + d1)
+    top = wp.max(y0, y1)
+    bottom = wp.min(y0, y1)
+    # p'(t) = 3a t^2 + 2b t + c on (0, 1)
+    if wp.abs(a) > wp.float64(1e-300):
+        disc = b * b - wp.float64(3.0) * a * c
+        if disc >= wp.float64(0.0):
+            for sign in range(2):
+                t = (-b + (wp.float64(2.0 * float(sign)) - wp.float64(1.0)) * wp.sqrt(disc)) / (wp.float64(3.0) * a)
+                if t > wp.float64(0.0) and t < wp.float64(1.0):
+                    p = ((a * t + b) * t + c) * t + y0
+                    top = wp.max(top, p)
+                    bottom = wp.min(bottom, p)
+    elif wp.abs(b) > wp.float64(1e-300):
+        t = -c / (wp.float64(2.0) * b)
+        if t > wp.float64(0.0) and t < wp.float64(1.0):
+            p = (b * t + c) * t + y0
+            top = wp.max(top, p)
+            bottom = wp.min(bottom, p)
+    if two_sided:
+        return wp.max(top, -bottom)
+    return top
+
+
+@wp.func
+def sample_coefficients(samples: wp.array2d(dtype=sample_vector), r: int, j: int, m: int) -> term_vector:
+    # c_n at sample time j - 1 of the step's table (j = 0: theta = 0, where c = (1, 0, 0, ...))
+    c = term_vector()
+    if j == 0:
+        c[0] = wp.float64(1.0)
+        return c
+    for n in range(m + 1):
+        c[n] = samples[r, n][j - 1]
+    return c
+
+
+@wp.func
 def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtype=sample_vector), r: int, a: int,
                    b: int, base: int, section: int, m: int, z: wp.float64, two_sided: bool, s0: wp.float64,
                    critical: wp.float64, threshold: wp.float64, inv_spacing: wp.float64,
@@ -400,43 +443,66 @@ def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtyp
     (``two_sided``: in magnitude), or 2 for none; and 1 if the step ends with it within the
     tolerance band below ``critical`` (``threshold``), else 0.
 
-    Each stretch between two of the SAMPLES theta is cleared when the strain's value at its
-    start plus the most the series can move it there (:func:`variation_bound`) stays below
-    ``critical``: then no crossing hides inside. A stretch that is not cleared is marched
-    through in pieces of an eighth of the fastest time scale (x = 1/8, i.e. eta / (64 E)), or
-    longer ones the bound clears, so a strain that rises past eps_c and falls back between two
-    samples is found unless it does so within one such piece. The first piece that ends at or
-    past ``critical`` brackets the crossing; regula falsi (Illinois) refines it on the series to
-    ``resolution`` in strain, returning the end of the bracket at or past the crossing.
-    ``tolerance``: the series'."""
-    strain_terms = term_vector()
+    The strain and its slope (exact, from c_n' = z ((c_{n-1} + c_{n+1}) eps_n / (2 eps_{n -+ 1})
+    - c_n)) are evaluated at the SAMPLES theta. A stretch between two of them is cleared when
+    the cubic through its ends' values and slopes (:func:`interpolated_peak`) overshoots its
+    larger end by less than half the gap to ``critical``. A stretch that ends past ``critical``
+    with a cubic rising all the way brackets one crossing. Any other stretch is marched through
+    in pieces of an eighth of the fastest time scale (x = 1/8, i.e. eta / (64 E)), or longer
+    ones that the series' variation bound (:func:`variation_bound`) clears: a strain that rises
+    past eps_c and falls back between two samples is found unless its cubic hides it, or it
+    does so within one piece. The first piece that ends at or past ``critical`` brackets the
+    crossing; regula falsi (Illinois) refines a bracket on the series to ``resolution`` in
+    strain, returning its end at or past the crossing. ``tolerance``: the series'."""
+    strain_terms = term_vector()  # S_n: the spring's strain in v_n (dimensionless)
     for n in range(m + 1):
         v = vector_section(n, base, section)
         strain_terms[n] = wp.float64(scratch[v + b] - scratch[v + a]) * inv_spacing
+    strains = sample_vector()  # the signed strain and its slope per unit theta at the sample times
+    slopes = sample_vector()
+    slope0 = wp.float64(0.0)
+    for n in range(m + 1):
+        below = wp.float64(0.0)
+        if n >= 1:
+            below = strain_terms[n - 1]
+        above = wp.float64(0.0)
+        if n + 1 <= m:
+            above = strain_terms[n + 1]
+        slope_term = z * (wp.float64(0.5) * below - strain_terms[n] + wp.float64(0.5) * above)
+        if n == 0:
+            slope_term = z * (above - strain_terms[0])
+            slope0 = slope_term
+        strains += samples[r, n] * strain_terms[n]
+        slopes += samples[r, n] * slope_term
     fine = wp.float64(0.125) / wp.max(z, wp.float64(1.0))  # theta of an eighth of the fastest time scale
     piece = fine * wp.float64(1.000001)  # a fine piece, whatever (ta + fine) - ta rounds to
-    ta = wp.float64(0.0)
-    ca = term_vector()
-    ca[0] = wp.float64(1.0)
-    sa = s0
-    if two_sided:
-        sa = wp.abs(s0)
-    lo = wp.float64(-1.0)  # a certified bracket of the first crossing: lo below, hi at or past it
+    ya = s0  # the signed strain and its slope at the stretch's start ta
+    da = slope0
+    lo = wp.float64(-1.0)  # a bracket of the first crossing: lo below, hi at or past it
     hi = wp.float64(-1.0)
     g_lo = wp.float64(0.0)
     g_hi = wp.float64(0.0)
     for j in range(SAMPLES):
         if lo < wp.float64(0.0):
+            ta = wp.float64(float(j) / float(SAMPLES))
             tb = wp.float64(float(j + 1) / float(SAMPLES))
-            cb = term_vector()
-            for n in range(m + 1):
-                cb[n] = samples[r, n][j]
-            sb = spring_strain(cb, strain_terms, m, two_sided)
-            if sb < critical and sa + variation_bound(ca, cb, ta * z, tb * z, strain_terms, m, tolerance) < critical:
-                ta = tb  # cleared
-                ca = cb
-                sa = sb
-            else:  # march through the stretch (ta, tb], a fine piece at a time, or a cleared longer one
+            yb = strains[j]
+            db = slopes[j]
+            sa = ya
+            sb = yb
+            if two_sided:
+                sa = wp.abs(ya)
+                sb = wp.abs(yb)
+            peak = interpolated_peak(ya, da, yb, db, tb - ta, two_sided)
+            edge = wp.max(sa, sb)
+            if sb >= critical and peak <= sb:
+                lo = ta  # the stretch's cubic rises to its end: one crossing, bracketed by the stretch
+                hi = tb
+                g_lo = sa - critical
+                g_hi = sb - critical
+            elif sb >= critical or edge + wp.float64(2.0) * (peak - edge) >= critical:
+                # march through the stretch (ta, tb], a fine piece at a time, or a cleared longer one
+                ca = sample_coefficients(samples, r, j, m)
                 w = fine
                 for _ in range(MARCH_GUARD):
                     if lo < wp.float64(0.0) and ta < tb:
@@ -456,10 +522,11 @@ def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtyp
                             w = wp.float64(2.0) * w
                         else:
                             w = fine
-                if lo < wp.float64(0.0):
-                    ta = tb  # the march reached the sample: continue from its table values
-                    ca = cb
-                    sa = sb
+            ya = yb
+            da = db
+    sa = ya  # the step's end (theta = 1)
+    if two_sided:
+        sa = wp.abs(ya)
     if lo >= wp.float64(0.0):
         kept = int(0)  # which end the last update kept (Illinois halves the stale end's value)
         for _ in range(60):

@@ -74,6 +74,25 @@ def is_breakable(j: int, is_vertical: int, breakable_row: int) -> bool:
 
 
 @wp.func
+def crack_tip_from(bonds: wp.array3d(dtype=wp.uint8), r: int, crack_row: int, start: int) -> int:
+    """The first intact crack-layer spring of replica r at or after column ``start`` (a tip only
+    moves forward, so its last value is the start); the column count if none."""
+    c = start
+    while c < bonds.shape[2] and (bonds[r, crack_row, c] & BOND_UP) == wp.uint8(0):
+        c += 1
+    return c
+
+
+@wp.func
+def clamp_step(h: wp.float64, t: wp.float64, until: wp.float64, min_step: wp.float64) -> wp.float64:
+    # a step that would pass a scheduled time ``until`` ends on it
+    remaining = until - t
+    if remaining > min_step and remaining < h:
+        return remaining
+    return h
+
+
+@wp.func
 def stage_read(
     state: wp.array4d(dtype=wp.float32),
     stage_in: wp.array3d(dtype=wp.float32),
@@ -304,13 +323,7 @@ def resolve_steps(
         return
     time[r] = time[r] + h
     parity[r] = 1 - parity[r]
-    step[r] = nominal_step
-    remaining = landing_time[r] - time[r]
-    if remaining > min_step and remaining < step[r]:
-        step[r] = remaining
-    remaining = stop_time[r] - time[r]
-    if remaining > min_step and remaining < step[r]:
-        step[r] = remaining
+    step[r] = clamp_step(clamp_step(nominal_step, time[r], landing_time[r], min_step), time[r], stop_time[r], min_step)
     accepted[r] = 1
     if time[r] >= stop_time[r]:
         active[r] = 0
@@ -479,10 +492,7 @@ def advance_crack_tips(
     r = wp.tid()
     if accepted[r] == 0:
         return
-    cols = bonds.shape[2]
-    c = tip[r]
-    while c < cols and (bonds[r, crack_row, c] & BOND_UP) == wp.uint8(0):
-        c += 1
+    c = crack_tip_from(bonds, r, crack_row, tip[r])
     t = time[r]
     if c != tip[r]:
         advance[r, 1] = t - advance[r, 0]
@@ -599,9 +609,7 @@ def update_tip_zone(
     """
     r = wp.tid()
     cols = bonds.shape[2]
-    c = tip[r]
-    while c < cols and (bonds[r, crack_row, c] & BOND_UP) == wp.uint8(0):
-        c += 1
+    c = crack_tip_from(bonds, r, crack_row, tip[r])
     tip[r] = c
     triggered = False
     if c < cols:
