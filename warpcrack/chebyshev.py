@@ -20,10 +20,9 @@ breaks. Their rates L v_n bound every spring's change over the whole step,
     |u_i(theta) - u_i(0)| <= beta_i = sum_n dhat_n |L v_n|_i,   dhat_n = h int_0^1 c_n,
 
 so only springs whose bound reaches eps_c need a look (a handful near the tip). Each is
-evaluated on a grid of SAMPLES theta, and every stretch between two grid points is *certified*:
-each c_n(theta) is unimodal, so its variation over the stretch bounds how far the strain can
-move there, and a stretch is cleared only if that keeps it below eps_c. A stretch that is not
-cleared is marched through in finer pieces (:func:`first_crossing`), so the first crossing is
+evaluated, with its exact slope, on a grid of SAMPLES theta; a stretch between two grid points
+is cleared when the cubic through those values and slopes stays well below eps_c, and is
+otherwise marched through in finer pieces (:func:`first_crossing`). So the first crossing is
 found even when a strain rises past eps_c and falls back between two grid points (it does,
 after a break under fast pulling; the differential tests found one), and is refined by regula
 falsi on the series. The step ends at the earliest crossing, exactly; no step is redone.
