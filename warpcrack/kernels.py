@@ -597,6 +597,10 @@ def update_tip_zone(
     latched_tip: wp.array(dtype=wp.int32),
     zone_start: wp.array(dtype=wp.int32),
     glassy: wp.array2d(dtype=wp.uint8),
+    advance: wp.array2d(dtype=wp.float64),
+    step: wp.array(dtype=wp.float64),
+    steps_per_advance: wp.float64,
+    shortest_step: wp.float64,
 ):
     """Move each replica's crack tip and its glassy zone after an accepted step, one thread per replica.
 
@@ -606,10 +610,15 @@ def update_tip_zone(
     or locally once the crack-tip spring's strain reached ``strain_jump`` (latched for that
     tip column). ``glassy[r, c] = 1`` marks a glassy column; with ``revert = 1`` a column
     leaves the zone (back to E) when the tip has passed, otherwise it stays glassy.
+
+    A zone that switches without a tip advance (a local trigger's onset, or a global one) is a
+    change of the model: its stiff transient starts the capped RK4 steps afresh, as a tip
+    advance does (``advance`` [R, 2] and ``step`` [R], see :func:`advance_crack_tips`).
     """
     r = wp.tid()
     cols = bonds.shape[2]
     c = crack_tip_from(bonds, r, crack_row, tip[r])
+    moved = c != tip[r]
     tip[r] = c
     triggered = False
     if c < cols:
@@ -635,6 +644,10 @@ def update_tip_zone(
             for k in range(start, wp.min(start + zone_width, cols)):
                 glassy[r, k] = wp.uint8(1)
         zone_start[r] = start
+        if not moved:
+            advance[r, 0] = time[r]
+            advance[r, 1] = wp.float64(0.0)
+            step[r] = capped_step(step[r], time[r], time[r], wp.float64(0.0), steps_per_advance, shortest_step)
 
 
 @wp.kernel

@@ -58,10 +58,11 @@ class TipVitrification:
         return cls(float(cfg.strain), float(cfg.modulus_ratio), str(cfg.trigger), bool(cfg.include_crack_spring),
                    int(cfg.zone_width), bool(cfg.revert))
 
-    def bind(self, state, lattice) -> None:
+    def bind(self, state, lattice, steps_per_advance: float = 0.0) -> None:
         """Allocate the zone arrays on the state's device and place the zone for the start state.
 
-        Sets ``state.landing_time`` to the onset t_J of a global trigger under pulling.
+        Sets ``state.landing_time`` to the onset t_J of a global trigger under pulling. A zone
+        switching on restarts the model's RK4 step cap (``steps_per_advance``; 0: none).
         """
         R = state.time.shape[0]
         device = state.device
@@ -87,7 +88,8 @@ class TipVitrification:
                     wp.float64(1e-9 * state.nominal_step), int(self.trigger == "local"),
                     wp.float32(self.strain_jump), wp.float32(state.strain_tolerance),
                     wp.float32(1.0 / lattice.spacing), self.zone_width, int(self.revert), self.tip, self.latched_tip,
-                    self.zone_start, self.glassy])
+                    self.zone_start, self.glassy, state.advance, state.step, wp.float64(steps_per_advance),
+                    wp.float64(state.nominal_step * kernels.FIRST_STEP_FRACTION)])
         self._update.launch()
 
     def locate_launches(self, state) -> list:

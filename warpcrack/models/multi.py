@@ -99,7 +99,7 @@ class MultiRelaxationModel:
         self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float64, device=state.device)
         self._crack_row = lattice.crack_row
         if self.vitrification is not None:
-            self.vitrification.bind(state, lattice)
+            self.vitrification.bind(state, lattice, self.steps_per_advance)
             self._mode_scratch = wp.zeros(shape, dtype=wp.float64, device=state.device)
 
     def crossing_inputs(self, state) -> list:

@@ -87,7 +87,7 @@ class GeneralSingleRelaxationModel:
         R = state.bonds.shape[0]
         self._glassy = np.zeros((R, lattice.column_count), bool)  # [R, cols] glassy columns the operators were built for
         if self.vitrification is not None:
-            self.vitrification.bind(state, lattice)
+            self.vitrification.bind(state, lattice, self.steps_per_advance)
             self._glassy = self.vitrification.glassy_columns()
             glassy_rate = self.E * self.vitrification.modulus_ratio / self.eta
             self._glassy_step = self.dt_safety * RK4_REAL_STABILITY / glassy_rate
