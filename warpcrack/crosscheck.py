@@ -160,6 +160,27 @@ def field_bound(ds) -> float:
     return float(m["far_field_tolerance"]) if window else FIELD_EXACT
 
 
+def bead_speed_bound(ds, r: int) -> float:
+    """The fastest a bead of replica r can move (length/time), to allow for final fields read at
+    final times that differ within the break band. The top moves at U. Inside, a multi-model
+    bead moves at (E/eta) times the sum of its springs' stretches (a glassy vertical spring is
+    E_G / E times stiffer), each below eps_c d where every spring breaks, and below the top
+    displacement anyway (both ends lie within [0, top]); a Kelvin-Voigt bead relaxes towards
+    the moving equilibrium, both within [0, top], at a rate of at most E_G / eta (E / eta
+    unvitrified)."""
+    cfg = ds.attrs["config"]
+    m, lat, vit = cfg["model"], cfg["lattice"], cfg["vitrification"]
+    ratio = float(vit["modulus_ratio"]) if vit["enabled"] else 1.0
+    pull = float(cfg["load"]["U"][r]) if cfg["load"]["protocol"] == "dynamic" else 0.0
+    rate = m["E"] / m["eta"]
+    if m["name"] == "multi":
+        stretch = _top_displacement(ds, r)
+        if m["break_scope"] == "all":
+            stretch = min(stretch, m["strain_critical"] * lat["spacing"])
+        return max(pull, rate * (2.0 * ratio + 2.0) * stretch)
+    return pull + rate * ratio * _top_displacement(ds, r)
+
+
 def conditioning(ds, r: int) -> float:
     """How much a small error is amplified in replica r's V: 1 + eps / (eps - eps_0) for a static
     strain eps above the threshold eps_0 = eps_c / K (the equilibrium criterion), 1 otherwise."""
@@ -235,7 +256,8 @@ def compare(fast, exact) -> Comparison:
             out.note("final_time_rel", off / max(abs(final_e[r]), band))
             if off > tol(final_e[r]):
                 out.problems.append(f"replica {r}: final time {final_f[r]:.9g} (fast) vs {final_e[r]:.9g} (exact)")
-            _compare_field(fast, exact, r, top, out)
+            moved = off * max(bead_speed_bound(fast, r), bead_speed_bound(exact, r)) / max(top, 1e-30)
+            _compare_field(fast, exact, r, top, moved, out)
         _compare_observables(fast, exact, r, band, amplified, out)
     return out
 
@@ -246,7 +268,9 @@ def _keyed(events: dict, r: int) -> dict:
     return dict(zip(keys, events["time"][sel].tolist()))
 
 
-def _compare_field(fast, exact, r: int, top: float, out: Comparison) -> None:
+def _compare_field(fast, exact, r: int, top: float, moved: float, out: Comparison) -> None:
+    """The final fields agree within the fast path's bound, plus ``moved``: how far a bead may
+    move between the two final times (over the top displacement)."""
     uf = fast["displacement"].values[r].astype(np.float64)
     ue = exact["displacement"].values[r].astype(np.float64)
     diff = np.abs(uf - ue).max(axis=0) / max(top, 1e-30)  # [cols]
@@ -254,7 +278,7 @@ def _compare_field(fast, exact, r: int, top: float, out: Comparison) -> None:
     near = diff[max(tip - TIP_COLUMNS, 0): tip + TIP_COLUMNS + 1]
     out.note("field_near_tip", near.max() if near.size else 0.0)
     out.note("field_elsewhere", diff.max())
-    bound = field_bound(fast)
+    bound = field_bound(fast) + moved
     out.note("field_over_bound", diff.max() / bound)
     if diff.max() > bound:
         out.problems.append(f"replica {r}: final field differs by {diff.max():.3g} of the top displacement at column "
