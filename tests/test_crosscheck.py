@@ -7,7 +7,8 @@ equilibrium re-solves) and compare everything a user reads: the broken springs a
 times, stop reasons, crack lengths, V, eps_min, eps_max and the final field (tolerances in
 warpcrack/crosscheck.py). A failure prints the one command that reproduces it. Explicit
 regressions cover the cases that once went wrong: the far field ahead of a W = 1000 lattice
-failing under pulling, and the paper's Fig. 3 sweep.
+failing under pulling, a vitrified tip switching on between breaks, and the paper's Fig. 3
+sweep.
 """
 
 import shutil
@@ -51,15 +52,32 @@ def test_far_field_failure_under_pulling_on_the_paper_lattice(tmp_path):
     breaks its top spring; the replica stops there, and every broken spring is logged. (The fast
     path once logged about 20 of 700 such breaks at W = 1000, U = 0.01, and ran on to the time
     limit on a detached sample.) The exact path runs at the default step here, converged for
-    these speeds to ~1e-5, to keep the default suite short; the generated cases use a quarter."""
+    these speeds to ~2e-5 in eps_max (measured: 1.6e-5 at U = 0.01), to keep the default suite
+    short; the generated cases use a quarter."""
     overrides = ["+experiment=dynamic", "load.U=[0.003,0.01]", "lattice.width=2000"]
     fast, exact = run_both(overrides, tmp_path, step_divisor=1.0)
     result = compare(fast, exact)
     assert result.agree, "\n".join([f"reproduce: {command(overrides)}", *result.problems])
     assert list(fast["stop_reason"].values) == [StopReason.BULK_FAILURE] * 2
-    np.testing.assert_allclose(fast["epsilon_max"].values, exact["epsilon_max"].values, rtol=1e-5)
+    np.testing.assert_allclose(fast["epsilon_max"].values, exact["epsilon_max"].values, rtol=1e-4)
     ahead = (fast["event_row"].values == 9) & (fast["event_column"].values > 1100)
     assert ahead.sum() > 1500  # the far field's top springs, one event each
+
+
+# A case drawn on CI: the local trigger vitrifies the tip column between breaks; its stiff
+# transient was stepped at the full soft step, and the first break came 6.7e-4 early.
+LOCAL_TRIGGER_UNDER_FAST_PULLING = [
+    "model=multi", "lattice.height=10", "lattice.width=96", "lattice.crack_length=30", "lattice.crack_row=null",
+    "lattice.spacing=2.0", "model.E=834.826", "model.eta=1", "model.strain_critical=0.05",
+    "model.break_scope=crack_layer", "run.edge_margin=12", "analysis.skip_start=1", "analysis.skip_end=1",
+    "analysis.min_points=4", "analysis.static_width=96", "run.max_time=0.359356", "load=dynamic",
+    "load.U=[166.965]", "load.strain_cap=0.0625", "run.sync_steps=200", "vitrification=tip_column",
+    "vitrification.strain=0.0368054", "vitrification.modulus_ratio=3.0", "vitrification.trigger=local"]
+
+
+def test_a_tip_vitrified_between_breaks(tmp_path):
+    result = assert_agrees(LOCAL_TRIGGER_UNDER_FAST_PULLING, tmp_path)
+    assert result.measured["break_time_rel"] < 5e-5  # 6.3e-4 before the step ramped from the onset
 
 
 def test_sync_cadence_changes_nothing(tmp_path):
