@@ -418,6 +418,8 @@ def main(argv=None) -> int:
     parser.add_argument("--window-integrator", choices=("auto", "chebyshev", "rk4"),
                         help="warpcrack's multi-model window integrator in the time-to-V table (default: the schema's)")
     args = parser.parse_args(argv)
+    if not explicit.HAVE_NUMBA and args.only in (None, "time"):
+        parser.error("the time-to-V table's baseline needs numba: pip install -e '.[bench]' (or --only events)")
     WINDOW_INTEGRATOR["name"] = args.window_integrator
     device = select_device(args.device)
     print(f"# warpcrack bench  {datetime.date.today()}  device={device}  host={platform.node()} "

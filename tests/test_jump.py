@@ -2,6 +2,7 @@
 ``python -m warpcrack +experiment=jump`` end to end, as the paper states it."""
 
 import numpy as np
+import pytest
 import xarray as xr
 import zarr
 
@@ -44,14 +45,11 @@ def test_static_jump_is_the_largest_ratio_of_the_grid():
     assert (r["V_b"], r["V_a"], r["strain_J"]) == (2.0, 150.0, 0.2)
 
 
-def test_jump_experiment_end_to_end(tmp_path):
-    """The paper's Fig. 4 claims, measured: the jump sits at G_J/G_c = (eps_J/eps_c)^2 in both
-    tests and both models (0.39 single, 0.47 multi), V_a/V_b >> 1, and at U/U_c = 0.008
-    (single) and U/U_c,m = 0.007 (multi) static and dynamic agree on V_b, V_a and G_J within 5%."""
-    out = tmp_path / "jump"
-    p = cli("+experiment=jump", "run.progress=false", f"hydra.run.dir={out}", cwd=tmp_path)
-    assert p.returncode == 0, p.stderr
-    assert "G_J/G_c" in p.stdout and p.stdout.count("static and dynamic agree") == 2
+def assert_jump_claims(out):
+    """The paper's Fig. 4 claims, measured from a jump folder ``out`` (jump.zarr and its runs):
+    the jump sits at G_J/G_c = (eps_J/eps_c)^2 in both tests and both models (0.39 single,
+    0.47 multi), V_a/V_b >> 1, and at U/U_c = 0.008 (single) and U/U_c,m = 0.007 (multi) static
+    and dynamic agree on V_b, V_a and G_J within 5%."""
     ds = xr.open_zarr(out / "jump.zarr", consolidated=False)
     assert ds.attrs["status"] == "complete"
     expected = {"single": (0.2 / 0.32) ** 2, "multi": (0.22 / 0.32) ** 2}
@@ -67,3 +65,16 @@ def test_jump_experiment_end_to_end(tmp_path):
             run = zarr.open_group(str(out / ds.attrs["stores"][model][test]), mode="r")
             assert run.attrs["status"] == "complete" and run.attrs["config"]["vitrification"]["enabled"]
     assert (out / "fig4_jump.png").exists()
+
+
+@pytest.mark.slow
+def test_jump_experiment_end_to_end(tmp_path):
+    """``+experiment=jump`` from the command line. The default suite checks the same claims on
+    the same runs (the jump defaults are the schema's) inside ``+experiment=paper
+    paper.quick=true`` (tests/test_paper.py), and the composition of conf/experiment/jump.yaml
+    in tests/test_config.py; this runs the jump twice over otherwise (~100 s on 2 CPU cores)."""
+    out = tmp_path / "jump"
+    p = cli("+experiment=jump", "run.progress=false", f"hydra.run.dir={out}", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    assert "G_J/G_c" in p.stdout and p.stdout.count("static and dynamic agree") == 2
+    assert_jump_claims(out)

@@ -1,9 +1,11 @@
 """``python -m warpcrack +experiment=paper paper.quick=true``: every figure and the claims table,
-with the headline numbers checked loosely (the full set is REPRODUCTION.md)."""
+with the headline numbers checked loosely (the full set is REPRODUCTION.md), and the jump's
+(Fig. 4) claims in full."""
 
 import json
 
 from test_cli import cli
+from test_jump import assert_jump_claims
 
 
 def test_quick_paper_reproduction(tmp_path):
@@ -30,3 +32,4 @@ def test_quick_paper_reproduction(tmp_path):
         c = next(c for k, c in claims.items() if k.startswith(figure))
         assert c["agrees"], c  # rescaling shrinks the spread across parameter sets at least 4-fold
     assert abs(value("E_G") - 1.0) < 1e-9  # E_G = N E exactly
+    assert_jump_claims(out / "fig4")  # the jump's runs are +experiment=jump's (its defaults)
