@@ -409,11 +409,30 @@ def print_break_events(quick: bool, device: str) -> None:
               f"{full['update'] / local['update']:.1f}x | {full['V']:.6f} | {local['V']:.6f} |", flush=True)
 
 
+def print_warpcrack_only(quick: bool, device: str, only: str | None = None, repeats: int = 7) -> None:
+    """warpcrack's own wall time on each time-to-V case, best of ``repeats`` after a compile run."""
+    import warpcrack
+
+    print(f"## warpcrack alone, best of {repeats}  ({Path(warpcrack.__file__).parent})")
+    print()
+    print("| case | model | W | R | warpcrack s |")
+    print("|---|---|---|---|---|")
+    for case in cases(quick, device):
+        if only and only not in case.label:
+            continue
+        case.warpcrack()
+        wall = min(case.warpcrack()["wall"] for _ in range(repeats))
+        print(f"| {case.label} | {case.model} | {case.width} | {case.R} | {wall:.4g} |", flush=True)
+    print()
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
     parser.add_argument("--device", default="cpu")
-    parser.add_argument("--only", choices=("time", "events", "throughput"), help="one table only")
+    parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput"),
+                        help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
+                             "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
     parser.add_argument("--window-integrator", choices=("auto", "chebyshev", "rk4"),
                         help="warpcrack's multi-model window integrator in the time-to-V table (default: the schema's)")
@@ -427,6 +446,8 @@ def main(argv=None) -> int:
     print()
     if args.only in (None, "time"):
         print_time_to_v(args.quick, device, args.case)
+    if args.only == "warpcrack":
+        print_warpcrack_only(args.quick, device, args.case)
     if args.only in (None, "events"):
         print_break_events(args.quick, device)
     if args.only in (None, "throughput"):
