@@ -11,6 +11,8 @@ failing under pulling, a vitrified tip switching on between breaks, and the pape
 sweep.
 """
 
+import json
+import os
 import shutil
 
 import numpy as np
@@ -29,6 +31,10 @@ GENERATED = dict(deadline=None, database=None, derandomize=True, phases=[Phase.g
 def assert_agrees(overrides, folder):
     result = check(overrides, folder)
     shutil.rmtree(folder, ignore_errors=True)
+    report = os.environ.get("WARPCRACK_CROSSCHECK_REPORT")  # a JSON line per case: its largest deviations
+    if report:
+        with open(report, "a") as f:
+            f.write(json.dumps({"overrides": overrides, "agree": result.agree, "measured": result.measured}) + "\n")
     assert result.agree, "\n".join([f"reproduce: {command(overrides)}", *result.problems])
     return result
 
