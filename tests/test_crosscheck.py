@@ -86,6 +86,26 @@ def test_a_tip_vitrified_between_breaks(tmp_path):
     assert result.measured["break_time_rel"] < 5e-5  # 6.3e-4 before the step ramped from the onset
 
 
+# A random slow-scale draw (2026-12-17): a glassy tip column 30x stiffer, static. V and the break
+# times agree (6.6e-6, 2.3e-5), but the final field near the tip differs by 1.37e-4 of the top
+# displacement, above the 1e-4 that every-column paths claim: the split step's error at the
+# moving glassy column. Open (issue 16's closing note); strict, so a fix shows up here.
+VITRIFIED_TIP_FIELD = [
+    "model=multi", "lattice.height=11", "lattice.width=1585", "lattice.crack_length=474", "lattice.crack_row=1",
+    "lattice.spacing=2.0", "model.E=21.6379", "model.eta=53.5907", "model.strain_critical=0.050607",
+    "model.break_scope=all", "run.edge_margin=13", "analysis.skip_start=1", "analysis.skip_end=1",
+    "analysis.min_points=4", "analysis.static_width=1585", "run.max_time=2476.71", "load=static",
+    "load.strain=[0.0310018,0.047727,0.0329775]", "run.sync_steps=50", "model.window_integrator=auto",
+    "vitrification=tip_column", "vitrification.strain=0.0364003", "vitrification.modulus_ratio=30.0",
+    "vitrification.trigger=global"]
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="final field near a 30x glassy tip: 1.37e-4 of the top, bound 1e-4")
+def test_final_field_next_to_a_stiff_glassy_tip(tmp_path):
+    assert_agrees(VITRIFIED_TIP_FIELD, tmp_path)
+
+
 def test_sync_cadence_changes_nothing(tmp_path):
     """run.sync_steps only sets when the host reads: the events are bitwise the same (CPU)."""
     base = ["+experiment=dynamic", "load.U=[0.01]", "lattice.width=400", "output.plots=false",

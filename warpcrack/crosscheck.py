@@ -214,6 +214,7 @@ def compare(fast, exact) -> Comparison:
         tol = lambda t: BREAK_TIME_RTOL * amplified * np.abs(t) + band  # noqa: E731
         top = max(_top_displacement(fast, r), _top_displacement(exact, r))
         key_f, key_e = _keyed(ef, r), _keyed(ee, r)
+        tied = set()  # springs broken at the last instant on one path only, within the band on the other
         stop_f, stop_e = StopReason(int(reasons_f[r])), StopReason(int(reasons_e[r]))
         if stop_f != stop_e:
             out.problems.append(f"replica {r}: stop reason {stop_f.name.lower()} (fast) != {stop_e.name.lower()} "
@@ -229,6 +230,7 @@ def compare(fast, exact) -> Comparison:
                 strain = _strain_at(ds_other, r, *k)
                 if last and strain >= float(ds_other.attrs["config"]["model"]["strain_critical"]) - slack:
                     out.note("last_instant_band_springs", out.measured.get("last_instant_band_springs", 0) + 1)
+                    tied.add(k)
                     continue
                 out.problems.append(f"replica {r}: spring (row {k[0]}, column {k[1]}, kind {k[2]}) broke at "
                                     f"t = {t:.8g} only on the {only} path (strain there on the other: {strain:.6g})")
@@ -248,7 +250,10 @@ def compare(fast, exact) -> Comparison:
             back = np.maximum.accumulate(tf) - tf
             if (back > 2 * tol(te)).any():
                 out.problems.append(f"replica {r}: the break order differs beyond the time tolerance")
-        if fast["final_crack_length"].values[r] != exact["final_crack_length"].values[r]:
+        lengths = sorted((int(fast["final_crack_length"].values[r]), int(exact["final_crack_length"].values[r])))
+        row = _lattice(fast).crack_row
+        # a fast crack may run a few columns further in the last instant's band: only those ties may differ
+        if lengths[0] != lengths[1] and not all((row, c, 0) in tied for c in range(*lengths)):
             out.problems.append(f"replica {r}: final crack length {fast['final_crack_length'].values[r]} (fast) != "
                                 f"{exact['final_crack_length'].values[r]} (exact)")
         if stop_f == stop_e and stop_f != StopReason.ARRESTED:
