@@ -420,8 +420,8 @@ def print_warpcrack_only(quick: bool, device: str, only: str | None = None, repe
     for case in cases(quick, device):
         if only and only not in case.label:
             continue
-        case.warpcrack()
-        wall = min(case.warpcrack()["wall"] for _ in range(repeats))
+        case.warpcrack()  # compile outside the timings
+        wall = best_of(case.warpcrack, case.warpcrack(), repeats)["wall"]
         print(f"| {case.label} | {case.model} | {case.width} | {case.R} | {wall:.4g} |", flush=True)
     print()
 

@@ -209,6 +209,7 @@ def compare(fast, exact) -> Comparison:
     reasons_f, reasons_e = fast["stop_reason"].values, exact["stop_reason"].values
     final_f, final_e = fast["final_time"].values, exact["final_time"].values
     d = fast.attrs["config"]["lattice"]["spacing"]
+    crack_row = _lattice(fast).crack_row
     for r in range(fast.sizes["replica"]):
         amplified = conditioning(exact, r)
         tol = lambda t: BREAK_TIME_RTOL * amplified * np.abs(t) + band  # noqa: E731
@@ -251,9 +252,8 @@ def compare(fast, exact) -> Comparison:
             if (back > 2 * tol(te)).any():
                 out.problems.append(f"replica {r}: the break order differs beyond the time tolerance")
         lengths = sorted((int(fast["final_crack_length"].values[r]), int(exact["final_crack_length"].values[r])))
-        row = _lattice(fast).crack_row
         # a fast crack may run a few columns further in the last instant's band: only those ties may differ
-        if lengths[0] != lengths[1] and not all((row, c, 0) in tied for c in range(*lengths)):
+        if lengths[0] != lengths[1] and not all((crack_row, c, 0) in tied for c in range(*lengths)):
             out.problems.append(f"replica {r}: final crack length {fast['final_crack_length'].values[r]} (fast) != "
                                 f"{exact['final_crack_length'].values[r]} (exact)")
         if stop_f == stop_e and stop_f != StopReason.ARRESTED:

@@ -472,7 +472,6 @@ def advance_crack_tips(
     tip: wp.array(dtype=wp.int32),
     advance: wp.array2d(dtype=wp.float64),
     step: wp.array(dtype=wp.float64),
-    landing_time: wp.array(dtype=wp.float64),
     steps_per_advance: wp.float64,
     shortest_step: wp.float64,
 ):
@@ -485,9 +484,8 @@ def advance_crack_tips(
     expected to take (the last interval, or the time since the last advance once that is
     longer), and never below ``shortest_step``: RK4 then resolves every stretch between two
     breaks with that many steps at least, and the transient of the freshly cut crack with
-    steps that grow with the time since it (0: no cap). A step that landed on
-    ``landing_time[r]`` (a scheduled change of the model, such as a vitrified tip switching on)
-    starts such a transient too.
+    steps that grow with the time since it (0: no cap). A change of the model starts such a
+    transient too: a vitrified zone switching on restarts the cap (:func:`update_tip_zone`).
     """
     r = wp.tid()
     if accepted[r] == 0:
@@ -498,9 +496,6 @@ def advance_crack_tips(
         advance[r, 1] = t - advance[r, 0]
         advance[r, 0] = t
         tip[r] = c
-    elif wp.abs(t - landing_time[r]) <= shortest_step * wp.float64(1e-6):
-        advance[r, 0] = t  # the model changed: its transient starts now, its next advance is unknown
-        advance[r, 1] = wp.float64(0.0)
     step[r] = capped_step(step[r], t, advance[r, 0], advance[r, 1], steps_per_advance, shortest_step)
 
 
@@ -644,7 +639,7 @@ def update_tip_zone(
             for k in range(start, wp.min(start + zone_width, cols)):
                 glassy[r, k] = wp.uint8(1)
         zone_start[r] = start
-        if not moved:
+        if not moved:  # the model changed: its transient starts now, its next advance is unknown
             advance[r, 0] = time[r]
             advance[r, 1] = wp.float64(0.0)
             step[r] = capped_step(step[r], time[r], time[r], wp.float64(0.0), steps_per_advance, shortest_step)

@@ -280,7 +280,7 @@ class Simulation:
                                 s.tip, lat.height, s.stop_reason, s.events, 0])
         tips = wp.launch(kernels.advance_crack_tips, dim=self.replica_count, device=s.device, record_cmd=True,
                          inputs=[s.bonds, lat.crack_row, s.accepted, s.time, s.tip, s.advance, s.step,
-                                 s.landing_time, wp.float64(getattr(m, "steps_per_advance", 0)),
+                                 wp.float64(getattr(m, "steps_per_advance", 0)),
                                  wp.float64(self.nominal_step * kernels.FIRST_STEP_FRACTION)])
         self._column_launches = trial + [locate, brk]  # launched over (replica, column)
         return trial + [locate, *model_events, resolve, brk, tips, *after_step]
