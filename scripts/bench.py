@@ -294,13 +294,14 @@ def throughput(replicas: int, width: int, launches: int, device: str, path: str)
 # state, the accumulator (stages 1-3) and three bond bytes, writing the stage output, the
 # accumulator and (stage 0) the start rate; the crossing search reads the trial at the bead,
 # above and to the left, and two bond bytes.
-# Every column (kernels.py): the same stages through the stage buffers, then the crossing
-# search (trial and accepted strains) and the break test.
+# Every column (kernels.py): the same stages through the stage buffers (the last one also
+# reading and writing the rounding carry of its compensated sum), then the crossing search
+# (trial and accepted strains) and the break test.
 # Chebyshev (chebyshev.py), per stencil pass (the unit of its "stepped" rate): v_n at the
 # bead and its four neighbours, the bead's four weights, v_{n-1} and the bound read, the
 # bound and v_{n+1} written; 11 FLOP of stencil, 3 of recurrence, 2 of bound. Its
 # per-step tables, crossings and combination are not counted.
-MODEL_BYTES = {"active region, rk4": 39 + 39 + 39 + 35 + 14, "every column": 26 + 34 + 34 + 30 + 13 + 13,
+MODEL_BYTES = {"active region, rk4": 39 + 39 + 39 + 35 + 14, "every column": 26 + 34 + 34 + 38 + 13 + 13,
                "active region, chebyshev": 5 * 4 + 16 + 4 + 4 + 4 + 4}
 MODEL_FLOPS = {"active region, rk4": 4 * 12 + 6, "every column": 4 * 12 + 6 + 6, "active region, chebyshev": 16}
 # Card peaks (FP32 non-tensor, DRAM) for the roofline columns.
@@ -322,7 +323,7 @@ def device_bytes_per_bead(sim) -> float:
     if sim.active_region is not None:
         total += sim.active_region.device_bytes()
     else:
-        total += sum(a.capacity for a in (m._stage_a, m._stage_b, m._stage_acc))
+        total += sum(a.capacity for a in (m._stage_a, m._stage_b, m._stage_acc, m._rounding_carry))
     return total / s.bonds.size
 
 

@@ -24,7 +24,8 @@ def stage0_force(sim, u):
     out = wp.zeros(u.shape, dtype=wp.float32, device=s.device)
     wp.launch(kernels.multi_rk4_stage, dim=(u.shape[0], u.shape[2]), device=s.device,
               inputs=[s.displacement, s.parity, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed,
-                      out, acc, out, wp.float32(sim.model.relax_rate), 0, 0, 0, s.top_load, 0])
+                      out, acc, out, wp.float32(sim.model.relax_rate), 0, 0, 0, s.top_load,
+                      wp.zeros(s.displacement.shape, dtype=wp.float32, device=s.device), 0])
     return acc.numpy()
 
 
@@ -105,6 +106,29 @@ def test_single_bead_relaxes_exponentially_with_rk4_accuracy(device, dt_safety):
     np.testing.assert_allclose(u, rk4, atol=2e-7)  # the kernel is exactly classical RK4
     # and RK4 tracks the exponential to its 4th-order local error
     assert np.max(np.abs(u - exact)) < 0.2 * (lam * sim.nominal_step) ** 4 * abs(u_start - u_top / 2)
+
+
+def test_a_slow_creep_does_not_stall_in_float32(device):
+    """Compensated summation: a bead creeping by far less than half an ulp per step still
+    reaches its equilibrium. At lam h = 0.007 plain float32 updates stall ~ ulp / (2 lam h),
+    about 70 ulp short; the kernel stays within 2 ulp of float64 RK4 all the way."""
+    u_top, u_start, dt_safety = 0.2, 0.5, 0.01
+    sim = chain_relaxation_sim(device, dt_safety, u_start)
+    lam = 2.0 * sim.model.relax_rate
+    z = -lam * sim.nominal_step
+    growth = 1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24
+    ulp = np.spacing(np.float32(u_top / 2))
+    stall = ulp / (2 * abs(z))  # where an uncompensated update would stop
+    assert stall > 50 * ulp
+    steps = int(np.log(abs(u_start - u_top / 2) / (ulp / 100)) / -np.log(growth)) + 1
+    for done in (steps // 2, steps):
+        while int(sim.state.time.numpy()[0] / sim.nominal_step + 0.5) < done:
+            sim._iterate()
+        s = sim.state
+        n = int(round(s.time.numpy()[0] / sim.nominal_step))
+        u = s.displacement.numpy()[s.parity.numpy()[0], 0, 1].astype(np.float64)
+        rk4 = u_top / 2 + (u_start - u_top / 2) * growth**n
+        assert np.max(np.abs(u - rk4)) <= 2 * ulp, (n, np.max(np.abs(u - rk4)) / ulp)
 
 
 @pytest.mark.parametrize("dt_safety, rtol", [(0.35, 5e-5), (0.05, 3e-6)])

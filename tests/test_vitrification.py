@@ -61,7 +61,8 @@ def test_glassy_column_flow_is_the_exact_chain_flow(device, include_crack_spring
         rate, h = 3.0, 0.2
         scratch = wp.zeros((1, rows, cols), dtype=wp.float64, device=device)
         wp.launch(kernels.glassy_column_flow, dim=(1, cols), device=device,
-                  inputs=[state, wp.zeros(1, dtype=wp.int32, device=device), wp.array(b, dtype=wp.uint8, device=device),
+                  inputs=[state, wp.zeros(state.shape, dtype=wp.float32, device=device),
+                          wp.zeros(1, dtype=wp.int32, device=device), wp.array(b, dtype=wp.uint8, device=device),
                           wp.ones(1, dtype=wp.int32, device=device), wp.array(glassy, dtype=wp.uint8, device=device),
                           wp.array([h], dtype=wp.float64, device=device), wp.float64(1.0), wp.float64(rate),
                           crack_row, include_crack_spring, 1, scratch, 0])
@@ -113,19 +114,21 @@ def vitrified_run(model, *, dt_safety, strain=0.2, width=120, crack_length=30):
 
 def test_split_integrator_matches_plain_small_step_rk4():
     """Multi model, eps = eps_J = 0.2: the Strang-split step (soft RK4 + exact glassy flow)
-    against plain RK4 with E_G in the tip column at a step 1/20 of its stability limit. Under
-    the fast crack every step is cut to an eighth of the break period (~0.003), so the split
-    error is set there: 7e-5 relative at the default; it falls at second order as the step is
-    capped lower."""
-    reference = tip_advance_times(0.2, width=120, crack_length=30, step=0.0005)
+    against plain float64 RK4 with E_G in the tip column at a step 1/11 of its stability
+    limit (its own error: 6e-8, from 8.8e-7 at twice the step). The time of the last tip
+    advance errs by 6.6e-5 at the default step, 2.1e-5 at half of it (second order: 4), and
+    by the float32 floor of the break band (1.0e-6 to 1.4e-6) from dt_safety = 0.09 down to
+    0.0025, the compensated summation keeping the fine steps from stalling."""
+    reference = tip_advance_times(0.2, width=120, crack_length=30, step=0.00025)
     last = max(reference)
     errors = {}
-    for dt_safety in (0.35, 0.005, 0.0025):
+    for dt_safety in (0.35, 0.175, 0.0025):
         got = vitrified_run("multi", dt_safety=dt_safety)
         assert set(got) == set(reference)
         errors[dt_safety] = abs(got[last] - reference[last]) / reference[last]
     assert errors[0.35] < 2e-4
-    assert errors[0.005] / errors[0.0025] > 3.0  # second order: 4
+    assert errors[0.35] / errors[0.175] > 2.5  # second order (4) over the floor
+    assert errors[0.0025] < 3e-6  # the floor
     assert reference[last] > 0 and (last - 30) / reference[last] > 100 * (E / ETA)  # the crack jumped
 
 

@@ -126,6 +126,7 @@ def multi_rk4_stage(
     base_select: int,  # 0: step from the accepted state; 1: from the trial buffer (pre-filled by a split flow)
     top_free: int,  # 0: row N driven (u_top(t)); 1: row N free, loaded by top_load (creep test)
     top_load: wp.array(dtype=wp.float64),  # [R] force on each top bead over k, a length (top_free = 1)
+    carry: wp.array4d(dtype=wp.float32),  # [2, R, rows, cols] float32 rounding carry, length (parity as state)
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
     """One classical RK4 stage of gamma du/dt = k * sum(u_nb - u), one thread per column.
@@ -138,6 +139,13 @@ def multi_rk4_stage(
     exact functions of time. With ``top_free = 1`` row N is integrated too, under the
     external force ``k * top_load[r]`` per bead (the creep test). A thread walks up its
     column keeping the vertical neighbours in registers.
+
+    Stage 3 adds the step's increment with compensated (Kahan) summation: ``carry`` holds
+    what float32 rounding dropped from each bead's last update, and the next update adds it
+    back. Without it, a bead that creeps by less than half an ulp per step never moves: a
+    slowly closing wake stalls short of equilibrium by ~ ulp / (2 h lambda), more the finer
+    the step (measured: 1.6e-5 of the top displacement at the default step, 1.3e-4 at an
+    eighth of it; tests/test_kernels.py).
     """
     r, local_column = wp.tid()
     i = column_offset + local_column
@@ -191,7 +199,10 @@ def multi_rk4_stage(
             stage_acc[r, j, i] = stage_acc[r, j, i] + wp.float32(2.0) * f
             stage_out[r, j, i] = u0 + hf * f
         else:
-            state[1 - parity[r], r, j, i] = u0 + hf / wp.float32(6.0) * (stage_acc[r, j, i] + f)
+            increment = hf / wp.float32(6.0) * (stage_acc[r, j, i] + f) + carry[p, r, j, i]
+            u1 = u0 + increment
+            carry[1 - parity[r], r, j, i] = increment - (u1 - u0)
+            state[1 - parity[r], r, j, i] = u1
         u_below = u_here
         u_here = u_above
     if stage == 3:
@@ -199,6 +210,7 @@ def multi_rk4_stage(
         state[trial, r, 0, i] = wp.float32(0.0)
         if top_free == 0:
             state[trial, r, rows - 1, i] = top_displacement(top_offset[r], top_speed[r], time[r] + h)
+            carry[trial, r, rows - 1, i] = wp.float32(0.0)
 
 
 @wp.func
@@ -714,6 +726,7 @@ def chain_rate(kind: int, k: int, n: int) -> wp.float64:
 @wp.func
 def relax_glassy_chain(
     state: wp.array4d(dtype=wp.float32),
+    carry: wp.array4d(dtype=wp.float32),
     scratch: wp.array3d(dtype=wp.float64),
     q: int,
     r: int,
@@ -725,7 +738,9 @@ def relax_glassy_chain(
 ):
     """Exact flow ``du/dt = -rate L_chain u`` over ``decay_time = rate * h`` on the chain of beads
     a..b of column i, in place in ``state[q]``. Rows 0 and N hold their value (Dirichlet ends);
-    any other chain end is free. The flow is evaluated in the chain's eigenmodes."""
+    any other chain end is free. The flow is evaluated in the chain's eigenmodes, in float64
+    from ``state + carry`` (the rounding carry of :func:`multi_rk4_stage`), and what rounding
+    the result to float32 drops goes back into ``carry``."""
     if b <= a:
         return
     held_low = a == 0
@@ -747,8 +762,8 @@ def relax_glassy_chain(
         first = a
     if n <= 0:
         return
-    low = wp.float64(state[q, r, a, i])
-    high = wp.float64(state[q, r, b, i])
+    low = wp.float64(state[q, r, a, i]) + wp.float64(carry[q, r, a, i])
+    high = wp.float64(state[q, r, b, i]) + wp.float64(carry[q, r, b, i])
     k_first = 0
     if kind != 2:
         k_first = 1
@@ -758,7 +773,8 @@ def relax_glassy_chain(
         for f in range(n):
             j = first + f
             m = chain_index(kind, held_low, j, a, b)
-            c += chain_mode(kind, k, m, n) * (wp.float64(state[q, r, j, i]) - chain_rest(kind, held_low, j, a, b, low, high))
+            u = wp.float64(state[q, r, j, i]) + wp.float64(carry[q, r, j, i])
+            c += chain_mode(kind, k, m, n) * (u - chain_rest(kind, held_low, j, a, b, low, high))
         scratch[r, a + k - k_first, i] = c * wp.exp(-decay_time * chain_rate(kind, k, n))
     for f in range(n):
         j = first + f
@@ -766,7 +782,10 @@ def relax_glassy_chain(
         x = wp.float64(0.0)
         for k in range(k_first, k_first + n):
             x += chain_mode(kind, k, m, n) * scratch[r, a + k - k_first, i]
-        state[q, r, j, i] = wp.float32(chain_rest(kind, held_low, j, a, b, low, high) + x)
+        exact = chain_rest(kind, held_low, j, a, b, low, high) + x
+        rounded = wp.float32(exact)
+        state[q, r, j, i] = rounded
+        carry[q, r, j, i] = wp.float32(exact - wp.float64(rounded))
 
 
 @wp.func
@@ -792,6 +811,7 @@ def chain_rest(kind: int, held_low: bool, j: int, a: int, b: int, low: wp.float6
 @wp.kernel
 def glassy_column_flow(
     state: wp.array4d(dtype=wp.float32),
+    carry: wp.array4d(dtype=wp.float32),
     parity: wp.array(dtype=wp.int32),
     bonds: wp.array3d(dtype=wp.uint8),
     active: wp.array(dtype=wp.int32),
@@ -813,7 +833,9 @@ def glassy_column_flow(
     ``extra_rate = (E_G - E) / eta``. They form chains along the column, cut at broken (and
     excluded) springs; each chain relaxes exactly in its eigenmodes, with rows 0 and N held.
     ``copy_accepted = 1`` first copies the accepted state into the trial buffer (the first
-    sub-flow). ``scratch``: [R, rows, cols] float64 work space for the mode coefficients.
+    sub-flow), and the rounding carry with it (``carry`` [2, R, rows, cols] float32, length;
+    see :func:`multi_rk4_stage`). ``scratch``: [R, rows, cols] float64 work space for the mode
+    coefficients.
     """
     r, local_column = wp.tid()
     i = column_offset + local_column
@@ -825,12 +847,13 @@ def glassy_column_flow(
     if copy_accepted == 1:
         for j in range(rows):
             state[q, r, j, i] = state[p, r, j, i]
+            carry[q, r, j, i] = carry[p, r, j, i]
     if glassy[r, i] == wp.uint8(0):
         return
     decay_time = extra_rate * step_fraction * step[r]
     a = int(0)  # lowest bead of the current chain
     for j in range(rows - 1):
         if not is_glassy_spring(bonds, r, j, i, crack_row, include_crack_spring):
-            relax_glassy_chain(state, scratch, q, r, i, a, j, rows, decay_time)
+            relax_glassy_chain(state, carry, scratch, q, r, i, a, j, rows, decay_time)
             a = j + 1
-    relax_glassy_chain(state, scratch, q, r, i, a, rows - 1, rows, decay_time)
+    relax_glassy_chain(state, carry, scratch, q, r, i, a, rows - 1, rows, decay_time)

@@ -27,7 +27,7 @@ order in the step (tested against plain RK4 with a step small enough for E_G).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import warp as wp
@@ -51,6 +51,7 @@ class MultiRelaxationModel:
     window_integrator: str = "auto"  # the active region's stepper: "chebyshev" (warpcrack.chebyshev), "rk4" or "auto"
     series_tolerance: float = 1e-6  # chebyshev: dropped tail of each step's series
     steps_per_advance: float = 8.0  # RK4: at least this many steps between two tip advances (0: no such cap)
+    _rounding_carry: wp.array | None = field(default=None, init=False, repr=False)  # set by bind
 
     name = "multi"
     updates_after_breaks = False
@@ -98,6 +99,10 @@ class MultiRelaxationModel:
         self._stage_acc = wp.zeros(shape, dtype=wp.float32, device=state.device)
         self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float64, device=state.device)
         self._crack_row = lattice.crack_row
+        self._state = state
+        # what float32 rounding dropped from each bead's last update (the compensated sum of
+        # kernels.multi_rk4_stage): [2, R, rows, cols], parity-buffered like the displacement
+        self._rounding_carry = wp.zeros(state.displacement.shape, dtype=wp.float32, device=state.device)
         if self.vitrification is not None:
             self.vitrification.bind(state, lattice, self.steps_per_advance)
             self._mode_scratch = wp.zeros(shape, dtype=wp.float64, device=state.device)
@@ -118,7 +123,8 @@ class MultiRelaxationModel:
                 kernels.multi_rk4_stage, dim=grid, device=state.device, record_cmd=True,
                 inputs=[state.displacement, state.parity, state.bonds, state.active, state.time, state.step,
                         state.top_offset, state.top_speed, ins[stage], self._stage_acc, outs[stage],
-                        wp.float32(self.relax_rate), stage, int(split), state.top_free, state.top_load, 0])
+                        wp.float32(self.relax_rate), stage, int(split), state.top_free, state.top_load,
+                        self._rounding_carry, 0])
             for stage in range(4)
         ]
         if not split:
@@ -128,7 +134,8 @@ class MultiRelaxationModel:
         half = [
             wp.launch(
                 kernels.glassy_column_flow, dim=grid, device=state.device, record_cmd=True,
-                inputs=[state.displacement, state.parity, state.bonds, state.active, v.glassy, state.step,
+                inputs=[state.displacement, self._rounding_carry, state.parity, state.bonds, state.active, v.glassy,
+                        state.step,
                         wp.float64(0.5), extra_rate, self._crack_row, int(v.include_crack_spring), copy,
                         self._mode_scratch, 0])
             for copy in (1, 0)
@@ -142,12 +149,19 @@ class MultiRelaxationModel:
         return [] if self.vitrification is None else self.vitrification.update_launches()
 
     def checkpoint(self) -> dict:
-        """The model's own state beyond the driver's arrays (for checkpoints)."""
-        return {} if self.vitrification is None else self.vitrification.checkpoint()
+        """The model's own state beyond the driver's arrays (for checkpoints): the accepted
+        rounding carry [R, rows, cols] float32 (every-column stepping) and the glassy zone."""
+        out = {} if self.vitrification is None else self.vitrification.checkpoint()
+        if self._rounding_carry is not None:  # bound: every-column stepping
+            carry, parity = self._rounding_carry.numpy(), self._state.parity.numpy()
+            out["rounding_carry"] = np.stack([carry[parity[r], r] for r in range(parity.size)])
+        return out
 
     def restore(self, state, arrays: dict) -> None:
         if self.vitrification is not None:
             self.vitrification.restore(arrays)
+        if "rounding_carry" in arrays and self._rounding_carry is not None:
+            self._rounding_carry.assign(np.stack([arrays["rounding_carry"]] * 2))
 
     def vertical_moduli(self, r: int) -> np.ndarray | None:
         """[rows, cols] vertical spring moduli of replica r relative to E (None: uniform)."""
