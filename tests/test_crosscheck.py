@@ -86,11 +86,16 @@ def test_a_tip_vitrified_between_breaks(tmp_path):
     assert result.measured["break_time_rel"] < 5e-5  # 6.3e-4 before the step ramped from the onset
 
 
-# A random slow-scale draw (2026-12-17): a glassy tip column 30x stiffer, static. V and the break
-# times agree (6.6e-6, 2.3e-5), but the final field near the tip differs by 1.37e-4 of the top
-# displacement, above the 1e-4 that every-column paths claim: the split step's error at the
-# moving glassy column. Open (issue 16's closing note); strict, so a fix shows up here.
-VITRIFIED_TIP_FIELD = [
+# A random slow-scale draw (2026-12-17): static multi, three strains, two of them running ~400
+# breaks to the time limit (the third is vitrified and reaches the edge). V and the break times
+# agreed (7e-6, 2e-5), but the final fields differed by up to 2.5e-4 of the top displacement,
+# for two reasons. The cracks end at slightly different phases of their break cycle (an offset
+# of 5e-6 to 1e-5 of the run's time: V's own error, accumulated), which moves the beads near
+# the tip by offset x speed; and float32 updates stalled the slowly closing wake short of
+# equilibrium by ~ ulp / (2 h lambda), 1.6e-5 of the top at the default step and 4x that at
+# the exact path's quarter step. The RK4 update now sums compensated (the wake closes to an
+# ulp), and the field check allows each bead's phase offset x speed (warpcrack/crosscheck.py).
+LONG_RUN_TO_THE_TIME_LIMIT = [
     "model=multi", "lattice.height=11", "lattice.width=1585", "lattice.crack_length=474", "lattice.crack_row=1",
     "lattice.spacing=2.0", "model.E=21.6379", "model.eta=53.5907", "model.strain_critical=0.050607",
     "model.break_scope=all", "run.edge_margin=13", "analysis.skip_start=1", "analysis.skip_end=1",
@@ -101,9 +106,42 @@ VITRIFIED_TIP_FIELD = [
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="final field near a 30x glassy tip: 1.37e-4 of the top, bound 1e-4")
-def test_final_field_next_to_a_stiff_glassy_tip(tmp_path):
-    assert_agrees(VITRIFIED_TIP_FIELD, tmp_path)
+def test_fields_at_the_time_limit_differ_by_the_phase_of_the_crack(tmp_path):
+    result = assert_agrees(LONG_RUN_TO_THE_TIME_LIMIT, tmp_path)
+    assert result.measured["field_near_tip"] > 1e-4  # the raw difference: the phase offset's
+    assert result.measured["field_beyond_phase"] < 1e-5  # measured: 2.6e-7
+
+
+def test_the_bead_speed_of_a_stored_state_bounds_the_multi_model_rate(tmp_path):
+    """crosscheck.bead_speed_multi against an independent float64 rate of the stored field
+    (tests/reference_vitrified.py): equal without vitrification; with it, at least the rate
+    with every candidate glassy spring stiff and the rate with none."""
+    from reference_vitrified import rate
+    from warpcrack.cli import run
+    from warpcrack.crosscheck import QUIET, _maybe_glassy, bead_speed_multi
+    from warpcrack.lattice import BOND_RIGHT, BOND_UP
+    from warpcrack.store import open_results
+
+    base = ["load.strain=[0.22,0.3]", "lattice.width=160", "lattice.crack_length=40",
+            "run.max_time=6", "model.far_field_tolerance=null", *QUIET]
+    for vitrified in (False, True):
+        extra = ["vitrification=tip_column", "vitrification.strain=0.2", "vitrification.modulus_ratio=20"] \
+            if vitrified else []
+        ds = open_results(run(compose([*base, *extra]), tmp_path / str(vitrified))["store"])
+        m = ds.attrs["config"]["model"]
+        for r in range(2):
+            u = ds["displacement"].values[r].astype(np.float64)
+            b = ds["bonds"].values[r]
+            up, right = (b[:-1] & BOND_UP) != 0, (b[:, :-1] & BOND_RIGHT) != 0
+            speed = bead_speed_multi(ds, r)
+            soft = np.abs(rate(u, up, right, np.full(up.shape, m["E"]), m["E"], m["eta"]))
+            if not vitrified:
+                np.testing.assert_allclose(speed, soft, rtol=1e-12, atol=1e-12 * soft.max())
+                continue
+            stiff = np.where(_maybe_glassy(ds, r), 20.0 * m["E"], m["E"])
+            glassy = np.abs(rate(u, up, right, stiff, m["E"], m["eta"]))
+            assert (speed >= soft * (1 - 1e-12)).all() and (speed >= glassy * (1 - 1e-12)).all()
+            assert glassy.max() > 5 * soft.max()  # the candidates are stiff where it matters
 
 
 def test_sync_cadence_changes_nothing(tmp_path):

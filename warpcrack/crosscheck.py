@@ -28,6 +28,17 @@ stores (:func:`compare`), so the writer and the reader are checked too:
   Arrested replicas stop at a host read, whose time depends on the read cadence, so their
   final time and field are not compared.
 
+A replica stopped by the time limit ends at the same instant on both paths, but its crack is
+at a slightly different phase of its break cycle: the break times drift apart by V's own
+error (1e-5) times the number of breaks. Its fields then differ by that phase offset times
+the beads' speed, which alone exceeds 1e-4 after a few hundred breaks (measured: 2.5e-4 near
+the tip, VITRIFIED_TIP_FIELD in tests/test_crosscheck.py). For the multi model the speed is
+a function of the stored state (:func:`bead_speed_multi`), so the field check allows, bead
+by bead, twice the offset times the larger speed (the factor covers the speed's change over
+the offset, which is held below a tenth of the time since the last break; beyond that the
+loose :func:`bead_speed_bound` is used). The single model's speed would need the dashpot
+solve; its offsets stay within the strict bound in the generated cases, and it gets none.
+
 Near the static threshold eps_0 the crack speed is ill-conditioned: V falls continuously to 0
 there, so any small error of the field acts like a shift of the strain and moves V by
 d ln V / d ln eps ~ eps / (eps - eps_0) times more. The relative tolerances of a static
@@ -181,6 +192,65 @@ def bead_speed_bound(ds, r: int) -> float:
     return pull + rate * ratio * _top_displacement(ds, r)
 
 
+def bead_speed_multi(ds, r: int) -> np.ndarray | None:
+    """[rows, cols] float64 (length/time): an upper bound of |du/dt| of every bead of replica r in
+    its stored final state, for the multi model (None for the single model). The multi
+    model's rate is a function of the state, ``eta du/dt = sum over intact springs E_s (u_nb - u)``;
+    the glassy springs at the final instant are not stored, so every vertical spring that can
+    be glassy (:func:`_maybe_glassy`) adds its extra (E_G - E) |stretch| / eta. Rows 0 and N are
+    exact functions of time on both paths: 0."""
+    from .lattice import BOND_RIGHT, BOND_UP
+
+    cfg = ds.attrs["config"]
+    m, vit = cfg["model"], cfg["vitrification"]
+    if m["name"] != "multi" or cfg["load"]["protocol"] not in ("static", "dynamic"):
+        return None
+    u = ds["displacement"].values[r].astype(np.float64)
+    b = ds["bonds"].values[r]
+    up, right = (b[:-1] & BOND_UP) != 0, (b[:, :-1] & BOND_RIGHT) != 0
+    vertical = np.where(up, u[1:] - u[:-1], 0.0)  # [rows - 1, cols] stretch of each vertical spring
+    shear = np.where(right, u[:, 1:] - u[:, :-1], 0.0)
+    force = np.zeros_like(u)  # over E
+    force[:-1] += vertical
+    force[1:] -= vertical
+    force[:, :-1] += shear
+    force[:, 1:] -= shear
+    speed = np.abs(force)
+    if vit["enabled"]:
+        extra = np.abs(np.where(_maybe_glassy(ds, r), vertical, 0.0)) * (float(vit["modulus_ratio"]) - 1.0)
+        speed[:-1] += extra
+        speed[1:] += extra
+    speed[0] = speed[-1] = 0.0
+    return speed * (m["E"] / m["eta"])
+
+
+def _maybe_glassy(ds, r: int) -> np.ndarray:
+    """[rows - 1, cols] bool: the vertical springs of replica r that can be glassy at its final
+    instant: the zone's columns from the final tip (every column before it, too, when glassy
+    columns do not revert), the crack-tip spring only when included."""
+    cfg = ds.attrs["config"]
+    vit, lat = cfg["vitrification"], _lattice(ds)
+    tip = int(ds["final_crack_length"].values[r])
+    cols = lat.column_count
+    first = tip if vit["revert"] else 0
+    springs = np.zeros((lat.row_count - 1, cols), bool)
+    springs[:, first:min(tip + int(vit["zone_width"]), cols)] = True
+    if not vit["include_crack_spring"]:
+        springs[lat.crack_row] = False
+    return springs
+
+
+def phase_offset(fast, exact, r: int) -> tuple[float, float]:
+    """The phase offset (time) of replica r's crack between the paths: the difference of the time
+    of the last spring that broke on both; and the time since it, at the fast path's end."""
+    key_f, key_e = _keyed(_events(fast), r), _keyed(_events(exact), r)
+    common = set(key_f) & set(key_e)
+    if not common:
+        return 0.0, np.inf
+    last = max(common, key=lambda k: key_e[k])
+    return abs(key_f[last] - key_e[last]), float(fast["final_time"].values[r]) - key_f[last]
+
+
 def conditioning(ds, r: int) -> float:
     """How much a small error is amplified in replica r's V: 1 + eps / (eps - eps_0) for a static
     strain eps above the threshold eps_0 = eps_c / K (the equilibrium criterion), 1 otherwise."""
@@ -262,7 +332,16 @@ def compare(fast, exact) -> Comparison:
             if off > tol(final_e[r]):
                 out.problems.append(f"replica {r}: final time {final_f[r]:.9g} (fast) vs {final_e[r]:.9g} (exact)")
             moved = off * max(bead_speed_bound(fast, r), bead_speed_bound(exact, r)) / max(top, 1e-30)
-            _compare_field(fast, exact, r, top, moved, out)
+            phase = 0.0
+            if stop_f == StopReason.TIME_LIMIT:  # the same instant, a different phase of the break cycle
+                offset, since = phase_offset(fast, exact, r)
+                out.note("phase_offset_rel", offset / max(abs(final_e[r]), band))
+                speeds = [bead_speed_multi(ds, r) for ds in (fast, exact)]
+                if offset <= 0.1 * since and speeds[0] is not None:
+                    phase = 2.0 * offset * np.maximum(*speeds) / max(top, 1e-30)  # [rows, cols]
+                else:
+                    moved += offset * max(bead_speed_bound(fast, r), bead_speed_bound(exact, r)) / max(top, 1e-30)
+            _compare_field(fast, exact, r, top, moved, out, phase)
         _compare_observables(fast, exact, r, band, amplified, out)
     return out
 
@@ -273,21 +352,26 @@ def _keyed(events: dict, r: int) -> dict:
     return dict(zip(keys, events["time"][sel].tolist()))
 
 
-def _compare_field(fast, exact, r: int, top: float, moved: float, out: Comparison) -> None:
+def _compare_field(fast, exact, r: int, top: float, moved: float, out: Comparison, phase=0.0) -> None:
     """The final fields agree within the fast path's bound, plus ``moved``: how far a bead may
-    move between the two final times (over the top displacement)."""
+    move between the two final times, plus ``phase`` ([rows, cols] or 0): how far each bead
+    moves over the crack's phase offset (all over the top displacement)."""
     uf = fast["displacement"].values[r].astype(np.float64)
     ue = exact["displacement"].values[r].astype(np.float64)
-    diff = np.abs(uf - ue).max(axis=0) / max(top, 1e-30)  # [cols]
+    diff = np.abs(uf - ue) / max(top, 1e-30)  # [rows, cols]
+    excess = diff - phase  # what the phase offset does not explain
     tip = int(exact["final_crack_length"].values[r])
-    near = diff[max(tip - TIP_COLUMNS, 0): tip + TIP_COLUMNS + 1]
+    near = diff[:, max(tip - TIP_COLUMNS, 0): tip + TIP_COLUMNS + 1]
     out.note("field_near_tip", near.max() if near.size else 0.0)
     out.note("field_elsewhere", diff.max())
+    out.note("field_beyond_phase", excess.max())
     bound = field_bound(fast) + moved
-    out.note("field_over_bound", diff.max() / bound)
-    if diff.max() > bound:
-        out.problems.append(f"replica {r}: final field differs by {diff.max():.3g} of the top displacement at column "
-                            f"{int(np.argmax(diff))} (bound {bound:g})")
+    out.note("field_over_bound", excess.max() / bound)
+    if excess.max() > bound:
+        j, i = np.unravel_index(int(np.argmax(excess)), excess.shape)
+        out.problems.append(f"replica {r}: final field differs by {diff[j, i]:.3g} of the top displacement at "
+                            f"row {j}, column {i} (bound {bound:g}"
+                            + (f" + phase offset {np.broadcast_to(phase, diff.shape)[j, i]:.3g})" if np.any(phase) else ")"))
 
 
 def _compare_observables(fast, exact, r: int, band: float, amplified: float, out: Comparison) -> None:
