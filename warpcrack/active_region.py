@@ -119,7 +119,11 @@ def block_barrier():
 @wp.func
 def rk4_update(scratch: wp.array(dtype=wp.float32), stage: int, e: int, f: wp.float32, src: int, dst: int,
                base: int, acc: int, rate0: int, hf: wp.float32):
-    """Stage ``stage`` of classical RK4 at bead element ``e``, given its rate ``f`` there."""
+    """Stage ``stage`` of classical RK4 at bead element ``e``, given its rate ``f`` there.
+
+    Plain float32 sums, unlike every-column RK4's compensated one: the window's slowest
+    held columns stall by ~ulp / (2 h lambda), ~3e-6 of the top at the default step, far
+    below its far-field tolerance (docs/PERFORMANCE.md)."""
     u0 = scratch[base + e]
     if stage == 0:
         scratch[acc + e] = f
