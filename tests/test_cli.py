@@ -50,8 +50,17 @@ def test_unknown_key_fails_at_compose_time_without_traceback(tmp_path):
     assert p.returncode != 0 and "Ee" in p.stderr and "Traceback" not in p.stderr
 
 
-def test_a_second_run_into_the_same_directory_is_refused(tmp_path):
+def test_a_second_run_into_the_same_directory_reuses_or_is_refused(tmp_path):
+    """A finished run relaunched (the same config) reuses its complete store, unchanged, and
+    prints its table; another config into that directory is refused in one line."""
     args = (*SMALL, "load.strain=[0.2]", "output.plots=false", f"hydra.run.dir={tmp_path / 'r'}")
-    assert cli(*args, cwd=tmp_path).returncode == 0
+    first = cli(*args, cwd=tmp_path)
+    assert first.returncode == 0
+    header = (tmp_path / "r" / "results.zarr" / "zarr.json").read_bytes()
     p = cli(*args, cwd=tmp_path)
-    assert p.returncode == 2 and "exists already" in p.stderr and "Traceback" not in p.stderr
+    assert p.returncode == 0 and "reused" in p.stdout and "Traceback" not in p.stderr
+    table = [line for line in first.stdout.splitlines() if line.strip().startswith("0.2")]
+    assert table and all(line in p.stdout for line in table)  # the same numbers
+    assert (tmp_path / "r" / "results.zarr" / "zarr.json").read_bytes() == header
+    p = cli(*args, "model.eta=81", cwd=tmp_path)
+    assert p.returncode == 2 and "different config" in p.stderr and "Traceback" not in p.stderr

@@ -1,5 +1,8 @@
 """Zarr store: round trip through xarray, partial and killed stores, schema versions."""
 
+import os
+import shutil
+
 import numpy as np
 import pytest
 import zarr
@@ -99,3 +102,99 @@ def test_an_error_after_the_run_marks_the_store_failed(tmp_path, monkeypatch):
         run(composed(*SMALL), tmp_path)
     ds = open_results(tmp_path / "results.zarr")
     assert ds.attrs["status"] == "failed" and "analysis broke" in ds.attrs["error"]
+
+
+# -- damage is detected on read, one line, never data ---------------------------------------------
+def damaged_copy(tmp_path, source, name):
+    target = tmp_path / name
+    shutil.copytree(source, target)
+    return target
+
+
+@pytest.fixture(scope="module")
+def complete_store(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("complete")
+    run(composed(*SMALL), folder)
+    return folder / "results.zarr"
+
+
+def set_attr(path, **values):
+    zarr.open_group(str(path), mode="r+").update_attributes(values)
+
+
+@pytest.mark.parametrize("damage, message", [
+    ("delete an event chunk", "chunk 0 of event_time is missing"),
+    ("flip a byte of a result", "velocity cannot be read"),
+    ("a negative committed count", "committed_events = -5 is not a count"),
+    ("a count beyond the data", "committed_events = 1000000 exceeds event_time"),
+    ("an unknown status", "status 'done' is not one of"),
+    ("a complete store without its results", "status complete but no stop_reason"),
+])
+def test_a_damaged_store_is_an_error_not_data(tmp_path, complete_store, damage, message):
+    path = damaged_copy(tmp_path, complete_store, "d.zarr")
+    if damage == "delete an event chunk":
+        (path / "event_time" / "c" / "0").unlink()
+    elif damage == "flip a byte of a result":
+        chunk = path / "velocity" / "c" / "0"
+        data = bytearray(chunk.read_bytes())
+        data[len(data) // 2] ^= 0x10
+        chunk.write_bytes(bytes(data))
+    elif damage == "a negative committed count":
+        set_attr(path, committed_events=-5)
+    elif damage == "a count beyond the data":
+        set_attr(path, committed_events=10**6)
+    elif damage == "an unknown status":
+        set_attr(path, status="done")
+    else:
+        shutil.rmtree(path / "stop_reason")
+    with pytest.raises(StoreError, match=message) as info:
+        open_results(path)
+    assert "\n" not in str(info.value)
+
+
+def test_a_damaged_checkpoint_is_refused_on_resume(tmp_path):
+    from warpcrack.store import check_resumable
+
+    w = make_writer(tmp_path / "s.zarr")
+    w.on_sync(snapshot([1.0, 1.0], [5, 5], [True, True], 3), np.zeros(2))
+    w.write_checkpoint({"state_time": np.array([1.0, 1.0])})
+    group = zarr.open_group(str(tmp_path / "s.zarr"), mode="r")
+    config = dict(group.attrs)["config"]
+    assert check_resumable(tmp_path / "s.zarr", config) == "resume"
+    mark = dict(group.attrs["checkpoint"])
+    set_attr(tmp_path / "s.zarr", checkpoint={**mark, "events": 10**6})
+    with pytest.raises(StoreError, match="checkpoint record .* does not match"):
+        check_resumable(tmp_path / "s.zarr", config)
+    set_attr(tmp_path / "s.zarr", checkpoint=mark)
+    (tmp_path / "s.zarr" / mark["group"] / "state_time" / "c" / "0").unlink()
+    with pytest.raises(StoreError, match="chunk 0 of checkpoint_1/state_time is missing"):
+        check_resumable(tmp_path / "s.zarr", config)
+
+
+def test_a_new_checkpoint_replaces_the_old_one_whole(tmp_path):
+    w = make_writer(tmp_path / "s.zarr")
+    w.on_sync(snapshot([1.0, 1.0], [5, 5], [True, True], 3), np.zeros(2))
+    w.write_checkpoint({"state_time": np.array([1.0, 1.0])})
+    w.on_sync(snapshot([2.0, 2.0], [6, 6], [True, True], 2), np.zeros(2))
+    w.write_checkpoint({"state_time": np.array([2.0, 2.0])})
+    mark = dict(zarr.open_group(str(tmp_path / "s.zarr"), mode="r").attrs["checkpoint"])
+    assert mark == {"group": "checkpoint_2", "samples": 2, "events": 5, "names": ["state_time"]}
+    assert not (tmp_path / "s.zarr" / "checkpoint_1").exists()  # the superseded one is gone
+
+
+def test_an_unwritable_run_directory_is_one_line(tmp_path, monkeypatch):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    with pytest.raises(StoreError, match="cannot create the run directory") as info:
+        run(composed(*SMALL), blocker / "run")  # a file where the folder should go
+    assert "\n" not in str(info.value)
+    real_open = os.open  # a read-only folder (as root, chmod does not stop writes: simulate its EACCES)
+
+    def refuse(path, *args, **kwargs):
+        if str(path).endswith(".lock"):
+            raise PermissionError(13, "Permission denied", str(path))
+        return real_open(path, *args, **kwargs)
+
+    monkeypatch.setattr(os, "open", refuse)
+    with pytest.raises(StoreError, match="cannot write the run here .Permission denied."):
+        run(composed(*SMALL), tmp_path / "ro")

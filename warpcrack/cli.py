@@ -25,7 +25,8 @@ from .lattice import Lattice
 from .loading import build_loading
 from .models import build_model
 from .simulation import NumericalInstabilityError, Simulation, StopReason
-from .store import StoreError, ZarrWriter, check_resumable, open_results
+from . import interrupt
+from .store import StoreError, StoreLock, ZarrWriter, check_resumable, open_results
 from .advisor import advise, confirm, format_advice
 from .jump import format_jump, run_jump
 from .paper import format_paper, run_paper
@@ -41,54 +42,68 @@ CONFIG_DIR = str(Path(__file__).resolve().parent.parent / "conf")
 
 
 def run(cfg: DictConfig, output_dir: str | Path) -> dict:
-    """Run one experiment into ``output_dir``; returns a summary with per-replica results."""
+    """Run one experiment into ``output_dir``; returns a summary with per-replica results.
+
+    The store's lock is taken before the store is looked at. A complete store of the same
+    config is the result (reused: a relaunched finished job, or a finished phase of a longer
+    one); a partial one resumes from its checkpoint (README, "Crash safety")."""
     validate(cfg)
     device = select_device(str(cfg.run.device))
     output_dir = Path(output_dir)
-    output_dir.mkdir(parents=True, exist_ok=True)
+    try:
+        output_dir.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise StoreError(f"{output_dir}: cannot create the run directory ({exc.strerror})") from None
     lattice = Lattice.from_config(cfg.lattice)
     model = build_model(cfg.model, cfg.vitrification)
     loading = build_loading(cfg.load)
 
     store_path = output_dir / cfg.output.store
     config = OmegaConf.to_container(cfg, resolve=True)
-    mode = check_resumable(store_path, config) if store_path.exists() else "new"
-    sim = Simulation(model, lattice, loading, cfg.run, device)
-    attrs = {
-        "model": model.name,
-        "protocol": loading.name,
-        "device": device,
-        "config": config,
-        "stop_reason_names": {int(s): s.name.lower() for s in StopReason},
-        "nominal_step": sim.nominal_step,
-        "strain_tolerance": float(sim.strain_tolerance),  # the break band: a spring breaks at eps_c - this
-        "stop_column": sim.stop_column,
-        "units": {"length": "d (lattice spacing)", "time": "eta/E for d = 1", "velocity": "d per time unit"},
-    }
-    if mode == "resume":  # a killed run of this config: continue from its last checkpoint
-        writer, checkpoint, events = ZarrWriter.resume(store_path, loading.replica_count,
-                                                       flush_seconds=float(cfg.output.flush_seconds))
-        sim.restore(checkpoint, events)
-        log.info("resuming %s from its checkpoint at t = %s", store_path, np.round(checkpoint["state_time"], 4))
-    else:
-        if mode == "restart":  # killed before its first checkpoint: nothing to keep
-            shutil.rmtree(store_path)
-        writer = ZarrWriter(store_path, loading.replica_count, (lattice.row_count, lattice.column_count), attrs,
-                            loading.replica_coords(), flush_seconds=float(cfg.output.flush_seconds))
-    sim.writers.append(writer)
-    log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name, loading.name,
-             loading.replica_count, device, sim.nominal_step, model.stable_step())
-    if loading.name == "dynamic":
-        _report_critical_speeds(model, lattice, loading.speed)
-    try:
-        outcome = sim.run()
-        if loading.name == "dynamic":
-            summary = _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir)
+    with StoreLock(store_path):
+        mode = check_resumable(store_path, config) if store_path.exists() else "new"
+        if mode == "complete":
+            log.info("%s is complete with this config: its results are reused", store_path)
+            return _summary_from_store(store_path, model, lattice)
+        sim = Simulation(model, lattice, loading, cfg.run, device)
+        attrs = {
+            "model": model.name,
+            "protocol": loading.name,
+            "device": device,
+            "config": config,
+            "stop_reason_names": {int(s): s.name.lower() for s in StopReason},
+            "nominal_step": sim.nominal_step,
+            "strain_tolerance": float(sim.strain_tolerance),  # the break band: a spring breaks at eps_c - this
+            "stop_column": sim.stop_column,
+            "units": {"length": "d (lattice spacing)", "time": "eta/E for d = 1", "velocity": "d per time unit"},
+        }
+        if mode == "resume":  # a killed or interrupted run of this config: continue from its last checkpoint
+            writer, checkpoint, events = ZarrWriter.resume(store_path, loading.replica_count,
+                                                           flush_seconds=float(cfg.output.flush_seconds))
+            sim.restore(checkpoint, events)
+            log.info("resuming %s from its checkpoint at t = %s", store_path, np.round(checkpoint["state_time"], 4))
         else:
-            summary = _finish_static(cfg, model, lattice, loading, sim, outcome, writer)
-    except BaseException as exc:  # never leave a store looking complete, or running, after an error
-        writer.fail(f"{exc.__class__.__name__}: {exc}")
-        raise
+            if mode == "restart":  # killed before its first checkpoint: nothing to keep
+                shutil.rmtree(store_path)
+            writer = ZarrWriter(store_path, loading.replica_count, (lattice.row_count, lattice.column_count), attrs,
+                                loading.replica_coords(), flush_seconds=float(cfg.output.flush_seconds))
+        sim.writers.append(writer)
+        log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name, loading.name,
+                 loading.replica_count, device, sim.nominal_step, model.stable_step())
+        if loading.name == "dynamic":
+            _report_critical_speeds(model, lattice, loading.speed)
+        try:
+            outcome = sim.run()
+            if loading.name == "dynamic":
+                summary = _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir)
+            else:
+                summary = _finish_static(cfg, model, lattice, loading, sim, outcome, writer)
+        except interrupt.RunInterrupted as exc:  # resumable: the driver left a checkpoint
+            writer.interrupt(exc.signal_name)
+            raise
+        except BaseException as exc:  # never leave a store looking complete, or running, after an error
+            writer.fail(f"{exc.__class__.__name__}: {exc}")
+            raise
     figures = []
     if cfg.output.plots:
         from .plots import standard_figures
@@ -97,6 +112,23 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
     summary.update({"store": str(store_path), "figures": [str(f) for f in figures], "protocol": loading.name,
                     "model": model.name, "stop_reason": [StopReason(int(s)).name.lower() for s in outcome.stop_reason],
                     "wall_seconds": outcome.wall_seconds})
+    return summary
+
+
+def _summary_from_store(store_path: Path, model, lattice) -> dict:
+    """The summary :func:`run` returned when it wrote the complete store at ``store_path``."""
+    ds = open_results(store_path)
+    names = ds.attrs.get("summary_names") or {"per_replica": [], "attrs": []}
+    if ds.attrs["protocol"] == "static":
+        summary = _static_summary(model, lattice, ds["strain"].values, ds["energy_release_rate"].values,
+                                  ds["velocity"].values)
+    else:
+        summary = {"speed": ds["speed"].values, **{k: ds[k].values for k in names["per_replica"]},
+                   **{k: ds.attrs[k] for k in names["attrs"]}}
+    names = ds.attrs["stop_reason_names"]
+    summary.update({"store": str(store_path), "figures": [], "protocol": ds.attrs["protocol"], "model": model.name,
+                    "stop_reason": [names[str(int(s))] for s in ds["stop_reason"].values], "wall_seconds": 0.0,
+                    "reused": True})
     return summary
 
 
@@ -123,10 +155,13 @@ def _finish_static(cfg, model, lattice, loading, sim, outcome, writer) -> dict:
         **_common_per_replica(outcome),
     }
     writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds)
+    return _static_summary(model, lattice, strain, per_replica["energy_release_rate"], velocity)
+
+
+def _static_summary(model, lattice, strain, energy_release_rate_, velocity) -> dict:
     Vc = velocity_scale(model.E, model.eta, lattice.spacing)
     Gc = energy_release_rate(model.E, model.strain_critical, lattice.sample_height)
-    return {"strain": strain, "G_over_Gc": per_replica["energy_release_rate"] / Gc, "velocity": velocity,
-            "V_over_Vc": velocity / Vc}
+    return {"strain": strain, "G_over_Gc": energy_release_rate_ / Gc, "velocity": velocity, "V_over_Vc": velocity / Vc}
 
 
 def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir) -> dict:
@@ -148,7 +183,9 @@ def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_d
                       "curve_deviation": (("curve_point",), curve["velocity"] / static_v - 1.0)})
     per_replica = {**result["per_replica"], "propagated": np.isfinite(result["per_replica"]["epsilon_min"]),
                    **_common_per_replica(outcome)}
-    writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds, extra=extra, attrs=result["attrs"])
+    names = {"per_replica": sorted(result["per_replica"]), "attrs": sorted(result["attrs"])}  # to rebuild the summary
+    writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds, extra=extra,
+                  attrs={**result["attrs"], "summary_names": names})
     return {"speed": loading.speed, **result["per_replica"], **result["attrs"]}
 
 
@@ -213,6 +250,11 @@ def hydra_entry(cfg: DictConfig) -> dict:
     from hydra.core.hydra_config import HydraConfig
 
     output_dir = HydraConfig.get().runtime.output_dir
+    with interrupt.stop_signals():
+        return _entry(cfg, output_dir)
+
+
+def _entry(cfg: DictConfig, output_dir: str) -> dict:
     try:
         validate(cfg)  # every task: before any compute
         if cfg.task == "paper":
@@ -246,11 +288,22 @@ def hydra_entry(cfg: DictConfig) -> dict:
     except (ConfigError, DeviceError, StoreError, NumericalInstabilityError) as exc:
         print(f"warpcrack: error: {exc}", file=sys.stderr)
         sys.exit(2)
+    except interrupt.RunInterrupted as exc:
+        print(f"warpcrack: {exc}; the store is resumable: run the same command again (output folder {output_dir})",
+              file=sys.stderr)
+        sys.exit(exc.exit_code)
+    except KeyboardInterrupt:
+        print(f"warpcrack: stopped at once by a second signal; the store resumes from its last checkpoint: run the "
+              f"same command again (output folder {output_dir})", file=sys.stderr)
+        sys.exit(130)
     print(format_table(summary))
     print(f"results: {summary['store']}")
     for f in summary["figures"]:
         print(f"figure:  {f}")
-    print(f"wall time: {summary['wall_seconds']:.1f} s")
+    if summary.get("reused"):
+        print("reused: the store was complete with this config (a new run needs its own directory)")
+    else:
+        print(f"wall time: {summary['wall_seconds']:.1f} s")
     return summary
 
 

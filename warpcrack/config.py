@@ -323,9 +323,10 @@ def validate(cfg: Any) -> None:
     _need(ana.min_points >= 2, "analysis.min_points", ana.min_points, ">= 2")
     _need(ana.local_window >= 1, "analysis.local_window", ana.local_window, ">= 1")
     _need(ana.static_points >= 2, "analysis.static_points", ana.static_points, ">= 2")
-    _need(ana.static_width > lat.crack_length + (ana.skip_start + ana.skip_end) * lat.height + run.edge_margin
-          + ana.min_points, "analysis.static_width", ana.static_width,
-          "wide enough for the static reference's stationary window")
+    narrowest = lat.crack_length + (ana.skip_start + ana.skip_end) * lat.height + run.edge_margin + ana.min_points
+    _need(ana.static_width > narrowest, "analysis.static_width", ana.static_width,
+          f"> {narrowest:g} (a0 + (skip_start + skip_end) N + edge_margin + min_points: the static reference's "
+          "stationary window)")
     stop = lat.width - run.edge_margin
     start, end = lat.crack_length + ana.skip_start * lat.height, stop - ana.skip_end * lat.height
     _need(end - start >= ana.min_points, "analysis.skip_start + analysis.skip_end",

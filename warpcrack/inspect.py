@@ -6,7 +6,8 @@
     python -m warpcrack.inspect measured.csv --compare PATH   # beside simulated runs (figure compare.png)
 
 A run whose store is not complete is listed with its status (running: killed or still
-going; failed: with its error) and never plotted or summarised as a result.
+going; interrupted: stopped by a signal, resumable; failed: with its error) and never
+plotted or summarised as a result; a damaged store is listed as unreadable, with why.
 """
 
 from __future__ import annotations
@@ -43,7 +44,8 @@ def describe(ds) -> dict:
         names = ds.attrs.get("stop_reason_names", {})
         row["stop"] = ",".join(names.get(str(int(s)), str(int(s))) for s in ds["stop_reason"].values)
     else:
-        row["V"] = "(partial)" if row["status"] == "running" else f"(failed: {ds.attrs.get('error', '?')[:60]})"
+        row["V"] = {"running": "(partial)", "interrupted": "(interrupted: resumable)"}.get(
+            row["status"], f"(failed: {ds.attrs.get('error', '?')[:60]})")
     return row
 
 

@@ -31,12 +31,11 @@ import logging
 from pathlib import Path
 
 import numpy as np
-import zarr
 from omegaconf import OmegaConf
 
-from . import __version__
 from .analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
-from .store import open_results
+from .interrupt import RunInterrupted
+from .store import StoreLock, open_results, open_task_store
 
 log = logging.getLogger(__name__)
 
@@ -173,17 +172,17 @@ def run_jump(cfg, output_dir: str | Path, run_curve) -> dict:
     output_dir = Path(output_dir)
     output_dir.mkdir(parents=True, exist_ok=True)
     jc = cfg.jump
-    summary_store = zarr.open_group(str(output_dir / "jump.zarr"), mode="w-", zarr_format=3)
-    summary_store.attrs.update({"status": "running", "warpcrack_version": __version__,
-                                "config": OmegaConf.to_container(cfg, resolve=True)})
-    results = {}
-    try:
-        for name in jc.models:
-            results[name] = _run_model(cfg, name, output_dir / name, run_curve)
-    except BaseException as exc:
-        summary_store.attrs.update({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})
-        raise
-    _write_summary(summary_store, results, cfg)
+    with StoreLock(output_dir / "jump.zarr"):
+        summary_store = open_task_store(output_dir / "jump.zarr", OmegaConf.to_container(cfg, resolve=True))
+        results = {}
+        try:
+            for name in jc.models:  # each run resumes, or is reused once complete
+                results[name] = _run_model(cfg, name, output_dir / name, run_curve)
+        except BaseException as exc:
+            status = "interrupted" if isinstance(exc, RunInterrupted) else "failed"
+            summary_store.update_attributes({"status": status, "error": f"{exc.__class__.__name__}: {exc}"})
+            raise
+        _write_summary(summary_store, results, cfg)
     figure = None
     if cfg.output.plots:
         from .plots import jump_figure
@@ -247,7 +246,7 @@ def _write_summary(group, results: dict, cfg) -> None:
     for name, values in (("model", np.array(models)), ("test", np.array(TESTS))):
         coord = group.create_array(name, shape=values.shape, dtype=str, dimension_names=(name,))
         coord[:] = values
-    group.attrs.update({
+    group.update_attributes({
         "expected_G_J_over_Gc": {m: results[m]["expected_G_J_over_Gc"] for m in models},
         "speed": {m: results[m]["speed"] for m in models},
         "deviation": {m: results[m]["deviation"] for m in models},

@@ -290,25 +290,23 @@ def run_rheology(cfg, output_dir) -> dict:
     """Spectra, creep, complex moduli and their fits for N = 1..rheology.N_max; store, table, figures."""
     from pathlib import Path
 
-    import zarr
     from omegaconf import OmegaConf
 
-    from . import __version__
     from .device import select_device
+    from .store import StoreLock, open_task_store
 
     E, eta = float(cfg.model.E), float(cfg.model.eta)
     output_dir = Path(output_dir)
     output_dir.mkdir(parents=True, exist_ok=True)
-    group = zarr.open_group(str(output_dir / "rheology.zarr"), mode="w-", zarr_format=3)
-    group.attrs.update({"status": "running", "warpcrack_version": __version__,
-                        "config": OmegaConf.to_container(cfg, resolve=True),
-                        "units": {"time": "eta/E units of the config (time)", "modulus": "E units"}})
-    try:
-        result = _rheology(cfg, E, eta, select_device(str(cfg.run.device)))
-        _write_rheology(group, result)
-    except BaseException as exc:
-        group.attrs.update({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})
-        raise
+    with StoreLock(output_dir / "rheology.zarr"):
+        group = open_task_store(output_dir / "rheology.zarr", OmegaConf.to_container(cfg, resolve=True))
+        group.update_attributes({"units": {"time": "eta/E units of the config (time)", "modulus": "E units"}})
+        try:
+            result = _rheology(cfg, E, eta, select_device(str(cfg.run.device)))
+            _write_rheology(group, result)
+        except BaseException as exc:
+            group.update_attributes({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})
+            raise
     figures = []
     if cfg.output.plots:
         from .plots import rheology_figures
@@ -393,7 +391,7 @@ def _write_rheology(group, r: dict) -> None:
     for n, sim in r["simulated"].items():
         put(f"simulated_time_N{n}", sim["time"], (f"sample_N{n}",))
         put(f"simulated_compliance_N{n}", sim["compliance"], (f"sample_N{n}",))
-    group.attrs.update({
+    group.update_attributes({
         "tau0": r["tau0"],
         "fits": {k: {"c": f.c, "nu": f.nu, "c_stderr": f.c_stderr, "nu_stderr": f.nu_stderr}
                  for k, f in r["fits"].items()},

@@ -40,7 +40,7 @@ from enum import IntEnum
 import numpy as np
 import warp as wp
 
-from . import kernels
+from . import interrupt, kernels
 from .active_region import ActiveRegion
 from .equilibrium import equilibrium_displacement, max_breakable_strain
 from .lattice import Lattice
@@ -503,6 +503,14 @@ class Simulation:
                 for w in self.writers:
                     if getattr(w, "checkpoint_due", False) and (status == StopReason.RUNNING).any():
                         w.write_checkpoint(self.checkpoint())
+                if interrupt.pending() is not None and (status == StopReason.RUNNING).any():
+                    # a stop signal: this host read is a safe point; leave a checkpoint to resume from
+                    for w in self.writers:
+                        if hasattr(w, "write_checkpoint"):
+                            w.flush()
+                            w.write_checkpoint(self.checkpoint())
+                    running = status == StopReason.RUNNING
+                    raise interrupt.RunInterrupted(interrupt.pending(), f" at t = {t[running].min():.6g}")
                 if progress is not None:
                     done = int(np.where(status != StopReason.RUNNING, span, np.clip(tips - a0, 0, span)).sum())
                     running = status == StopReason.RUNNING

@@ -1,12 +1,15 @@
-"""Zarr v3 results store: an observing writer, and a reader that returns xarray Datasets.
+"""Zarr v3 results store: an observing writer, and a verifying reader that returns xarray Datasets.
 
-Schema version 1 (every array carries ``dimension_names``; see README, "The Zarr store"):
+Schema version 2 (every array carries ``dimension_names``; see README, "The Zarr store"):
 
 root attributes
     schema_version, warpcrack_version, model, protocol, device, config (resolved),
-    status ("running" | "complete" | "failed"), error (when failed),
-    committed_samples, committed_events (trust only these many entries on read),
-    stop_reason_names, units.
+    status ("running" | "complete" | "failed" | "interrupted"), error (when failed),
+    interruption (when interrupted: the signal), committed_samples, committed_events
+    (trust only these many entries on read), checkpoint (the current one, see below),
+    record_arrays (what a partial store holds; the rest are results, read once complete),
+    summary_names (dynamic: the per-replica arrays and attributes of the printed summary),
+    writer (pid, host), resumed (count), stop_reason_names, units.
 per replica ``(replica)``
     strain, energy_release_rate, velocity, velocity_stderr, velocity_points,
     velocity_steadiness, propagated, stop_reason, final_time, final_crack_length.
@@ -17,12 +20,36 @@ break events ``(event)``
 final field ``(replica, row, column)``
     displacement (float32, length), bonds (uint8 bits: 1 = up spring, 2 = right spring).
 
-The writer appends while the run goes and records the committed counts only after the
-data are written, so a store killed mid-append never claims more than it holds.
+Crash consistency. Every file the store writes is written whole or not at all (zarr's local
+store writes a temporary file and renames it into place, zarr >= 3.1.3), and the protocol
+builds on that:
+
+* **One writer.** Before anything is created or read, the writer takes an exclusive
+  ``flock`` on ``<store>.lock`` beside the store (:class:`StoreLock`). The kernel drops it
+  when the process dies, however it dies, so no lock is ever stale on one host; across
+  hosts it holds where the shared filesystem supports locks (NFSv4, Lustre with ``flock``).
+  A second run into the same store stops with one line naming the holder.
+* **Creation** happens in ``<store>.creating``, renamed to ``<store>`` once every array and
+  the whole header exist: a store that exists has its header.
+* **Commits.** Each group of attributes is written in one file write. A flush appends the
+  data first and then commits the counts; a reader trusts only the committed entries.
+* **Checkpoints** go to a fresh group ``checkpoint_<n>``; the attribute naming it (with the
+  sample and event counts it pairs with) is the commit, after which the previous group is
+  deleted. A kill leaves the old checkpoint or the new one, never a mix.
+* **Resume** commits the checkpoint's counts (status ``running``) before cutting the arrays
+  back to them, so a kill during the resume leaves a store that resumes again.
+* **Damage** is detected on read: every chunk carries a CRC-32C checksum, every chunk of
+  the committed region must exist (empty chunks are written too), and the committed counts
+  and the checkpoint must fit the arrays. Any failure is one line (:class:`StoreError`),
+  never data.
 """
 
 from __future__ import annotations
 
+import json
+import os
+import shutil
+import socket
 import time as wallclock
 from pathlib import Path
 
@@ -31,17 +58,68 @@ import zarr
 
 from . import __version__
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
+READABLE_SCHEMAS = (1, 2)  # version 1: no checksums and no chunk manifest; read, never resumed
+STATUSES = ("running", "complete", "failed", "interrupted")
 SAMPLE_CHUNK = 512
 EVENT_CHUNK = 8192
+CHECKPOINT_PREFIX = "checkpoint_"
+COMMITTED_DIMS = {"sample": "committed_samples", "event": "committed_events"}
 
 
 class StoreError(RuntimeError):
-    """The store cannot be read by this version (message: one line)."""
+    """The store cannot be used as asked (message: one line)."""
 
 
+# -- the writer lock --------------------------------------------------------------------------
+class StoreLock:
+    """An exclusive, non-blocking ``flock`` on ``<store>.lock``, held while a run writes ``store``.
+
+    The lock file stays behind (it is only a name); the lock is the kernel's, released when the
+    holder exits or dies. The file records the holder (pid, host) for the error message."""
+
+    def __init__(self, store: str | Path):
+        self.store = Path(store)
+        self.path = self.store.with_name(self.store.name + ".lock")
+        self._fd: int | None = None
+
+    def acquire(self) -> "StoreLock":
+        import fcntl
+
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            fd = os.open(self.path, os.O_RDWR | os.O_CREAT, 0o644)
+        except OSError as exc:
+            raise StoreError(f"{self.path.parent}: cannot write the run here ({exc.strerror})") from None
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            holder = os.pread(fd, 4096, 0).decode(errors="replace").strip()
+            os.close(fd)
+            raise StoreError(f"{self.store} is being written by another run ({holder or 'holder unknown'}): "
+                             "two runs never write one store") from None
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, json.dumps({"pid": os.getpid(), "host": socket.gethostname()}).encode(), 0)
+        self._fd = fd
+        return self
+
+    def release(self) -> None:
+        if self._fd is not None:
+            os.close(self._fd)  # closing the only descriptor drops the flock
+            self._fd = None
+
+    def __enter__(self) -> "StoreLock":
+        return self.acquire()
+
+    def __exit__(self, *exc) -> None:
+        self.release()
+
+
+# -- the writer ---------------------------------------------------------------------------------
 class ZarrWriter:
-    """Observes the simulation at host reads and appends to ``results.zarr``; never mutates state."""
+    """Observes the simulation at host reads and appends to ``results.zarr``; never mutates state.
+
+    The caller holds the store's :class:`StoreLock` for the writer's whole life."""
 
     def __init__(self, path: str | Path, replica_count: int, grid_shape: tuple[int, int], attrs: dict,
                  replica_coords: dict, flush_seconds: float = 2.0):
@@ -51,28 +129,39 @@ class ZarrWriter:
         if self.path.exists():  # two runs never write one store
             raise StoreError(f"{self.path} exists already: give each run its own directory "
                              "(hydra.run.dir, or let Hydra choose one)")
-        self.root = zarr.open_group(str(self.path), mode="w-", zarr_format=3)
-        self.root.attrs.update({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
-                                "status": "running", "committed_samples": 0, "committed_events": 0})
-        R = replica_count
-        for name, values in replica_coords.items():
-            self._array(name, (R,), np.float64, ("replica",), np.nan)[:] = values
-        self._array("time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK))
-        self._array("crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK))
-        for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
-                            ("event_column", np.int32), ("event_kind", np.int8)):
-            self._array(name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
-        rows, cols = grid_shape
-        self._array("displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
-                    chunks=(1, rows, cols))
-        self._array("bonds", (R, rows, cols), np.uint8, ("replica", "row", "column"), 0, chunks=(1, rows, cols))
+        building = self.path.with_name(self.path.name + ".creating")
+        shutil.rmtree(building, ignore_errors=True)  # a creation killed before its rename
+        try:
+            root = zarr.open_group(str(building), mode="w-", zarr_format=3)
+            R = replica_count
+            for name, values in replica_coords.items():
+                _create(root, name, (R,), np.float64, ("replica",), np.nan)[:] = values
+            _create(root, "time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK))
+            _create(root, "crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK))
+            for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
+                                ("event_column", np.int32), ("event_kind", np.int8)):
+                _create(root, name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
+            rows, cols = grid_shape
+            # the final field, written now as fill so that every chunk exists from the start
+            _create(root, "displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
+                    chunks=(1, rows, cols))[...] = np.nan
+            _create(root, "bonds", (R, rows, cols), np.uint8, ("replica", "row", "column"), 0,
+                    chunks=(1, rows, cols))[...] = 0
+            record = sorted(name for name, _ in root.arrays())  # what a partial store holds
+            root.update_attributes({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
+                                    "status": "running", "committed_samples": 0, "committed_events": 0,
+                                    "record_arrays": record, "writer": _holder()})
+            os.rename(building, self.path)
+        except OSError as exc:
+            raise StoreError(f"{self.path}: cannot create the store ({exc.strerror or exc})") from None
+        self.root = zarr.open_group(str(self.path), mode="r+", zarr_format=3)
         self._samples: list[tuple[np.ndarray, np.ndarray]] = []
         self._events: list[dict] = []
         self._committed_samples = 0
         self._committed_events = 0
+        self._checkpoint_group: str | None = None
         self._last_flush = wallclock.monotonic()
         self.checkpoint_due = False  # the driver writes a checkpoint after each flush
-        _claim(self.root)
 
     @classmethod
     def resume(cls, path: str | Path, replica_count: int, flush_seconds: float = 2.0):
@@ -85,48 +174,52 @@ class ZarrWriter:
         self.replica_count = replica_count
         self.flush_seconds = flush_seconds
         self.root = zarr.open_group(str(self.path), mode="r+", zarr_format=3)
-        _claim(self.root)
-        mark = dict(self.root.attrs["checkpoint"])
+        attrs = verified_attributes(self.path, self.root)
+        mark = attrs["checkpoint"]
         n_samples, n_events = int(mark["samples"]), int(mark["events"])
-        self.root["time"].resize((replica_count, n_samples))
-        self.root["crack_length"].resize((replica_count, n_samples))
+        # commit the checkpoint's counts first: a kill below leaves a store that resumes again
+        kept = {k: v for k, v in attrs.items() if k not in ("error", "interruption")}
+        self.root.attrs.put({**kept, "status": "running", "committed_samples": n_samples,
+                             "committed_events": n_events, "resumed": int(attrs.get("resumed", 0)) + 1,
+                             "writer": _holder()})
+        for name in ("time", "crack_length"):
+            self.root[name].resize((replica_count, n_samples))
         events = {}
         for key in ("time", "replica", "row", "column", "kind"):
             arr = self.root[f"event_{key}"]
             arr.resize((n_events,))
-            events[key] = arr[:]
+            events[key] = _read(self.path, arr, f"event_{key}")
         events["kind"] = events["kind"].astype(np.int32)
-        ckpt = {name: self.root[f"checkpoint/{name}"][...] for name in mark["names"]}
+        group = self.root[mark["group"]]
+        ckpt = {name: _read(self.path, group[name], f"{mark['group']}/{name}") for name in mark["names"]}
+        for stray in self.path.glob(CHECKPOINT_PREFIX + "*"):  # written by a run killed before its commit
+            if stray.name != mark["group"]:
+                shutil.rmtree(stray, ignore_errors=True)
         self._samples, self._events = [], []
         self._committed_samples, self._committed_events = n_samples, n_events
-        self.root.attrs.update({"status": "running", "committed_samples": n_samples, "committed_events": n_events,
-                                "resumed": int(self.root.attrs.get("resumed", 0)) + 1})
+        self._checkpoint_group = mark["group"]
         self._last_flush = wallclock.monotonic()
         self.checkpoint_due = False
         return self, ckpt, events
 
     def write_checkpoint(self, ckpt: dict) -> None:
-        """Store the driver's checkpoint (name -> array) beside the data flushed with it; the
-        ``checkpoint`` attribute, written last, makes it valid."""
-        if not hasattr(self, "_checkpoint_arrays"):
-            self._checkpoint_arrays = {}
-        group = self.root.require_group("checkpoint")
-        for name, values in ckpt.items():
+        """Store the driver's checkpoint (name -> array) in a fresh group; the ``checkpoint``
+        attribute, one write naming it with the counts flushed with it, makes it current."""
+        previous = self._checkpoint_group
+        n = 1 + (int(previous[len(CHECKPOINT_PREFIX):]) if previous else 0)
+        name = f"{CHECKPOINT_PREFIX}{n}"
+        group = self.root.create_group(name, overwrite=True)
+        for key, values in ckpt.items():
             values = np.asarray(values)
-            arr = self._checkpoint_arrays.get(name)
-            if arr is None or arr.shape != values.shape or arr.dtype != values.dtype:
-                arr = group.create_array(name, shape=values.shape, dtype=values.dtype, overwrite=True,
-                                         chunks=values.shape if values.size else (1,))
-                self._checkpoint_arrays[name] = arr
+            arr = _create(group, key, values.shape, values.dtype, None, None, chunks=values.shape if values.size else (1,))
             if values.size:
                 arr[...] = values
-        self.root.attrs["checkpoint"] = {"samples": self._committed_samples, "events": self._committed_events,
-                                         "names": sorted(ckpt)}
+        self.root.update_attributes({"checkpoint": {"group": name, "samples": self._committed_samples,
+                                                    "events": self._committed_events, "names": sorted(ckpt)}})
+        self._checkpoint_group = name
+        if previous:
+            shutil.rmtree(self.path / previous, ignore_errors=True)
         self.checkpoint_due = False
-
-    def _array(self, name, shape, dtype, dims, fill, chunks=None):
-        return self.root.create_array(name, shape=shape, dtype=dtype, chunks=chunks or shape or (1,),
-                                      dimension_names=dims, fill_value=fill)
 
     # -- observer hooks --------------------------------------------------------------------
     def on_sync(self, snapshot, status: np.ndarray) -> None:
@@ -139,6 +232,10 @@ class ZarrWriter:
             self.flush()
 
     def flush(self) -> None:
+        with _writing():
+            self._flush()
+
+    def _flush(self) -> None:
         if self._samples:
             t = np.stack([s[0] for s in self._samples], axis=1)
             a = np.stack([s[1] for s in self._samples], axis=1)
@@ -159,87 +256,192 @@ class ZarrWriter:
             self._committed_events = n1
             self._events = []
         # Commit only after the data are on disk.
-        self.root.attrs.update({"committed_samples": self._committed_samples,
-                                "committed_events": self._committed_events})
+        self.root.update_attributes({"committed_samples": self._committed_samples,
+                                     "committed_events": self._committed_events})
         self._last_flush = wallclock.monotonic()
         self.checkpoint_due = True
 
     def finish(self, per_replica: dict, displacement: np.ndarray, bonds: np.ndarray, extra: dict | None = None,
                attrs: dict | None = None) -> None:
-        """Write the results and mark the store complete.
+        """Write the results and mark the store complete (the last write, with the summary attrs).
 
         per_replica: name -> [R] array; extra: name -> (dimension names, array) for results
         on other axes (e.g. the dynamic test's V(eps) curve); attrs: summary attributes.
         """
         self.flush()
+        with _writing():
+            self._finish(per_replica, displacement, bonds, extra, attrs)
+
+    def _finish(self, per_replica, displacement, bonds, extra, attrs) -> None:
         arrays = {name: (("replica",), values) for name, values in per_replica.items()}
         arrays.update(extra or {})
         for name, (dims, values) in arrays.items():
             values = np.asarray(values)
-            if name not in self.root:
-                fill = False if values.dtype == bool else (-1 if values.dtype.kind in "iu" else np.nan)
-                self._array(name, values.shape, values.dtype, tuple(dims), fill,
-                            chunks=values.shape if values.size else (1,))
+            fill = False if values.dtype == bool else (-1 if values.dtype.kind in "iu" else np.nan)
+            arr = _create(self.root, name, values.shape, values.dtype, tuple(dims), fill,
+                          chunks=values.shape if values.size else (1,), overwrite=True)
             if values.size:
-                self.root[name][...] = values
+                arr[...] = values
         self.root["displacement"][:] = displacement
         self.root["bonds"][:] = bonds
-        self.root.attrs.update({**(attrs or {}), "status": "complete"})
+        self.root.update_attributes({**(attrs or {}), "status": "complete"})
 
     def fail(self, message: str) -> None:
         try:
             self.flush()
         finally:
-            self.root.attrs.update({"status": "failed", "error": message})
+            self.root.update_attributes({"status": "failed", "error": message or "(no message)"})
+
+    def interrupt(self, signal_name: str) -> None:
+        """Mark the store ``interrupted`` (resumable from its last checkpoint) after a stop signal."""
+        self.root.update_attributes({"status": "interrupted",
+                                     "interruption": {"signal": signal_name, "checkpoint": self._checkpoint_group}})
 
 
-def _claim(root) -> None:
-    """Record which process writes the store (see :func:`check_writable`)."""
-    import os
-    import socket
+def _writing():
+    """Zarr's config for the writer's array handles: write every chunk, empty ones too (so that a
+    missing chunk is damage, :func:`_check_chunks`). Arrays take it when opened."""
+    return zarr.config.set({"array.write_empty_chunks": True})
 
-    root.attrs["writer"] = {"pid": os.getpid(), "host": socket.gethostname()}
+
+def _holder() -> dict:
+    return {"pid": os.getpid(), "host": socket.gethostname()}
+
+
+def _create(group, name, shape, dtype, dims, fill, chunks=None, overwrite=False):
+    """An array with a CRC-32C checksum on every chunk, every chunk written (empty ones too)."""
+    from zarr.codecs import Crc32cCodec, ZstdCodec
+
+    return group.create_array(name, shape=shape, dtype=dtype, chunks=chunks or shape or (1,),
+                              dimension_names=dims, fill_value=fill if fill is not None else 0,
+                              compressors=(ZstdCodec(level=1), Crc32cCodec()),
+                              config={"write_empty_chunks": True}, overwrite=overwrite)
+
+
+# -- reading and verifying ----------------------------------------------------------------------
+def _attributes(path: Path):
+    """(group, attrs) of the store at ``path``, or StoreError when it is not a results store."""
+    try:
+        group = zarr.open_group(str(path), mode="r")
+        attrs = dict(group.attrs)
+    except Exception as exc:  # zarr raises several types for "not a store"
+        raise StoreError(f"{path}: not a warpcrack results store ({exc.__class__.__name__})") from None
+    version = attrs.get("schema_version")
+    if version not in READABLE_SCHEMAS:
+        raise StoreError(f"{path}: schema_version {version!r} is not supported by warpcrack {__version__} "
+                         f"(supported: {', '.join(map(str, READABLE_SCHEMAS))})")
+    return group, attrs
+
+
+def verified_attributes(path: Path, group) -> dict:
+    """The root attributes, after checking that the store is whole: its status, its committed
+    counts against the arrays, every chunk of the committed region present (schema 2), the
+    checkpoint group it names, and the results a complete store must hold. StoreError (one
+    line) on the first thing that is wrong."""
+    attrs = dict(group.attrs)
+    status = attrs.get("status")
+    if status not in STATUSES:
+        raise StoreError(f"{path}: status {status!r} is not one of {', '.join(STATUSES)}: the store is damaged")
+    committed = {}
+    for dim, key in COMMITTED_DIMS.items():
+        value = attrs.get(key)
+        if not isinstance(value, int) or isinstance(value, bool) or value < 0:
+            raise StoreError(f"{path}: {key} = {value!r} is not a count: the store is damaged")
+        committed[dim] = value
+    for name, arr in _arrays(group, attrs):
+        dims = tuple(arr.metadata.dimension_names or ())
+        for axis, dim in enumerate(dims):
+            if dim in committed and committed[dim] > arr.shape[axis]:
+                raise StoreError(f"{path}: {COMMITTED_DIMS[dim]} = {committed[dim]} exceeds {name}'s "
+                                 f"{arr.shape[axis]} entries: the store is damaged")
+        if attrs["schema_version"] >= 2:
+            region = tuple(min(committed.get(d, n), n) for d, n in zip(dims, arr.shape))
+            _check_chunks(path, name, arr, region)
+    if status == "complete":
+        for name in ("stop_reason", "final_time", "final_crack_length"):
+            if name not in group:
+                raise StoreError(f"{path}: status complete but no {name}: the store is damaged")
+    mark = attrs.get("checkpoint")
+    if mark is not None and attrs["schema_version"] >= 2:
+        ok = isinstance(mark, dict) and isinstance(mark.get("group"), str) and mark["group"] in group \
+            and all(isinstance(mark.get(k), int) and 0 <= mark[k] <= committed[d]
+                    for k, d in (("samples", "sample"), ("events", "event")))
+        if ok:
+            sub = group[mark["group"]]
+            ok = all(n in sub for n in mark.get("names", ()))
+            for n in mark.get("names", ()) if ok else ():
+                _check_chunks(path, f"{mark['group']}/{n}", sub[n], sub[n].shape)
+        if not ok:
+            raise StoreError(f"{path}: its checkpoint record {json.dumps(mark)[:120]} does not match the store: "
+                             "damaged")
+    return attrs
+
+
+def _arrays(group, attrs: dict):
+    """(name, array) of the store's data: every array once complete; before, only the running
+    record (a finish cut short by a kill may have left some results half written)."""
+    record = attrs.get("record_arrays")
+    for name, arr in group.arrays():
+        if attrs.get("status") == "complete" or record is None or name in record:
+            yield name, arr
+
+
+def _check_chunks(path: Path, name: str, arr, region: tuple) -> None:
+    """Every chunk that holds an entry of ``region`` (a shape from the origin) exists as a file."""
+    if any(n == 0 for n in region):
+        return
+    grid = [range(-(-n // c)) for n, c in zip(region, arr.chunks)]
+    folder = Path(path) / name / "c"
+    for index in np.ndindex(*[len(g) for g in grid]):
+        chunk = folder.joinpath(*map(str, index)) if index else folder
+        if not chunk.is_file():
+            raise StoreError(f"{path}: chunk {'/'.join(map(str, index)) or 'c'} of {name} is missing: the store is "
+                             "damaged")
+
+
+def _read(path: Path, arr, name: str, index=Ellipsis) -> np.ndarray:
+    try:
+        return arr[index]
+    except Exception as exc:  # a checksum mismatch or an undecodable chunk
+        raise StoreError(f"{path}: {name} cannot be read ({exc.__class__.__name__}: {str(exc)[:80]}): the store "
+                         "is damaged") from None
 
 
 def check_resumable(path: str | Path, config: dict) -> str:
-    """What to do with an existing store at ``path`` for a run of ``config``: "resume" (a partial
-    store of the same config with a checkpoint) or "restart" (partial, same config, killed before
-    its first checkpoint). Raises StoreError when it is complete, of another config or schema,
-    or being written by a live process on this host."""
-    import os
-    import socket
-
-    try:
-        attrs = dict(zarr.open_group(str(path), mode="r").attrs)
-    except Exception:
-        raise StoreError(f"{path} exists already and is not a results store: give each run its own directory")
-    if attrs.get("schema_version") != SCHEMA_VERSION:
-        raise StoreError(f"{path}: schema_version {attrs.get('schema_version')!r} is not supported by warpcrack "
-                         f"{__version__} (supported: {SCHEMA_VERSION})")
-    if attrs.get("status") == "complete":
-        raise StoreError(f"{path} exists already and is complete: give each run its own directory "
-                         "(hydra.run.dir, or let Hydra choose one)")
-    writer = attrs.get("writer") or {}
-    pid = writer.get("pid")
-    if writer.get("host") == socket.gethostname() and pid not in (None, os.getpid()) and _alive(int(pid)):
-        raise StoreError(f"{path} is being written by process {pid}: two runs never write one store")
+    """What to do with an existing store at ``path`` for a run of ``config``, the caller holding
+    its lock: "complete" (done with this config: reuse it), "resume" (partial, with a
+    checkpoint) or "restart" (partial, killed before its first checkpoint). Raises
+    StoreError when it is of another config or schema, or damaged."""
+    group, attrs = _attributes(Path(path))
     if _comparable(attrs.get("config")) != _comparable(config):
         raise StoreError(f"{path} exists already, from a different config: resume needs the same config, "
                          "else give the run its own directory")
+    if attrs["schema_version"] != SCHEMA_VERSION:
+        raise StoreError(f"{path}: schema_version {attrs['schema_version']} was written by an older warpcrack; "
+                         f"this one resumes only schema {SCHEMA_VERSION}: give the run its own directory")
+    verified_attributes(Path(path), group)
+    if attrs["status"] == "complete":
+        return "complete"
     return "resume" if "checkpoint" in attrs else "restart"
 
 
-def _alive(pid: int) -> bool:
-    """Whether process ``pid`` exists on this host (one we may not signal exists too)."""
-    import os
-
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False  # that writer is gone: the store is partial
-    except PermissionError:
-        return True
-    return True
+def open_task_store(path: str | Path, config: dict):
+    """A task's summary store (``jump.zarr``, ``rheology.zarr``), created afresh with status
+    ``running``, the caller holding its :class:`StoreLock`. Its content is recomputed from the
+    task's runs (each reused once complete), so one left by an earlier launch of the same
+    config is replaced; one of another config is refused."""
+    path = Path(path)
+    if path.exists():
+        try:
+            earlier = dict(zarr.open_group(str(path), mode="r").attrs).get("config")
+        except Exception:
+            earlier = None  # a creation cut short: nothing to keep
+        if earlier is not None and _comparable(earlier) != _comparable(config):
+            raise StoreError(f"{path} exists already, from a different config: give the run its own directory")
+        shutil.rmtree(path)
+    group = zarr.open_group(str(path), mode="w-", zarr_format=3)
+    group.update_attributes({"status": "running", "warpcrack_version": __version__, "config": config})
+    return group
 
 
 VOLATILE_KEYS = (("run", "progress"), ("output", "flush_seconds"), ("output", "plots"))
@@ -258,29 +460,23 @@ def _comparable(config: dict | None) -> dict | None:
 
 
 def open_results(path: str | Path):
-    """Load a results store as an in-memory ``xarray.Dataset``, trimmed to its committed entries.
+    """Load a results store as an in-memory ``xarray.Dataset``, trimmed to its committed entries,
+    after :func:`verified_attributes` (damage is a StoreError, never data).
 
     The dataset's ``attrs`` carry the store's status; a store whose status is not
-    ``complete`` is partial (running, killed or failed) and says so.
+    ``complete`` is partial (running, killed, interrupted or failed) and says so.
     """
     import xarray as xr
 
     path = Path(path)
-    try:
-        group = zarr.open_group(str(path), mode="r")
-    except Exception as exc:  # zarr raises several types for "not a store"
-        raise StoreError(f"{path}: not a warpcrack results store ({exc.__class__.__name__})") from None
-    attrs = dict(group.attrs)
-    version = attrs.get("schema_version")
-    if version != SCHEMA_VERSION:
-        raise StoreError(f"{path}: schema_version {version!r} is not supported by warpcrack {__version__} "
-                         f"(supported: {SCHEMA_VERSION})")
+    group, _ = _attributes(path)
+    attrs = verified_attributes(path, group)
     # Arrays are trimmed one by one: after a kill mid-append they can differ in length,
     # which xarray.open_zarr would refuse.
-    committed = {"sample": int(attrs["committed_samples"]), "event": int(attrs["committed_events"])}
+    committed = {d: int(attrs[k]) for d, k in COMMITTED_DIMS.items()}
     variables = {}
-    for name, arr in group.arrays():
+    for name, arr in _arrays(group, attrs):
         dims = tuple(arr.metadata.dimension_names)
         index = tuple(slice(0, committed[d]) if d in committed else slice(None) for d in dims)
-        variables[name] = (dims, arr[index])
+        variables[name] = (dims, _read(path, arr, name, index))
     return xr.Dataset(variables, attrs=attrs)

@@ -1,0 +1,144 @@
+"""Crash safety by fault injection: a run is killed before each file write its stores make, then
+relaunched as the README says (the same command), and must end bitwise equal to the
+uninterrupted run, resumed from its checkpoint or started afresh, never a wrong result.
+
+A *write point* is one file write of the store protocol: every file zarr writes (each is a
+temporary file renamed into place), the rename that publishes a new store, and each removal
+of a superseded checkpoint. The kill is simulated in-process: from the chosen write on,
+every write fails before touching the disk (as if the process had died there), the run's
+exception propagates out, and the lock is released as the kernel would on death. The
+default suite kills at a spread of points; ``-m slow`` at every one.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from contextlib import contextmanager
+
+import numpy as np
+import pytest
+import zarr.storage._local as zarr_local
+
+from warpcrack.cli import run
+from warpcrack.store import open_results
+
+from test_config import composed
+
+BASE = ["run.progress=false", "output.plots=false", "output.flush_seconds=0", "run.device=cpu"]
+CASES = {
+    "multi_static": ["lattice.width=160", "lattice.crack_length=40", "load.strain=[0.22,0.3]", "run.sync_steps=20"],
+    "multi_dynamic": ["lattice.width=200", "lattice.crack_length=40", "load=dynamic", "load.U=[0.05]",
+                      "analysis.static_points=3", "analysis.static_width=200", "run.sync_steps=5"],
+    "single_static": ["model=single", "lattice.width=160", "lattice.crack_length=30", "load.strain=[0.2,0.3]",
+                      "run.sync_steps=50"],
+}
+COMPARED = ("time", "crack_length", "event_time", "event_replica", "event_row", "event_column", "event_kind",
+            "stop_reason", "final_time", "final_crack_length", "displacement", "bonds")
+
+
+class Killed(BaseException):
+    """The simulated death of the process at a write point."""
+
+
+@contextmanager
+def writes_fail_from(k: int | None, counter: dict):
+    """Count the write points; from the k-th on (1-based; None: never) each one raises Killed
+    before it happens."""
+    real_put, real_rename, real_rmtree = zarr_local._put, os.rename, shutil.rmtree
+
+    def point():
+        counter["n"] += 1
+        if k is not None and counter["n"] >= k:
+            raise Killed(counter["n"])
+
+    def put(*args, **kwargs):
+        point()
+        return real_put(*args, **kwargs)
+
+    def rename(*args, **kwargs):
+        point()
+        return real_rename(*args, **kwargs)
+
+    def rmtree(*args, **kwargs):
+        point()
+        return real_rmtree(*args, **kwargs)
+
+    zarr_local._put, os.rename, shutil.rmtree = put, rename, rmtree
+    try:
+        yield
+    finally:
+        zarr_local._put, os.rename, shutil.rmtree = real_put, real_rename, real_rmtree
+
+
+def all_results(folder):
+    """Every store under ``folder`` (the run's, and a dynamic test's static reference)."""
+    return {p.relative_to(folder): open_results(p) for p in sorted(folder.rglob("results.zarr"))}
+
+
+@pytest.fixture(scope="module")
+def references(tmp_path_factory):
+    """Each case's uninterrupted stores, and its number of write points."""
+    out = {}
+    for case, overrides in CASES.items():
+        folder = tmp_path_factory.mktemp(f"ref_{case}")
+        counter = {"n": 0}
+        with writes_fail_from(None, counter):
+            run(composed(*BASE, *overrides), folder)
+        out[case] = (all_results(folder), counter["n"])
+    return out
+
+
+def kill_and_resume(case, k, folder):
+    """Kill a run of ``case`` at write point k, relaunch it; 'resumed' or 'restarted'."""
+    cfg = composed(*BASE, *CASES[case])
+    counter = {"n": 0}
+    with pytest.raises(Killed), writes_fail_from(k, counter):
+        run(cfg, folder)
+    run(cfg, folder)  # the relaunch: the same command, the same folder
+    stores = all_results(folder)
+    main = stores[next(p for p in stores if len(p.parts) == 1)]
+    return stores, "resumed" if main.attrs.get("resumed", 0) else "restarted"
+
+
+def assert_same(stores, reference, where):
+    assert set(stores) == set(reference), where
+    for path, ds in stores.items():
+        ref = reference[path]
+        assert ds.attrs["status"] == "complete" and "error" not in ds.attrs, (where, path)
+        names = [n for n in ref.data_vars if n.startswith(("velocity", "curve_", "static_", "epsilon", "delta"))]
+        for name in (*COMPARED, *names):
+            if name in ref:
+                np.testing.assert_array_equal(ds[name].values, ref[name].values, err_msg=f"{where} {path} {name}")
+
+
+def kill_points(total: int, count: int) -> list[int]:
+    return sorted({int(round(x)) for x in np.linspace(1, total, count)})
+
+
+@pytest.mark.parametrize("case", list(CASES))
+def test_a_kill_at_a_spread_of_write_points_resumes_to_the_same_result(case, references, tmp_path):
+    reference, total = references[case]
+    assert total > 50  # the run makes many writes: creation, flushes, checkpoints, the finish
+    outcomes = []
+    for k in kill_points(total, 9):
+        stores, how = kill_and_resume(case, k, tmp_path / f"k{k}")
+        assert_same(stores, reference, f"{case}, killed at write {k} of {total}")
+        outcomes.append(how)
+    assert "resumed" in outcomes and "restarted" in outcomes  # both recoveries were exercised
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("case", list(CASES))
+def test_a_kill_at_every_write_point_resumes_to_the_same_result(case, references, tmp_path, record_property):
+    reference, total = references[case]
+    tally = {"resumed": 0, "restarted": 0}
+    for k in range(1, total + 1):
+        folder = tmp_path / f"k{k}"
+        stores, how = kill_and_resume(case, k, folder)
+        assert_same(stores, reference, f"{case}, killed at write {k} of {total}")
+        tally[how] += 1
+        shutil.rmtree(folder)
+    record_property("write_points", total)
+    record_property("tally", tally)
+    print(f"{case}: {total} write points, {tally['resumed']} resumed bitwise equal, {tally['restarted']} restarted")
