@@ -18,8 +18,14 @@ import numpy as np
 
 
 def velocity_scale(E: float, eta: float, spacing: float) -> float:
-    """V_c = E d / eta (length / time)."""
+    """V_c = E d / eta (length / time): the scale of pulling speeds (U_c = V_c)."""
     return E * spacing / eta
+
+
+def crack_velocity_scale(E: float, eta: float) -> float:
+    """V_c in the unit crack velocities are stored in, columns (d) per time: E d / eta / d = E / eta.
+    V / V_c is then the same for every d (tests/test_units.py)."""
+    return E / eta
 
 
 def energy_release_rate(E: float, strain, sample_height: float):

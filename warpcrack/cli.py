@@ -17,7 +17,7 @@ import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from .analysis import (analyze_dynamic, critical_speeds, energy_release_rate, log_interpolate,
-                       replica_velocities, stationary_window, velocity_scale)
+                       replica_velocities, stationary_window, crack_velocity_scale)
 from .equilibrium import stress_concentration
 from .config import ConfigError, register_configs, validate
 from .device import DeviceError, select_device
@@ -159,7 +159,7 @@ def _finish_static(cfg, model, lattice, loading, sim, outcome, writer) -> dict:
 
 
 def _static_summary(model, lattice, strain, energy_release_rate_, velocity) -> dict:
-    Vc = velocity_scale(model.E, model.eta, lattice.spacing)
+    Vc = crack_velocity_scale(model.E, model.eta)  # V is in columns per time
     Gc = energy_release_rate(model.E, model.strain_critical, lattice.sample_height)
     return {"strain": strain, "G_over_Gc": energy_release_rate_ / Gc, "velocity": velocity, "V_over_Vc": velocity / Vc}
 

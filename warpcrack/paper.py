@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 from omegaconf import OmegaConf
 
-from .analysis import log_interpolate, velocity_scale
+from .analysis import crack_velocity_scale, log_interpolate
 from .jump import model_config
 from .store import open_results
 
@@ -211,11 +211,10 @@ def collapse_measure(folder: Path, curves: list, points: int = 24) -> dict:
     for c in curves:
         ds = open_results(Path(folder) / c["store"])
         m = ds.attrs["config"]["model"]
-        lat = ds.attrs["config"]["lattice"]
         eps, v = ds["curve_strain"].values, ds["curve_velocity"].values
         ok = np.isfinite(v) & (v > 0)
         data.append({"label": c["label"], "eps": eps[ok], "V": v[ok], "x": (eps[ok] / m["strain_critical"]) ** 2,
-                     "y": v[ok] / velocity_scale(m["E"], m["eta"], lat["spacing"])})
+                     "y": v[ok] / crack_velocity_scale(m["E"], m["eta"])})
 
     def spread(key_x, key_y, subset):
         lo = max(np.min(d[key_x]) for d in subset)

@@ -12,7 +12,7 @@ import numpy as np  # noqa: E402
 
 from omegaconf import OmegaConf  # noqa: E402
 
-from .analysis import energy_release_rate, velocity_scale  # noqa: E402
+from .analysis import crack_velocity_scale, energy_release_rate  # noqa: E402
 from .equilibrium import stress_concentration  # noqa: E402
 from .lattice import Lattice  # noqa: E402
 
@@ -34,7 +34,7 @@ def _scales(ds):
     cfg = ds.attrs["config"]
     m, lat = cfg["model"], cfg["lattice"]
     L = lat["height"] * lat["spacing"]
-    Vc = velocity_scale(m["E"], m["eta"], lat["spacing"])
+    Vc = crack_velocity_scale(m["E"], m["eta"])  # crack velocities are in columns per time
     Gc = energy_release_rate(m["E"], m["strain_critical"], L)
     return m, L, Vc, Gc
 
