@@ -18,6 +18,8 @@ from typing import Any, List, Optional
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
+from dataclasses import MISSING as MISSING_FACTORY  # noqa: E402
+
 
 class ConfigError(ValueError):
     """A configuration value is out of its allowed range (message: one line, names the key)."""
@@ -252,10 +254,89 @@ def _finite(x: Any) -> bool:
 CHOICES = {"model": MODELS, "load": PROTOCOLS, "vitrification": ("none", "tip_column")}
 
 
+# Float32 and int32 limits, and the bounds tied to the model's scales (README, "Inputs").
+SCALE_RANGE = (1e-20, 1e20)  # E, eta and E/eta: their float32 products (k, gamma, the relax rate) stay normal
+STRAIN_CRITICAL_RANGE = (1e-5, 10.0)  # eps_c: far above float32's strain resolution (~1e-7 of a strain)
+MAX_TIME_IN_TAU = 1e10  # run.max_time / (eta / E): float64 times keep 1e-6 of a step
+INDEX_LIMIT = 2**31 - 1  # int32: kernels index replicas x rows x columns
+MAX_HEIGHT = 4096
+
+
+def physical_memory() -> int:
+    """Bytes of this machine's memory (a bound on what a run may allocate)."""
+    import os
+
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    except (ValueError, OSError, AttributeError):
+        return 2**40
+
+
+def _resolved(cfg: Any) -> None:
+    """Every interpolation resolves, and every value has a plain type (one line otherwise)."""
+    from omegaconf import OmegaConf
+    from omegaconf.errors import OmegaConfBaseException
+
+    try:
+        plain = OmegaConf.to_container(cfg, resolve=True, throw_on_missing=False)
+    except OmegaConfBaseException as exc:
+        key = getattr(exc, "full_key", None) or "config"
+        raise ConfigError(f"{key}: {str(exc).splitlines()[0]}") from None
+
+    def walk(node, key):  # no setting is a list of lists or of mappings, and every number is finite
+        if isinstance(node, dict):
+            for k, v in node.items():
+                walk(v, f"{key}.{k}" if key else str(k))
+        elif isinstance(node, list):
+            for k, v in enumerate(node):
+                if isinstance(v, (list, dict)):
+                    raise ConfigError(f"{key}[{k}] = {v!r} is out of range: allowed a number or a string, "
+                                      "not a nested list")
+                walk(v, f"{key}[{k}]")
+        elif isinstance(node, float) and not math.isfinite(node):
+            raise ConfigError(f"{key} = {node!r} is out of range: allowed a finite number")
+
+    walk(plain, "")
+
+
+def _unknown_key(cfg: Any) -> str | None:
+    """The first key that no schema declares (a typo added with ``+``), else None."""
+    from dataclasses import fields, is_dataclass
+
+    groups = {"model": ModelConfig, "lattice": LatticeConfig, "load": LoadConfig,
+              "vitrification": VitrificationConfig}
+
+    def walk(node, schema, prefix):
+        from omegaconf import DictConfig
+
+        if not isinstance(node, DictConfig) or schema is None:
+            return None
+        declared = {f.name: f for f in fields(schema)}
+        for key in node.keys():
+            if key not in declared:
+                return f"{prefix}{key}"
+            f = declared[key]
+            sub = groups.get(key) if prefix == "" and key in groups else None
+            if sub is None:
+                default = f.default_factory() if f.default_factory is not MISSING_FACTORY else f.default
+                sub = type(default) if is_dataclass(default) else None
+            found = walk(node._get_node(key), sub, f"{prefix}{key}.")
+            if found:
+                return found
+        return None
+
+    return walk(cfg, Config, "")
+
+
 def validate(cfg: Any) -> None:
     """Check every range that the schema types cannot express. Raises ConfigError."""
     from omegaconf import OmegaConf
 
+    _resolved(cfg)
+    unknown = _unknown_key(cfg)
+    if unknown is not None:
+        raise ConfigError(f"{unknown} is not a setting of warpcrack (a typo, or added with '+'?): see conf/ for the "
+                          "keys of each group")
     missing = sorted(OmegaConf.missing_keys(cfg))
     if missing:
         key = missing[0]
@@ -264,14 +345,21 @@ def validate(cfg: Any) -> None:
         raise ConfigError(f"{key} is not set (a bare schema was selected?): allowed {allowed}")
     m, lat, load, run, ana = cfg.model, cfg.lattice, cfg.load, cfg.run, cfg.analysis
     _need(m.name in MODELS, "model.name", m.name, " | ".join(MODELS))
-    _need(_finite(m.E) and m.E > 0, "model.E", m.E, "> 0")
-    _need(_finite(m.eta) and m.eta > 0, "model.eta", m.eta, "> 0")
-    _need(_finite(m.strain_critical) and m.strain_critical > 0, "model.strain_critical", m.strain_critical, "> 0")
+    lo, hi = SCALE_RANGE
+    _need(_finite(m.E) and lo <= m.E <= hi, "model.E", m.E, f"{lo:g} <= E <= {hi:g} (float32 products)")
+    _need(_finite(m.eta) and lo <= m.eta <= hi, "model.eta", m.eta, f"{lo:g} <= eta <= {hi:g} (float32 products)")
+    _need(lo <= m.E / m.eta <= hi, "model.eta", m.eta, f"with E/eta in [{lo:g}, {hi:g}] (the relaxation rate, "
+          f"float32); now E/eta = {m.E / m.eta:g}")
+    ec_lo, ec_hi = STRAIN_CRITICAL_RANGE
+    _need(_finite(m.strain_critical) and ec_lo <= m.strain_critical <= ec_hi, "model.strain_critical",
+          m.strain_critical, f"{ec_lo:g} <= eps_c <= {ec_hi:g} (float32 strain resolution)")
+    tau = m.eta / m.E
     _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
     _need(_finite(m.dt_safety) and 0 < m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "0 < dt_safety <= 1")
     _need(_finite(m.steps_per_advance) and 0 <= m.steps_per_advance <= 1e4, "model.steps_per_advance",
           m.steps_per_advance, "0 <= steps <= 1e4 (0: the step is capped by stability only)")
-    _need(_finite(m.search_step) and m.search_step > 0, "model.search_step", m.search_step, "> 0")
+    _need(_finite(m.search_step) and 1e-3 <= m.search_step <= 10, "model.search_step", m.search_step,
+          "1e-3 <= step <= 10 (units of tau = eta/E)")
     _need(m.integrator in ("exact", "general"), "model.integrator", m.integrator, "exact | general")
     _need(m.equilibrium_update in ("local", "full"), "model.equilibrium_update", m.equilibrium_update, "local | full")
     _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
@@ -285,9 +373,10 @@ def validate(cfg: Any) -> None:
         _need(_finite(m.far_field_tolerance) and 0 < m.far_field_tolerance <= 0.1, "model.far_field_tolerance",
               m.far_field_tolerance, "0 < tolerance <= 0.1, or null (step every column)")
 
-    _need(lat.height >= 2, "lattice.height", lat.height, ">= 2 (N springs in series)")
-    _need(lat.width >= 2, "lattice.width", lat.width, ">= 2")
-    _need(_finite(lat.spacing) and lat.spacing > 0, "lattice.spacing", lat.spacing, "> 0")
+    _need(2 <= lat.height <= MAX_HEIGHT, "lattice.height", lat.height, f"2 <= N <= {MAX_HEIGHT} (N springs in series)")
+    _need(2 <= lat.width < INDEX_LIMIT // (lat.height + 1), "lattice.width", lat.width,
+          f"2 <= W < {INDEX_LIMIT // (lat.height + 1)} (int32 bead indices)")
+    _need(_finite(lat.spacing) and 1e-6 <= lat.spacing <= 1e6, "lattice.spacing", lat.spacing, "1e-6 <= d <= 1e6")
     _need(0 <= lat.crack_length < lat.width, "lattice.crack_length", lat.crack_length,
           f"0 <= a0 < lattice.width = {lat.width}")
     if lat.crack_row is not None:
@@ -299,24 +388,39 @@ def validate(cfg: Any) -> None:
         strains = list(load.strain)
         _need(len(strains) >= 1, "load.strain", strains, "a non-empty list")
         for k, s in enumerate(strains):
-            _need(_finite(s) and s >= 0, f"load.strain[{k}]", s, ">= 0")
+            # at eps_c every spring of the bulk is at its breaking strain: no crack test, the sample fails at once
+            _need(_finite(s) and 0 <= s < m.strain_critical, f"load.strain[{k}]", s,
+                  f"0 <= eps < model.strain_critical = {m.strain_critical}")
     else:
         speeds = list(load.U)
         _need(len(speeds) >= 1, "load.U", speeds, "a non-empty list")
+        u_c = m.E * lat.spacing / m.eta if _finite(lat.spacing) else 1.0
         for k, u in enumerate(speeds):
-            _need(_finite(u) and u > 0, f"load.U[{k}]", u, "> 0")
-        _need(_finite(load.strain_cap) and load.strain_cap > 0, "load.strain_cap", load.strain_cap, "> 0")
+            _need(_finite(u) and 1e-12 * u_c <= u <= 1e4 * u_c, f"load.U[{k}]", u,
+                  f"1e-12 U_c <= U <= 1e4 U_c (U_c = E d / eta = {u_c:g})")
+        _need(_finite(load.strain_cap) and 0 < load.strain_cap <= 10 * m.strain_critical, "load.strain_cap",
+              load.strain_cap, f"0 < cap <= 10 eps_c = {10 * m.strain_critical:g}")
+        _need(load.strain_cap * lat.height / (min(speeds) / lat.spacing) / tau <= MAX_TIME_IN_TAU, "load.U",
+              speeds, f"a test that ends within {MAX_TIME_IN_TAU:g} tau (strain_cap L / U)")
 
     dev = str(run.device)
     _need(dev in ("auto", "cpu", "cuda") or (dev.startswith("cuda:") and dev[5:].isdigit()),
           "run.device", dev, "auto | cpu | cuda | cuda:N")
-    _need(_finite(run.max_time) and run.max_time > 0, "run.max_time", run.max_time, "> 0")
+    _need(_finite(run.max_time) and 0 < run.max_time <= MAX_TIME_IN_TAU * tau, "run.max_time", run.max_time,
+          f"0 < max_time <= {MAX_TIME_IN_TAU:g} tau = {MAX_TIME_IN_TAU * tau:g}")
+    replicas = len(list(load.strain if load.protocol == "static" else load.U))
+    beads = replicas * (lat.height + 1) * (lat.width + 1)
+    _need(beads <= INDEX_LIMIT, "lattice.width", lat.width, f"replicas x (N + 1) x (W + 1) <= {INDEX_LIMIT} (int32); "
+          f"now {beads}")
+    need = 64 * beads  # bytes: the every-column state, stage buffers, bonds and scratch, with room
+    _need(need <= physical_memory(), "lattice.width", lat.width, f"a run that fits this machine's memory "
+          f"({physical_memory() / 2**30:.0f} GiB; this one needs about {need / 2**30:.0f} GiB)")
     _need(0 <= run.edge_margin < lat.width - lat.crack_length, "run.edge_margin", run.edge_margin,
           f"0 <= margin < width - crack_length = {lat.width - lat.crack_length}")
     if run.arrest_quiet_time is not None:
         _need(_finite(run.arrest_quiet_time) and run.arrest_quiet_time > 0, "run.arrest_quiet_time",
               run.arrest_quiet_time, "> 0, or null")
-    _need(run.sync_steps >= 1, "run.sync_steps", run.sync_steps, ">= 1")
+    _need(1 <= run.sync_steps <= 10**6, "run.sync_steps", run.sync_steps, "1 <= steps <= 1e6")
 
     _need(_finite(ana.skip_start) and ana.skip_start >= 0, "analysis.skip_start", ana.skip_start, ">= 0")
     _need(_finite(ana.skip_end) and ana.skip_end >= 0, "analysis.skip_end", ana.skip_end, ">= 0")
@@ -351,10 +455,19 @@ def validate(cfg: Any) -> None:
     th = cfg.threshold
     _need(_finite(th.low) and th.low > 0, "threshold.low", th.low, "> 0")
     _need(_finite(th.high) and th.high > th.low, "threshold.high", th.high, f"> threshold.low = {th.low}")
+    if cfg.task == "threshold":
+        _need(th.high < m.strain_critical, "threshold.high", th.high,
+              f"threshold.low = {th.low} < high < model.strain_critical = {m.strain_critical}")
     _need(th.points >= 2, "threshold.points", th.points, ">= 2")
     _need(_finite(th.tolerance) and th.tolerance > 0, "threshold.tolerance", th.tolerance, "> 0")
-    _need(_finite(cfg.output.flush_seconds) and cfg.output.flush_seconds >= 0, "output.flush_seconds",
-          cfg.output.flush_seconds, ">= 0")
+    _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
+          cfg.output.flush_seconds, "0 <= seconds <= 86400")
+    from pathlib import PurePath
+
+    store = PurePath(str(cfg.output.store))
+    _need(not store.is_absolute() and ".." not in store.parts and store.name.endswith(".zarr") and len(store.parts) == 1,
+          "output.store", str(cfg.output.store), "a name ending in .zarr, inside the run directory (no folders, "
+          "no '..'; choose the directory with hydra.run.dir)")
     if cfg.task == "paper":  # its jump part: every run it will make
         from omegaconf import OmegaConf
 
@@ -373,8 +486,8 @@ def validate(cfg: Any) -> None:
         _need(all(1 <= n <= 200 for n in rc.simulate), "rheology.simulate", list(rc.simulate),
               "a list of 1 <= N <= 200")
         _need(_finite(rc.stress) and rc.stress > 0, "rheology.stress", rc.stress, "> 0")
-        _need(_finite(rc.creep_duration) and rc.creep_duration > 0, "rheology.creep_duration", rc.creep_duration,
-              "> 0 (units of tau_max)")
+        _need(_finite(rc.creep_duration) and 0 < rc.creep_duration <= 1e3, "rheology.creep_duration",
+              rc.creep_duration, "0 < duration <= 1e3 (units of tau_max)")
         _need(_finite(rc.rubber_deviation) and 0 < rc.rubber_deviation < 1, "rheology.rubber_deviation",
               rc.rubber_deviation, "0 < deviation < 1")
         _need(_finite(rc.tangent_slope) and 0 < rc.tangent_slope < 1, "rheology.tangent_slope", rc.tangent_slope,
