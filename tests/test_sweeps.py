@@ -100,6 +100,12 @@ def test_measured_series_gets_the_simulations_analysis(tmp_path):
     ("time,crack_length,grip_displacement\n0,1,0\n1,2,0.1\n2,3,0.2\n", "# height: 10\n", "'# modulus: ...' is missing"),
     ("time,crack_length,grip_displacement\n0,1,0\n1,2,0.1\n2,3,0.2\n", "# height: -1\n# modulus: 1\n",
      ":1: metadata 'height': -1.0 is out of range"),
+    ("time,crack_length,grip_displacement\n0,5,0\n1,4,0.1\n2,6,0.2\n", None,
+     ":6: column 2 (crack_length): 4.0 follows 5.0; a crack length never decreases"),
+    ("time,crack_length,grip_displacement\n0,-1,0\n1,2,0.1\n2,3,0.2\n", None,
+     ":5: column 2 (crack_length): -1.0 is out of range: allowed >= 0"),
+    ("time,crack_length,grip_displacement\n0,1,0\n1,2,0.1\n2,3,0.2\n", "# height: 10\n# modulus: 100\n# height: 11\n",
+     ":3: metadata 'height' given twice, as 10.0 and 11.0"),
 ])
 def test_malformed_measured_files_name_the_line_and_column(tmp_path, body, meta, message, capsys):
     path = tmp_path / "bad.csv"
@@ -109,3 +115,19 @@ def test_malformed_measured_files_name_the_line_and_column(tmp_path, body, meta,
     assert message in str(err.value) and "\n" not in str(err.value)
     assert inspect_main([str(path)]) == 2
     assert capsys.readouterr().err.startswith("warpcrack.inspect: error:")
+
+
+def test_a_bom_and_crlf_are_read_and_windows_are_checked_against_the_data(tmp_path, capsys):
+    rows = "".join(f"{t},{1 + t},{0.01 * t}\r\n" for t in range(8))
+    path = tmp_path / "excel.csv"
+    path.write_bytes(("\ufeff# height: 10\r\n# modulus: 100\r\ntime,crack_length,grip_displacement\r\n"
+                      + rows).encode("utf-8"))
+    test = load_csv(path)
+    assert test.time.size == 8 and test.crack_length[-1] == 8.0
+    np.testing.assert_allclose(analyze(test, half_window=3)["velocity"], 1.0)  # one full stencil at most
+    for window in (0, -3, 4, 1000):
+        with pytest.raises(MeasuredDataError, match="--window = .* out of range: allowed 1 <= window <= 3"):
+            analyze(test, half_window=window)
+        assert inspect_main([str(path), "--window", str(window)]) == 2
+        err = capsys.readouterr().err
+        assert err.startswith("warpcrack.inspect: error:") and "Traceback" not in err

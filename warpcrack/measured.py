@@ -1,6 +1,7 @@
 """Measured crack tests: an experiment's crack-length series through the simulations' analysis.
 
-CSV format (UTF-8; ``#`` lines are metadata ``# key: value``, then one header line, then rows):
+CSV format (UTF-8, with or without a BOM, LF or CRLF; ``#`` lines are metadata ``# key: value``,
+each key once, then one header line, then rows):
 
     # height: 10          sample height L (length)                         required
     # modulus: 100        rubbery modulus E (stress)                        required
@@ -15,7 +16,7 @@ Columns: ``time``, ``crack_length``, and ``grip_displacement`` (or ``speed`` in 
 The applied strain is ``grip / L``, ``G = E eps^2 L / 2``; V(eps) is the least-squares slope of
 crack length against time over +-``half_window`` samples, as for the dynamic simulations
 (:func:`warpcrack.analysis.local_velocity_curve`). A malformed file gets one error naming the
-line and the column.
+line and the column: times must increase, crack lengths be >= 0 and never decrease.
 """
 
 from __future__ import annotations
@@ -54,7 +55,7 @@ class MeasuredTest:
 def load_csv(path: str | Path) -> MeasuredTest:
     path = Path(path)
     try:
-        lines = path.read_text(encoding="utf-8").splitlines()
+        lines = path.read_text(encoding="utf-8-sig").splitlines()  # a BOM is dropped; CRLF splits like LF
     except (OSError, UnicodeDecodeError) as exc:
         raise MeasuredDataError(f"{path}: cannot be read ({exc.__class__.__name__})") from None
     meta, body_start = {}, None
@@ -68,7 +69,10 @@ def load_csv(path: str | Path) -> MeasuredTest:
             if not sep or key not in KNOWN_META:
                 raise MeasuredDataError(f"{path}:{n}: metadata line must be '# key: value' with key one of "
                                         f"{', '.join(KNOWN_META)}; got {text!r}")
-            meta[key] = _number(value, path, n, f"metadata '{key}'", positive=True)
+            number = _number(value, path, n, f"metadata '{key}'", positive=True)
+            if key in meta and meta[key] != number:
+                raise MeasuredDataError(f"{path}:{n}: metadata '{key}' given twice, as {meta[key]!r} and {number!r}")
+            meta[key] = number
             continue
         body_start = n
         break
@@ -85,7 +89,7 @@ def load_csv(path: str | Path) -> MeasuredTest:
                                 f"'time,crack_length'; got {','.join(header)!r}")
     if len(header) == 2 and "speed" not in meta:
         raise MeasuredDataError(f"{path}:{body_start}: without a grip_displacement column, '# speed: U' is needed")
-    rows = []
+    rows, row_lines = [], []  # the values, and each row's line in the file (blank lines are skipped)
     for k, row in enumerate(reader):
         n = body_start + 1 + k
         if not row or all(not c.strip() for c in row):
@@ -93,15 +97,26 @@ def load_csv(path: str | Path) -> MeasuredTest:
         if len(row) != len(header):
             raise MeasuredDataError(f"{path}:{n}: {len(row)} columns, expected {len(header)} ({','.join(header)})")
         rows.append([_number(c, path, n, f"column {j + 1} ({header[j]})", positive=False) for j, c in enumerate(row)])
+        row_lines.append(n)
     if len(rows) < 3:
         raise MeasuredDataError(f"{path}: {len(rows)} data rows; at least 3 are needed")
     data = np.array(rows)
     t = data[:, 0]
     bad = np.flatnonzero(np.diff(t) <= 0)
     if bad.size:
-        n = body_start + 2 + int(bad[0])
-        raise MeasuredDataError(f"{path}:{n}: column 1 (time) must increase strictly; {t[bad[0] + 1]!r} follows "
-                                f"{t[bad[0]]!r}")
+        n = row_lines[int(bad[0]) + 1]
+        raise MeasuredDataError(f"{path}:{n}: column 1 (time) must increase strictly; {float(t[bad[0] + 1])!r} follows "
+                                f"{float(t[bad[0]])!r}")
+    a = data[:, 1]
+    if (a < 0).any():
+        k = int(np.flatnonzero(a < 0)[0])
+        raise MeasuredDataError(f"{path}:{row_lines[k]}: column 2 (crack_length): {float(a[k])!r} is out of range: "
+                                "allowed >= 0")
+    shrinks = np.flatnonzero(np.diff(a) < 0)
+    if shrinks.size:  # a crack does not heal: a shorter length is a misread or a mixed-up file
+        k = int(shrinks[0]) + 1
+        raise MeasuredDataError(f"{path}:{row_lines[k]}: column 2 (crack_length): {float(a[k])!r} follows "
+                                f"{float(a[k - 1])!r}; a crack length never decreases")
     grip = data[:, 2] if len(header) == 3 else meta["speed"] * t
     return MeasuredTest(t, data[:, 1], grip, meta["height"], meta["modulus"], meta.get("velocity_scale"),
                         meta.get("energy_scale"))
@@ -119,7 +134,12 @@ def _number(text: str, path: Path, line: int, what: str, positive: bool) -> floa
 
 
 def analyze(test: MeasuredTest, half_window: int = 5) -> dict:
-    """V(eps) and V(G) of a measured test: name -> [n] arrays (time, crack_length, strain, G, velocity)."""
+    """V(eps) and V(G) of a measured test: name -> [n] arrays (time, crack_length, strain, G, velocity).
+    ``half_window`` must leave at least one full stencil: 1 <= half_window <= (rows - 1) // 2."""
+    most = (test.time.size - 1) // 2
+    if isinstance(half_window, bool) or not isinstance(half_window, (int, np.integer)) or not 1 <= half_window <= most:
+        raise MeasuredDataError(f"--window = {half_window!r} is out of range: allowed 1 <= window <= {most} "
+                                f"((rows - 1) // 2 for the {test.time.size} rows of this test)")
     t, a, v = local_velocity_curve(test.time, test.crack_length, half_window, (-np.inf, np.inf))
     strain = np.interp(t, test.time, test.strain)
     out = {"time": t, "crack_length": a, "strain": strain,
