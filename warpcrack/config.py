@@ -418,8 +418,8 @@ def validate(cfg: Any) -> None:
     _need(0 <= run.edge_margin < lat.width - lat.crack_length, "run.edge_margin", run.edge_margin,
           f"0 <= margin < width - crack_length = {lat.width - lat.crack_length}")
     if run.arrest_quiet_time is not None:
-        _need(_finite(run.arrest_quiet_time) and run.arrest_quiet_time > 0, "run.arrest_quiet_time",
-              run.arrest_quiet_time, "> 0, or null")
+        _need(_finite(run.arrest_quiet_time) and 0 < run.arrest_quiet_time <= MAX_TIME_IN_TAU * tau,
+              "run.arrest_quiet_time", run.arrest_quiet_time, f"0 < time <= {MAX_TIME_IN_TAU:g} tau, or null")
     _need(1 <= run.sync_steps <= 10**6, "run.sync_steps", run.sync_steps, "1 <= steps <= 1e6")
 
     _need(_finite(ana.skip_start) and ana.skip_start >= 0, "analysis.skip_start", ana.skip_start, ">= 0")
@@ -459,7 +459,8 @@ def validate(cfg: Any) -> None:
         _need(th.high < m.strain_critical, "threshold.high", th.high,
               f"threshold.low = {th.low} < high < model.strain_critical = {m.strain_critical}")
     _need(th.points >= 2, "threshold.points", th.points, ">= 2")
-    _need(_finite(th.tolerance) and th.tolerance > 0, "threshold.tolerance", th.tolerance, "> 0")
+    _need(_finite(th.tolerance) and 0 < th.tolerance < th.high - th.low, "threshold.tolerance", th.tolerance,
+          f"0 < tolerance < high - low = {th.high - th.low:g}")
     _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
           cfg.output.flush_seconds, "0 <= seconds <= 86400")
     from pathlib import PurePath
@@ -485,7 +486,8 @@ def validate(cfg: Any) -> None:
               list(rc.plot_N), f"a non-empty list of 1 <= N <= rheology.N_max = {rc.N_max}")
         _need(all(1 <= n <= 200 for n in rc.simulate), "rheology.simulate", list(rc.simulate),
               "a list of 1 <= N <= 200")
-        _need(_finite(rc.stress) and rc.stress > 0, "rheology.stress", rc.stress, "> 0")
+        _need(_finite(rc.stress) and 0 < rc.stress <= SCALE_RANGE[1], "rheology.stress", rc.stress,
+              f"0 < stress <= {SCALE_RANGE[1]:g}")
         _need(_finite(rc.creep_duration) and 0 < rc.creep_duration <= 1e3, "rheology.creep_duration",
               rc.creep_duration, "0 < duration <= 1e3 (units of tau_max)")
         _need(_finite(rc.rubber_deviation) and 0 < rc.rubber_deviation < 1, "rheology.rubber_deviation",
@@ -502,16 +504,17 @@ def validate(cfg: Any) -> None:
               "exactly one of advise.tau_max and advise.eta_over_E set")
         for key in ("tau_max", "eta_over_E"):
             if ad[key] is not None:
-                _need(_finite(ad[key]) and ad[key] > 0, f"advise.{key}", ad[key], "> 0")
+                _need(_finite(ad[key]) and SCALE_RANGE[0] <= ad[key] <= SCALE_RANGE[1], f"advise.{key}", ad[key],
+                      f"{SCALE_RANGE[0]:g} <= value <= {SCALE_RANGE[1]:g}")
         _need(_finite(ad.height) and ad.height > 0, "advise.height", ad.height, "> 0")
         _need(_finite(ad.spacing) and 0 < ad.spacing and 1 <= round(ad.height / ad.spacing) <= 2000, "advise.spacing",
               ad.spacing, "> 0 with 1 <= L/d <= 2000")
-        _need(_finite(ad.strain_critical) and ad.strain_critical > 0, "advise.strain_critical", ad.strain_critical,
-              "> 0")
+        _need(_finite(ad.strain_critical) and ec_lo <= ad.strain_critical <= ec_hi, "advise.strain_critical",
+              ad.strain_critical, f"{ec_lo:g} <= eps_c <= {ec_hi:g}")
         if ad.epsilon_0 is not None:
             _need(_finite(ad.epsilon_0) and 0 < ad.epsilon_0 < ad.strain_critical, "advise.epsilon_0", ad.epsilon_0,
                   f"0 < eps_0 < advise.strain_critical = {ad.strain_critical}")
         _need(_finite(ad.tolerance) and 0 < ad.tolerance < 0.5, "advise.tolerance", ad.tolerance, "0 < tolerance < 0.5")
         for key in ("c2_min", "c2_max"):
-            _need(_finite(ad[key]) and ad[key] > 0, f"advise.{key}", ad[key], "> 0")
+            _need(_finite(ad[key]) and 0 < ad[key] <= 100, f"advise.{key}", ad[key], "0 < c2 <= 100")
         _need(ad.confirm_width >= 100, "advise.confirm_width", ad.confirm_width, ">= 100")
