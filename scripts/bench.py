@@ -23,6 +23,9 @@ Cases (issue 9): multi model, static eps = 0.2 and 0.3, dynamic U = 0.001 to eps
 32-replica static sweep eps = 0.17..0.3 (standard set, W = 1000); single model, static
 eps = 0.2 at W = 1000 and 6000, the crack advancing 150 columns.
 
+"Store" (issue 17): the store protocol's cost, each run flushing and checkpointing every 0.2 s
+and at every host read, as ratios against the same run flushing once at its end.
+
 "Throughput": bead-updates per second of the multi model's step loop, counted over every
 bead of the lattice (the far field is advanced exactly, not stepped), with the device bytes
 held per bead.
@@ -427,11 +430,48 @@ def print_warpcrack_only(quick: bool, device: str, only: str | None = None, repe
     print()
 
 
+def print_store_cost(quick: bool, device: str, repeats: int = 3) -> None:
+    """The store protocol's cost, as a ratio in this process: each run at a flush (and checkpoint)
+    every 0.2 s and at every host read, against the same run flushing once, at its end."""
+    import tempfile
+
+    from hydra import compose, initialize_config_dir
+
+    from warpcrack.cli import CONFIG_DIR, run
+
+    print("## store protocol: flushes and checkpoints against one flush at the end")
+    print()
+    print("| run | one flush s | every 0.2 s | ratio | every host read | ratio |")
+    print("|---|---|---|---|---|---|")
+    runs = {"default": [], "dynamic, 5 U (+ static reference)": ["+experiment=dynamic"]}
+    if quick:
+        runs = {"default, W = 300": ["lattice.width=300", "load.strain=[0.3]"]}
+    for label, overrides in runs.items():
+        def timed(flush: float) -> float:
+            with initialize_config_dir(config_dir=CONFIG_DIR, version_base="1.3"):
+                cfg = compose(config_name="config", overrides=[*overrides, f"output.flush_seconds={flush}",
+                                                                "run.progress=false", "output.plots=false",
+                                                                f"run.device={device}"])
+            walls = []
+            for _ in range(repeats):
+                with tempfile.TemporaryDirectory() as folder:
+                    start = time.perf_counter()
+                    run(cfg, folder)
+                    walls.append(time.perf_counter() - start)
+            return min(walls)
+
+        timed(1e4)  # compile outside the timings
+        once, often, always = timed(1e4), timed(0.2), timed(0.0)
+        print(f"| {label} | {once:.3f} | {often:.3f} | {often / once:.2f} | {always:.3f} | {always / once:.2f} |",
+              flush=True)
+    print()
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
     parser.add_argument("--device", default="cpu")
-    parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput"),
+    parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput", "store"),
                         help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
                              "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
@@ -453,6 +493,8 @@ def main(argv=None) -> int:
         print_break_events(args.quick, device)
     if args.only in (None, "throughput"):
         print_throughput(args.quick, device)
+    if args.only in (None, "store"):
+        print_store_cost(args.quick, device)
     return 0
 
 

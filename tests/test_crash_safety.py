@@ -3,8 +3,8 @@ relaunched as the README says (the same command), and must end bitwise equal to 
 uninterrupted run, resumed from its checkpoint or started afresh, never a wrong result.
 
 A *write point* is one file write of the store protocol: every file zarr writes (each is a
-temporary file renamed into place), the rename that publishes a new store, and each removal
-of a superseded checkpoint. The kill is simulated in-process: from the chosen write on,
+temporary file renamed into place), the rename that publishes a new store, and every removal
+(a creation cut short, a store restarted). The kill is simulated in-process: from the chosen write on,
 every write fails before touching the disk (as if the process had died there), the run's
 exception propagates out, and the lock is released as the kernel would on death. The
 default suite kills at a spread of points; ``-m slow`` at every one.

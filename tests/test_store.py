@@ -167,19 +167,26 @@ def test_a_damaged_checkpoint_is_refused_on_resume(tmp_path):
         check_resumable(tmp_path / "s.zarr", config)
     set_attr(tmp_path / "s.zarr", checkpoint=mark)
     (tmp_path / "s.zarr" / mark["group"] / "state_time" / "c" / "0").unlink()
-    with pytest.raises(StoreError, match="chunk 0 of checkpoint_1/state_time is missing"):
+    with pytest.raises(StoreError, match="chunk 0 of checkpoint_a/state_time is missing"):
         check_resumable(tmp_path / "s.zarr", config)
 
 
-def test_a_new_checkpoint_replaces_the_old_one_whole(tmp_path):
+def test_checkpoints_alternate_between_two_slots_and_never_write_the_current_one(tmp_path):
     w = make_writer(tmp_path / "s.zarr")
-    w.on_sync(snapshot([1.0, 1.0], [5, 5], [True, True], 3), np.zeros(2))
-    w.write_checkpoint({"state_time": np.array([1.0, 1.0])})
-    w.on_sync(snapshot([2.0, 2.0], [6, 6], [True, True], 2), np.zeros(2))
-    w.write_checkpoint({"state_time": np.array([2.0, 2.0])})
-    mark = dict(zarr.open_group(str(tmp_path / "s.zarr"), mode="r").attrs["checkpoint"])
-    assert mark == {"group": "checkpoint_2", "samples": 2, "events": 5, "names": ["state_time"]}
-    assert not (tmp_path / "s.zarr" / "checkpoint_1").exists()  # the superseded one is gone
+    marks = []
+    for k in range(3):
+        w.on_sync(snapshot([k + 1.0, k + 1.0], [5 + k, 5 + k], [True, True], 2), np.zeros(2))
+        current = dict(zarr.open_group(str(tmp_path / "s.zarr"), mode="r").attrs).get("checkpoint")
+        before = None if current is None else \
+            open_results(tmp_path / "s.zarr") and zarr.open_group(str(tmp_path / "s.zarr"), mode="r")[current["group"]]["state_time"][:]
+        w.write_checkpoint({"state_time": np.array([k + 1.0, k + 1.0])})
+        mark = dict(zarr.open_group(str(tmp_path / "s.zarr"), mode="r").attrs["checkpoint"])
+        marks.append(mark["group"])
+        if current is not None:  # the slot that was current is untouched by the new checkpoint
+            after = zarr.open_group(str(tmp_path / "s.zarr"), mode="r")[current["group"]]["state_time"][:]
+            np.testing.assert_array_equal(before, after)
+        assert mark["samples"] == k + 1 and mark["events"] == 2 * (k + 1)
+    assert marks == ["checkpoint_a", "checkpoint_b", "checkpoint_a"]
 
 
 def test_an_unwritable_run_directory_is_one_line(tmp_path, monkeypatch):

@@ -6,7 +6,7 @@ root attributes
     schema_version, warpcrack_version, model, protocol, device, config (resolved),
     status ("running" | "complete" | "failed" | "interrupted"), error (when failed),
     interruption (when interrupted: the signal), committed_samples, committed_events
-    (trust only these many entries on read), checkpoint (the current one, see below),
+    (trust only these many entries on read), checkpoint (the current slot, see below),
     record_arrays (what a partial store holds; the rest are results, read once complete),
     summary_names (dynamic: the per-replica arrays and attributes of the printed summary),
     writer (pid, host), resumed (count), stop_reason_names, units.
@@ -33,9 +33,10 @@ builds on that:
   the whole header exist: a store that exists has its header.
 * **Commits.** Each group of attributes is written in one file write. A flush appends the
   data first and then commits the counts; a reader trusts only the committed entries.
-* **Checkpoints** go to a fresh group ``checkpoint_<n>``; the attribute naming it (with the
-  sample and event counts it pairs with) is the commit, after which the previous group is
-  deleted. A kill leaves the old checkpoint or the new one, never a mix.
+* **Checkpoints** alternate between two groups, ``checkpoint_a`` and ``checkpoint_b``: each is
+  written into the one that is not current, and the attribute naming it (with the sample and
+  event counts it pairs with) is the commit. The current checkpoint is never written, so a
+  kill leaves it whole: the old checkpoint or the new one, never a mix.
 * **Resume** commits the checkpoint's counts (status ``running``) before cutting the arrays
   back to them, so a kill during the resume leaves a store that resumes again.
 * **Damage** is detected on read: every chunk carries a CRC-32C checksum, every chunk of
@@ -63,7 +64,7 @@ READABLE_SCHEMAS = (1, 2)  # version 1: no checksums and no chunk manifest; read
 STATUSES = ("running", "complete", "failed", "interrupted")
 SAMPLE_CHUNK = 512
 EVENT_CHUNK = 8192
-CHECKPOINT_PREFIX = "checkpoint_"
+CHECKPOINT_SLOTS = ("checkpoint_a", "checkpoint_b")  # written in turn: the current one is never touched
 COMMITTED_DIMS = {"sample": "committed_samples", "event": "committed_events"}
 
 
@@ -160,6 +161,7 @@ class ZarrWriter:
         self._committed_samples = 0
         self._committed_events = 0
         self._checkpoint_group: str | None = None
+        self._slot_arrays: dict = {}  # slot -> name -> array handle (created once per slot and shape)
         self._last_flush = wallclock.monotonic()
         self.checkpoint_due = False  # the driver writes a checkpoint after each flush
 
@@ -192,10 +194,8 @@ class ZarrWriter:
         events["kind"] = events["kind"].astype(np.int32)
         group = self.root[mark["group"]]
         ckpt = {name: _read(self.path, group[name], f"{mark['group']}/{name}") for name in mark["names"]}
-        for stray in self.path.glob(CHECKPOINT_PREFIX + "*"):  # written by a run killed before its commit
-            if stray.name != mark["group"]:
-                shutil.rmtree(stray, ignore_errors=True)
         self._samples, self._events = [], []
+        self._slot_arrays = {}
         self._committed_samples, self._committed_events = n_samples, n_events
         self._checkpoint_group = mark["group"]
         self._last_flush = wallclock.monotonic()
@@ -203,22 +203,25 @@ class ZarrWriter:
         return self, ckpt, events
 
     def write_checkpoint(self, ckpt: dict) -> None:
-        """Store the driver's checkpoint (name -> array) in a fresh group; the ``checkpoint``
-        attribute, one write naming it with the counts flushed with it, makes it current."""
-        previous = self._checkpoint_group
-        n = 1 + (int(previous[len(CHECKPOINT_PREFIX):]) if previous else 0)
-        name = f"{CHECKPOINT_PREFIX}{n}"
-        group = self.root.create_group(name, overwrite=True)
-        for key, values in ckpt.items():
-            values = np.asarray(values)
-            arr = _create(group, key, values.shape, values.dtype, None, None, chunks=values.shape if values.size else (1,))
-            if values.size:
-                arr[...] = values
-        self.root.update_attributes({"checkpoint": {"group": name, "samples": self._committed_samples,
+        """Store the driver's checkpoint (name -> array) in the slot that is not current; the
+        ``checkpoint`` attribute, one write naming that slot with the counts flushed with it,
+        makes it current. The current slot is never written, so a kill leaves it whole."""
+        slot = CHECKPOINT_SLOTS[1] if self._checkpoint_group == CHECKPOINT_SLOTS[0] else CHECKPOINT_SLOTS[0]
+        arrays = self._slot_arrays.setdefault(slot, {})
+        with _writing():
+            group = self.root.require_group(slot)
+            for key, values in ckpt.items():
+                values = np.asarray(values)
+                arr = arrays.get(key)
+                if arr is None or arr.shape != values.shape or arr.dtype != values.dtype:
+                    arr = _create(group, key, values.shape, values.dtype, None, None,
+                                  chunks=values.shape if values.size else (1,), overwrite=True)
+                    arrays[key] = arr
+                if values.size:
+                    arr[...] = values
+        self.root.update_attributes({"checkpoint": {"group": slot, "samples": self._committed_samples,
                                                     "events": self._committed_events, "names": sorted(ckpt)}})
-        self._checkpoint_group = name
-        if previous:
-            shutil.rmtree(self.path / previous, ignore_errors=True)
+        self._checkpoint_group = slot
         self.checkpoint_due = False
 
     # -- observer hooks --------------------------------------------------------------------
