@@ -125,9 +125,9 @@ def _summary_from_store(store_path: Path, model, lattice) -> dict:
     else:
         summary = {"speed": ds["speed"].values, **{k: ds[k].values for k in names["per_replica"]},
                    **{k: ds.attrs[k] for k in names["attrs"]}}
-    names = ds.attrs["stop_reason_names"]
+    stop_names = ds.attrs["stop_reason_names"]
     summary.update({"store": str(store_path), "figures": [], "protocol": ds.attrs["protocol"], "model": model.name,
-                    "stop_reason": [names[str(int(s))] for s in ds["stop_reason"].values], "wall_seconds": 0.0,
+                    "stop_reason": [stop_names[str(int(s))] for s in ds["stop_reason"].values], "wall_seconds": 0.0,
                     "reused": True})
     return summary
 

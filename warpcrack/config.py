@@ -12,13 +12,14 @@ otherwise, moduli in units of ``E``'s unit, times in the unit of ``eta / E``'s u
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import MISSING as MISSING_FACTORY, dataclass, field
+from pathlib import PurePath
 from typing import Any, List, Optional
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
-from dataclasses import MISSING as MISSING_FACTORY  # noqa: E402
+from .analysis import velocity_scale
 
 
 class ConfigError(ValueError):
@@ -394,14 +395,15 @@ def validate(cfg: Any) -> None:
     else:
         speeds = list(load.U)
         _need(len(speeds) >= 1, "load.U", speeds, "a non-empty list")
-        u_c = m.E * lat.spacing / m.eta if _finite(lat.spacing) else 1.0
+        u_c = velocity_scale(m.E, m.eta, lat.spacing)
         for k, u in enumerate(speeds):
             _need(_finite(u) and 1e-12 * u_c <= u <= 1e4 * u_c, f"load.U[{k}]", u,
                   f"1e-12 U_c <= U <= 1e4 U_c (U_c = E d / eta = {u_c:g})")
         _need(_finite(load.strain_cap) and 0 < load.strain_cap <= 10 * m.strain_critical, "load.strain_cap",
               load.strain_cap, f"0 < cap <= 10 eps_c = {10 * m.strain_critical:g}")
-        _need(load.strain_cap * lat.height / (min(speeds) / lat.spacing) / tau <= MAX_TIME_IN_TAU, "load.U",
-              speeds, f"a test that ends within {MAX_TIME_IN_TAU:g} tau (strain_cap L / U)")
+        pull_duration = load.strain_cap * lat.height * lat.spacing / min(speeds)  # strain_cap L / U
+        _need(pull_duration <= MAX_TIME_IN_TAU * tau, "load.U", speeds,
+              f"a test that ends within {MAX_TIME_IN_TAU:g} tau (strain_cap L / U)")
 
     dev = str(run.device)
     _need(dev in ("auto", "cpu", "cuda") or (dev.startswith("cuda:") and dev[5:].isdigit()),
@@ -412,9 +414,9 @@ def validate(cfg: Any) -> None:
     beads = replicas * (lat.height + 1) * (lat.width + 1)
     _need(beads <= INDEX_LIMIT, "lattice.width", lat.width, f"replicas x (N + 1) x (W + 1) <= {INDEX_LIMIT} (int32); "
           f"now {beads}")
-    need = 64 * beads  # bytes: the every-column state, stage buffers, bonds and scratch, with room
-    _need(need <= physical_memory(), "lattice.width", lat.width, f"a run that fits this machine's memory "
-          f"({physical_memory() / 2**30:.0f} GiB; this one needs about {need / 2**30:.0f} GiB)")
+    need, have = 64 * beads, physical_memory()  # bytes: the every-column state, stage buffers, bonds, scratch
+    _need(need <= have, "lattice.width", lat.width, f"a run that fits this machine's memory "
+          f"({have / 2**30:.0f} GiB; this one needs about {need / 2**30:.0f} GiB)")
     _need(0 <= run.edge_margin < lat.width - lat.crack_length, "run.edge_margin", run.edge_margin,
           f"0 <= margin < width - crack_length = {lat.width - lat.crack_length}")
     if run.arrest_quiet_time is not None:
@@ -463,10 +465,8 @@ def validate(cfg: Any) -> None:
           f"0 < tolerance < high - low = {th.high - th.low:g}")
     _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
           cfg.output.flush_seconds, "0 <= seconds <= 86400")
-    from pathlib import PurePath
-
     store = PurePath(str(cfg.output.store))
-    _need(not store.is_absolute() and ".." not in store.parts and store.name.endswith(".zarr") and len(store.parts) == 1,
+    _need(len(store.parts) == 1 and store.name.endswith(".zarr"),  # one name: not absolute, no folder, no '..'
           "output.store", str(cfg.output.store), "a name ending in .zarr, inside the run directory (no folders, "
           "no '..'; choose the directory with hydra.run.dir)")
     if cfg.task == "paper":  # its jump part: every run it will make

@@ -32,7 +32,7 @@ A replica stopped by the time limit ends at the same instant on both paths, but 
 at a slightly different phase of its break cycle: the break times drift apart by V's own
 error (1e-5) times the number of breaks. Its fields then differ by that phase offset times
 the beads' speed, which alone exceeds 1e-4 after a few hundred breaks (measured: 2.5e-4 near
-the tip, VITRIFIED_TIP_FIELD in tests/test_crosscheck.py). For the multi model the speed is
+the tip, LONG_RUN_TO_THE_TIME_LIMIT in tests/test_crosscheck.py). For the multi model the speed is
 a function of the stored state (:func:`bead_speed_multi`), so the field check allows, bead
 by bead, twice the offset times the larger speed (the factor covers the speed's change over
 the offset, which is held below a tenth of the time since the last break; beyond that the
@@ -331,16 +331,17 @@ def compare(fast, exact) -> Comparison:
             out.note("final_time_rel", off / max(abs(final_e[r]), band))
             if off > tol(final_e[r]):
                 out.problems.append(f"replica {r}: final time {final_f[r]:.9g} (fast) vs {final_e[r]:.9g} (exact)")
-            moved = off * max(bead_speed_bound(fast, r), bead_speed_bound(exact, r)) / max(top, 1e-30)
+            fastest = max(bead_speed_bound(fast, r), bead_speed_bound(exact, r)) / max(top, 1e-30)
+            moved = off * fastest
             phase = 0.0
             if stop_f == StopReason.TIME_LIMIT:  # the same instant, a different phase of the break cycle
                 offset, since = phase_offset(fast, exact, r)
                 out.note("phase_offset_rel", offset / max(abs(final_e[r]), band))
-                speeds = [bead_speed_multi(ds, r) for ds in (fast, exact)]
-                if offset <= 0.1 * since and speeds[0] is not None:
+                speeds = [bead_speed_multi(ds, r) for ds in (fast, exact)] if offset <= 0.1 * since else [None]
+                if speeds[0] is not None:
                     phase = 2.0 * offset * np.maximum(*speeds) / max(top, 1e-30)  # [rows, cols]
                 else:
-                    moved += offset * max(bead_speed_bound(fast, r), bead_speed_bound(exact, r)) / max(top, 1e-30)
+                    moved += offset * fastest
             _compare_field(fast, exact, r, top, moved, out, phase)
         _compare_observables(fast, exact, r, band, amplified, out)
     return out

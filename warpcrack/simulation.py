@@ -500,16 +500,17 @@ class Simulation:
                                 top_displacement=top_u)
                 for w in self.writers:
                     w.on_sync(snap, status)
+                running = status == StopReason.RUNNING
+                # a stop signal: this host read is a safe point; leave a checkpoint to resume from
+                stopping = interrupt.pending() is not None and running.any()
+                ckpt = None  # taken once for every writer that checkpoints
                 for w in self.writers:
-                    if getattr(w, "checkpoint_due", False) and (status == StopReason.RUNNING).any():
-                        w.write_checkpoint(self.checkpoint())
-                if interrupt.pending() is not None and (status == StopReason.RUNNING).any():
-                    # a stop signal: this host read is a safe point; leave a checkpoint to resume from
-                    for w in self.writers:
-                        if hasattr(w, "write_checkpoint"):
-                            w.flush()
-                            w.write_checkpoint(self.checkpoint())
-                    running = status == StopReason.RUNNING
+                    if stopping and hasattr(w, "write_checkpoint"):
+                        w.flush()
+                    if getattr(w, "checkpoint_due", False) and running.any():
+                        ckpt = self.checkpoint() if ckpt is None else ckpt
+                        w.write_checkpoint(ckpt)
+                if stopping:
                     raise interrupt.RunInterrupted(interrupt.pending(), f" at t = {t[running].min():.6g}")
                 if progress is not None:
                     done = int(np.where(status != StopReason.RUNNING, span, np.clip(tips - a0, 0, span)).sum())

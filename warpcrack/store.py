@@ -133,26 +133,27 @@ class ZarrWriter:
         building = self.path.with_name(self.path.name + ".creating")
         shutil.rmtree(building, ignore_errors=True)  # a creation killed before its rename
         try:
-            root = zarr.open_group(str(building), mode="w-", zarr_format=3)
-            R = replica_count
-            for name, values in replica_coords.items():
-                _create(root, name, (R,), np.float64, ("replica",), np.nan)[:] = values
-            _create(root, "time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK))
-            _create(root, "crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK))
-            for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
-                                ("event_column", np.int32), ("event_kind", np.int8)):
-                _create(root, name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
-            rows, cols = grid_shape
-            # the final field, written now as fill so that every chunk exists from the start
-            _create(root, "displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
-                    chunks=(1, rows, cols))[...] = np.nan
-            _create(root, "bonds", (R, rows, cols), np.uint8, ("replica", "row", "column"), 0,
-                    chunks=(1, rows, cols))[...] = 0
-            record = sorted(name for name, _ in root.arrays())  # what a partial store holds
-            root.update_attributes({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
-                                    "status": "running", "committed_samples": 0, "committed_events": 0,
-                                    "record_arrays": record, "writer": _holder()})
-            os.rename(building, self.path)
+            with _writing():
+                root = zarr.open_group(str(building), mode="w-", zarr_format=3)
+                R = replica_count
+                for name, values in replica_coords.items():
+                    _create(root, name, (R,), np.float64, ("replica",), np.nan)[:] = values
+                _create(root, "time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK))
+                _create(root, "crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK))
+                for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
+                                    ("event_column", np.int32), ("event_kind", np.int8)):
+                    _create(root, name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
+                rows, cols = grid_shape
+                # the final field, written now as fill so that every chunk exists from the start
+                _create(root, "displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
+                        chunks=(1, rows, cols))[...] = np.nan
+                _create(root, "bonds", (R, rows, cols), np.uint8, ("replica", "row", "column"), 0,
+                        chunks=(1, rows, cols))[...] = 0
+                record = sorted(name for name, _ in root.arrays())  # what a partial store holds
+                root.update_attributes({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
+                                        "status": "running", "committed_samples": 0, "committed_events": 0,
+                                        "record_arrays": record, "writer": _holder()})
+                os.rename(building, self.path)
         except OSError as exc:
             raise StoreError(f"{self.path}: cannot create the store ({exc.strerror or exc})") from None
         self.root = zarr.open_group(str(self.path), mode="r+", zarr_format=3)
@@ -214,7 +215,7 @@ class ZarrWriter:
                 values = np.asarray(values)
                 arr = arrays.get(key)
                 if arr is None or arr.shape != values.shape or arr.dtype != values.dtype:
-                    arr = _create(group, key, values.shape, values.dtype, None, None,
+                    arr = _create(group, key, values.shape, values.dtype, None, 0,
                                   chunks=values.shape if values.size else (1,), overwrite=True)
                     arrays[key] = arr
                 if values.size:
@@ -312,13 +313,13 @@ def _holder() -> dict:
 
 
 def _create(group, name, shape, dtype, dims, fill, chunks=None, overwrite=False):
-    """An array with a CRC-32C checksum on every chunk, every chunk written (empty ones too)."""
+    """An array with a CRC-32C checksum on every chunk (created inside :func:`_writing`, so that
+    every chunk is written, empty ones too)."""
     from zarr.codecs import Crc32cCodec, ZstdCodec
 
     return group.create_array(name, shape=shape, dtype=dtype, chunks=chunks or shape or (1,),
-                              dimension_names=dims, fill_value=fill if fill is not None else 0,
-                              compressors=(ZstdCodec(level=1), Crc32cCodec()),
-                              config={"write_empty_chunks": True}, overwrite=overwrite)
+                              dimension_names=dims, fill_value=fill,
+                              compressors=(ZstdCodec(level=1), Crc32cCodec()), overwrite=overwrite)
 
 
 # -- reading and verifying ----------------------------------------------------------------------
@@ -393,9 +394,8 @@ def _check_chunks(path: Path, name: str, arr, region: tuple) -> None:
     """Every chunk that holds an entry of ``region`` (a shape from the origin) exists as a file."""
     if any(n == 0 for n in region):
         return
-    grid = [range(-(-n // c)) for n, c in zip(region, arr.chunks)]
     folder = Path(path) / name / "c"
-    for index in np.ndindex(*[len(g) for g in grid]):
+    for index in np.ndindex(*[-(-n // c) for n, c in zip(region, arr.chunks)]):
         chunk = folder.joinpath(*map(str, index)) if index else folder
         if not chunk.is_file():
             raise StoreError(f"{path}: chunk {'/'.join(map(str, index)) or 'c'} of {name} is missing: the store is "

@@ -160,7 +160,7 @@ class MultiRelaxationModel:
     def restore(self, state, arrays: dict) -> None:
         if self.vitrification is not None:
             self.vitrification.restore(arrays)
-        if "rounding_carry" in arrays and self._rounding_carry is not None:
+        if self._rounding_carry is not None:  # both buffers: the next trial reads either
             self._rounding_carry.assign(np.stack([arrays["rounding_carry"]] * 2))
 
     def vertical_moduli(self, r: int) -> np.ndarray | None:
