@@ -128,17 +128,48 @@ def test_a_kill_at_a_spread_of_write_points_resumes_to_the_same_result(case, ref
     assert "resumed" in outcomes and "restarted" in outcomes  # both recoveries were exercised
 
 
+def test_a_second_kill_during_the_recovery_still_ends_in_the_same_result(references, tmp_path):
+    """Killed, then killed again while the relaunch resumes or restarts, then relaunched: the
+    recovery's own writes are as crash-safe as the run's."""
+    case = "multi_static"
+    reference, total = references[case]
+    cfg = composed(*BASE, *CASES[case])
+    rng = np.random.default_rng(20261217)
+    second_kills = 0
+    for trial, first in enumerate(kill_points(total, 5)):
+        folder = tmp_path / f"t{trial}"
+        with pytest.raises(Killed), writes_fail_from(first, {"n": 0}):
+            run(cfg, folder)
+        second = int(rng.integers(1, max(2, total - first)))
+        try:
+            with writes_fail_from(second, {"n": 0}):
+                run(cfg, folder)
+        except Killed:
+            second_kills += 1
+        run(cfg, folder)
+        assert_same(all_results(folder), reference, f"{case}, killed at write {first}, then at the recovery's {second}")
+    print(f"{case}: 5 runs killed, {second_kills} of them killed again during the recovery, all bitwise equal")
+    assert second_kills >= 3  # the recovery itself was cut short in most trials
+
+
+SLICES = 8  # the exhaustive test's write points, dealt round-robin so that xdist can spread them
+
+
 @pytest.mark.slow
+@pytest.mark.parametrize("part", range(SLICES))
 @pytest.mark.parametrize("case", list(CASES))
-def test_a_kill_at_every_write_point_resumes_to_the_same_result(case, references, tmp_path, record_property):
+def test_a_kill_at_every_write_point_resumes_to_the_same_result(case, part, references, tmp_path, record_property):
+    """Together, the SLICES parts of a case kill it at every one of its write points."""
     reference, total = references[case]
     tally = {"resumed": 0, "restarted": 0}
-    for k in range(1, total + 1):
+    for k in range(1 + part, total + 1, SLICES):
         folder = tmp_path / f"k{k}"
         stores, how = kill_and_resume(case, k, folder)
         assert_same(stores, reference, f"{case}, killed at write {k} of {total}")
         tally[how] += 1
         shutil.rmtree(folder)
     record_property("write_points", total)
-    record_property("tally", tally)
-    print(f"{case}: {total} write points, {tally['resumed']} resumed bitwise equal, {tally['restarted']} restarted")
+    record_property("resumed", tally["resumed"])
+    record_property("restarted", tally["restarted"])
+    print(f"{case} part {part}: {sum(tally.values())} of {total} write points, "
+          f"{tally['resumed']} resumed bitwise equal, {tally['restarted']} restarted")
