@@ -92,6 +92,19 @@ def test_every_experiment_composes_and_validates(name, model):
     ("+experiment=advise advise.tolerance=0.9", "advise.tolerance"),
     ("+experiment=advise advise.eta_over_E=null", "advise.tau_max"),
     ("+experiment=advise advise.epsilon_0=0.5", "advise.epsilon_0"),
+    # found by running the fuzz's valid values end to end (tests/test_valid_inputs.py): each had hung,
+    # traced back or shown a meaningless number
+    ("vitrification=tip_column model.dt_safety=1e-300", "model.dt_safety"),
+    ("+experiment=rheology rheology.stress=1e20", "rheology.stress"),
+    ("+experiment=rheology rheology.stress=1e-300", "rheology.stress"),
+    ("+experiment=rheology rheology.creep_duration=0.5", "rheology.creep_duration"),
+    ("+experiment=rheology rheology.rubber_deviation=1e-300", "rheology.rubber_deviation"),
+    ("+experiment=rheology rheology.tangent_slope=1e-300", "rheology.tangent_slope"),
+    ("+experiment=rheology rheology.N_max=3 rheology.plot_N=[1] rheology.simulate=[2]", "rheology.N_max"),
+    ("+experiment=threshold threshold.tolerance=1e-300", "threshold.tolerance"),
+    ("+experiment=jump jump.single.strain=0.1", "jump.single.strain"),
+    ("+experiment=jump jump.agreement=1e-300", "jump.agreement"),
+    ("+experiment=advise advise.tolerance=1e-300", "advise.tolerance"),
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:

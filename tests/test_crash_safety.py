@@ -1,6 +1,6 @@
 """Crash safety by fault injection: a run is killed before each file write its stores make, then
 relaunched as the README says (the same command), and must end bitwise equal to the
-uninterrupted run, resumed from its checkpoint or started afresh, never a wrong result.
+uninterrupted run on the same device, resumed from its checkpoint or started afresh, never a wrong result.
 
 A *write point* is one file write of the store protocol: every file zarr writes (each is a
 temporary file renamed into place), the rename that publishes a new store, and every removal
@@ -23,9 +23,10 @@ import zarr.storage._local as zarr_local
 from warpcrack.cli import run
 from warpcrack.store import open_results
 
+from conftest import DEVICES
 from test_config import composed
 
-BASE = ["run.progress=false", "output.plots=false", "output.flush_seconds=0", "run.device=cpu"]
+BASE = ["run.progress=false", "output.plots=false", "output.flush_seconds=0"]
 CASES = {
     "multi_static": ["lattice.width=160", "lattice.crack_length=40", "load.strain=[0.22,0.3]", "run.sync_steps=20"],
     "multi_dynamic": ["lattice.width=200", "lattice.crack_length=40", "load=dynamic", "load.U=[0.05]",
@@ -76,22 +77,31 @@ def all_results(folder):
     return {p.relative_to(folder): open_results(p) for p in sorted(folder.rglob("results.zarr"))}
 
 
+def config(case, device="cpu"):
+    return composed(*BASE, f"run.device={device}", *CASES[case])
+
+
 @pytest.fixture(scope="module")
 def references(tmp_path_factory):
-    """Each case's uninterrupted stores, and its number of write points."""
-    out = {}
-    for case, overrides in CASES.items():
-        folder = tmp_path_factory.mktemp(f"ref_{case}")
-        counter = {"n": 0}
-        with writes_fail_from(None, counter):
-            run(composed(*BASE, *overrides), folder)
-        out[case] = (all_results(folder), counter["n"])
-    return out
+    """reference(case, device): the case's uninterrupted stores on that device, and its number
+    of write points (each computed once; a resume is bitwise equal on the device it ran on)."""
+    done = {}
+
+    def reference(case, device="cpu"):
+        if (case, device) not in done:
+            folder = tmp_path_factory.mktemp(f"ref_{case}_{device.replace(':', '')}")
+            counter = {"n": 0}
+            with writes_fail_from(None, counter):
+                run(config(case, device), folder)
+            done[case, device] = (all_results(folder), counter["n"])
+        return done[case, device]
+
+    return reference
 
 
-def kill_and_resume(case, k, folder):
+def kill_and_resume(case, k, folder, device="cpu"):
     """Kill a run of ``case`` at write point k, relaunch it; 'resumed' or 'restarted'."""
-    cfg = composed(*BASE, *CASES[case])
+    cfg = config(case, device)
     counter = {"n": 0}
     with pytest.raises(Killed), writes_fail_from(k, counter):
         run(cfg, folder)
@@ -116,24 +126,26 @@ def kill_points(total: int, count: int) -> list[int]:
     return sorted({int(round(x)) for x in np.linspace(1, total, count)})
 
 
+@pytest.mark.parametrize("device", DEVICES)
 @pytest.mark.parametrize("case", list(CASES))
-def test_a_kill_at_a_spread_of_write_points_resumes_to_the_same_result(case, references, tmp_path):
-    reference, total = references[case]
+def test_a_kill_at_a_spread_of_write_points_resumes_to_the_same_result(case, device, references, tmp_path):
+    reference, total = references(case, device)
     assert total > 50  # the run makes many writes: creation, flushes, checkpoints, the finish
     outcomes = []
     for k in kill_points(total, 9):
-        stores, how = kill_and_resume(case, k, tmp_path / f"k{k}")
-        assert_same(stores, reference, f"{case}, killed at write {k} of {total}")
+        stores, how = kill_and_resume(case, k, tmp_path / f"k{k}", device)
+        assert_same(stores, reference, f"{case} on {device}, killed at write {k} of {total}")
         outcomes.append(how)
     assert "resumed" in outcomes and "restarted" in outcomes  # both recoveries were exercised
 
 
-def test_a_second_kill_during_the_recovery_still_ends_in_the_same_result(references, tmp_path):
+@pytest.mark.parametrize("device", DEVICES)
+def test_a_second_kill_during_the_recovery_still_ends_in_the_same_result(device, references, tmp_path):
     """Killed, then killed again while the relaunch resumes or restarts, then relaunched: the
     recovery's own writes are as crash-safe as the run's."""
     case = "multi_static"
-    reference, total = references[case]
-    cfg = composed(*BASE, *CASES[case])
+    reference, total = references(case, device)
+    cfg = config(case, device)
     rng = np.random.default_rng(20261217)
     second_kills = 0
     for trial, first in enumerate(kill_points(total, 5)):
@@ -147,8 +159,9 @@ def test_a_second_kill_during_the_recovery_still_ends_in_the_same_result(referen
         except Killed:
             second_kills += 1
         run(cfg, folder)
-        assert_same(all_results(folder), reference, f"{case}, killed at write {first}, then at the recovery's {second}")
-    print(f"{case}: 5 runs killed, {second_kills} of them killed again during the recovery, all bitwise equal")
+        assert_same(all_results(folder), reference,
+                    f"{case} on {device}, killed at write {first}, then at the recovery's {second}")
+    print(f"{case} on {device}: 5 runs killed, {second_kills} of them killed again during the recovery, all bitwise equal")
     assert second_kills >= 3  # the recovery itself was cut short in most trials
 
 
@@ -160,7 +173,7 @@ SLICES = 8  # the exhaustive test's write points, dealt round-robin so that xdis
 @pytest.mark.parametrize("case", list(CASES))
 def test_a_kill_at_every_write_point_resumes_to_the_same_result(case, part, references, tmp_path, record_property):
     """Together, the SLICES parts of a case kill it at every one of its write points."""
-    reference, total = references[case]
+    reference, total = references(case)
     tally = {"resumed": 0, "restarted": 0}
     for k in range(1 + part, total + 1, SLICES):
         folder = tmp_path / f"k{k}"

@@ -356,7 +356,9 @@ def validate(cfg: Any) -> None:
           m.strain_critical, f"{ec_lo:g} <= eps_c <= {ec_hi:g} (float32 strain resolution)")
     tau = m.eta / m.E
     _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
-    _need(_finite(m.dt_safety) and 0 < m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "0 < dt_safety <= 1")
+    # below 1e-3 a step is a thousandth of the stability limit: float32 rounds its updates away
+    # long before, and the run only grows (the convergence tests stop at 0.0025)
+    _need(_finite(m.dt_safety) and 1e-3 <= m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "1e-3 <= dt_safety <= 1")
     _need(_finite(m.steps_per_advance) and 0 <= m.steps_per_advance <= 1e4, "model.steps_per_advance",
           m.steps_per_advance, "0 <= steps <= 1e4 (0: the step is capped by stability only)")
     _need(_finite(m.search_step) and 1e-3 <= m.search_step <= 10, "model.search_step", m.search_step,
@@ -461,8 +463,10 @@ def validate(cfg: Any) -> None:
         _need(th.high < m.strain_critical, "threshold.high", th.high,
               f"threshold.low = {th.low} < high < model.strain_critical = {m.strain_critical}")
     _need(th.points >= 2, "threshold.points", th.points, ">= 2")
-    _need(_finite(th.tolerance) and 0 < th.tolerance < th.high - th.low, "threshold.tolerance", th.tolerance,
-          f"0 < tolerance < high - low = {th.high - th.low:g}")
+    # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
+    _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < th.high - th.low,
+          "threshold.tolerance", th.tolerance,
+          f"1e-5 eps_c = {1e-5 * m.strain_critical:g} <= tolerance < high - low = {th.high - th.low:g}")
     _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
           cfg.output.flush_seconds, "0 <= seconds <= 86400")
     store = PurePath(str(cfg.output.store))
@@ -481,19 +485,25 @@ def validate(cfg: Any) -> None:
         validate_jump(cfg)  # and every run it will make
     if cfg.task == "rheology":
         rc = cfg.rheology
-        _need(1 <= rc.N_max <= 2000, "rheology.N_max", rc.N_max, "1 <= N_max <= 2000")
+        _need(4 <= rc.N_max <= 2000, "rheology.N_max", rc.N_max, "4 <= N_max <= 2000 (the power-law fits need "
+              "three N >= 2)")
         _need(len(rc.plot_N) >= 1 and all(1 <= n <= rc.N_max for n in rc.plot_N), "rheology.plot_N",
               list(rc.plot_N), f"a non-empty list of 1 <= N <= rheology.N_max = {rc.N_max}")
         _need(all(1 <= n <= 200 for n in rc.simulate), "rheology.simulate", list(rc.simulate),
               "a list of 1 <= N <= 200")
-        _need(_finite(rc.stress) and 0 < rc.stress <= SCALE_RANGE[1], "rheology.stress", rc.stress,
-              f"0 < stress <= {SCALE_RANGE[1]:g}")
-        _need(_finite(rc.creep_duration) and 0 < rc.creep_duration <= 1e3, "rheology.creep_duration",
-              rc.creep_duration, "0 < duration <= 1e3 (units of tau_max)")
-        _need(_finite(rc.rubber_deviation) and 0 < rc.rubber_deviation < 1, "rheology.rubber_deviation",
-              rc.rubber_deviation, "0 < deviation < 1")
-        _need(_finite(rc.tangent_slope) and 0 < rc.tangent_slope < 1, "rheology.tangent_slope", rc.tangent_slope,
-              "0 < slope < 1")
+        # the simulated creep strain sigma/E in float32: below 1e-20 it nears the denormals, above
+        # 1e3 the top row's displacement trips the divergence guard
+        _need(_finite(rc.stress) and 1e-20 <= rc.stress / m.E <= 1e3, "rheology.stress", rc.stress,
+              f"1e-20 <= stress / E <= 1e3 (the creep strain; E = {m.E:g})")
+        # the creep must reach tau_max to show its saturation; t_S needs a few tau_max
+        _need(_finite(rc.creep_duration) and 1 <= rc.creep_duration <= 1e3, "rheology.creep_duration",
+              rc.creep_duration, "1 <= duration <= 1e3 (units of tau_max)")
+        # w_R is searched from 1e-3 / tau_max, where E'' has left its line by ~1e-6
+        _need(_finite(rc.rubber_deviation) and 1e-5 <= rc.rubber_deviation <= 0.9, "rheology.rubber_deviation",
+              rc.rubber_deviation, "1e-5 <= deviation <= 0.9")
+        # t_S = t* (1 / (E D*))^(1/slope): a slope near 0 or 1 over- or underflows it
+        _need(_finite(rc.tangent_slope) and 0.05 <= rc.tangent_slope <= 0.95, "rheology.tangent_slope",
+              rc.tangent_slope, "0.05 <= slope <= 0.95")
         _need(rc.frequencies >= 10, "rheology.frequencies", rc.frequencies, ">= 10")
         _need(rc.times >= 10, "rheology.times", rc.times, ">= 10")
         _need(rc.lattice_check.N >= 1 and rc.lattice_check.W >= 1, "rheology.lattice_check", dict(rc.lattice_check),
@@ -514,7 +524,9 @@ def validate(cfg: Any) -> None:
         if ad.epsilon_0 is not None:
             _need(_finite(ad.epsilon_0) and 0 < ad.epsilon_0 < ad.strain_critical, "advise.epsilon_0", ad.epsilon_0,
                   f"0 < eps_0 < advise.strain_critical = {ad.strain_critical}")
-        _need(_finite(ad.tolerance) and 0 < ad.tolerance < 0.5, "advise.tolerance", ad.tolerance, "0 < tolerance < 0.5")
+        # the shift of the bounds is linear in U: 1e-6 already asks for a pull of ~2e6 tau_max (standard set)
+        _need(_finite(ad.tolerance) and 1e-6 <= ad.tolerance < 0.5, "advise.tolerance", ad.tolerance,
+              "1e-6 <= tolerance < 0.5")
         for key in ("c2_min", "c2_max"):
             _need(_finite(ad[key]) and 0 < ad[key] <= 100, f"advise.{key}", ad[key], "0 < c2 <= 100")
         _need(ad.confirm_width >= 100, "advise.confirm_width", ad.confirm_width, ">= 100")

@@ -34,6 +34,8 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
+from .equilibrium import stress_concentration
+from .lattice import Lattice
 from .interrupt import RunInterrupted
 from .store import StoreLock, open_results, open_task_store
 
@@ -139,7 +141,8 @@ def validate_jump(cfg) -> None:
         raise ConfigError(f"jump.models = {models!r} is out of range: allowed a non-empty list of distinct "
                           f"{' | '.join(MODELS)}")
     for key, ok, allowed in (("jump.jump_window", jc.jump_window >= 2, ">= 2"),
-                             ("jump.agreement", 0 < jc.agreement < 1, "0 < agreement < 1")):
+                             # V is converged to ~1e-3 (README, Numerics): a finer verdict is noise
+                             ("jump.agreement", 1e-3 <= jc.agreement < 1, "1e-3 <= agreement < 1")):
         if not ok:
             raise ConfigError(f"{key} = {jc[key.split('.')[1]]!r} is out of range: allowed {allowed}")
     lat, ana = cfg.lattice, cfg.analysis
@@ -160,8 +163,16 @@ def validate_jump(cfg) -> None:
         if not (0 < mc.strain < cfg.model.strain_critical):
             raise ConfigError(f"jump.{name}.strain = {mc.strain!r} is out of range: allowed 0 < eps_J < "
                               f"model.strain_critical = {cfg.model.strain_critical}")
-        for sub in sub_configs(cfg, name):
+        subs = sub_configs(cfg, name)
+        for sub in subs:
             validate(sub)
+        # below the static threshold no crack runs slowly: there is no slow branch to jump from
+        ec = float(subs[0].model.strain_critical)
+        eps_0 = ec / stress_concentration(Lattice.from_config(subs[0].lattice))
+        if not mc.strain > eps_0:
+            raise ConfigError(f"jump.{name}.strain = {mc.strain!r} is out of range: allowed eps_0 = eps_c/K = "
+                              f"{eps_0:.4g} < eps_J < eps_c = {ec:g} (the slow branch lies above the static "
+                              "threshold)")
 
 
 def run_jump(cfg, output_dir: str | Path, run_curve) -> dict:
@@ -220,11 +231,16 @@ def _run_model(cfg, name: str, folder: Path, run_curve) -> dict:
         t["G_J_over_Gc"] = t["G_J"] / G_c
         t["V_a_over_V_b"] = t["V_a"] / t["V_b"]
     deviation = {q: abs(dynamic_result[q] / static_result[q] - 1.0) for q in ("V_b", "V_a", "G_J")}
+    # a test without its jump (NaN) is not a disagreement: say how its runs stopped
+    stops = {"static": static["stop_reason"], "dynamic": dynamic["stop_reason"]}
+    unmeasured = {t: sorted(set(stops[t])) for t, r in tests.items()
+                  if not all(np.isfinite(r[q]) for q in ("V_b", "V_a", "G_J"))}
     return {
         "model": name, "strain_jump": eps_j, "expected_G_J_over_Gc": (eps_j / ec) ** 2, "speed": speed,
         "speed_ratio": float(mc.speed_ratio), "G_c": G_c, "V_c": E * cfg.lattice.spacing / eta,
         "tests": tests, "deviation": deviation,
         "agree": bool(all(np.isfinite(d) and d <= cfg.jump.agreement for d in deviation.values())),
+        "unmeasured": unmeasured,
         "static_curve": {"strain": s_strain, "velocity": s_velocity},
         "dynamic_curve": curve,
         "stores": {t: str(Path(r["store"]).relative_to(folder.parent)) for t, r in (("static", static),
@@ -250,6 +266,7 @@ def _write_summary(group, results: dict, cfg) -> None:
         "expected_G_J_over_Gc": {m: results[m]["expected_G_J_over_Gc"] for m in models},
         "speed": {m: results[m]["speed"] for m in models},
         "deviation": {m: results[m]["deviation"] for m in models},
+        "unmeasured": {m: results[m]["unmeasured"] for m in models},  # test: how its runs stopped, if no jump
         "agreement": float(cfg.jump.agreement),
         "stores": {m: results[m]["stores"] for m in models},  # relative to the folder of jump.zarr
         "status": "complete",
@@ -263,6 +280,11 @@ def format_jump(summary: dict) -> str:
             t = res["tests"][test]
             lines.append(f"{name:>6} {test:>8} {t['G_J_over_Gc']:8.4f} {res['expected_G_J_over_Gc']:8.4f} "
                          f"{t['V_b']:10.5g} {t['V_a']:10.5g} {t['V_a_over_V_b']:9.4g}")
+        if res["unmeasured"]:
+            how = "; ".join(f"{t}: runs stopped by {', '.join(r)}" for t, r in res["unmeasured"].items())
+            lines.append(f"{name:>6}: no jump measured ({how}), so nothing to compare: raise run.max_time, or "
+                         "widen the lattice")
+            continue
         d = res["deviation"]
         verdict = "agree" if res["agree"] else "DISAGREE"
         lines.append(f"{name:>6}: static and dynamic {verdict} within {100 * summary['agreement']:.0f}% "

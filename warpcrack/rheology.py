@@ -178,6 +178,8 @@ def saturation_time(t: np.ndarray, D: np.ndarray, E: float, tangent_slope: float
     the local slope from finite differences of ln D over ln t, its last crossing of
     ``tangent_slope`` interpolated linearly in ln t."""
     keep = (t > 0) & (D > 0)
+    if np.count_nonzero(keep) < 3:  # too short a record for a slope
+        return float("nan")
     ln_t, ln_D = np.log(t[keep]), np.log(D[keep])
     s = np.gradient(ln_D, ln_t)
     cross = np.flatnonzero((s[:-1] > tangent_slope) & (s[1:] <= tangent_slope))
@@ -233,6 +235,8 @@ def fit_power_law(N, y) -> PowerLaw:
     x, z = np.log(np.asarray(N, dtype=np.float64)), np.log(np.asarray(y, dtype=np.float64))
     ok = np.isfinite(z)
     x, z = x[ok], z[ok]
+    if x.size < 3:  # a line and its scatter need three points (rubber_frequency is NaN where E'' stays on its line)
+        return PowerLaw(float("nan"), float("nan"), float("nan"), float("nan"))
     (nu, lnc), cov = np.polyfit(x, z, 1, cov=True)
     c = float(np.exp(lnc))
     return PowerLaw(c, float(nu), c * float(np.sqrt(cov[1, 1])), float(np.sqrt(cov[0, 0])))
@@ -405,6 +409,10 @@ def _write_rheology(group, r: dict) -> None:
     })
 
 
+def _or_unreached(t_s: float) -> str:
+    return f"{t_s:.4g}" if np.isfinite(t_s) else "not reached"
+
+
 def format_rheology(r: dict) -> str:
     lines = [f"{'quantity':<22} {'this model (exact spectrum)':>30}   {'paper':>18}"]
     labels = {"tau_max_over_tau0": "tau_max / tau_0", "tau_2nd_over_tau0": "tau_2nd / tau_0",
@@ -423,9 +431,12 @@ def format_rheology(r: dict) -> str:
                  f"{np.nanmax(np.abs(r['per_N']['glassy_modulus'] / (N * r['E']) - 1)):.1e}")
     sims = ", ".join(f"N = {n}: {s['max_error']:.1e}" for n, s in r["simulated"].items())
     lines.append(f"creep by simulation against the exact D(t), max |D_sim - D| E: {sims}")
-    sat = ", ".join(f"N = {n}: {s['saturation_time']:.4g} ({s['saturation_time_exact']:.4g})"
+    sat = ", ".join(f"N = {n}: {_or_unreached(s['saturation_time'])} ({s['saturation_time_exact']:.4g})"
                     for n, s in r["simulated"].items())
     lines.append(f"t_S from the simulated creep curves (exact): {sat}")
+    if any(not np.isfinite(s["saturation_time"]) for s in r["simulated"].values()):
+        lines.append("  not reached: the simulated creep stops before its slope falls to rheology.tangent_slope; "
+                     "raise rheology.creep_duration")
     chk = r["lattice_check"]
     lines.append(f"2-D lattice spectrum (N = {chk['N']}, W = {chk['W']}) against the separable closed form: "
                  f"max |diff| = {np.max(np.abs(chk['lattice'] - chk['separable'])):.1e}")
