@@ -15,7 +15,6 @@ The default suite runs a seeded sample of two tasks; ``-m slow`` runs every valu
 
 from __future__ import annotations
 
-import math
 import random
 import signal
 from contextlib import contextmanager
@@ -59,7 +58,7 @@ def reads(key: str, settings) -> bool:
 
 
 NEUTRAL = ("run.sync_steps", "run.progress", "output.plots", "output.flush_seconds", "run.arrest_quiet_time")
-WALL_BUDGET_S = 240  # the largest small task takes ~20 s on the 2-core CPU
+WALL_BUDGET_S = 240  # the slowest small task, the jump, takes ~40 s on the 2-core CPU
 
 
 class Hung(Exception):
@@ -139,20 +138,6 @@ def check_dynamic_store(ds, cfg):
     assert (ds["propagated"].values == np.isfinite(lo)).all()
 
 
-def finite_numbers(tree, path="result"):
-    """Every float of a nested result is finite, or None (not defined)."""
-    if isinstance(tree, dict):
-        for k, v in tree.items():
-            yield from finite_numbers(v, f"{path}.{k}")
-    elif isinstance(tree, (list, tuple)):
-        for k, v in enumerate(tree):
-            yield from finite_numbers(v, f"{path}[{k}]")
-    elif isinstance(tree, np.ndarray) and tree.dtype.kind == "f":
-        yield path, bool(np.isfinite(tree).all())
-    elif isinstance(tree, float):
-        yield path, math.isfinite(tree)
-
-
 def _undefined_by_design(path: str, result) -> bool:
     """The NaNs a jump result documents: a test whose runs gave no jump (listed, with how they
     stopped, in ``unmeasured``; the table says so), and V on the static curve where that run
@@ -169,8 +154,8 @@ def _undefined_by_design(path: str, result) -> bool:
 
 
 def numbers(tree, path="result") -> dict:
-    """Every number of a nested result by its path, but the wall time: what a setting that
-    changes no result must leave bitwise equal."""
+    """Every number of a nested result by its path, but the wall time: what must be finite
+    where defined, and what a setting that changes no result must leave bitwise equal."""
     if isinstance(tree, dict):
         return {p: v for k, sub in tree.items() if k != "wall_seconds" for p, v in numbers(sub, f"{path}.{k}").items()}
     if isinstance(tree, (list, tuple)):
@@ -208,7 +193,8 @@ def check(task, case, tmp_path, tmp_path_factory, capsys):
     if task in ("curve", "single", "vitrified", "dynamic"):
         assert stores, "no store written"
     if task in ("advise", "threshold", "jump"):
-        bad = [p for p, ok in finite_numbers(result) if not ok and not _undefined_by_design(p, result)]
+        bad = [p for p, v in numbers(result).items()
+               if v.dtype.kind == "f" and not np.isfinite(v).all() and not _undefined_by_design(p, result)]
         assert not bad, bad
     key = case.split("=")[0]
     if key in NEUTRAL:
@@ -228,7 +214,7 @@ def run_cases(task, cases, tmp_path, tmp_path_factory, capsys, record_property):
         folder.mkdir()  # as Hydra makes it
         try:
             status = check(task, case, folder, tmp_path_factory, capsys)
-        except (AssertionError, Hung, Exception) as exc:
+        except Exception as exc:  # an assertion, a Hung, or anything from inside
             failures.append(f"{case}: {exc.__class__.__name__}: {str(exc)[:300]}")
             continue
         tally["ran" if status == "ok" else "refused at run time"] += 1
