@@ -6,7 +6,7 @@ import pytest
 import xarray as xr
 import zarr
 
-from warpcrack.jump import dynamic_jump, locate_jump, static_jump
+from warpcrack.jump import dynamic_jump, format_jump, locate_jump, static_jump
 
 from test_cli import cli
 
@@ -43,6 +43,19 @@ def test_static_jump_is_the_largest_ratio_of_the_grid():
     velocity = np.array([0.5, 1.0, 2.0, 150.0, 300.0])
     r = static_jump(strain, velocity, 100.0, 10.0)
     assert (r["V_b"], r["V_a"], r["strain_J"]) == (2.0, 150.0, 0.2)
+
+
+def test_a_jump_no_run_measured_is_reported_as_such_not_as_a_disagreement():
+    nan = float("nan")
+    test = {"G_J_over_Gc": nan, "V_b": nan, "V_a": nan, "V_a_over_V_b": nan}
+    res = {"tests": {"static": test, "dynamic": test}, "expected_G_J_over_Gc": 0.39, "agree": False,
+           "deviation": {"V_b": nan, "V_a": nan, "G_J": nan}, "speed": 0.01,
+           "unmeasured": {"static": ["time_limit"], "dynamic": ["time_limit"]}}
+    text = format_jump({"models": {"single": res}, "agreement": 0.05})
+    assert "no jump measured (static: runs stopped by time_limit; dynamic: runs stopped by time_limit)" in text
+    assert "DISAGREE" not in text and "nan%" not in text
+    res["unmeasured"] = {}
+    assert "DISAGREE" in format_jump({"models": {"single": res}, "agreement": 0.05})
 
 
 def assert_jump_claims(out):

@@ -7,8 +7,8 @@ import pytest
 from scipy.integrate import quad
 
 from warpcrack.advisor import advise, lattice_concentration
-from warpcrack.rheology import (Rheology, chain_eigenvalues, chain_matrix, chain_modes, lattice_spectrum,
-                                saturation_time, separable_spectrum, simulate_creep)
+from warpcrack.rheology import (Rheology, chain_eigenvalues, chain_matrix, chain_modes, fit_power_law,
+                                lattice_spectrum, saturation_time, separable_spectrum, simulate_creep)
 
 from test_cli import cli
 
@@ -88,6 +88,21 @@ def test_rubber_frequency_and_saturation_time_scale_with_tau_max():
     (w1, s1), (w2, s2), (w3, s3) = ratios
     assert abs(w3 / w2 - 1) < abs(w2 / w1 - 1) and abs(w3 / w2 - 1) < 0.02
     assert abs(s3 / s2 - 1) < 0.02
+
+
+def test_a_creep_too_short_for_its_tangent_gives_no_saturation_time_and_no_fit():
+    """t_S needs the slope to fall to the tangent's: a record that stops before (or has fewer
+    than three points) has none, and a power law needs three finite points; both are NaN, not an
+    exception (the table then says 'not reached')."""
+    m = Rheology(E, ETA, 5)
+    t = np.geomspace(1e-2, 2.0, 200) * m.times[0]  # stops at 2 tau_max, before the slope falls to 0.1
+    assert np.isnan(saturation_time(t, m.creep_compliance(t), E, 0.1))
+    assert np.isfinite(saturation_time(t, m.creep_compliance(t), E, 0.5))  # that slope is reached by then
+    assert np.isnan(saturation_time(t[:2], m.creep_compliance(t[:2]), E, 0.5))
+    fit = fit_power_law([2, 3, 4], [1.0, np.nan, 3.0])
+    assert np.isnan(fit.c) and np.isnan(fit.nu)
+    fit = fit_power_law([2, 3, 4], [4.0, 9.0, 16.0])
+    assert fit.nu == pytest.approx(2.0) and fit.c == pytest.approx(1.0)
 
 
 def test_advisor_maps_tau_max_onto_the_lattice():
