@@ -4,7 +4,9 @@ import pytest
 
 from warpcrack.cli import run
 from warpcrack.config import ConfigError, validate
-from warpcrack.threshold import find_threshold
+from warpcrack.equilibrium import stress_concentration
+from warpcrack.lattice import Lattice
+from warpcrack.threshold import bracket, find_threshold
 
 from test_config import composed
 
@@ -24,3 +26,27 @@ def test_a_bad_bracket_is_reported(tmp_path):
                    "threshold.high=0.2", "threshold.points=2", "run.progress=false")
     with pytest.raises(ConfigError, match="do not bracket"):
         find_threshold(cfg, tmp_path, run)
+
+
+def test_the_default_bracket_follows_the_lattice(tmp_path):
+    """With threshold.low/high null the bracket is eps_c/K (1 -+ 0.15) of the configured lattice. On
+    N = 20 the threshold lies below the N = 10 bracket [0.13, 0.17] altogether (eps_0 ~ N^-1/2 at
+    fixed c1 = N (eps_0/eps_c)^2), and the derived one still brackets it by simulation."""
+    cfg = composed("+experiment=threshold", "lattice.height=20", "lattice.width=400", "lattice.crack_length=100",
+                   "threshold.points=3", "threshold.tolerance=0.004", "run.progress=false")
+    validate(cfg)
+    estimate = 0.32 / stress_concentration(Lattice.from_config(cfg.lattice))
+    assert bracket(cfg) == pytest.approx((0.85 * estimate, 1.15 * estimate), rel=1e-12)
+    assert 1.15 * estimate < 0.13
+    result = find_threshold(cfg, tmp_path, run)
+    # at eps_c/K itself the equilibrium tip spring reaches eps_c: the replica there runs
+    assert result["low"] < estimate <= result["high"] and result["half_width"] <= 0.004
+    assert result["c1"] == pytest.approx(2.3, rel=0.1)  # the paper's c1, independent of N
+
+
+def test_a_static_run_needs_no_static_reference_width():
+    """analysis.static_width is the static reference's, which only a dynamic test that compares has."""
+    validate(composed("+experiment=static", "load.strain=[0.1]", "lattice.height=40", "lattice.width=4000",
+                      "lattice.crack_length=400"))
+    with pytest.raises(ConfigError, match="^analysis.static_width"):
+        validate(composed("+experiment=dynamic", "lattice.height=40", "lattice.width=4000", "lattice.crack_length=400"))

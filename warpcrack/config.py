@@ -190,8 +190,10 @@ class OutputConfig:
 class ThresholdConfig:
     """Bracketing search for the static propagation threshold epsilon_0 (task = threshold)."""
 
-    low: float = 0.13  # a strain at which the crack must arrest
-    high: float = 0.17  # a strain at which it must run to the edge
+    # a strain at which the crack must arrest, and one at which it must run to the edge;
+    # null: 0.85 and 1.15 times the quasi-static estimate eps_c / K of the lattice (threshold.bracket)
+    low: Optional[float] = None
+    high: Optional[float] = None
     points: int = 6  # strains per round, batched as replicas of one launch
     tolerance: float = 0.005  # stop when the bracket half-width is at most this
 
@@ -431,10 +433,11 @@ def validate(cfg: Any) -> None:
     _need(ana.min_points >= 2, "analysis.min_points", ana.min_points, ">= 2")
     _need(ana.local_window >= 1, "analysis.local_window", ana.local_window, ">= 1")
     _need(ana.static_points >= 2, "analysis.static_points", ana.static_points, ">= 2")
-    narrowest = lat.crack_length + (ana.skip_start + ana.skip_end) * lat.height + run.edge_margin + ana.min_points
-    _need(ana.static_width > narrowest, "analysis.static_width", ana.static_width,
-          f"> {narrowest:g} (a0 + (skip_start + skip_end) N + edge_margin + min_points: the static reference's "
-          "stationary window)")
+    if load.protocol == "dynamic" and ana.compare_static:  # only a dynamic test that compares has a static reference
+        narrowest = lat.crack_length + (ana.skip_start + ana.skip_end) * lat.height + run.edge_margin + ana.min_points
+        _need(ana.static_width > narrowest, "analysis.static_width", ana.static_width,
+              f"> {narrowest:g} (a0 + (skip_start + skip_end) N + edge_margin + min_points: the static reference's "
+              "stationary window)")
     stop = lat.width - run.edge_margin
     start, end = lat.crack_length + ana.skip_start * lat.height, stop - ana.skip_end * lat.height
     _need(end - start >= ana.min_points, "analysis.skip_start + analysis.skip_end",
@@ -456,17 +459,21 @@ def validate(cfg: Any) -> None:
     _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
     _need(cfg.task != "threshold" or load.protocol == "static", "load.protocol", load.protocol,
           "static with task = threshold (the threshold is a fixed-grip property)")
-    th = cfg.threshold
-    _need(_finite(th.low) and th.low > 0, "threshold.low", th.low, "> 0")
-    _need(_finite(th.high) and th.high > th.low, "threshold.high", th.high, f"> threshold.low = {th.low}")
-    if cfg.task == "threshold":
-        _need(th.high < m.strain_critical, "threshold.high", th.high,
-              f"threshold.low = {th.low} < high < model.strain_critical = {m.strain_critical}")
-    _need(th.points >= 2, "threshold.points", th.points, ">= 2")
-    # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
-    _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < th.high - th.low,
-          "threshold.tolerance", th.tolerance,
-          f"1e-5 eps_c = {1e-5 * m.strain_critical:g} <= tolerance < high - low = {th.high - th.low:g}")
+    if cfg.task == "threshold":  # its bracket defaults from the lattice: checked only where it is used
+        from .threshold import bracket
+
+        th = cfg.threshold
+        for key in ("low", "high"):
+            if th[key] is not None:
+                _need(_finite(th[key]) and 0 < th[key] < m.strain_critical, f"threshold.{key}", th[key],
+                      f"0 < strain < model.strain_critical = {m.strain_critical}")
+        low, high = bracket(cfg)
+        _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
+        _need(th.points >= 2, "threshold.points", th.points, ">= 2")
+        # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
+        _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < high - low,
+              "threshold.tolerance", th.tolerance,
+              f"1e-5 eps_c = {1e-5 * m.strain_critical:g} <= tolerance < high - low = {high - low:g}")
     _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
           cfg.output.flush_seconds, "0 <= seconds <= 86400")
     store = PurePath(str(cfg.output.store))

@@ -29,11 +29,27 @@ from .simulation import StopReason
 log = logging.getLogger(__name__)
 
 
+BRACKET_WIDTH = 0.15  # the default bracket: eps_c / K times 1 -+ this (the two agree to ~1e-3 for N = 10)
+
+
+def bracket(cfg) -> tuple[float, float]:
+    """(low, high): ``threshold.low`` and ``.high``, each defaulting (null) to the quasi-static
+    estimate eps_c / K of the configured lattice times 1 -+ BRACKET_WIDTH; the default high
+    stays below eps_c (halfway to it, for a lattice with almost no concentration)."""
+    th, ec = cfg.threshold, float(cfg.model.strain_critical)
+    if th.low is not None and th.high is not None:
+        return float(th.low), float(th.high)
+    estimate = ec / stress_concentration(Lattice.from_config(cfg.lattice))
+    low = float(th.low) if th.low is not None else (1.0 - BRACKET_WIDTH) * estimate
+    high = float(th.high) if th.high is not None else min((1.0 + BRACKET_WIDTH) * estimate, 0.5 * (estimate + ec))
+    return low, high
+
+
 def find_threshold(cfg, output_dir: str | Path, run_curve) -> dict:
     """Bracket epsilon_0; each round is an ordinary run stored under ``output_dir/round_K``."""
     output_dir = Path(output_dir)
     th = cfg.threshold
-    low, high = float(th.low), float(th.high)
+    low, high = bracket(cfg)
     rounds = []
     k = 0
     while True:
@@ -46,7 +62,7 @@ def find_threshold(cfg, output_dir: str | Path, run_curve) -> dict:
         undecided = [e for e, r in zip(grid, reasons) if r == StopReason.TIME_LIMIT.name.lower()]
         rounds.append({"strain": [float(e) for e in grid], "stop_reason": list(reasons)})
         if k == 0 and (not arrested or min(arrested) != low or not propagated or max(propagated) != high):
-            raise ConfigError(f"threshold.low = {low} / threshold.high = {high} do not bracket the threshold "
+            raise ConfigError(f"threshold.low = {low:.6g} / threshold.high = {high:.6g} do not bracket the threshold "
                               f"(outcomes {dict(zip(np.round(grid, 5).tolist(), reasons))}): allowed a low that "
                               "arrests and a high that reaches the edge")
         new_low = float(max([low] + [e for e in arrested if e < high]))

@@ -10,7 +10,7 @@ task: threshold
 lattice:
   width: 400
 threshold:
-  low: 0.13
-  high: 0.17
+  low: null                # null: 0.85 eps_c/K of the lattice (the quasi-static estimate)
+  high: null               # null: 1.15 eps_c/K
   points: 6
   tolerance: 0.005
