@@ -19,7 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 from .analysis import (analyze_dynamic, critical_speeds, energy_release_rate, log_interpolate,
                        replica_velocities, stationary_window, crack_velocity_scale)
 from .equilibrium import stress_concentration
-from .config import ConfigError, register_configs, validate
+from .config import CONFIG_DIR, ConfigError, register_configs, validate
 from .device import DeviceError, select_device
 from .lattice import Lattice
 from .loading import build_loading
@@ -37,8 +37,6 @@ log = logging.getLogger("warpcrack")
 
 register_configs()
 
-# conf/ lives beside the package at the repository top level (an editable install).
-CONFIG_DIR = str(Path(__file__).resolve().parent.parent / "conf")
 
 
 def run(cfg: DictConfig, output_dir: str | Path) -> dict:

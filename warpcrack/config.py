@@ -13,13 +13,27 @@ from __future__ import annotations
 
 import math
 from dataclasses import MISSING as MISSING_FACTORY, dataclass, field
-from pathlib import PurePath
+from pathlib import Path, PurePath
 from typing import Any, List, Optional
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
 from .analysis import velocity_scale
+
+
+def _config_dir() -> str:
+    """Hydra's config tree: warpcrack/conf in an installed wheel, conf/ beside the package in a
+    source checkout (an editable install)."""
+    here = Path(__file__).resolve().parent
+    for candidate in (here / "conf", here.parent / "conf"):
+        if (candidate / "config.yaml").is_file():
+            return str(candidate)
+    raise ImportError(f"warpcrack's config tree (conf/config.yaml) is neither in {here} nor beside it: "
+                      "reinstall the package")
+
+
+CONFIG_DIR = _config_dir()
 
 
 class ConfigError(ValueError):

@@ -36,20 +36,20 @@ from omegaconf import OmegaConf
 from .analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
 from .equilibrium import stress_concentration
 from .lattice import Lattice
+from .config import CONFIG_DIR
 from .interrupt import RunInterrupted
 from .store import StoreLock, open_results, open_task_store
 
 log = logging.getLogger(__name__)
 
 TESTS = ("static", "dynamic")
-CONFIG_DIR = Path(__file__).resolve().parent.parent / "conf"
 LEFT_LIMIT = 1e-9  # V_b is read at eps_J (1 - LEFT_LIMIT): the slow branch at the jump
 
 
 def model_config(cfg, name: str, vitrified: bool = True):
     """conf/model/<name>.yaml with the composed material (E, eta, eps_c, break scope) of ``cfg.model``;
     a vitrified single model needs the heterogeneous-moduli integrator."""
-    file_cfg = OmegaConf.load(CONFIG_DIR / "model" / f"{name}.yaml")
+    file_cfg = OmegaConf.load(Path(CONFIG_DIR) / "model" / f"{name}.yaml")
     file_cfg.pop("defaults", None)
     material = {k: cfg.model[k] for k in ("E", "eta", "strain_critical", "break_scope")}
     extra = {"integrator": "general"} if name == "single" and vitrified else {}

@@ -1,0 +1,29 @@
+"""A non-editable install runs: the wheel carries Hydra's config tree (conf/ -> warpcrack/conf),
+and the installed package finds it from any working directory."""
+
+import subprocess
+import sys
+import zipfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_the_wheel_carries_every_config_and_runs_from_anywhere(tmp_path):
+    pip = [sys.executable, "-m", "pip", "--disable-pip-version-check", "-q"]
+    subprocess.run([*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(tmp_path / "wheel"), str(ROOT)],
+                   check=True, capture_output=True)
+    (wheel,) = (tmp_path / "wheel").glob("warpcrack-*.whl")
+    shipped = set(zipfile.ZipFile(wheel).namelist())
+    configs = {f"warpcrack/conf/{p.relative_to(ROOT / 'conf').as_posix()}" for p in (ROOT / "conf").rglob("*.yaml")}
+    assert configs and configs <= shipped, sorted(configs - shipped)
+
+    site = tmp_path / "site"
+    subprocess.run([*pip, "install", "--no-deps", "--target", str(site), str(wheel)], check=True, capture_output=True)
+    env = {"PYTHONPATH": str(site), "PATH": "/usr/bin:/bin"}  # the installed copy, not this checkout
+    where = subprocess.run([sys.executable, "-c", "import warpcrack.cli as c; print(c.__file__); print(c.CONFIG_DIR)"],
+                           cwd=tmp_path, env=env, capture_output=True, text=True, check=True).stdout.split()
+    assert where == [str(site / "warpcrack" / "cli.py"), str(site / "warpcrack" / "conf")]
+    job = subprocess.run([sys.executable, "-m", "warpcrack", "+experiment=jump", "--cfg", "job"], cwd=tmp_path, env=env,
+                         capture_output=True, text=True)
+    assert job.returncode == 0 and "static_strains" in job.stdout, job.stderr[-500:]
