@@ -307,7 +307,8 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
 
 def _advise(cfg, output_dir) -> dict:
     ad = cfg.advise
-    advice = advise(height=ad.height, spacing=ad.spacing, tau_max=ad.tau_max, eta_over_E=ad.eta_over_E,
+    eta_over_E = ad.eta_over_E if ad.tau_max is None else None  # a given tau_max takes precedence
+    advice = advise(height=ad.height, spacing=ad.spacing, tau_max=ad.tau_max, eta_over_E=eta_over_E,
                     strain_critical=ad.strain_critical, epsilon_0=ad.epsilon_0, tolerance=ad.tolerance,
                     c2_min=ad.c2_min, c2_max=ad.c2_max)
     confirmed = confirm(advice, cfg, Path(output_dir) / "confirm", run) if ad.confirm else None

@@ -531,9 +531,10 @@ def validate(cfg: Any) -> None:
               "N >= 1 and W >= 1")
     if cfg.task == "advise":
         ad = cfg.advise
-        _need((ad.tau_max is None) != (ad.eta_over_E is None), "advise.tau_max", ad.tau_max,
-              "exactly one of advise.tau_max and advise.eta_over_E set")
-        for key in ("tau_max", "eta_over_E"):
+        # the material's tau_max, when given, takes precedence over the lattice's eta/E (the standard set's default)
+        _need(ad.tau_max is not None or ad.eta_over_E is not None, "advise.tau_max", ad.tau_max,
+              "a time, or advise.eta_over_E set")
+        for key in ("tau_max",) if ad.tau_max is not None else ("eta_over_E",):
             if ad[key] is not None:
                 _need(_finite(ad[key]) and SCALE_RANGE[0] <= ad[key] <= SCALE_RANGE[1], f"advise.{key}", ad[key],
                       f"{SCALE_RANGE[0]:g} <= value <= {SCALE_RANGE[1]:g}")

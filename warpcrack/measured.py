@@ -1,13 +1,13 @@
 """Measured crack tests: an experiment's crack-length series through the simulations' analysis.
 
 CSV format (UTF-8, with or without a BOM, LF or CRLF; ``#`` lines are metadata ``# key: value``,
-each key once, then one header line, then rows):
+each key once, then one header line, then rows; the notes beside the values below are not part of the file):
 
     # height: 10          sample height L (length)                         required
     # modulus: 100        rubbery modulus E (stress)                        required
     # speed: 0.001        grip speed U (length/time), if there is no grip column
     # velocity_scale: 1.25   V_c, to compare on V/V_c (optional)
-    # energy_scale: 512      G_c, to compare on G/G_c (optional)
+    # energy_scale: 51.2     G_c, to compare on G/G_c (optional)
     time,crack_length,grip_displacement
     0.0,100.0,0.0
     ...

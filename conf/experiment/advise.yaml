@@ -6,7 +6,7 @@
 experiment_name: advise
 task: advise
 advise:
-  tau_max: null
+  tau_max: null         # the material's longest relaxation time; when set it takes precedence over eta_over_E
   eta_over_E: 0.8       # the paper's standard set (eta / E = 80 / 100)
   height: 10.0          # L
   spacing: 1.0          # d
