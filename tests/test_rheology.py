@@ -131,8 +131,11 @@ def test_rheology_and_advise_from_the_command_line(tmp_path):
     p = cli("+experiment=advise", "advise.eta_over_E=0.8", f"hydra.run.dir={tmp_path / 'adv'}", cwd=tmp_path)
     assert p.returncode == 0, p.stderr
     assert "U_max = 0.001403" in p.stdout and (tmp_path / "adv" / "advice.yaml").exists()
+    # the material's tau_max, when given, takes precedence over the lattice's eta/E
     p = cli("+experiment=advise", "advise.tau_max=30", "advise.eta_over_E=0.8", f"hydra.run.dir={tmp_path / 'b'}",
             cwd=tmp_path)
+    assert p.returncode == 0 and "tau_max = 30 " in p.stdout, p.stdout
+    p = cli("+experiment=advise", "advise.eta_over_E=null", f"hydra.run.dir={tmp_path / 'c'}", cwd=tmp_path)
     assert p.returncode == 2 and "advise.tau_max" in p.stderr and "Traceback" not in p.stderr
 
 
