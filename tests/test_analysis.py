@@ -33,6 +33,16 @@ def test_fit_reports_unsteady_and_unmeasurable_histories():
     assert not few.ok and np.isnan(few.velocity)
 
 
+def test_springs_failing_together_have_no_velocity():
+    """A bulk failing at once (all tip advances at one time) has no slope: NaN, not an exception
+    from a singular least-squares fit, nor a number such as V = -2.9e26."""
+    a = np.arange(100, 400)
+    together = fit_velocity(np.full(a.size, 3.5), a, window=(150, 380), min_points=20)
+    assert not together.ok and np.isnan(together.velocity)
+    t = np.where(a < 300, 1.0, 2.0)  # two bursts: each half of the window sits at one time
+    assert np.isnan(fit_velocity(t, a, window=(150, 380), min_points=20).velocity)
+
+
 def test_scales_match_the_paper():
     assert velocity_scale(100.0, 80.0, 1.0) == 1.25  # V_c = U_c = E d / eta
     np.testing.assert_allclose(energy_release_rate(100.0, 0.32, 10.0), 51.2)  # G_c

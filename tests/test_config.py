@@ -105,6 +105,11 @@ def test_every_experiment_composes_and_validates(name, model):
     ("+experiment=jump jump.single.strain=0.1", "jump.single.strain"),
     ("+experiment=jump jump.agreement=1e-300", "jump.agreement"),
     ("+experiment=advise advise.tolerance=1e-300", "advise.tolerance"),
+    # within float32's break band of eps_c the whole bulk is at its breaking strain: a LinAlgError
+    # traceback (multi) and V = -2.9e26 (single) before the band was part of the bound
+    ("load.strain=[0.3199999999]", "load.strain[0]"),
+    ("model=single load.strain=[0.3199999999]", "load.strain[0]"),
+    ("+experiment=threshold lattice.crack_length=0", "threshold.high"),  # K = 1: the derived bracket reaches eps_c
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:

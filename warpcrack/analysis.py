@@ -69,14 +69,23 @@ def fit_velocity(times: np.ndarray, lengths: np.ndarray, window: tuple[float, fl
     if n < max(min_points, 4):
         return VelocityFit(float("nan"), float("nan"), n, float("nan"), False)
     t, a = times[sel], lengths[sel].astype(np.float64)
+    half = n // 2
+    if min(np.unique(t[:half]).size, np.unique(t[half:]).size) < 2:  # springs failing together: no slope
+        return VelocityFit(float("nan"), float("nan"), n, float("nan"), False)
     t0 = t.mean()
     slope, intercept = np.polyfit(t - t0, a, 1)
     resid = a - (slope * (t - t0) + intercept)
     stderr = float(np.sqrt(resid @ resid / (n - 2) / np.sum((t - t0) ** 2)))
-    half = n // 2
     v1 = np.polyfit(t[:half], a[:half], 1)[0]
     v2 = np.polyfit(t[half:], a[half:], 1)[0]
     return VelocityFit(float(slope), stderr, n, float(abs(v1 - v2) / slope), bool(slope > 0))
+
+
+def break_band(displacement_scale: float, spacing: float) -> float:
+    """The break test's band (strain): a spring breaks at eps_c less this. A strain is a difference
+    of two float32 displacements of size <= ``displacement_scale`` (length), so its rounding is about
+    eps32 * scale / d; the band is 8 times that, so that the break-time search never stalls on noise."""
+    return 8.0 * float(np.finfo(np.float32).eps) * displacement_scale / spacing
 
 
 def stationary_window(crack_length: int, stop_column: int, height: int, skip_start: float, skip_end: float) -> tuple[float, float]:

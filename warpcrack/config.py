@@ -19,7 +19,7 @@ from typing import Any, List, Optional
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
-from .analysis import velocity_scale
+from .analysis import break_band, velocity_scale
 
 
 def _config_dir() -> str:
@@ -345,6 +345,12 @@ def _unknown_key(cfg: Any) -> str | None:
     return walk(cfg, Config, "")
 
 
+def _static_strain_ceiling(strain: float, lat, m) -> float:
+    """The largest static strain a run resolves: eps_c less twice the break band that a strain of
+    this size has (closer, every spring of the bulk is at its breaking strain in float32)."""
+    return m.strain_critical - 2 * break_band(max(strain * lat.height, m.strain_critical) * lat.spacing, lat.spacing)
+
+
 def validate(cfg: Any) -> None:
     """Check every range that the schema types cannot express. Raises ConfigError."""
     from omegaconf import OmegaConf
@@ -407,9 +413,12 @@ def validate(cfg: Any) -> None:
         strains = list(load.strain)
         _need(len(strains) >= 1, "load.strain", strains, "a non-empty list")
         for k, s in enumerate(strains):
-            # at eps_c every spring of the bulk is at its breaking strain: no crack test, the sample fails at once
-            _need(_finite(s) and 0 <= s < m.strain_critical, f"load.strain[{k}]", s,
-                  f"0 <= eps < model.strain_critical = {m.strain_critical}")
+            # at eps_c every spring of the bulk is at its breaking strain: no crack test, the sample fails at
+            # once; in float32 that holds within the break band of eps_c (twice it, for margin)
+            ok = _finite(s) and 0 <= s
+            ceiling = _static_strain_ceiling(s if ok else 0.0, lat, m)
+            _need(ok and s < ceiling, f"load.strain[{k}]", s,
+                  f"0 <= eps < model.strain_critical - 2 x the float32 break band = {ceiling:.9g}")
     else:
         speeds = list(load.U)
         _need(len(speeds) >= 1, "load.U", speeds, "a non-empty list")
@@ -482,6 +491,12 @@ def validate(cfg: Any) -> None:
                 _need(_finite(th[key]) and 0 < th[key] < m.strain_critical, f"threshold.{key}", th[key],
                       f"0 < strain < model.strain_critical = {m.strain_critical}")
         low, high = bracket(cfg)
+        # derived from eps_c/K: with no crack (K = 1) there is no threshold below eps_c, only bulk failure
+        ceiling = _static_strain_ceiling(high, lat, m)
+        _need(high < ceiling, "threshold.high", high,
+              f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g} (null derives it from eps_c/K "
+              f"of the lattice: lattice.crack_length = {lat.crack_length} concentrates too little stress for a "
+              "threshold below eps_c)")
         _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
         _need(th.points >= 2, "threshold.points", th.points, ">= 2")
         # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold

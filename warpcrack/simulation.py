@@ -42,6 +42,7 @@ import warp as wp
 
 from . import interrupt, kernels
 from .active_region import ActiveRegion
+from .analysis import break_band
 from .equilibrium import equilibrium_displacement, max_breakable_strain
 from .lattice import Lattice
 
@@ -167,7 +168,7 @@ class Simulation:
         # error is about eps * top_max / d. The band must exceed that (else the break-time
         # iteration stalls on noise) and stays well below eps_c.
         u_scale = max(top_max, model.strain_critical * lattice.spacing)
-        self.strain_tolerance = 8.0 * np.finfo(np.float32).eps * u_scale / lattice.spacing
+        self.strain_tolerance = break_band(u_scale, lattice.spacing)
         extent = model.active_region_extent(lattice) if hasattr(model, "active_region_extent") else None
         if extent is not None and getattr(loading, "top_free", False):
             extent = None  # a force-loaded top row is not uniform in time like a driven one: step every column
