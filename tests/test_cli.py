@@ -10,10 +10,10 @@ import warp as wp
 SMALL = ["lattice.width=220", "lattice.crack_length=50", "run.progress=false"]
 
 
-def cli(*args, cwd):
+def cli(*args, cwd, timeout=300):
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.run([sys.executable, "-m", "warpcrack", *args], cwd=cwd, env=env, capture_output=True,
-                          text=True, timeout=300)
+                          text=True, timeout=timeout)
 
 
 @pytest.mark.parametrize("model", ["multi", "single"])
