@@ -181,15 +181,15 @@ def check(task, case, tmp_path, tmp_path_factory, capsys):
     status, result = run_task(task, [case], tmp_path, capsys)
     if status == "refused":
         return status
-    cfg = composed([*COMMON, *TASKS[task][0], case])
     stores = sorted(tmp_path.rglob("results.zarr"))
     for store in stores:
         ds = open_results(store)
         assert ds.attrs["status"] == "complete", store
+        run_cfg = OmegaConf.create(ds.attrs["config"])  # each run's own resolved config
         if "velocity" in ds and ds.attrs["protocol"] == "static":
-            check_static_store(ds, OmegaConf.create(ds.attrs["config"]))
+            check_static_store(ds, run_cfg)
         if "epsilon_min" in ds:
-            check_dynamic_store(ds, cfg)
+            check_dynamic_store(ds, run_cfg)
     if task in ("curve", "single", "vitrified", "dynamic"):
         assert stores, "no store written"
     if task in ("advise", "threshold", "jump"):

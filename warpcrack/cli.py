@@ -18,7 +18,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from .analysis import (analyze_dynamic, critical_speeds, energy_release_rate, log_interpolate,
                        replica_velocities, stationary_window, crack_velocity_scale)
-from .equilibrium import stress_concentration
+from .equilibrium import static_threshold
 from .config import CONFIG_DIR, ConfigError, register_configs, validate
 from .device import DeviceError, select_device
 from .lattice import Lattice
@@ -163,7 +163,7 @@ def _static_summary(model, lattice, strain, energy_release_rate_, velocity) -> d
 
 
 def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir) -> dict:
-    epsilon_0 = model.strain_critical / stress_concentration(lattice)  # the static threshold (quasi-static)
+    epsilon_0 = static_threshold(lattice, model.strain_critical)
     result = analyze_dynamic(
         outcome.events, loading.speed, outcome.stop_reason, outcome.bulk_failure_time, height=lattice.height,
         spacing=lattice.spacing, crack_row=lattice.crack_row, crack_length=lattice.crack_length,

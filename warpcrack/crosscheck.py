@@ -254,13 +254,13 @@ def phase_offset(fast, exact, r: int) -> tuple[float, float]:
 def conditioning(ds, r: int) -> float:
     """How much a small error is amplified in replica r's V: 1 + eps / (eps - eps_0) for a static
     strain eps above the threshold eps_0 = eps_c / K (the equilibrium criterion), 1 otherwise."""
-    from .equilibrium import stress_concentration
+    from .equilibrium import static_threshold
 
     cfg = ds.attrs["config"]
     if cfg["load"]["protocol"] != "static":
         return 1.0
     eps = float(cfg["load"]["strain"][r])
-    eps0 = float(cfg["model"]["strain_critical"]) / stress_concentration(_lattice(ds))
+    eps0 = static_threshold(_lattice(ds), float(cfg["model"]["strain_critical"]))
     return 1.0 + eps / (eps - eps0) if eps > eps0 else np.inf
 
 

@@ -196,6 +196,12 @@ def stress_concentration(lattice: Lattice, crack_length: int | None = None) -> f
     return max_breakable_strain(u, bonds, lattice.spacing, -1)
 
 
+def static_threshold(lattice: Lattice, strain_critical: float) -> float:
+    """eps_0 = eps_c / K: the applied strain at which the equilibrium crack's tip spring just reaches
+    eps_c (the quasi-static propagation threshold; the bracketed one agrees to ~1e-3)."""
+    return strain_critical / stress_concentration(lattice)
+
+
 def weighted_laplacian(bonds: np.ndarray, weight_up: np.ndarray | None = None,
                        weight_right: np.ndarray | None = None) -> sp.csr_matrix:
     """Graph Laplacian of the intact springs, each weighted (default 1), over all beads.

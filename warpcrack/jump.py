@@ -34,7 +34,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
-from .equilibrium import stress_concentration
+from .equilibrium import static_threshold
 from .lattice import Lattice
 from .config import CONFIG_DIR
 from .interrupt import RunInterrupted
@@ -168,7 +168,7 @@ def validate_jump(cfg) -> None:
             validate(sub)
         # below the static threshold no crack runs slowly: there is no slow branch to jump from
         ec = float(subs[0].model.strain_critical)
-        eps_0 = ec / stress_concentration(Lattice.from_config(subs[0].lattice))
+        eps_0 = static_threshold(Lattice.from_config(subs[0].lattice), ec)
         if not mc.strain > eps_0:
             raise ConfigError(f"jump.{name}.strain = {mc.strain!r} is out of range: allowed eps_0 = eps_c/K = "
                               f"{eps_0:.4g} < eps_J < eps_c = {ec:g} (the slow branch lies above the static "

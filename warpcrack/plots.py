@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 from omegaconf import OmegaConf  # noqa: E402
 
 from .analysis import crack_velocity_scale, energy_release_rate  # noqa: E402
-from .equilibrium import stress_concentration  # noqa: E402
+from .equilibrium import static_threshold  # noqa: E402
 from .lattice import Lattice  # noqa: E402
 
 
@@ -85,7 +85,7 @@ def master_curve(ds, path: Path) -> Path:
     ax.axvline(1.0, color="k", ls=":", lw=1, label="G_max = G_c")
     # quasi-static lower bound: the tip of the equilibrium crack just reaches eps_c
     lattice = Lattice.from_config(OmegaConf.create(ds.attrs["config"]["lattice"]))
-    eps0 = m["strain_critical"] / stress_concentration(lattice)
+    eps0 = static_threshold(lattice, m["strain_critical"])
     ax.axvline((eps0 / m["strain_critical"]) ** 2, color="k", ls="--", lw=1, label="G_min (ε_c / K)")
     ax.legend(fontsize=8)
     return _save(fig, path)

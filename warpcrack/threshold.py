@@ -22,7 +22,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .config import ConfigError
-from .equilibrium import stress_concentration
+from .equilibrium import static_threshold, stress_concentration
 from .lattice import Lattice
 from .simulation import StopReason
 
@@ -32,14 +32,16 @@ log = logging.getLogger(__name__)
 BRACKET_WIDTH = 0.15  # the default bracket: eps_c / K times 1 -+ this (the two agree to ~1e-3 for N = 10)
 
 
-def bracket(cfg) -> tuple[float, float]:
+def bracket(cfg, estimate: float | None = None) -> tuple[float, float]:
     """(low, high): ``threshold.low`` and ``.high``, each defaulting (null) to the quasi-static
-    estimate eps_c / K of the configured lattice times 1 -+ BRACKET_WIDTH; the default high
-    stays below eps_c (halfway to it, for a lattice with almost no concentration)."""
+    ``estimate`` eps_c / K of the configured lattice (computed when not given) times
+    1 -+ BRACKET_WIDTH; the default high stays below eps_c (halfway to it, for a lattice with
+    almost no concentration)."""
     th, ec = cfg.threshold, float(cfg.model.strain_critical)
     if th.low is not None and th.high is not None:
         return float(th.low), float(th.high)
-    estimate = ec / stress_concentration(Lattice.from_config(cfg.lattice))
+    if estimate is None:
+        estimate = static_threshold(Lattice.from_config(cfg.lattice), ec)
     low = float(th.low) if th.low is not None else (1.0 - BRACKET_WIDTH) * estimate
     high = float(th.high) if th.high is not None else min((1.0 + BRACKET_WIDTH) * estimate, 0.5 * (estimate + ec))
     return low, high
@@ -49,12 +51,17 @@ def find_threshold(cfg, output_dir: str | Path, run_curve) -> dict:
     """Bracket epsilon_0; each round is an ordinary run stored under ``output_dir/round_K``."""
     output_dir = Path(output_dir)
     th = cfg.threshold
-    low, high = bracket(cfg)
+    lattice = Lattice.from_config(cfg.lattice)
+    K = stress_concentration(lattice)
+    ec = float(cfg.model.strain_critical)
+    low, high = bracket(cfg, ec / K)
+    # the rounds carry the first bracket as numbers: their validation need not derive it again
+    first = {"threshold": {"low": low, "high": high}}
     rounds = []
     k = 0
     while True:
         grid = np.linspace(low, high, th.points) if k == 0 else np.linspace(low, high, th.points + 2)[1:-1]
-        round_cfg = OmegaConf.merge(cfg, {"load": {"strain": grid.tolist()}, "output": {"plots": False}})
+        round_cfg = OmegaConf.merge(cfg, {"load": {"strain": grid.tolist()}, "output": {"plots": False}, **first})
         summary = run_curve(round_cfg, output_dir / f"round_{k}")
         reasons = summary["stop_reason"]
         arrested = [e for e, r in zip(grid, reasons) if r == StopReason.ARRESTED.name.lower()]
@@ -73,9 +80,6 @@ def find_threshold(cfg, output_dir: str | Path, run_curve) -> dict:
         k += 1
         if (high - low) / 2 <= th.tolerance or (not progress and k > 1):
             break
-    lattice = Lattice.from_config(cfg.lattice)
-    K = stress_concentration(lattice)
-    ec = float(cfg.model.strain_critical)
     eps0 = 0.5 * (low + high)
     return {
         "low": float(low),
