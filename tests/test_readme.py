@@ -69,7 +69,7 @@ def test_every_shown_command_composes_and_validates(args):
 
 def test_the_measured_csv_example_is_read_as_printed(tmp_path):
     readme = (ROOT / "README.md").read_text(encoding="utf-8")
-    section = readme[readme.index("### Measured data beside simulations"):]
+    section = readme[readme.index("## Measured data beside simulations"):]
     block = section[section.index("```\n") + 4:]
     block = block[:block.index("```")]
     path = tmp_path / "measured.csv"
