@@ -1,7 +1,8 @@
 """Inspect stored runs and measured tests without simulating.
 
     python -m warpcrack.inspect PATH                 # a store, a run folder or a multirun folder: one line per run
-    python -m warpcrack.inspect PATH --plot          # also the standard figures, from the stored data
+    python -m warpcrack.inspect PATH --plot          # also the standard figures, from the stored data, and for
+                                                     # a sweep one overlay of its runs (PATH/sweep.png)
     python -m warpcrack.inspect measured.csv         # a measured test through the same V(eps) / V(G) analysis
     python -m warpcrack.inspect measured.csv --compare PATH   # beside simulated runs (figure compare.png)
 
@@ -18,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .datasets import find_stores, run_name
+from .datasets import find_stores, overrides, run_name
 from .measured import MeasuredDataError, analyze, load_csv
 from .store import StoreError, open_results
 
@@ -70,16 +71,61 @@ def format_runs(runs) -> str:
 
 
 def plot_runs(path: Path) -> list[Path]:
+    """The standard figures of every complete run under ``path``, beside its store; and for two
+    or more runs the sweep overlay (:func:`plot_sweep`)."""
     from .plots import standard_figures
 
     figures = []
     for store in find_stores(path):
-        ds = open_results(store)
+        try:
+            ds = open_results(store)
+        except StoreError:
+            continue  # listed as unreadable already
         if ds.attrs.get("status") != "complete":
             print(f"{run_name(store, path)}: not plotted (status {ds.attrs.get('status')})")
             continue
         figures += standard_figures(ds, store.parent)
-    return figures
+    sweep = plot_sweep(path)
+    return figures + ([sweep] if sweep else [])
+
+
+REFERENCE_FOLDER = "static_reference"  # where a dynamic test keeps its static run (cli._static_reference)
+
+
+def sweep_runs(path: Path) -> tuple[list, str]:
+    """The complete runs under ``path`` as [(label, Dataset)], and the settings they share.
+
+    Static references of dynamic tests are left out (the dynamic store holds that curve), and
+    so are stores that are not complete or not readable. A label names what differs between
+    runs: Hydra's overrides of each job where those tell the runs apart, else the config."""
+    runs = {}
+    for store in find_stores(path):
+        if store.parent.name == REFERENCE_FOLDER:
+            continue
+        try:
+            ds = open_results(store)
+        except StoreError:
+            continue
+        if ds.attrs.get("status") == "complete":
+            runs[run_name(store, path)] = (store, ds)
+    from .plots import differing_settings, flat_config
+
+    labels, shared = differing_settings({name: overrides(store) for name, (store, _) in runs.items()})
+    if any(label == name for name, label in labels.items()):  # a run no override tells apart (no .hydra)
+        labels, _ = differing_settings({name: flat_config(ds.attrs["config"]) for name, (_, ds) in runs.items()})
+    return [(labels[name], ds) for name, (_, ds) in runs.items()], shared
+
+
+def plot_sweep(path: Path) -> Path | None:
+    """``sweep.png`` in the folder ``path``: every complete run's V/V_c against G/G_c, and the
+    dynamic runs' strain bounds against U. None when fewer than two runs are complete."""
+    from .plots import sweep_figure
+
+    path = Path(path)
+    runs, shared = sweep_runs(path)
+    if len(runs) < 2 or not path.is_dir():
+        return None
+    return sweep_figure(runs, path / "sweep.png", title=f"{path.name}: {shared}" if shared else path.name)
 
 
 def compare(measured_csv: Path, sim_path: Path, out: Path) -> Path:
