@@ -116,7 +116,7 @@ def assert_same(stores, reference, where):
     for path, ds in stores.items():
         ref = reference[path]
         assert ds.attrs["status"] == "complete" and "error" not in ds.attrs, (where, path)
-        names = [n for n in ref.data_vars if n.startswith(("velocity", "curve_", "static_", "epsilon", "delta"))]
+        names = [n for n in ref.variables if n.startswith(("velocity", "curve_", "static_", "epsilon", "delta"))]
         for name in (*COMPARED, *names):
             if name in ref:
                 np.testing.assert_array_equal(ds[name].values, ref[name].values, err_msg=f"{where} {path} {name}")

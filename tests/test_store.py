@@ -126,7 +126,7 @@ def set_attr(path, **values):
     ("delete an event chunk", "chunk 0 of event_time is missing"),
     ("flip a byte of a result", "velocity cannot be read"),
     ("a negative committed count", "committed_events = -5 is not a count"),
-    ("a count beyond the data", "committed_events = 1000000 exceeds event_[a-z]+.s"),  # whichever is listed first
+    ("a count beyond the data", "committed_events = 1000000 exceeds event(_[a-z]+)?.s"),  # whichever is listed first
     ("an unknown status", "status 'done' is not one of"),
     ("a complete store without its results", "status complete but no stop_reason"),
 ])

@@ -44,7 +44,7 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
 
     The store's lock is taken before the store is looked at. A complete store of the same
     config is the result (reused: a relaunched finished job, or a finished phase of a longer
-    one); a partial one resumes from its checkpoint (README, "Crash safety")."""
+    one); a partial one resumes from its checkpoint (docs/ROBUSTNESS.md, "Crash safety")."""
     validate(cfg)
     device = select_device(str(cfg.run.device))
     output_dir = Path(output_dir)
@@ -73,7 +73,6 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
             "nominal_step": sim.nominal_step,
             "strain_tolerance": float(sim.strain_tolerance),  # the break band: a spring breaks at eps_c - this
             "stop_column": sim.stop_column,
-            "units": {"length": "d (lattice spacing)", "time": "eta/E for d = 1", "velocity": "d per time unit"},
         }
         if mode == "resume":  # a killed or interrupted run of this config: continue from its last checkpoint
             writer, checkpoint, events = ZarrWriter.resume(store_path, loading.replica_count,

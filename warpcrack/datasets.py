@@ -2,10 +2,15 @@
 
 ``warpcrack.open(PATH)`` takes a results store, a run folder, or a multirun folder:
 
-* one store: its Dataset (``store.open_results``: trimmed to the committed entries, with status);
+* one store: its Dataset (``store.open_results``: trimmed to the committed entries, with status,
+  coordinates and units);
 * several: a dict run-name -> Dataset, or with ``concat=True`` one Dataset of the per-replica
-  results concatenated along ``replica``, with the run name, its status and every swept
-  parameter (Hydra's overrides of that job) as per-replica coordinates.
+  results of every job along ``replica``. Each replica carries its job's ``run`` name and
+  ``status``, its input (``strain`` or ``speed``), and every swept key (Hydra's overrides of that
+  job: ``model``, ``model.eta``, ...) as indexed coordinates, numbers where the config holds
+  numbers, so ``ds.sel({"model.eta": 80})`` selects. The static-reference runs of dynamic tests
+  are kept apart, along their own dimension ``reference`` (variables ``reference_velocity``, ...,
+  coordinates ``reference_strain`` and ``reference_run``, the job they belong to).
 """
 
 from __future__ import annotations
@@ -14,9 +19,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .store import StoreError, open_results
+from .store import StoreError, open_results, with_coordinates
 
 STORE_NAME = "results.zarr"
+REFERENCE_FOLDER = "static_reference"  # where a dynamic test writes its static reference run
+# a store's own bookkeeping, which says nothing about a concatenation of stores
+STORE_ATTRS = ("status", "error", "interruption", "committed_samples", "committed_events", "record_arrays",
+               "checkpoint", "writer", "resumed", "summary_names", "config")
+REFERENCE_VARIABLES = ("strain", "energy_release_rate", "velocity", "velocity_stderr", "propagated", "stop_reason")
 
 
 def find_stores(path: str | Path) -> list[Path]:
@@ -40,18 +50,27 @@ def run_name(store: Path, root: Path) -> str:
     return folder.name if str(rel) == "." else str(rel)
 
 
+def is_static_reference(store: Path) -> bool:
+    """Whether ``store`` is the static reference run of a dynamic test."""
+    return store.parent.name == REFERENCE_FOLDER
+
+
 def overrides(store: Path) -> dict:
-    """Hydra's command-line overrides of the job that wrote ``store`` (key -> value string)."""
+    """Hydra's command-line overrides of the job that wrote ``store`` (key -> value string): those
+    of the nearest folder above it with a ``.hydra/overrides.yaml`` (a task's inner runs and a
+    static reference belong to their job)."""
     import yaml
 
-    file = store.parent / ".hydra" / "overrides.yaml"
-    if not file.exists():
-        return {}
-    out = {}
-    for item in yaml.safe_load(file.read_text()) or []:
-        key, _, value = str(item).partition("=")
-        out[key.lstrip("+~")] = value
-    return out
+    for folder in store.parents:
+        file = folder / ".hydra" / "overrides.yaml"
+        if file.exists():
+            out = {}
+            for item in yaml.safe_load(file.read_text()) or []:
+                key, _, value = str(item).partition("=")
+                if not key.lstrip("+~").startswith(("hydra.", "hydra/")):  # the launcher's, not the job's
+                    out[key.lstrip("+~")] = value
+            return out
+    return {}
 
 
 def open(path: str | Path, concat: bool = False):  # noqa: A001 - the package's public name
@@ -62,21 +81,96 @@ def open(path: str | Path, concat: bool = False):  # noqa: A001 - the package's 
     datasets = {run_name(s, root): open_results(s) for s in stores}
     if not concat:
         return datasets
-    return concatenate(datasets, {run_name(s, root): overrides(s) for s in stores})
+    swept = {run_name(s, root): overrides(s) for s in stores}
+    references = {run_name(s, root): run_name(s.parent, root) for s in stores if is_static_reference(s)}
+    return concatenate(datasets, swept, references)
 
 
-def concatenate(datasets: dict, swept: dict):
-    """Per-replica variables of every run along ``replica``, with run-level coordinates."""
+def concatenate(datasets: dict, swept: dict, references: dict | None = None):
+    """Per-replica variables of every run along ``replica``, with run-level coordinates.
+
+    datasets: run name -> Dataset; swept: run name -> {key: override string}; references: run
+    name of a static reference -> the run name of the dynamic test it serves (kept apart, along
+    ``reference``)."""
     import xarray as xr
 
+    references = references or {}
     keys = sorted({k for o in swept.values() for k in o})
+    runs = [name for name in datasets if name not in references]
+    if not runs:
+        raise StoreError("no run to concatenate (only static references)")
+    main = _along(xr, {n: datasets[n] for n in runs}, "replica", {n: _swept_coords(datasets[n], swept[n], keys)
+                                                                     for n in runs})
+    if not references:
+        return main
+    refs = {n: datasets[n][[v for v in REFERENCE_VARIABLES if v in datasets[n]]] for n in references}
+    ref = _along(xr, refs, "reference", {n: {} for n in refs})
+    ref = ref.drop_vars(["run_replica", "run"]).assign_coords(
+        reference_run=("reference", np.concatenate([np.full(refs[n].sizes["replica"], references[n]) for n in refs])))
+    ref = ref.rename({v: f"reference_{v}" for v in ref.data_vars} | {"status": "reference_status",
+                                                                     "strain": "reference_strain"})
+    for name in ref.variables:
+        if name != "reference" and "long_name" in ref[name].attrs:
+            ref[name].attrs["long_name"] = "static reference: " + ref[name].attrs["long_name"]
+    ref = with_coordinates(ref.drop_indexes([i for i in ref.xindexes if i != "reference"]),
+                           ["reference_strain", "reference_run", "reference_status"])
+    return xr.merge([main, ref], combine_attrs="override", join="outer")
+
+
+def _along(xr, datasets: dict, dim: str, coords: dict):
+    """The per-replica variables of ``datasets`` (run -> Dataset) concatenated along ``dim``, each
+    replica labelled with its ``run``, ``status``, index in its run (``run_replica``) and ``coords``."""
     parts = []
     for name, ds in datasets.items():
         per_replica = [v for v in ds.data_vars if ds[v].dims == ("replica",)]
         part = ds[per_replica]
         R = ds.sizes["replica"]
-        coords = {"run": ("replica", np.full(R, name)), "status": ("replica", np.full(R, ds.attrs.get("status")))}
-        for k in keys:
-            coords[k] = ("replica", np.full(R, swept[name].get(k, "")))
-        parts.append(part.assign_coords(coords))
-    return xr.concat(parts, dim="replica", join="outer", combine_attrs="drop")
+        labels = {"run": np.full(R, name), "status": np.full(R, ds.attrs.get("status")),
+                  "run_replica": part["replica"].values, **coords[name]}
+        part = part.drop_indexes(list(part.xindexes)).drop_vars("replica")
+        part = part.assign_coords({k: ("replica", np.broadcast_to(v, (R,)) if np.ndim(v) == 0 else np.asarray(v))
+                                   for k, v in labels.items()})
+        parts.append(part)
+    out = xr.concat(parts, dim="replica", join="outer", combine_attrs="drop_conflicts", coords="all")
+    out.attrs = {k: v for k, v in out.attrs.items() if k not in STORE_ATTRS}
+    for key in (k for k in out.coords if k not in ("run", "status", "run_replica")):
+        out[key] = out[key].copy(data=_typed(out[key].values))
+    out = out.assign_coords(replica=np.arange(out.sizes["replica"]))
+    if dim != "replica":
+        out = out.rename({"replica": dim})
+    names = [k for k in out.coords if k != dim and out[k].dims == (dim,)]
+    out = with_coordinates(out, names)
+    for k in names:
+        out[k].attrs.setdefault("long_name", f"swept config key {k}")
+    return out
+
+
+def _swept_coords(ds, overridden: dict, keys: list) -> dict:
+    """key -> this run's value of each swept key: from its resolved config (so numbers stay numbers,
+    and a key another job swept has this job's value), a list of one value per replica as such,
+    else the override's text (a config group's choice, ``model=single``)."""
+    R = ds.sizes["replica"]
+    out = {}
+    for key in keys:
+        value = ds.attrs.get("config", {})
+        for part in key.split("."):
+            value = value.get(part) if isinstance(value, dict) else None
+        if isinstance(value, list) and len(value) == R and all(np.isscalar(v) for v in value):
+            out[key] = np.asarray(value)
+        elif value is not None and np.isscalar(value):
+            out[key] = value
+        else:
+            out[key] = overridden.get(key, "")
+    return out
+
+
+def _typed(values: np.ndarray) -> np.ndarray:
+    """A coordinate's values as numbers when every one is a number (bools stay bools), else text."""
+    items = list(values)
+    if items and all(isinstance(v, (bool, np.bool_)) for v in items):
+        return np.asarray(items, dtype=bool)
+    if items and all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
+                     for v in items):
+        return np.asarray(items, dtype=np.float64 if any(isinstance(v, (float, np.floating)) for v in items)
+                          else np.int64)
+    return np.asarray(["" if v is None or (isinstance(v, float) and np.isnan(v)) else str(v) for v in items])

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .datasets import find_stores, overrides, run_name
+from .datasets import find_stores, is_static_reference, overrides, run_name
 from .measured import MeasuredDataError, analyze, load_csv
 from .store import StoreError, open_results
 
@@ -89,9 +89,6 @@ def plot_runs(path: Path) -> list[Path]:
     return figures + ([sweep] if sweep else [])
 
 
-REFERENCE_FOLDER = "static_reference"  # where a dynamic test keeps its static run (cli._static_reference)
-
-
 def sweep_runs(path: Path) -> tuple[list, str]:
     """The complete runs under ``path`` as [(label, Dataset)], and the settings they share.
 
@@ -100,7 +97,7 @@ def sweep_runs(path: Path) -> tuple[list, str]:
     runs: Hydra's overrides of each job where those tell the runs apart, else the config."""
     runs = {}
     for store in find_stores(path):
-        if store.parent.name == REFERENCE_FOLDER:
+        if is_static_reference(store):
             continue
         try:
             ds = open_results(store)

@@ -38,7 +38,7 @@ from .equilibrium import static_threshold
 from .lattice import Lattice
 from .config import CONFIG_DIR
 from .interrupt import RunInterrupted
-from .store import StoreLock, open_results, open_task_store
+from .store import StoreLock, complete_task_store, open_results, open_task_store, write_task_array
 
 log = logging.getLogger(__name__)
 
@@ -141,7 +141,7 @@ def validate_jump(cfg) -> None:
         raise ConfigError(f"jump.models = {models!r} is out of range: allowed a non-empty list of distinct "
                           f"{' | '.join(MODELS)}")
     for key, ok, allowed in (("jump.jump_window", jc.jump_window >= 2, ">= 2"),
-                             # V is converged to ~1e-3 (README, Numerics): a finer verdict is noise
+                             # V is converged to ~1e-3 (docs/NUMERICS.md): a finer verdict is noise
                              ("jump.agreement", 1e-3 <= jc.agreement < 1, "1e-3 <= agreement < 1")):
         if not ok:
             raise ConfigError(f"{key} = {jc[key.split('.')[1]]!r} is out of range: allowed {allowed}")
@@ -193,7 +193,7 @@ def run_jump(cfg, output_dir: str | Path, run_curve) -> dict:
             status = "interrupted" if isinstance(exc, RunInterrupted) else "failed"
             summary_store.update_attributes({"status": status, "error": f"{exc.__class__.__name__}: {exc}"})
             raise
-        _write_summary(summary_store, results, cfg)
+        _write_summary(summary_store, output_dir / "jump.zarr", results, cfg)
     figure = None
     if cfg.output.plots:
         from .plots import jump_figure
@@ -251,25 +251,21 @@ def _run_model(cfg, name: str, folder: Path, run_curve) -> dict:
 QUANTITIES = ("G_J_over_Gc", "strain_J", "V_b", "V_a", "V_a_over_V_b")
 
 
-def _write_summary(group, results: dict, cfg) -> None:
+def _write_summary(group, path: Path, results: dict, cfg) -> None:
     models = list(results)
     for q in QUANTITIES:
         values = np.array([[results[m]["tests"][t][q] for t in TESTS] for m in models], dtype=np.float64)
-        arr = group.create_array(q, shape=values.shape, dtype=np.float64, dimension_names=("model", "test"))
-        arr[:] = values
-    agree = group.create_array("agree", shape=(len(models),), dtype=bool, dimension_names=("model",))
-    agree[:] = np.array([results[m]["agree"] for m in models])
-    for name, values in (("model", np.array(models)), ("test", np.array(TESTS))):
-        coord = group.create_array(name, shape=values.shape, dtype=str, dimension_names=(name,))
-        coord[:] = values
-    group.update_attributes({
+        write_task_array(group, q, values, ("model", "test"))
+    write_task_array(group, "agree", [results[m]["agree"] for m in models], ("model",), dtype=bool)
+    write_task_array(group, "model", models, ("model",), dtype=str)
+    write_task_array(group, "test", list(TESTS), ("test",), dtype=str)
+    complete_task_store(path, {
         "expected_G_J_over_Gc": {m: results[m]["expected_G_J_over_Gc"] for m in models},
         "speed": {m: results[m]["speed"] for m in models},
         "deviation": {m: results[m]["deviation"] for m in models},
         "unmeasured": {m: results[m]["unmeasured"] for m in models},  # test: how its runs stopped, if no jump
         "agreement": float(cfg.jump.agreement),
         "stores": {m: results[m]["stores"] for m in models},  # relative to the folder of jump.zarr
-        "status": "complete",
     })
 
 

@@ -304,10 +304,9 @@ def run_rheology(cfg, output_dir) -> dict:
     output_dir.mkdir(parents=True, exist_ok=True)
     with StoreLock(output_dir / "rheology.zarr"):
         group = open_task_store(output_dir / "rheology.zarr", OmegaConf.to_container(cfg, resolve=True))
-        group.update_attributes({"units": {"time": "eta/E units of the config (time)", "modulus": "E units"}})
         try:
             result = _rheology(cfg, E, eta, select_device(str(cfg.run.device)))
-            _write_rheology(group, result)
+            _write_rheology(group, output_dir / "rheology.zarr", result)
         except BaseException as exc:
             group.update_attributes({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})
             raise
@@ -372,11 +371,11 @@ def _rheology(cfg, E: float, eta: float, device: str) -> dict:
             "lattice_check": check, "tau0": tau0, "E": E, "eta": eta}
 
 
-def _write_rheology(group, r: dict) -> None:
-    def put(name, values, dims, dtype=np.float64):
-        values = np.asarray(values)
-        arr = group.create_array(name, shape=values.shape, dtype=dtype, dimension_names=dims)
-        arr[:] = values
+def _write_rheology(group, path, r: dict) -> None:
+    from .store import complete_task_store, write_task_array
+
+    def put(name, values, dims, dtype=np.float64, long_name=None):
+        write_task_array(group, name, values, dims, dtype, long_name)
 
     put("N", r["N"], ("N",), np.int64)
     for name, values in r["per_N"].items():
@@ -384,7 +383,7 @@ def _write_rheology(group, r: dict) -> None:
     put("relaxation_time", r["spectrum"], ("N", "mode"))
     c = r["curves"]
     put("omega", c["omega"], ("omega",))
-    put("time", c["time"], ("time",))
+    put("time", c["time"], ("time",), long_name="time since the creep stress was applied")
     put("plot_N", c["plot_N"], ("plot_N",), np.int64)
     for name in ("storage_modulus", "loss_modulus"):
         put(name, c[name], ("plot_N", "omega"))
@@ -395,7 +394,7 @@ def _write_rheology(group, r: dict) -> None:
     for n, sim in r["simulated"].items():
         put(f"simulated_time_N{n}", sim["time"], (f"sample_N{n}",))
         put(f"simulated_compliance_N{n}", sim["compliance"], (f"sample_N{n}",))
-    group.update_attributes({
+    complete_task_store(path, {
         "tau0": r["tau0"],
         "fits": {k: {"c": f.c, "nu": f.nu, "c_stderr": f.c_stderr, "nu_stderr": f.nu_stderr}
                  for k, f in r["fits"].items()},
@@ -405,7 +404,6 @@ def _write_rheology(group, r: dict) -> None:
         "lattice_check": {"N": r["lattice_check"]["N"], "W": r["lattice_check"]["W"],
                           "lattice": r["lattice_check"]["lattice"].tolist(),
                           "separable": r["lattice_check"]["separable"].tolist()},
-        "status": "complete",
     })
 
 

@@ -1,9 +1,14 @@
 """Zarr v3 results store: an observing writer, and a verifying reader that returns xarray Datasets.
 
-Schema version 2 (every array carries ``dimension_names``; see README, "The Zarr store"):
+Schema version 3 (docs/DATA.md). Every array carries ``dimension_names`` and CF-style ``units``
+and ``long_name`` attributes (:mod:`warpcrack.metadata`); the per-replica inputs (``strain`` or
+``speed``) are coordinates of the arrays along ``replica`` (their ``coordinates`` attribute), and
+``replica``, ``row``, ``column`` (and, once complete, ``sample`` and ``event``) are index arrays. A
+complete store's metadata is consolidated, so ``xarray.open_zarr(path)`` opens it as it is.
 
 root attributes
-    schema_version, warpcrack_version, model, protocol, device, config (resolved),
+    schema_version, warpcrack_version, model, protocol, device, config (resolved), units,
+    replica_coordinates (the names of the per-replica inputs),
     status ("running" | "complete" | "failed" | "interrupted"), error (when failed),
     interruption (when interrupted: the signal), committed_samples, committed_events
     (trust only these many entries on read), checkpoint (the current slot, see below),
@@ -58,9 +63,12 @@ import numpy as np
 import zarr
 
 from . import __version__
+from .metadata import UNIT_NAMES, annotate, attributes
 
-SCHEMA_VERSION = 2
-READABLE_SCHEMAS = (1, 2)  # version 1: no checksums and no chunk manifest; read, never resumed
+SCHEMA_VERSION = 3
+# version 1: no checksums and no chunk manifest; version 2: no units, coordinates or consolidated
+# metadata (open_results adds the first two in memory). Both are read, never resumed.
+READABLE_SCHEMAS = (1, 2, 3)
 STATUSES = ("running", "complete", "failed", "interrupted")
 SAMPLE_CHUNK = 512
 EVENT_CHUNK = 8192
@@ -136,27 +144,33 @@ class ZarrWriter:
             with _writing():
                 root = zarr.open_group(str(building), mode="w-", zarr_format=3)
                 R = replica_count
+                rows, cols = grid_shape
+                for dim, size in (("replica", R), ("row", rows), ("column", cols)):
+                    _create(root, dim, (size,), np.int32, (dim,), -1)[:] = np.arange(size, dtype=np.int32)
                 for name, values in replica_coords.items():
                     _create(root, name, (R,), np.float64, ("replica",), np.nan)[:] = values
-                _create(root, "time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK))
-                _create(root, "crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK))
+                self.coordinates = " ".join(replica_coords)  # of every array along replica
+                _create(root, "time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK),
+                        coordinates=self.coordinates)
+                _create(root, "crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK),
+                        coordinates=self.coordinates)
                 for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
                                     ("event_column", np.int32), ("event_kind", np.int8)):
                     _create(root, name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
-                rows, cols = grid_shape
                 # the final field, written now as fill so that every chunk exists from the start
                 _create(root, "displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
-                        chunks=(1, rows, cols))[...] = np.nan
+                        chunks=(1, rows, cols), coordinates=self.coordinates)[...] = np.nan
                 _create(root, "bonds", (R, rows, cols), np.uint8, ("replica", "row", "column"), 0,
-                        chunks=(1, rows, cols))[...] = 0
+                        chunks=(1, rows, cols), coordinates=self.coordinates)[...] = 0
                 record = sorted(name for name, _ in root.arrays())  # what a partial store holds
                 root.update_attributes({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
                                         "status": "running", "committed_samples": 0, "committed_events": 0,
-                                        "record_arrays": record, "writer": _holder()})
+                                        "record_arrays": record, "writer": _holder(), "units": UNIT_NAMES,
+                                        "replica_coordinates": list(replica_coords)})
                 os.rename(building, self.path)
         except OSError as exc:
             raise StoreError(f"{self.path}: cannot create the store ({exc.strerror or exc})") from None
-        self.root = zarr.open_group(str(self.path), mode="r+", zarr_format=3)
+        self.root = _open(self.path, "r+")
         self._samples: list[tuple[np.ndarray, np.ndarray]] = []
         self._events: list[dict] = []
         self._committed_samples = 0
@@ -176,8 +190,9 @@ class ZarrWriter:
         self.path = Path(path)
         self.replica_count = replica_count
         self.flush_seconds = flush_seconds
-        self.root = zarr.open_group(str(self.path), mode="r+", zarr_format=3)
+        self.root = _open(self.path, "r+")
         attrs = verified_attributes(self.path, self.root)
+        self.coordinates = " ".join(attrs.get("replica_coordinates", ()))
         mark = attrs["checkpoint"]
         n_samples, n_events = int(mark["samples"]), int(mark["events"])
         # commit the checkpoint's counts first: a kill below leaves a store that resumes again
@@ -279,15 +294,24 @@ class ZarrWriter:
     def _finish(self, per_replica, displacement, bonds, extra, attrs) -> None:
         arrays = {name: (("replica",), values) for name, values in per_replica.items()}
         arrays.update(extra or {})
+        # the appended dimensions, and those of the results, get their index arrays now that their
+        # lengths are final
+        sizes = {"sample": self._committed_samples, "event": self._committed_events}
+        for dims, values in (extra or {}).values():
+            sizes.update(zip(dims, np.shape(values)))
+        for dim, size in sizes.items():
+            arrays[dim] = ((dim,), np.arange(size, dtype=np.int64))
         for name, (dims, values) in arrays.items():
             values = np.asarray(values)
             fill = False if values.dtype == bool else (-1 if values.dtype.kind in "iu" else np.nan)
+            coordinates = {"replica": self.coordinates, "static_point": "static_strain"}.get(dims[0])
             arr = _create(self.root, name, values.shape, values.dtype, tuple(dims), fill,
-                          chunks=values.shape if values.size else (1,), overwrite=True)
+                          chunks=values.shape if values.size else (1,), overwrite=True, coordinates=coordinates)
             if values.size:
                 arr[...] = values
         self.root["displacement"][:] = displacement
         self.root["bonds"][:] = bonds
+        self.root = seal(self.path)
         self.root.update_attributes({**(attrs or {}), "status": "complete"})
 
     def fail(self, message: str) -> None:
@@ -312,21 +336,45 @@ def _holder() -> dict:
     return {"pid": os.getpid(), "host": socket.gethostname()}
 
 
-def _create(group, name, shape, dtype, dims, fill, chunks=None, overwrite=False):
+def _create(group, name, shape, dtype, dims, fill, chunks=None, overwrite=False, coordinates=None):
     """An array with a CRC-32C checksum on every chunk (created inside :func:`_writing`, so that
-    every chunk is written, empty ones too)."""
+    every chunk is written, empty ones too). A data array (one with ``dims``) carries its units
+    and long name, and ``coordinates`` (names, space-separated) when given."""
     from zarr.codecs import Crc32cCodec, ZstdCodec
 
+    described = {}
+    if dims is not None:
+        described = attributes(name)
+        if coordinates and name not in coordinates.split():
+            described["coordinates"] = coordinates
     return group.create_array(name, shape=shape, dtype=dtype, chunks=chunks or shape or (1,),
-                              dimension_names=dims, fill_value=fill,
+                              dimension_names=dims, fill_value=fill, attributes=described,
                               compressors=(ZstdCodec(level=1), Crc32cCodec()), overwrite=overwrite)
+
+
+def _open(path: Path, mode: str):
+    """The store's root group as its files say, never through consolidated metadata: the writer and
+    the verifier must see every array as it is on disk (a consolidation is a snapshot)."""
+    return zarr.open_group(str(path), mode=mode, zarr_format=3, use_consolidated=False)
+
+
+def seal(path: Path):
+    """Consolidate the metadata of the finished store at ``path`` into its root, and return the root
+    opened through it, so that the final commit (status complete) keeps the consolidation: then
+    ``xarray.open_zarr(path)`` opens the store with no warning. The writer holds the lock."""
+    import warnings
+
+    with warnings.catch_warnings():  # zarr: consolidated metadata is not yet in the v3 specification
+        warnings.simplefilter("ignore", category=UserWarning)
+        zarr.consolidate_metadata(str(path))
+        return zarr.open_group(str(path), mode="r+", zarr_format=3, use_consolidated=True)
 
 
 # -- reading and verifying ----------------------------------------------------------------------
 def _attributes(path: Path):
     """(group, attrs) of the store at ``path``, or StoreError when it is not a results store."""
     try:
-        group = zarr.open_group(str(path), mode="r")
+        group = _open(path, "r")
         attrs = dict(group.attrs)
     except Exception as exc:  # zarr raises several types for "not a store"
         raise StoreError(f"{path}: not a warpcrack results store ({exc.__class__.__name__})") from None
@@ -436,14 +484,15 @@ def open_task_store(path: str | Path, config: dict):
     path = Path(path)
     if path.exists():
         try:
-            earlier = dict(zarr.open_group(str(path), mode="r").attrs).get("config")
+            earlier = dict(_open(path, "r").attrs).get("config")
         except Exception:
             earlier = None  # a creation cut short: nothing to keep
         if earlier is not None and _comparable(earlier) != _comparable(config):
             raise StoreError(f"{path} exists already, from a different config: give the run its own directory")
         shutil.rmtree(path)
     group = zarr.open_group(str(path), mode="w-", zarr_format=3)
-    group.update_attributes({"status": "running", "warpcrack_version": __version__, "config": config})
+    group.update_attributes({"status": "running", "warpcrack_version": __version__, "config": config,
+                             "units": UNIT_NAMES})
     return group
 
 
@@ -466,7 +515,10 @@ def open_results(path: str | Path):
     """Load a results store as an in-memory ``xarray.Dataset``, trimmed to its committed entries,
     after :func:`verified_attributes` (damage is a StoreError, never data).
 
-    The dataset's ``attrs`` carry the store's status; a store whose status is not
+    Every dimension has an index coordinate; the per-replica inputs (``strain`` or ``speed``) and
+    the static reference's ``static_strain`` are indexed coordinates, so ``ds.sel(strain=0.3)``
+    selects a replica; every variable has ``units`` and ``long_name`` (also for stores written
+    before them). The dataset's ``attrs`` carry the store's status; a store whose status is not
     ``complete`` is partial (running, killed, interrupted or failed) and says so.
     """
     import xarray as xr
@@ -477,9 +529,40 @@ def open_results(path: str | Path):
     # Arrays are trimmed one by one: after a kill mid-append they can differ in length,
     # which xarray.open_zarr would refuse.
     committed = {d: int(attrs[k]) for d, k in COMMITTED_DIMS.items()}
-    variables = {}
+    variables, coordinates = {}, set()
     for name, arr in _arrays(group, attrs):
         dims = tuple(arr.metadata.dimension_names)
         index = tuple(slice(0, committed[d]) if d in committed else slice(None) for d in dims)
-        variables[name] = (dims, _read(path, arr, name, index))
-    return xr.Dataset(variables, attrs=attrs)
+        described = dict(arr.attrs)
+        coordinates.update(described.pop("coordinates", "").split())
+        variables[name] = (dims, _read(path, arr, name, index), described)
+    ds = xr.Dataset(variables, attrs=attrs)
+    inputs = attrs.get("replica_coordinates") or [n for n in ("strain", "speed") if n in ds]  # schema <= 2
+    return with_coordinates(ds, [*coordinates, *inputs, *(["static_strain"] if "static_velocity" in ds else [])])
+
+
+def with_coordinates(ds, names):
+    """``ds`` with an index coordinate on every dimension, ``names`` as coordinates, each 1-D one
+    indexed for ``sel``, and every variable described (:func:`warpcrack.metadata.annotate`)."""
+    missing = {dim: np.arange(size) for dim, size in ds.sizes.items() if dim not in ds.variables}
+    ds = ds.assign_coords(missing).set_coords(sorted(set(names) & set(ds.variables)))
+    for name in sorted(set(names) & set(ds.coords)):
+        if ds[name].ndim == 1 and ds[name].dims[0] != name and name not in ds.xindexes:
+            ds = ds.set_xindex(name)
+    return annotate(ds)
+
+
+def write_task_array(group, name: str, values, dims: tuple, dtype=None, long_name: str | None = None):
+    """A task store's array (``jump.zarr``, ``rheology.zarr``), with its units and long name (the
+    table's, or ``long_name`` where the task's meaning of the name is its own)."""
+    values = np.asarray(values) if dtype is None else np.asarray(values, dtype=dtype)
+    described = {**attributes(name), **({"long_name": long_name} if long_name else {})}
+    arr = group.create_array(name, shape=values.shape, dtype=values.dtype if dtype is None else dtype,
+                             dimension_names=dims, attributes=described)
+    arr[...] = values
+    return arr
+
+
+def complete_task_store(path: str | Path, attrs: dict) -> None:
+    """Seal a task store (consolidated metadata) and commit its summary attributes, status complete."""
+    seal(Path(path)).update_attributes({**attrs, "status": "complete"})
