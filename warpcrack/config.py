@@ -271,7 +271,7 @@ def _finite(x: Any) -> bool:
 CHOICES = {"model": MODELS, "load": PROTOCOLS, "vitrification": ("none", "tip_column")}
 
 
-# Float32 and int32 limits, and the bounds tied to the model's scales (README, "Inputs").
+# Float32 and int32 limits, and the bounds tied to the model's scales (docs/ROBUSTNESS.md, "Inputs").
 SCALE_RANGE = (1e-20, 1e20)  # E, eta and E/eta: their float32 products (k, gamma, the relax rate) stay normal
 STRAIN_CRITICAL_RANGE = (1e-5, 10.0)  # eps_c: far above float32's strain resolution (~1e-7 of a strain)
 MAX_TIME_IN_TAU = 1e10  # run.max_time / (eta / E): float64 times keep 1e-6 of a step

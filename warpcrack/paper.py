@@ -280,8 +280,8 @@ def write_report(output_dir: Path, claims: list, figures: dict, timings: dict, q
     for c in claims:
         lines.append(f"| {c['claim']} | {c['paper']} | {c['reproduced']} | {c['how']} | "
                      f"{'yes' if c['agrees'] else 'no'} |")
-    lines += ["", "Where a row says *no*, README.md explains the difference (sections on the dynamic test and on "
-              "rheology).", "", "## Figures", ""]
+    lines += ["", "Where a row says *no*, docs/PHYSICS.md explains the difference (sections on the dynamic test "
+              "and on rheology).", "", "## Figures", ""]
     for name, paths in figures.items():
         lines.append(f"### {name}")
         lines.append("")
