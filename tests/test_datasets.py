@@ -5,8 +5,10 @@ selected by their strain or speed, beads by row and column; every variable says 
 static references of dynamic tests apart."""
 
 import json
+import re
 import shutil
 import warnings
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -41,9 +43,15 @@ def dynamic_store(tmp_path_factory):
 
 
 def opened_by_xarray(store):
+    """``xarray.open_zarr(store)``, which must open it with no warning (a missing consolidation
+    warns), each variable with its units and long name."""
     with warnings.catch_warnings():
-        warnings.simplefilter("error")  # a missing consolidation warns
-        return xr.open_zarr(store)
+        warnings.simplefilter("error")
+        ds = xr.open_zarr(store)
+    for name in ds.variables:
+        assert ds[name].attrs.get("units") and ds[name].attrs.get("long_name"), (store, name)
+    assert ds.attrs["units"] == UNIT_NAMES and ds.attrs["config"]
+    return ds
 
 
 def test_xarray_opens_a_complete_store_as_it_is_and_reads_what_warpcrack_reads(static_store, dynamic_store):
@@ -155,3 +163,24 @@ def test_every_stored_name_is_described():
     with pytest.raises(KeyError, match="no entry"):
         attributes("velocityy")
     assert attributes("simulated_time_N4")["units"] == "time"
+
+
+def schema_page_rows():
+    """name -> units of every row of docs/DATA.md's tables (a row may name several variables)."""
+    rows = {}
+    page = (Path(__file__).resolve().parent.parent / "docs" / "DATA.md").read_text(encoding="utf-8")
+    for line in page.splitlines():
+        cells = [c.strip() for c in line.replace("\\|", "¦").strip().strip("|").split("|")]
+        if line.startswith("| `") and len(cells) == 5:
+            for name in re.findall(r"`([^`]+)`", cells[0]):
+                rows[name] = cells[3]
+    return rows
+
+
+def test_the_schema_page_lists_every_stored_variable_with_its_units(static_store, dynamic_store):
+    rows = schema_page_rows()
+    for name, units in rows.items():
+        assert units == attributes(name)["units"], name
+    for store in (static_store, dynamic_store):
+        missing = set(open_results(store).variables) - set(rows)
+        assert not missing, f"docs/DATA.md does not describe {sorted(missing)}"

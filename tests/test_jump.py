@@ -3,12 +3,12 @@
 
 import numpy as np
 import pytest
-import xarray as xr
 import zarr
 
 from warpcrack.jump import dynamic_jump, format_jump, locate_jump, static_jump
 
 from test_cli import cli
+from test_datasets import opened_by_xarray
 
 
 def two_speed_history(v_fast=200.0, switch=60, total=300, acceleration=0.01):
@@ -63,7 +63,7 @@ def assert_jump_claims(out):
     the jump sits at G_J/G_c = (eps_J/eps_c)^2 in both tests and both models (0.39 single,
     0.47 multi), V_a/V_b >> 1, and at U/U_c = 0.008 (single) and U/U_c,m = 0.007 (multi) static
     and dynamic agree on V_b, V_a and G_J within 5%."""
-    ds = xr.open_zarr(out / "jump.zarr", consolidated=False)
+    ds = opened_by_xarray(out / "jump.zarr")  # as xarray opens it: consolidated, described
     assert ds.attrs["status"] == "complete"
     expected = {"single": (0.2 / 0.32) ** 2, "multi": (0.22 / 0.32) ** 2}
     for model, g in expected.items():

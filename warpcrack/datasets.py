@@ -2,8 +2,8 @@
 
 ``warpcrack.open(PATH)`` takes a results store, a run folder, or a multirun folder:
 
-* one store: its Dataset (``store.open_results``: trimmed to the committed entries, with status,
-  coordinates and units);
+* one run: its Dataset (``store.open_results``: trimmed to the committed entries, with status,
+  coordinates and units), also for a dynamic test's folder, which holds its static reference too;
 * several: a dict run-name -> Dataset, or with ``concat=True`` one Dataset of the per-replica
   results of every job along ``replica``. Each replica carries its job's ``run`` name and
   ``status``, its input (``strain`` or ``speed``), and every swept key (Hydra's overrides of that
@@ -76,8 +76,9 @@ def overrides(store: Path) -> dict:
 def open(path: str | Path, concat: bool = False):  # noqa: A001 - the package's public name
     stores = find_stores(path)
     root = Path(path)
-    if len(stores) == 1 and not concat:
-        return open_results(stores[0])
+    primary = [s for s in stores if not is_static_reference(s)] or stores
+    if len(primary) == 1 and not concat:  # one run (a dynamic test's own static reference aside)
+        return open_results(primary[0])
     datasets = {run_name(s, root): open_results(s) for s in stores}
     if not concat:
         return datasets

@@ -29,7 +29,7 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "row": ("d", "bead row i (y = i d from the bottom grip)"),
     "column": ("d", "bead column j (x = j d from the left edge)"),
     "sample": ("1", "host sample index"),
-    "event": ("1", "break event index, in time order per flush"),
+    "event": ("1", "break event index, in the order the events were logged"),
     # what each replica was given
     "strain": ("1", "applied global strain eps"),
     "speed": ("length/time", "pulling speed U of the top grip"),

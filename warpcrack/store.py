@@ -530,7 +530,7 @@ def open_results(path: str | Path):
     # which xarray.open_zarr would refuse.
     committed = {d: int(attrs[k]) for d, k in COMMITTED_DIMS.items()}
     variables, coordinates = {}, set()
-    for name, arr in _arrays(group, attrs):
+    for name, arr in sorted(_arrays(group, attrs), key=lambda item: item[0]):  # listing order is the file system's
         dims = tuple(arr.metadata.dimension_names)
         index = tuple(slice(0, committed[d]) if d in committed else slice(None) for d in dims)
         described = dict(arr.attrs)
