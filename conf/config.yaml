@@ -9,6 +9,7 @@ defaults:
   - lattice: standard   # conf/lattice  <-> warpcrack/lattice.py
   - load: static        # conf/load     <-> warpcrack/loading.py
   - vitrification: none # conf/vitrification <-> warpcrack/vitrification.py
+  - override hydra/help: warpcrack  # conf/hydra/help: the page of --help with overrides
   - _self_
 
 experiment_name: default
@@ -23,6 +24,7 @@ run:                    # warpcrack/simulation.py (driver)
   arrest_quiet_time: null
   sync_steps: 200
   progress: true
+  verbose: false        # Warp's banner, CUDA driver notes and kernel-load lines
 
 analysis:               # warpcrack/analysis.py (stationary window, in heights L)
   skip_start: 5.0

@@ -47,7 +47,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from baselines import explicit  # noqa: E402
 from warpcrack.analysis import (fit_velocity, local_velocity_curve, replica_velocities,  # noqa: E402
                                 stationary_window, tip_history)
-from warpcrack.config import ModelConfig, run_settings  # noqa: E402
+from warpcrack.config import MultiModelConfig, run_settings  # noqa: E402
 from warpcrack.device import select_device  # noqa: E402
 from warpcrack.lattice import Lattice  # noqa: E402
 from warpcrack.loading import DynamicLoading, StaticLoading  # noqa: E402
@@ -63,7 +63,7 @@ WINDOW_INTEGRATOR = {"name": None}  # --window-integrator: None keeps the schema
 
 def default_multi(**overrides) -> MultiRelaxationModel:
     """The multi model at the schema defaults (conf/model/multi.yaml holds the same values)."""
-    cfg = OmegaConf.structured(ModelConfig(name="multi"))
+    cfg = OmegaConf.structured(MultiModelConfig)
     if WINDOW_INTEGRATOR["name"] is not None:
         cfg.window_integrator = WINDOW_INTEGRATOR["name"]
     for key, value in overrides.items():

@@ -64,3 +64,52 @@ def test_a_second_run_into_the_same_directory_reuses_or_is_refused(tmp_path):
     assert (tmp_path / "r" / "results.zarr" / "zarr.json").read_bytes() == header
     p = cli(*args, "model.eta=81", cwd=tmp_path)
     assert p.returncode == 2 and "different config" in p.stderr and "Traceback" not in p.stderr
+
+
+HEAVY = ("warp", "scipy", "matplotlib", "xarray")
+
+
+def imported_by(module, *args, cwd):
+    """The heavy packages that ``python -m module args`` imports, and its stdout."""
+    code = (f"import runpy, sys; sys.argv = [{module!r}, *{list(args)!r}]\n"
+            f"try:\n    runpy.run_module({module!r}, run_name='__main__')\nexcept SystemExit:\n    pass\n"
+            f"print('IMPORTED', sorted(m for m in {HEAVY!r} if m in sys.modules))")
+    p = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True, timeout=120)
+    assert "IMPORTED" in p.stdout, p.stderr[-2000:]
+    return p.stdout.rsplit("IMPORTED", 1)[1].strip(), p.stdout
+
+
+def test_help_lists_the_experiments_groups_and_keys_without_loading_warp(tmp_path):
+    from pathlib import Path
+
+    from warpcrack.config import CONFIG_DIR
+    from warpcrack.help import EXPERIMENTS
+
+    heavy, page = imported_by("warpcrack", "--help", cwd=tmp_path)
+    assert heavy == "[]"
+    files = sorted(p.stem for p in (Path(CONFIG_DIR) / "experiment").glob("*.yaml"))
+    assert sorted(EXPERIMENTS) == files  # every experiment described, none stale
+    for name in files:
+        assert f"  {name}  " in page and EXPERIMENTS[name] in page
+    assert "model: multi, single" in page and "load: dynamic, static" in page and "schema" not in page
+    for key in ("model.E", "lattice.width", "load.U", "run.device", "run.verbose", "hydra.run.dir"):
+        assert key in page
+
+
+def test_cfg_and_inspect_answer_without_loading_warp(tmp_path):
+    heavy, shown = imported_by("warpcrack", "--cfg", "job", "model=single", cwd=tmp_path)
+    assert heavy == "[]" and "search_step" in shown and "far_field_tolerance" not in shown  # the model's own keys
+    p = cli(*SMALL, "load.strain=[0.25]", "output.plots=false", f"hydra.run.dir={tmp_path / 'r'}", cwd=tmp_path)
+    assert p.returncode == 0, p.stderr
+    heavy, listing = imported_by("warpcrack.inspect", str(tmp_path / "r"), cwd=tmp_path)
+    assert heavy == "[]" and "status=complete" in listing and "eps = 0.25" in listing
+
+
+def test_warp_is_quiet_unless_asked(tmp_path):
+    quiet = cli(*SMALL, "load.strain=[0.25]", "output.plots=false", f"hydra.run.dir={tmp_path / 'q'}", cwd=tmp_path)
+    loud = cli(*SMALL, "load.strain=[0.25]", "output.plots=false", "run.verbose=true",
+               f"hydra.run.dir={tmp_path / 'v'}", cwd=tmp_path)
+    assert quiet.returncode == loud.returncode == 0
+    for text in ("Warp 1.", "initialized", "CUDA warning", "Module "):
+        assert text not in quiet.stdout + quiet.stderr, text
+    assert "initialized" in loud.stdout + loud.stderr

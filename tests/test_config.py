@@ -118,10 +118,24 @@ def test_out_of_range_values_name_their_key(override, key):
     assert msg.startswith(f"{key} = ") and "allowed" in msg and "\n" not in msg
 
 
-@pytest.mark.parametrize("override, key", [("model=model_schema", "model.name"), ("load=load_schema", "load.protocol")])
-def test_a_bare_schema_is_a_one_line_error(override, key):
+@pytest.mark.parametrize("override, key", [("model.name=???", "model.name"), ("load.protocol=???", "load.protocol")])
+def test_an_unset_key_is_a_one_line_error(override, key):
     with pytest.raises(ConfigError, match=f"^{key} is not set"):
         validate(composed(override))
+
+
+def test_each_model_has_its_own_keys_and_the_choices_are_the_files():
+    assert "search_step" in composed("model=single").model and "search_step" not in composed().model
+    assert "far_field_tolerance" in composed().model and "far_field_tolerance" not in composed("model=single").model
+    for wrong in (["model.search_step=2"], ["model=single", "model.far_field_tolerance=0.1"]):
+        with pytest.raises(ConfigCompositionException):
+            composed(*wrong)
+    with pytest.raises(ConfigCompositionException) as err:
+        composed("model=nope")
+    options = str(err.value).split("Available options in 'model':")[1].split("Config search path")[0].split()
+    assert options == ["multi", "single"]  # the files, not the schemas
+    with pytest.raises(ConfigError, match=r"^model.name = 'single' is out of range: allowed multi, the model composed"):
+        validate(composed("model.name=single"))
 
 
 @pytest.mark.parametrize("override", ["model.E=abc", "model.Ee=1", "lattice.height=2.5"])

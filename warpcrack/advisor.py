@@ -104,6 +104,10 @@ def confirm(advice: Advice, cfg, output_dir, run_curve) -> dict:
     """Measure the dynamic window at U_max with the lattice model (multi, the advice's N and eta/E)."""
     from omegaconf import OmegaConf
 
+    from .config import MultiModelConfig, with_model
+
+    if cfg.model.name != "multi":  # the advice is the multi model's: confirm it with that model
+        cfg = with_model(cfg, OmegaConf.merge(OmegaConf.structured(MultiModelConfig), {"E": cfg.model.E}))
     sub = OmegaConf.merge(cfg, {
         "task": "curve",
         "model": {"name": "multi", "eta": float(cfg.model.E) * advice.eta_over_E,

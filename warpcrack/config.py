@@ -17,7 +17,7 @@ from pathlib import Path, PurePath
 from typing import Any, List, Optional
 
 from hydra.core.config_store import ConfigStore
-from omegaconf import MISSING
+from omegaconf import MISSING, OmegaConf
 
 from .analysis import break_band, velocity_scale
 
@@ -41,27 +41,56 @@ class ConfigError(ValueError):
 
 
 @dataclass
-class ModelConfig:
-    """Material and integrator of one lattice model (``conf/model``)."""
+class MaterialConfig:
+    """What every lattice model has (``conf/model``): its material and breaking rule."""
 
     name: str = MISSING  # "multi": friction on every bead (paper Eq. 5); "single": Kelvin-Voigt springs (Eq. 4)
     E: float = 100.0  # elastic modulus; spring constant k = E d
     eta: float = 80.0  # viscosity; friction coefficient gamma = eta d
     strain_critical: float = 0.32  # epsilon_c: a spring breaks when its strain reaches this
     break_scope: str = "all"  # "all" springs may break, or only the "crack_layer" vertical ones
-    dt_safety: float = 0.35  # multi: RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
-    steps_per_advance: float = 8.0  # RK4 (multi, single general): at least this many steps between two tip advances
-    search_step: float = 1.0  # single: exact step length in units of tau = eta / E (results do not depend on it)
-    equilibrium_tolerance: float = 1e-10  # single: local equilibrium re-solve, largest change left at the window edge
-    equilibrium_update: str = "local"  # single: "local" window re-solve after a break, or "full" (baseline)
-    integrator: str = "exact"  # single: "exact" (uniform moduli), or "general" RK4 (heterogeneous moduli; uses dt_safety)
-    # multi: step only the columns where the tip's disturbance exceeds this fraction (warpcrack/active_region.py);
+
+
+@dataclass
+class MultiModelConfig(MaterialConfig):
+    """The multi-relaxation model (``conf/model/multi.yaml``) and its integrators."""
+
+    name: str = "multi"
+    dt_safety: float = 0.35  # RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
+    steps_per_advance: float = 8.0  # RK4: at least this many steps between two tip advances
+    # step only the columns where the tip's disturbance exceeds this fraction (warpcrack/active_region.py);
     # None steps every column (brute force)
     far_field_tolerance: Optional[float] = 1e-2
-    # multi, active region: "chebyshev" exponential steps between breaks (warpcrack/chebyshev.py), "rk4", or
-    # "auto": the faster on the device (active_region.window_integrator_for)
+    # the active region's stepper: "chebyshev" exponential steps between breaks (warpcrack/chebyshev.py),
+    # "rk4", or "auto": the faster on the device (active_region.window_integrator_for)
     window_integrator: str = "auto"
-    series_tolerance: float = 1e-6  # multi, chebyshev: the dropped tail of each step's series (relative)
+    series_tolerance: float = 1e-6  # chebyshev: the dropped tail of each step's series (relative)
+
+
+@dataclass
+class SingleModelConfig(MaterialConfig):
+    """The single-relaxation (Kelvin-Voigt) model (``conf/model/single.yaml``) and its integrators."""
+
+    name: str = "single"
+    dt_safety: float = 0.1  # integrator=general: RK4 step as a fraction of its stability limit
+    steps_per_advance: float = 8.0  # integrator=general: at least this many steps between two tip advances
+    search_step: float = 1.0  # exact step length in units of tau = eta / E (results do not depend on it)
+    equilibrium_tolerance: float = 1e-10  # local equilibrium re-solve, largest change left at the window edge
+    equilibrium_update: str = "local"  # "local" window re-solve after a break, or "full" (baseline)
+    integrator: str = "exact"  # "exact" (uniform moduli), or "general" RK4 (heterogeneous moduli; uses dt_safety)
+
+
+MODEL_SCHEMAS = {"multi": MultiModelConfig, "single": SingleModelConfig}
+
+
+def with_model(cfg, model):
+    """A copy of ``cfg`` running ``model`` (a node of either model schema). Assigned, not merged:
+    OmegaConf refuses to merge one model's schema into the other's."""
+    import copy
+
+    out = copy.deepcopy(cfg)
+    out.model = model
+    return out
 
 
 @dataclass
@@ -95,6 +124,7 @@ class RunConfig:
     arrest_quiet_time: Optional[float] = None  # no break for this long triggers the arrest check (None: 5 eta N^2 / E)
     sync_steps: int = 200  # integrator iterations between host reads (stop rules, writers, progress)
     progress: bool = True  # tqdm progress bar on stderr
+    verbose: bool = False  # Warp's start-up banner, its CUDA driver notes and its kernel-load lines
 
 
 @dataclass
@@ -214,7 +244,7 @@ class ThresholdConfig:
 
 @dataclass
 class Config:
-    model: ModelConfig = MISSING
+    model: MaterialConfig = MISSING  # a MultiModelConfig or a SingleModelConfig (conf/model)
     lattice: LatticeConfig = MISSING
     load: LoadConfig = MISSING
     run: RunConfig = field(default_factory=RunConfig)
@@ -250,13 +280,16 @@ def run_settings(**overrides):
 
 
 def register_configs() -> None:
-    """Register the schemas so the YAML files in conf/ are validated against them."""
+    """Register the schemas so the YAML files in conf/ are validated against them. They live in the
+    group ``schema`` (``schema/model/multi``, ...), which each file of conf/ names in its defaults
+    list, so that the choice lists of ``model``, ``load``, ... hold only the files."""
     cs = ConfigStore.instance()
     cs.store(name="config_schema", node=Config)
-    cs.store(group="model", name="model_schema", node=ModelConfig)
-    cs.store(group="lattice", name="lattice_schema", node=LatticeConfig)
-    cs.store(group="load", name="load_schema", node=LoadConfig)
-    cs.store(group="vitrification", name="vitrification_schema", node=VitrificationConfig)
+    for name, schema in MODEL_SCHEMAS.items():
+        cs.store(group="schema/model", name=name, node=schema)
+    cs.store(group="schema/lattice", name="lattice", node=LatticeConfig)
+    cs.store(group="schema/load", name="load", node=LoadConfig)
+    cs.store(group="schema/vitrification", name="vitrification", node=VitrificationConfig)
 
 
 def _need(ok: bool, key: str, value: Any, allowed: str) -> None:
@@ -320,8 +353,9 @@ def _unknown_key(cfg: Any) -> str | None:
     """The first key that no schema declares (a typo added with ``+``), else None."""
     from dataclasses import fields, is_dataclass
 
-    groups = {"model": ModelConfig, "lattice": LatticeConfig, "load": LoadConfig,
-              "vitrification": VitrificationConfig}
+    model_schema = OmegaConf.get_type(cfg.model)  # the schema the model's file composed
+    groups = {"model": model_schema if model_schema in MODEL_SCHEMAS.values() else MaterialConfig,
+              "lattice": LatticeConfig, "load": LoadConfig, "vitrification": VitrificationConfig}
 
     def walk(node, schema, prefix):
         from omegaconf import DictConfig
@@ -368,6 +402,10 @@ def validate(cfg: Any) -> None:
         raise ConfigError(f"{key} is not set (a bare schema was selected?): allowed {allowed}")
     m, lat, load, run, ana = cfg.model, cfg.lattice, cfg.load, cfg.run, cfg.analysis
     _need(m.name in MODELS, "model.name", m.name, " | ".join(MODELS))
+    schema = OmegaConf.get_type(m)
+    if schema in MODEL_SCHEMAS.values() and MODEL_SCHEMAS[m.name] is not schema:
+        _need(False, "model.name", m.name, f"{schema().name}, the model composed (choose a model with "
+              f"model={m.name}, not model.name)")
     lo, hi = SCALE_RANGE
     _need(_finite(m.E) and lo <= m.E <= hi, "model.E", m.E, f"{lo:g} <= E <= {hi:g} (float32 products)")
     _need(_finite(m.eta) and lo <= m.eta <= hi, "model.eta", m.eta, f"{lo:g} <= eta <= {hi:g} (float32 products)")
@@ -383,20 +421,22 @@ def validate(cfg: Any) -> None:
     _need(_finite(m.dt_safety) and 1e-3 <= m.dt_safety <= 1, "model.dt_safety", m.dt_safety, "1e-3 <= dt_safety <= 1")
     _need(_finite(m.steps_per_advance) and 0 <= m.steps_per_advance <= 1e4, "model.steps_per_advance",
           m.steps_per_advance, "0 <= steps <= 1e4 (0: the step is capped by stability only)")
-    _need(_finite(m.search_step) and 1e-3 <= m.search_step <= 10, "model.search_step", m.search_step,
-          "1e-3 <= step <= 10 (units of tau = eta/E)")
-    _need(m.integrator in ("exact", "general"), "model.integrator", m.integrator, "exact | general")
-    _need(m.equilibrium_update in ("local", "full"), "model.equilibrium_update", m.equilibrium_update, "local | full")
-    _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
-          m.equilibrium_tolerance, "0 < tolerance < 1e-3")
-
-    _need(m.window_integrator in WINDOW_INTEGRATORS, "model.window_integrator", m.window_integrator,
-          " | ".join(WINDOW_INTEGRATORS))
-    _need(_finite(m.series_tolerance) and 1e-12 <= m.series_tolerance <= 1e-3, "model.series_tolerance",
-          m.series_tolerance, "1e-12 <= tolerance <= 1e-3")
-    if m.far_field_tolerance is not None:
-        _need(_finite(m.far_field_tolerance) and 0 < m.far_field_tolerance <= 0.1, "model.far_field_tolerance",
-              m.far_field_tolerance, "0 < tolerance <= 0.1, or null (step every column)")
+    if m.name == "single":
+        _need(_finite(m.search_step) and 1e-3 <= m.search_step <= 10, "model.search_step", m.search_step,
+              "1e-3 <= step <= 10 (units of tau = eta/E)")
+        _need(m.integrator in ("exact", "general"), "model.integrator", m.integrator, "exact | general")
+        _need(m.equilibrium_update in ("local", "full"), "model.equilibrium_update", m.equilibrium_update,
+              "local | full")
+        _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
+              m.equilibrium_tolerance, "0 < tolerance < 1e-3")
+    else:
+        _need(m.window_integrator in WINDOW_INTEGRATORS, "model.window_integrator", m.window_integrator,
+              " | ".join(WINDOW_INTEGRATORS))
+        _need(_finite(m.series_tolerance) and 1e-12 <= m.series_tolerance <= 1e-3, "model.series_tolerance",
+              m.series_tolerance, "1e-12 <= tolerance <= 1e-3")
+        if m.far_field_tolerance is not None:
+            _need(_finite(m.far_field_tolerance) and 0 < m.far_field_tolerance <= 0.1, "model.far_field_tolerance",
+                  m.far_field_tolerance, "0 < tolerance <= 0.1, or null (step every column)")
 
     _need(2 <= lat.height <= MAX_HEIGHT, "lattice.height", lat.height, f"2 <= N <= {MAX_HEIGHT} (N springs in series)")
     _need(2 <= lat.width < INDEX_LIMIT // (lat.height + 1), "lattice.width", lat.width,
@@ -477,8 +517,9 @@ def validate(cfg: Any) -> None:
         _need(1 <= vit.zone_width <= lat.width, "vitrification.zone_width", vit.zone_width,
               f"1 <= zone_width <= lattice.width = {lat.width}")
         # (task = jump runs each model with its own integrator: checked on those runs' configs)
-        _need(cfg.task == "jump" or m.name != "single" or m.integrator == "general", "model.integrator",
-              m.integrator, "general with vitrification.enabled (the exact propagator needs uniform moduli)")
+        if cfg.task != "jump" and m.name == "single":
+            _need(m.integrator == "general", "model.integrator", m.integrator,
+                  "general with vitrification.enabled (the exact propagator needs uniform moduli)")
     _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
     _need(cfg.task != "threshold" or load.protocol == "static", "load.protocol", load.protocol,
           "static with task = threshold (the threshold is a fixed-grip property)")

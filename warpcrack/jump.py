@@ -36,7 +36,7 @@ from omegaconf import OmegaConf
 from .analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
 from .equilibrium import static_threshold
 from .lattice import Lattice
-from .config import CONFIG_DIR
+from .config import CONFIG_DIR, MODEL_SCHEMAS, with_model
 from .interrupt import RunInterrupted
 from .store import StoreLock, complete_task_store, open_results, open_task_store, write_task_array
 
@@ -53,7 +53,7 @@ def model_config(cfg, name: str, vitrified: bool = True):
     file_cfg.pop("defaults", None)
     material = {k: cfg.model[k] for k in ("E", "eta", "strain_critical", "break_scope")}
     extra = {"integrator": "general"} if name == "single" and vitrified else {}
-    return OmegaConf.merge(cfg.model, file_cfg, material, extra)
+    return OmegaConf.merge(OmegaConf.structured(MODEL_SCHEMAS[name]), file_cfg, material, extra)
 
 
 def locate_jump(times: np.ndarray, lengths: np.ndarray, window: int) -> int:
@@ -119,8 +119,8 @@ def sub_configs(cfg, name: str) -> tuple:
     model_cfg = model_config(cfg, name)
     u_c, u_cm = critical_speeds(float(model_cfg.E), float(model_cfg.eta), cfg.lattice.spacing, cfg.lattice.height)
     speed = float(mc.speed_ratio) * (u_cm if name == "multi" else u_c)
-    base = OmegaConf.merge(cfg, {"task": "curve", "model": model_cfg,
-                                 "vitrification": {"enabled": True, "strain": eps_j}})
+    base = OmegaConf.merge(with_model(cfg, model_cfg), {"task": "curve",
+                                                        "vitrification": {"enabled": True, "strain": eps_j}})
     strains = sorted(set(float(s) for s in mc.static_strains) | {eps_j * (1.0 - LEFT_LIMIT), eps_j})
     static_cfg = OmegaConf.merge(base, {"load": {"protocol": "static", "strain": strains},
                                         "lattice": {"width": int(cfg.jump.static_width)},

@@ -29,6 +29,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .analysis import crack_velocity_scale, log_interpolate
+from .config import with_model
 from .jump import model_config
 from .store import open_results
 
@@ -45,7 +46,7 @@ SETS_FIG3 = SETS_FIG2[:5] + [("eps_c = 0.25", {"model.strain_critical": 0.25}), 
 
 def derive(cfg, model: str, updates: dict, dotted: dict | None = None):
     """A run config: ``cfg`` with conf/model/<model>.yaml, nested ``updates`` and dotted-key overrides."""
-    sub = OmegaConf.merge(cfg, {"task": "curve", "model": model_config(cfg, model, vitrified=False)}, updates)
+    sub = OmegaConf.merge(with_model(cfg, model_config(cfg, model, vitrified=False)), {"task": "curve"}, updates)
     for key, value in (dotted or {}).items():
         OmegaConf.update(sub, key, value, merge=True)
     return sub
@@ -314,7 +315,7 @@ def _device_name(cfg) -> str:
 
     import warp as wp
 
-    dev = select_device(str(cfg.run.device))
+    dev = select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose))
     return wp.get_device(dev).name if dev != "cpu" else "CPU"
 
 

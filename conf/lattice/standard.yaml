@@ -1,6 +1,6 @@
 # The paper's standard lattice: N = L/d = 10, W = 1000 d, a0 = 100 d.
 defaults:
-  - lattice_schema
+  - /schema/lattice/lattice@_here_
 height: 10
 width: 1000
 spacing: 1.0

@@ -1,6 +1,6 @@
 # Model with multi relaxation times (paper Eq. 5): friction on every bead.
 defaults:
-  - model_schema
+  - /schema/model/multi@_here_
 name: multi
 E: 100.0               # elastic modulus (k = E d)
 eta: 80.0              # viscosity (gamma = eta d)

@@ -1,6 +1,6 @@
 # Model with a single relaxation time (paper Eq. 4): Kelvin-Voigt springs, integrated exactly.
 defaults:
-  - model_schema
+  - /schema/model/single@_here_
 name: single
 E: 100.0               # elastic modulus (k = E d)
 eta: 80.0              # viscosity (gamma = eta d); tau = eta / E

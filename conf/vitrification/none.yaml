@@ -1,4 +1,4 @@
 # No vitrification: every spring keeps the rubbery modulus E.
 defaults:
-  - vitrification_schema
+  - /schema/vitrification/vitrification@_here_
 enabled: false

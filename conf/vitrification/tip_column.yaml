@@ -1,7 +1,7 @@
 # The paper's velocity-jump model (Sec. III.C): once the applied strain reaches eps_J, the
 # vertical springs of the crack-tip column switch from E to E_G (warpcrack/vitrification.py).
 defaults:
-  - vitrification_schema
+  - /schema/vitrification/vitrification@_here_
 enabled: true
 strain: 0.2                  # eps_J
 modulus_ratio: 100.0         # E_G / E
