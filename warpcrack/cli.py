@@ -16,22 +16,13 @@ import hydra
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
+from . import interrupt
 from .analysis import (analyze_dynamic, critical_speeds, energy_release_rate, log_interpolate,
                        replica_velocities, stationary_window, crack_velocity_scale)
-from .equilibrium import static_threshold
 from .config import CONFIG_DIR, ConfigError, register_configs, validate
-from .device import DeviceError, select_device
-from .lattice import Lattice
-from .loading import build_loading
-from .models import build_model
-from .simulation import NumericalInstabilityError, Simulation, StopReason
-from . import interrupt
-from .store import StoreError, StoreLock, ZarrWriter, check_resumable, open_results
-from .advisor import advise, confirm, format_advice
-from .jump import format_jump, run_jump
-from .paper import format_paper, run_paper
-from .rheology import format_rheology, run_rheology
-from .threshold import find_threshold, format_threshold
+
+# Everything that imports Warp, scipy, zarr or matplotlib is imported where a run needs it, so that
+# --help, --cfg and a refused config answer without loading them (tests/test_cli.py times it).
 
 log = logging.getLogger("warpcrack")
 
@@ -45,8 +36,15 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
     The store's lock is taken before the store is looked at. A complete store of the same
     config is the result (reused: a relaunched finished job, or a finished phase of a longer
     one); a partial one resumes from its checkpoint (docs/ROBUSTNESS.md, "Crash safety")."""
+    from .device import select_device
+    from .lattice import Lattice
+    from .loading import build_loading
+    from .models import build_model
+    from .simulation import Simulation, StopReason
+    from .store import StoreError, StoreLock, ZarrWriter, check_resumable, open_results
+
     validate(cfg)
-    device = select_device(str(cfg.run.device))
+    device = select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose))
     output_dir = Path(output_dir)
     try:
         output_dir.mkdir(parents=True, exist_ok=True)
@@ -114,6 +112,8 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
 
 def _summary_from_store(store_path: Path, model, lattice) -> dict:
     """The summary :func:`run` returned when it wrote the complete store at ``store_path``."""
+    from .store import open_results
+
     ds = open_results(store_path)
     names = ds.attrs.get("summary_names") or {"per_replica": [], "attrs": []}
     if ds.attrs["protocol"] == "static":
@@ -135,6 +135,8 @@ def _common_per_replica(outcome) -> dict:
 
 
 def _finish_static(cfg, model, lattice, loading, sim, outcome, writer) -> dict:
+    from .simulation import StopReason
+
     window = stationary_window(lattice.crack_length, sim.stop_column, lattice.height,
                                cfg.analysis.skip_start, cfg.analysis.skip_end)
     fits = replica_velocities(outcome.events, loading.replica_count, lattice.crack_row, lattice.crack_length,
@@ -162,6 +164,8 @@ def _static_summary(model, lattice, strain, energy_release_rate_, velocity) -> d
 
 
 def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir) -> dict:
+    from .equilibrium import static_threshold
+
     epsilon_0 = static_threshold(lattice, model.strain_critical)
     result = analyze_dynamic(
         outcome.events, loading.speed, outcome.stop_reason, outcome.bulk_failure_time, height=lattice.height,
@@ -252,6 +256,14 @@ def hydra_entry(cfg: DictConfig) -> dict:
 
 
 def _entry(cfg: DictConfig, output_dir: str) -> dict:
+    from .device import DeviceError
+    from .jump import format_jump, run_jump
+    from .paper import format_paper, run_paper
+    from .rheology import format_rheology, run_rheology
+    from .simulation import NumericalInstabilityError
+    from .store import StoreError
+    from .threshold import find_threshold, format_threshold
+
     try:
         validate(cfg)  # every task: before any compute
         if cfg.task == "paper":
@@ -305,6 +317,8 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
 
 
 def _advise(cfg, output_dir) -> dict:
+    from .advisor import advise, confirm, format_advice
+
     ad = cfg.advise
     eta_over_E = ad.eta_over_E if ad.tau_max is None else None  # a given tau_max takes precedence
     advice = advise(height=ad.height, spacing=ad.spacing, tau_max=ad.tau_max, eta_over_E=eta_over_E,
@@ -319,4 +333,9 @@ def _advise(cfg, output_dir) -> dict:
 
 
 def main() -> None:
+    if sys.argv[1:] in (["--help"], ["-h"]):  # the app's page; with overrides, Hydra's (the composed config)
+        from .help import app_help
+
+        print(app_help(CONFIG_DIR))
+        return
     hydra_entry()

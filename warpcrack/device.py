@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
-import warp as wp
+import os
+import sys
+from contextlib import contextmanager, nullcontext
 
 _initialised = False
 
@@ -11,17 +13,41 @@ class DeviceError(RuntimeError):
     """The requested device is not available (message: one line)."""
 
 
-def init_warp() -> None:
+def init_warp(verbose: bool = False) -> None:
+    """Start Warp once per process. Quiet unless ``verbose`` (``run.verbose``): no banner, no
+    kernel-load lines, and no note from Warp's native library that this machine has no CUDA
+    driver (printed to the process's stderr, so it is muted there while Warp starts)."""
     global _initialised
-    if not _initialised:
-        wp.config.quiet = True
+    import warp as wp
+
+    if _initialised:
+        return
+    wp.config.log_level = wp.LOG_INFO if verbose else wp.LOG_WARNING
+    with (nullcontext() if verbose else _native_stderr_muted()):
         wp.init()
-        _initialised = True
+    _initialised = True
 
 
-def select_device(name: str) -> str:
+@contextmanager
+def _native_stderr_muted():
+    """File descriptor 2 points at /dev/null inside; Python's own sys.stderr is left alone."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 2)
+        yield
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(devnull)
+
+
+def select_device(name: str, verbose: bool = False) -> str:
     """Resolve a device name to a Warp device alias; ``auto`` prefers CUDA when present."""
-    init_warp()
+    import warp as wp
+
+    init_warp(verbose)
     cuda = [str(d) for d in wp.get_cuda_devices()]
     if name == "auto":
         return cuda[0] if cuda else "cpu"

@@ -21,32 +21,36 @@ import numpy as np
 
 from .datasets import find_stores, is_static_reference, overrides, run_name
 from .measured import MeasuredDataError, analyze, load_csv
-from .store import StoreError, open_results
+from .store import StoreError, open_results, read_variables
 
 
-def describe(ds) -> dict:
-    """One run's line: model, protocol, key parameters, status, V range, bounds."""
-    cfg = ds.attrs.get("config", {})
+LISTED = ("strain", "speed", "velocity", "curve_velocity", "epsilon_min", "epsilon_max", "stop_reason")
+
+
+def describe(attrs: dict, arrays: dict) -> dict:
+    """One run's line: model, protocol, key parameters, status, V range, bounds. ``arrays``: name ->
+    values of the store's :data:`LISTED` arrays that it holds."""
+    cfg = attrs.get("config", {})
     m, lat = cfg.get("model", {}), cfg.get("lattice", {})
-    row = {"model": ds.attrs.get("model"), "protocol": ds.attrs.get("protocol"), "status": ds.attrs.get("status"),
+    row = {"model": attrs.get("model"), "protocol": attrs.get("protocol"), "status": attrs.get("status"),
            "N": lat.get("height"), "W": lat.get("width"), "E": m.get("E"), "eta": m.get("eta"),
            "eps_c": m.get("strain_critical")}
-    if "strain" in ds:
-        row["replicas"] = "eps = " + ",".join(f"{x:g}" for x in ds["strain"].values)
-    elif "speed" in ds:
-        row["replicas"] = "U = " + ",".join(f"{x:g}" for x in ds["speed"].values)
+    if "strain" in arrays:
+        row["replicas"] = "eps = " + ",".join(f"{x:g}" for x in arrays["strain"])
+    elif "speed" in arrays:
+        row["replicas"] = "U = " + ",".join(f"{x:g}" for x in arrays["speed"])
     if row["status"] == "complete":
-        v = ds["curve_velocity"].values if "curve_velocity" in ds else ds["velocity"].values
+        v = arrays["curve_velocity"] if "curve_velocity" in arrays else arrays["velocity"]
         v = v[np.isfinite(v)]
         row["V"] = f"{v.min():.4g}..{v.max():.4g}" if v.size else "-"
-        if "epsilon_min" in ds:
+        if "epsilon_min" in arrays:
             row["eps_min..eps_max"] = ", ".join(f"{a:.4f}..{b:.4f}" for a, b in
-                                                zip(ds["epsilon_min"].values, ds["epsilon_max"].values))
-        names = ds.attrs.get("stop_reason_names", {})
-        row["stop"] = ",".join(names.get(str(int(s)), str(int(s))) for s in ds["stop_reason"].values)
+                                                zip(arrays["epsilon_min"], arrays["epsilon_max"]))
+        names = attrs.get("stop_reason_names", {})
+        row["stop"] = ",".join(names.get(str(int(s)), str(int(s))) for s in arrays["stop_reason"])
     else:
         row["V"] = {"running": "(partial)", "interrupted": "(interrupted: resumable)"}.get(
-            row["status"], f"(failed: {ds.attrs.get('error', '?')[:60]})")
+            row["status"], f"(failed: {attrs.get('error', '?')[:60]})")
     return row
 
 
@@ -55,7 +59,8 @@ def list_runs(path: Path) -> list[tuple[str, dict]]:
     for store in find_stores(path):
         name = run_name(store, path)
         try:
-            out.append((name, describe(open_results(store))))
+            attrs, variables = read_variables(store, LISTED)
+            out.append((name, describe(attrs, {k: values for k, (_, values, _) in variables.items()})))
         except StoreError as exc:
             out.append((name, {"status": f"unreadable: {exc}"}))
     return out

@@ -305,7 +305,7 @@ def run_rheology(cfg, output_dir) -> dict:
     with StoreLock(output_dir / "rheology.zarr"):
         group = open_task_store(output_dir / "rheology.zarr", OmegaConf.to_container(cfg, resolve=True))
         try:
-            result = _rheology(cfg, E, eta, select_device(str(cfg.run.device)))
+            result = _rheology(cfg, E, eta, select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose)))
             _write_rheology(group, output_dir / "rheology.zarr", result)
         except BaseException as exc:
             group.update_attributes({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})

@@ -496,11 +496,11 @@ def open_task_store(path: str | Path, config: dict):
     return group
 
 
-VOLATILE_KEYS = (("run", "progress"), ("output", "flush_seconds"), ("output", "plots"))
+VOLATILE_KEYS = (("run", "progress"), ("run", "verbose"), ("output", "flush_seconds"), ("output", "plots"))
 
 
 def _comparable(config: dict | None) -> dict | None:
-    """A config without the keys that do not change results (progress bar, flush cadence, plots)."""
+    """A config without the keys that do not change results (progress bar, Warp's messages, flush cadence, plots)."""
     import copy
 
     if config is None:
@@ -509,6 +509,26 @@ def _comparable(config: dict | None) -> dict | None:
     for group, key in VOLATILE_KEYS:
         config.get(group, {}).pop(key, None)
     return config
+
+
+def read_variables(path: str | Path, names=None) -> tuple[dict, dict]:
+    """(root attributes, name -> (dims, values, attributes)) of the store at ``path``, each array
+    trimmed to the committed entries, after :func:`verified_attributes`; only ``names`` when given.
+    The plain reader under :func:`open_results` (no xarray: a listing stays quick)."""
+    path = Path(path)
+    group, _ = _attributes(path)
+    attrs = verified_attributes(path, group)
+    # Arrays are trimmed one by one: after a kill mid-append they can differ in length,
+    # which xarray.open_zarr would refuse.
+    committed = {d: int(attrs[k]) for d, k in COMMITTED_DIMS.items()}
+    variables = {}
+    for name, arr in sorted(_arrays(group, attrs), key=lambda item: item[0]):  # listing order is the file system's
+        if names is not None and name not in names:
+            continue
+        dims = tuple(arr.metadata.dimension_names)
+        index = tuple(slice(0, committed[d]) if d in committed else slice(None) for d in dims)
+        variables[name] = (dims, _read(path, arr, name, index), dict(arr.attrs))
+    return attrs, variables
 
 
 def open_results(path: str | Path):
@@ -523,19 +543,10 @@ def open_results(path: str | Path):
     """
     import xarray as xr
 
-    path = Path(path)
-    group, _ = _attributes(path)
-    attrs = verified_attributes(path, group)
-    # Arrays are trimmed one by one: after a kill mid-append they can differ in length,
-    # which xarray.open_zarr would refuse.
-    committed = {d: int(attrs[k]) for d, k in COMMITTED_DIMS.items()}
-    variables, coordinates = {}, set()
-    for name, arr in sorted(_arrays(group, attrs), key=lambda item: item[0]):  # listing order is the file system's
-        dims = tuple(arr.metadata.dimension_names)
-        index = tuple(slice(0, committed[d]) if d in committed else slice(None) for d in dims)
-        described = dict(arr.attrs)
+    attrs, variables = read_variables(path)
+    coordinates = set()
+    for _, _, described in variables.values():
         coordinates.update(described.pop("coordinates", "").split())
-        variables[name] = (dims, _read(path, arr, name, index), described)
     ds = xr.Dataset(variables, attrs=attrs)
     inputs = attrs.get("replica_coordinates") or [n for n in ("strain", "speed") if n in ds]  # schema <= 2
     return with_coordinates(ds, [*coordinates, *inputs, *(["static_strain"] if "static_velocity" in ds else [])])
