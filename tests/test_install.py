@@ -27,3 +27,13 @@ def test_the_wheel_carries_every_config_and_runs_from_anywhere(tmp_path):
     job = subprocess.run([sys.executable, "-m", "warpcrack", "+experiment=jump", "--cfg", "job"], cwd=tmp_path, env=env,
                          capture_output=True, text=True)
     assert job.returncode == 0 and "static_strains" in job.stdout, job.stderr[-500:]
+
+
+def test_the_package_is_found_from_the_folder_a_clone_sits_in(tmp_path):
+    """Beside a folder named warpcrack (the clone), the installed package is imported, not that folder
+    as an empty namespace package: the README's install (editable_mode=compat) and a wheel both do it."""
+    (tmp_path / "warpcrack").symlink_to(ROOT, target_is_directory=True)
+    found = subprocess.run([sys.executable, "-c", "import warpcrack; print(warpcrack.__file__, callable(warpcrack.open))"],
+                           cwd=tmp_path, capture_output=True, text=True)
+    assert found.returncode == 0, found.stderr[-500:]
+    assert found.stdout.split() == [str(ROOT / "warpcrack" / "__init__.py"), "True"]
