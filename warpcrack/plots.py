@@ -141,8 +141,9 @@ def draw_crack_length(ax, ds) -> None:
                   ds.attrs["stop_column"] - ana["skip_end"] * lat["height"])
         ax.axhspan(*window, color="0.93", label="stationary window (V fit)")
     histories = crack_length_from_events(ds)
+    tau = cfg["model"]["eta"] / cfg["model"]["E"]  # the static test's time axis, in the model's time scale
     for r, (t, a) in enumerate(histories):
-        x = ds["speed"].values[r] * t / L if dynamic else t
+        x = ds["speed"].values[r] * t / L if dynamic else t / tau
         ax.plot(x, a, drawstyle="steps-post", lw=1.3, color=colors[r], label=replica_label(ds, r))
     if dynamic:
         bulk = ds["bulk_failure_strain"].values if "bulk_failure_strain" in ds else np.full(len(histories), np.nan)
@@ -157,7 +158,7 @@ def draw_crack_length(ax, ds) -> None:
         ax.axvline(m["strain_critical"], color="k", ls=":", lw=0.8, label="ε_c")
         ax.set_xlabel("applied strain ε = U t / L")
     else:
-        ax.set_xlabel("time  [η/E]")
+        ax.set_xlabel("t / (η/E)")
     ax.set_ylabel("crack length  [d]")
     ax.set_title(f"{ds.attrs['model']} model, {ds.attrs['protocol']} test: crack length from the break events")
     _legend(ax)
