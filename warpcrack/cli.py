@@ -336,6 +336,11 @@ def main() -> None:
     if sys.argv[1:] in (["--help"], ["-h"]):  # the app's page; with overrides, Hydra's (the composed config)
         from .help import app_help
 
-        print(app_help(CONFIG_DIR))
+        try:
+            print(app_help(CONFIG_DIR), flush=True)
+        except BrokenPipeError:  # `--help | head`: the reader has gone, as the Python docs advise
+            import os
+
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return
     hydra_entry()
