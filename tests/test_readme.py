@@ -28,7 +28,8 @@ def commands():
         for number, line in enumerate(page.read_text(encoding="utf-8").splitlines(), 1):
             for match in COMMAND.finditer(line):
                 args = shlex.split(match.group(1))
-                if "…" in match.group(1) or "..." in args or any(PLACEHOLDER.search(a) for a in args):  # elided
+                if "…" in match.group(1) or "..." in args or "[overrides]" in args or \
+                        any(PLACEHOLDER.search(a) for a in args):  # elided
                     continue
                 found.append(pytest.param(args, id=f"{page.name}:{number}:{' '.join(args) or '(default)'}"))
     return found
@@ -38,7 +39,11 @@ def compositions(args):
     """The configs one command composes: a multirun (-m) gives one per sweep combination; Hydra's
     own settings (hydra.*, hydra/...) are the launcher's, not the job's."""
     parser = OverridesParser.create()
-    job = [a for a in args if a != "-m" and not a.startswith(("hydra.", "hydra/"))]
+    args = list(args)
+    if "--cfg" in args:  # --cfg job|hydra|all: print the composed config instead of running it
+        del args[args.index("--cfg"):args.index("--cfg") + 2]
+    flags = ("-m", "--help", "-h", "--hydra-help")
+    job = [a for a in args if a not in flags and not a.startswith(("hydra.", "hydra/"))]
     choices = []
     for override in parser.parse_overrides(job):
         text = override.input_line
