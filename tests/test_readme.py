@@ -86,3 +86,10 @@ def test_the_measured_csv_example_is_read_as_printed(tmp_path):
     assert test.energy_scale == pytest.approx(0.5 * 100.0 * 0.32 ** 2 * 10.0)
     result = analyze(test)
     assert result  # the default window (5) fits the 12 rows
+
+
+def test_the_pages_read_without_scrolling_sideways():
+    """No line of the README or docs/ is over 120 characters, outside tables."""
+    for page in (ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))):
+        for number, line in enumerate(page.read_text(encoding="utf-8").splitlines(), 1):
+            assert line.startswith("|") or len(line) <= 120, f"{page.name}:{number} has {len(line)} characters"
