@@ -100,12 +100,12 @@ def concatenate(datasets: dict, swept: dict, references: dict | None = None):
     runs = [name for name in datasets if name not in references]
     if not runs:
         raise StoreError("no run to concatenate (only static references)")
-    main = _along(xr, {n: datasets[n] for n in runs}, "replica", {n: _swept_coords(datasets[n], swept[n], keys)
-                                                                     for n in runs})
+    main = _along({n: datasets[n] for n in runs}, "replica",
+                  {n: _swept_coords(datasets[n], swept[n], keys) for n in runs})
     if not references:
         return main
     refs = {n: datasets[n][[v for v in REFERENCE_VARIABLES if v in datasets[n]]] for n in references}
-    ref = _along(xr, refs, "reference", {n: {} for n in refs})
+    ref = _along(refs, "reference", {n: {} for n in refs})
     ref = ref.drop_vars(["run_replica", "run"]).assign_coords(
         reference_run=("reference", np.concatenate([np.full(refs[n].sizes["replica"], references[n]) for n in refs])))
     ref = ref.rename({v: f"reference_{v}" for v in ref.data_vars} | {"status": "reference_status",
@@ -118,9 +118,11 @@ def concatenate(datasets: dict, swept: dict, references: dict | None = None):
     return xr.merge([main, ref], combine_attrs="override", join="outer")
 
 
-def _along(xr, datasets: dict, dim: str, coords: dict):
+def _along(datasets: dict, dim: str, coords: dict):
     """The per-replica variables of ``datasets`` (run -> Dataset) concatenated along ``dim``, each
     replica labelled with its ``run``, ``status``, index in its run (``run_replica``) and ``coords``."""
+    import xarray as xr
+
     parts = []
     for name, ds in datasets.items():
         per_replica = [v for v in ds.data_vars if ds[v].dims == ("replica",)]
