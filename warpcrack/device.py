@@ -22,7 +22,10 @@ def init_warp(verbose: bool = False) -> None:
 
     if _initialised:
         return
-    wp.config.log_level = wp.LOG_INFO if verbose else wp.LOG_WARNING
+    if hasattr(wp, "LOG_WARNING"):  # Warp >= 1.19: a log level
+        wp.config.log_level = wp.LOG_INFO if verbose else wp.LOG_WARNING
+    else:  # earlier: a switch
+        wp.config.quiet = not verbose
     with (nullcontext() if verbose else _native_stderr_muted()):
         wp.init()
     _initialised = True
