@@ -55,6 +55,13 @@ def is_static_reference(store: Path) -> bool:
     return store.parent.name == REFERENCE_FOLDER
 
 
+def primary_stores(stores: list[Path]) -> list[Path]:
+    """``stores`` without the static references whose dynamic test is among them (that test's store
+    holds the reference curve); a reference listed without its test stays, as a run of its own."""
+    listed = set(stores)
+    return [s for s in stores if not (is_static_reference(s) and s.parent.parent / STORE_NAME in listed)]
+
+
 def overrides(store: Path) -> dict:
     """Hydra's command-line overrides of the job that wrote ``store`` (key -> value string): those
     of the nearest folder above it with a ``.hydra/overrides.yaml`` (a task's inner runs and a
@@ -76,7 +83,7 @@ def overrides(store: Path) -> dict:
 def open(path: str | Path, concat: bool = False):  # noqa: A001 - the package's public name
     stores = find_stores(path)
     root = Path(path)
-    primary = [s for s in stores if not is_static_reference(s)] or stores
+    primary = primary_stores(stores)
     if len(primary) == 1 and not concat:  # one run (a dynamic test's own static reference aside)
         return open_results(primary[0])
     datasets = {run_name(s, root): open_results(s) for s in stores}
@@ -131,8 +138,7 @@ def _along(datasets: dict, dim: str, coords: dict):
         labels = {"run": np.full(R, name), "status": np.full(R, ds.attrs.get("status")),
                   "run_replica": part["replica"].values, **coords[name]}
         part = part.drop_indexes(list(part.xindexes)).drop_vars("replica")
-        part = part.assign_coords({k: ("replica", np.broadcast_to(v, (R,)) if np.ndim(v) == 0 else np.asarray(v))
-                                   for k, v in labels.items()})
+        part = part.assign_coords({k: ("replica", np.broadcast_to(np.asarray(v), (R,))) for k, v in labels.items()})
         parts.append(part)
     out = xr.concat(parts, dim="replica", join="outer", combine_attrs="drop_conflicts", coords="all")
     out.attrs = {k: v for k, v in out.attrs.items() if k not in STORE_ATTRS}

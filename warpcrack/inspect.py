@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .datasets import find_stores, is_static_reference, overrides, run_name
+from .datasets import find_stores, overrides, primary_stores, run_name
 from .measured import MeasuredDataError, analyze, load_csv
 from .store import StoreError, open_results, read_variables
 
@@ -75,71 +75,76 @@ def format_runs(runs) -> str:
     return "\n".join(lines)
 
 
+def readable_runs(stores: list[Path]) -> dict[Path, object]:
+    """store -> Dataset of each of ``stores`` that opens (an unreadable one is named by the listing)."""
+    runs = {}
+    for store in stores:
+        try:
+            runs[store] = open_results(store)
+        except StoreError:
+            continue
+    return runs
+
+
 def plot_runs(path: Path) -> list[Path]:
     """The standard figures of every complete run under ``path``, beside its store; and for two
-    or more runs the sweep overlay (:func:`plot_sweep`)."""
+    or more runs the sweep overlay (:func:`plot_sweep`), from the same Datasets."""
     from .plots import standard_figures
 
+    runs = readable_runs(find_stores(path))
     figures = []
-    for store in find_stores(path):
-        try:
-            ds = open_results(store)
-        except StoreError:
-            continue  # listed as unreadable already
+    for store, ds in runs.items():
         if ds.attrs.get("status") != "complete":
             print(f"{run_name(store, path)}: not plotted (status {ds.attrs.get('status')})")
             continue
         figures += standard_figures(ds, store.parent)
-    sweep = plot_sweep(path)
+    sweep = plot_sweep(path, runs)
     return figures + ([sweep] if sweep else [])
 
 
-def sweep_runs(path: Path) -> tuple[list, str]:
+def sweep_runs(path: Path, runs: dict | None = None) -> tuple[list, str]:
     """The complete runs under ``path`` as [(label, Dataset)], and the settings they share.
+    ``runs``: store -> Dataset of those already opened (:func:`readable_runs`), if any.
 
     Static references of dynamic tests are left out (the dynamic store holds that curve), and
     so are stores that are not complete or not readable. A label names what differs between
     runs: Hydra's overrides of each job where those tell the runs apart, else the config."""
-    runs = {}
-    for store in find_stores(path):
-        if is_static_reference(store):
-            continue
-        try:
-            ds = open_results(store)
-        except StoreError:
-            continue
-        if ds.attrs.get("status") == "complete":
-            runs[run_name(store, path)] = (store, ds)
     from .plots import differing_settings, flat_config
 
+    stores = primary_stores(find_stores(path))
+    if runs is None:
+        runs = readable_runs(stores)
+    runs = {run_name(store, path): (store, runs[store]) for store in stores
+            if store in runs and runs[store].attrs.get("status") == "complete"}
     labels, shared = differing_settings({name: overrides(store) for name, (store, _) in runs.items()})
     if any(label == name for name, label in labels.items()):  # a run no override tells apart (no .hydra)
         labels, _ = differing_settings({name: flat_config(ds.attrs["config"]) for name, (_, ds) in runs.items()})
     return [(labels[name], ds) for name, (_, ds) in runs.items()], shared
 
 
-def plot_sweep(path: Path) -> Path | None:
+def plot_sweep(path: Path, runs: dict | None = None) -> Path | None:
     """``sweep.png`` in the folder ``path``: every complete run's V/V_c against G/G_c, and the
     dynamic runs' strain bounds against U. None when fewer than two runs are complete."""
     from .plots import sweep_figure
 
     path = Path(path)
-    runs, shared = sweep_runs(path)
+    runs, shared = sweep_runs(path, runs)
     if len(runs) < 2 or not path.is_dir():
         return None
     return sweep_figure(runs, path / "sweep.png", title=f"{path.name}: {shared}" if shared else path.name)
 
 
 def compare(measured_csv: Path, sim_path: Path, out: Path) -> Path:
-    """Measured V/V_c against G/G_c beside every complete simulated run under ``sim_path``."""
+    """Measured V/V_c against G/G_c beside every complete simulated run under ``sim_path``; a
+    dynamic run's static reference is drawn with it, not as a run of its own."""
     from .plots import compare_figure
 
     test = load_csv(measured_csv)
     if not (test.velocity_scale and test.energy_scale):
         raise MeasuredDataError(f"{measured_csv}: --compare needs the '# velocity_scale: V_c' and "
                                 "'# energy_scale: G_c' metadata lines (the test's scales, to set beside the model's)")
-    runs = [(run_name(s, sim_path), open_results(s)) for s in find_stores(sim_path)]
-    runs = [(n, ds) for n, ds in runs if ds.attrs.get("status") == "complete"]
+    complete = {s: ds for s in find_stores(sim_path) if (ds := open_results(s)).attrs.get("status") == "complete"}
+    runs = [(run_name(s, sim_path), complete[s]) for s in primary_stores(list(complete))]
     if not runs:
         raise StoreError(f"{sim_path}: no complete run to compare with")
     return compare_figure(analyze(test), runs, out)

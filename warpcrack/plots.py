@@ -8,6 +8,7 @@ span under two decades get decimal tick labels (:func:`plain_log_ticks`).
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import matplotlib
@@ -97,8 +98,14 @@ def _epsilon_0(ds) -> float:
     if "epsilon_0" in ds.attrs:
         return float(ds.attrs["epsilon_0"])
     cfg = ds.attrs["config"]
-    lattice = Lattice.from_config(OmegaConf.create(cfg["lattice"]))
-    return float(static_threshold(lattice, cfg["model"]["strain_critical"]))
+    return _static_threshold(tuple(sorted(cfg["lattice"].items())), float(cfg["model"]["strain_critical"]))
+
+
+@functools.lru_cache(maxsize=64)
+def _static_threshold(lattice_items: tuple, strain_critical: float) -> float:
+    """eps_c / K of one lattice, solved once for all the figures that mark it (0.6 s at N = 40, W = 4000)."""
+    lattice = Lattice.from_config(OmegaConf.create(dict(lattice_items)))
+    return float(static_threshold(lattice, strain_critical))
 
 
 # -- crack length -------------------------------------------------------------------------------
@@ -452,10 +459,8 @@ def collapse_figure(folder: Path, curves: list, path: Path, title: str = "") -> 
 
 def compare_figure(measured: dict, runs: list, path: Path) -> Path:
     """A measured test's V/V_c against G/G_c beside simulated runs [(name, Dataset)]; a dynamic
-    run's static reference is drawn with it (:func:`draw_velocity_overlay`), not as a run of its own."""
-    names = {name for name, _ in runs}
-    runs = [(f"{name} ({ds.attrs['protocol']})", ds) for name, ds in runs
-            if not (Path(name).name == "static_reference" and str(Path(name).parent) in names)]
+    run's static reference is drawn with it (:func:`draw_velocity_overlay`)."""
+    runs = [(f"{name} ({ds.attrs['protocol']})", ds) for name, ds in runs]
     fig, ax = plt.subplots(figsize=(6, 4.5))
     ax.plot(measured["G_over_Gc"], measured["V_over_Vc"], "ko", ms=3, label="measured")
     draw_velocity_overlay(ax, runs)
