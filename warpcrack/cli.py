@@ -22,7 +22,7 @@ from .analysis import (analyze_dynamic, critical_speeds, energy_release_rate, lo
 from .config import CONFIG_DIR, ConfigError, register_configs, validate
 
 # Everything that imports Warp, scipy, zarr or matplotlib is imported where a run needs it, so that
-# --help, --cfg and a refused config answer without loading them (tests/test_cli.py times it).
+# --help and --cfg answer without loading them (tests/test_cli.py checks which modules they import).
 
 log = logging.getLogger("warpcrack")
 

@@ -403,9 +403,9 @@ def validate(cfg: Any) -> None:
     m, lat, load, run, ana = cfg.model, cfg.lattice, cfg.load, cfg.run, cfg.analysis
     _need(m.name in MODELS, "model.name", m.name, " | ".join(MODELS))
     schema = OmegaConf.get_type(m)
-    if schema in MODEL_SCHEMAS.values() and MODEL_SCHEMAS[m.name] is not schema:
-        _need(False, "model.name", m.name, f"{schema().name}, the model composed (choose a model with "
-              f"model={m.name}, not model.name)")
+    if schema in MODEL_SCHEMAS.values():
+        _need(MODEL_SCHEMAS[m.name] is schema, "model.name", m.name, f"{schema().name}, the model composed "
+              f"(choose a model with model={m.name}, not model.name)")
     lo, hi = SCALE_RANGE
     _need(_finite(m.E) and lo <= m.E <= hi, "model.E", m.E, f"{lo:g} <= E <= {hi:g} (float32 products)")
     _need(_finite(m.eta) and lo <= m.eta <= hi, "model.eta", m.eta, f"{lo:g} <= eta <= {hi:g} (float32 products)")

@@ -3,8 +3,9 @@
 Schema version 3 (docs/DATA.md). Every array carries ``dimension_names`` and CF-style ``units``
 and ``long_name`` attributes (:mod:`warpcrack.metadata`); the per-replica inputs (``strain`` or
 ``speed``) are coordinates of the arrays along ``replica`` (their ``coordinates`` attribute), and
-``replica``, ``row``, ``column`` (and, once complete, ``sample`` and ``event``) are index arrays. A
-complete store's metadata is consolidated, so ``xarray.open_zarr(path)`` opens it as it is.
+``replica``, ``row``, ``column`` (and, once complete, ``sample``, ``event`` and the dimensions of the
+results) are index arrays. A complete store's metadata is consolidated, so ``xarray.open_zarr(path)``
+opens it as it is.
 
 root attributes
     schema_version, warpcrack_version, model, protocol, device, config (resolved), units,
