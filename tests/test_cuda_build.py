@@ -2,7 +2,7 @@
 paths (block barriers, the lane layouts) are compiled on CPU-only CI too.
 
 Warp builds the CPU and CUDA code from one source; this checks the CUDA half compiles. What
-runs there is checked on a GPU machine (tests/test_active_region.py, ../shared/gpu/README.md).
+runs there is checked on a GPU machine (tests/window/test_region.py, ../shared/gpu/README.md).
 """
 
 import importlib
@@ -12,12 +12,12 @@ import warp as wp
 
 from warp._src.context import runtime
 
-KERNEL_MODULES = ["warpcrack.kernels", "warpcrack.active_region", "chebyshev blocks of lanes"]
+KERNEL_MODULES = ["warpcrack.kernels", "warpcrack.window.rk4", "warpcrack.window.wake", "chebyshev blocks of lanes"]
 
 
 def module_of(name):
     if name == "chebyshev blocks of lanes":  # a kernel factory's own module (the GPU variant)
-        from warpcrack.chebyshev import chebyshev_kernel
+        from warpcrack.window.chebyshev import chebyshev_kernel
         return chebyshev_kernel(False, 11).module
     importlib.import_module(name)
     return name

@@ -41,7 +41,7 @@ import numpy as np
 import warp as wp
 
 from . import interrupt, kernels
-from .active_region import ActiveRegion
+from .window import ActiveRegion
 from .analysis import break_band
 from .equilibrium import equilibrium_displacement, max_breakable_strain
 from .lattice import Lattice

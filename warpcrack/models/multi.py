@@ -33,7 +33,7 @@ import numpy as np
 import warp as wp
 
 from .. import kernels
-from ..active_region import WindowExtent
+from ..window import WindowExtent
 from ..vitrification import TipVitrification
 
 RK4_REAL_STABILITY = 2.785293563405282  # |z| where R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 = -1

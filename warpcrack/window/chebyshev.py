@@ -46,10 +46,10 @@ from typing import Any
 import numpy as np
 import warp as wp
 
-from .active_region import (VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier,
-                            break_window_springs, clear_votes, finish_replica, flaps_tear_now, follow_tip, load_window,
-                            store_window)
-from .kernels import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, EventLog, clamp_step, is_breakable, top_displacement
+from ..kernels import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, EventLog, clamp_step, is_breakable, top_displacement
+from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier, clear_votes, \
+    load_window, store_window
+from .moves import break_window_springs, finish_replica, flaps_tear_now, follow_tip
 from .wake import Wake
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})
@@ -868,7 +868,7 @@ def _chebyshev_kernel(rows: int | None):
     ):
         """``iterations`` Chebyshev steps of replica r on its active region, each ending at the
         earliest break inside it or at its end; one block per replica, as
-        :func:`warpcrack.active_region.multi_window_iterations`, whose window, breaks and
+        :func:`warpcrack.window.rk4.multi_window_iterations`, whose window, breaks and
         window moves it shares.
 
         ``scratch`` [(3 + max_order) * section] float32 (length): sections 0 and 1 the accepted

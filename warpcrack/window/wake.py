@@ -1,6 +1,6 @@
 """The parked wake under a moving top: when an isolated flap breaks, in closed form.
 
-Behind the active region every column is *parked* (:mod:`warpcrack.active_region`): it
+Behind the active region every column is *parked* (:mod:`warpcrack.window`): it
 evolves as an isolated vertical chain, cut at the crack layer and wherever else it broke,
 and is evaluated only when the full field is read. A parked spring can still break:
 
@@ -33,7 +33,7 @@ breaks too, each an event (as every spring in the band breaks at a stop instant 
 
 import warp as wp
 
-from .kernels import BOND_UP, EventLog, KEEP_ALL_BUT_UP, record_event
+from ..kernels import BOND_UP, EventLog, KEEP_ALL_BUT_UP, record_event
 
 WIDEST_MARCH = 1 << 16  # iterations of the certified march: a guard; a real search takes ~100
 

@@ -1,4 +1,4 @@
-"""The parked wake (warpcrack/wake.py): a parked flap's first break against an independent
+"""The parked wake (warpcrack/window/wake.py): a parked flap's first break against an independent
 solution, and a run in which parked flaps tear, against every-column stepping.
 
 The reference integrates each isolated column exactly, all its springs included, with the
@@ -16,7 +16,7 @@ from warpcrack.lattice import BOND_UP, Lattice
 from warpcrack.loading import DynamicLoading
 from warpcrack.models import MultiRelaxationModel
 from warpcrack.simulation import Simulation, StopReason
-from warpcrack.wake import Wake, examine_initial_wake
+from warpcrack.window.wake import Wake, examine_initial_wake
 
 from conftest import run_config
 

@@ -1,4 +1,4 @@
-"""The Chebyshev window integrator (warpcrack/chebyshev.py) against closed forms and RK4.
+"""The Chebyshev window integrator (warpcrack/window/chebyshev.py) against closed forms and RK4.
 
 Its pieces have independent references: the series coefficients are scipy's exponentially
 scaled Bessel functions, their integrals a quadrature, and a step without breaks the matrix
@@ -13,7 +13,7 @@ import scipy.linalg
 import warp as wp
 from scipy.special import ive
 
-from warpcrack import chebyshev
+from warpcrack.window import chebyshev
 from warpcrack.analysis import replica_velocities, stationary_window
 from warpcrack.config import run_settings
 from warpcrack.lattice import Lattice

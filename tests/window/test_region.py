@@ -1,10 +1,10 @@
-"""Active-region stepping (warpcrack/active_region.py) against every-column stepping and closed forms.
+"""Active-region stepping (warpcrack/window/) against every-column stepping and closed forms.
 
 The brute-force path (far_field_tolerance = None) is the independent solution: the same
 lattice, every column stepped with RK4. With the same integrator in the window
 (``window_integrator="rk4"``) it must reproduce the break sequence and V, with an error that
 shrinks with the tolerance; the far-field pieces have closed forms of their own. The
-Chebyshev window integrator has its own tests (tests/test_chebyshev.py); the lane tests
+Chebyshev window integrator has its own tests (tests/window/test_chebyshev.py); the lane tests
 here cover both.
 """
 
@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from warpcrack.active_region import WindowExtent, _slowest_decay, advance_isolated_chains
+from warpcrack.window.extent import WindowExtent, _slowest_decay
+from warpcrack.window.far_field import advance_isolated_chains
 from warpcrack.analysis import replica_velocities, stationary_window
 from warpcrack.config import run_settings
 from warpcrack.lattice import BOND_UP, Lattice
@@ -186,7 +187,7 @@ def lane_runs(lanes, integrator, monkeypatch):
     window shared by ``lanes`` = (threads, of which share a column) per replica (CPU fibers)."""
     import warp as wp
 
-    import warpcrack.active_region as region
+    import warpcrack.window.region as region
 
     monkeypatch.setattr(wp.config, "enable_cpu_blocks", lanes != (1, 1))
     monkeypatch.setattr(region, "window_lanes", lambda span, rows, replicas, device: lanes)
@@ -225,7 +226,7 @@ def test_gpu_lanes_follow_the_replica_count():
     fill the card; one lane on the CPU."""
     import warp as wp
 
-    from warpcrack.active_region import window_lanes
+    from warpcrack.window.layout import window_lanes
 
     assert window_lanes(35, 11, 256, "cpu") == (1, 1)
     for d in wp.get_cuda_devices():
@@ -238,7 +239,7 @@ def test_auto_integrator_takes_the_faster_on_each_device():
     with few replicas, where its blocks measured faster. Named integrators pass through."""
     import warp as wp
 
-    from warpcrack.active_region import window_integrator_for
+    from warpcrack.window import window_integrator_for
 
     assert window_integrator_for("auto", 35, 11, 256, "cpu") == "chebyshev"
     assert window_integrator_for("rk4", 35, 11, 256, "cpu") == "rk4"

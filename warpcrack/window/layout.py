@@ -1,0 +1,96 @@
+"""The window's memory layout and the block's shared machinery: load and store, votes, barrier, lanes.
+
+A replica's window lives in a flat float32 ``scratch`` of sections of R x span x rows beads;
+bead (r, local column k, row j) of a section is at ``r*sr + k*sk + j*sj`` with ``k = i - offset``
+(``offset = tip - behind - 1``). ``window_bonds`` mirrors the window's bond bits. One block of
+threads (lanes) runs a replica; its lanes share the beads and meet at :func:`block_barrier`.
+"""
+
+from __future__ import annotations
+
+import math
+
+import warp as wp
+
+wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # forward only: no adjoints to compile
+
+
+@wp.func_native("WP_TILE_SYNC();")
+def block_barrier():
+    """Every lane of the block (one replica) arrives before any goes on, and their memory
+    writes are then visible to each other (__syncthreads on GPUs; a fiber switch on the CPU
+    with ``wp.config.enable_cpu_blocks``; nothing at one lane per block)."""
+    ...
+
+
+
+@wp.func
+def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, r: int,
+                 lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
+                 sr: int, sk: int, sj: int):
+    # this lane's beads of the accepted window go back to the lattice state
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, state.shape[2], row_lanes):
+            state[0, r, j, i] = scratch[base + cb + j * sj]
+
+
+
+# the block's votes of one iteration, reduced with atomics: [slot, replica, VOTE_*]
+VOTE_CROSSING = wp.constant(0)  # earliest crossing fraction (min; 2 = none)
+VOTE_AT_CRITICAL = wp.constant(1)  # a spring ends within the tolerance of eps_c (max)
+VOTE_UNSTABLE = wp.constant(2)  # the trial is not finite or out of bounds (max)
+VOTE_ENDED = wp.constant(3)  # a break ended the run: its stop code (kernels.STOP_*; max)
+VOTES = 4
+
+
+@wp.func
+def clear_votes(votes: wp.array3d(dtype=wp.float32), slot: int, r: int):
+    votes[slot, r, VOTE_CROSSING] = wp.float32(2.0)
+    votes[slot, r, VOTE_AT_CRITICAL] = wp.float32(0.0)
+    votes[slot, r, VOTE_UNSTABLE] = wp.float32(0.0)
+    votes[slot, r, VOTE_ENDED] = wp.float32(0.0)
+
+
+
+@wp.func
+def load_window(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
+                scratch: wp.array(dtype=wp.float32), window_bonds: wp.array(dtype=wp.uint8), base: int, r: int,
+                lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
+                sr: int, sk: int, sj: int):
+    # this lane's beads of the lattice state and bonds into the window
+    for i in range(first + lane_col, last + 1, col_lanes):
+        cb = r * sr + (i - offset) * sk
+        for j in range(lane_row, state.shape[2], row_lanes):
+            scratch[base + cb + j * sj] = state[0, r, j, i]
+            window_bonds[cb + j * sj] = bonds[r, j, i]
+
+
+
+# a block of at most 256 threads always launches: 64k registers per block at up to 255 per thread
+MAX_LANES = 256
+
+
+def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int, int]:
+    """(threads per replica block, of which share a column) for active-region stepping.
+
+    The lanes change only the speed: the result is the same bitwise (tested). On a GPU, few
+    replicas need many lanes each to hide the latency between barriers: a lane per bead of
+    every other column. Once the replicas fill the card with a lane per column (a warp or
+    two each), that is faster: fewer barriers per unit of work. Measured on an H100
+    (docs/PERFORMANCE.md), in lattice bead-updates/s: at R = 256, 2.4e11 for 198 lanes
+    against 1.1e11 for 64; from R = 4096 on, 2.7-2.9e11 for 64 against 2.4-2.5e11 for 198.
+    On the CPU Warp runs a block's threads one after another, so one lane walks the window
+    (``wp.config.enable_cpu_blocks`` lets the tests run many lanes there, as fibers, to
+    check the barriers).
+    """
+    d = wp.get_device(device)
+    if not (d.is_cuda or wp.config.enable_cpu_blocks):
+        return 1, 1
+    column_lanes = min(32 * math.ceil(span / 32), MAX_LANES)
+    if replicas * column_lanes >= 512 * (d.sm_count if d.is_cuda else 1):
+        return column_lanes, 1
+    row_lanes = min(rows, MAX_LANES)
+    return row_lanes * max(1, min(math.ceil(span / 2), MAX_LANES // row_lanes)), row_lanes
+
+
