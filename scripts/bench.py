@@ -53,6 +53,7 @@ from warpcrack.lattice import Lattice  # noqa: E402
 from warpcrack.loading import DynamicLoading, StaticLoading  # noqa: E402
 from warpcrack.models import MultiRelaxationModel, SingleRelaxationModel  # noqa: E402
 from warpcrack.simulation import Simulation  # noqa: E402
+from warpcrack.window import WindowStepper  # noqa: E402
 
 HEIGHT, A0, EDGE = 10, 100, 20
 STRAIN_CRITICAL = 0.32
@@ -270,29 +271,30 @@ def throughput(replicas: int, width: int, launches: int, device: str, path: str)
     # a Chebyshev iteration spans a break (an RK4 one a step): launches of comparable simulated time
     sync = 20 if model.window_integrator == "chebyshev" and model.far_field_tolerance is not None else 200
     sim = Simulation(model, lattice, StaticLoading(np.full(replicas, 0.2)), run_settings(sync_steps=sync), device)
-    sim._advance_between_syncs()  # compile, capture the graph, warm up
+    sim.advance()  # compile, capture the graph, warm up
     wp.synchronize_device(device)
     t0 = sim.state.time.numpy().copy()
-    chebyshev = sim.active_region is not None and sim.active_region.integrator == "chebyshev"
-    p0 = sim.active_region.passes.numpy().sum() if chebyshev else 0.0
+    window = sim.stepper if isinstance(sim.stepper, WindowStepper) else None
+    chebyshev = window is not None and window.integrator == "chebyshev"
+    p0 = window.passes.numpy().sum() if chebyshev else 0.0
     start = time.perf_counter()
     for _ in range(launches):
-        sim._advance_between_syncs()
+        sim.advance()
     wp.synchronize_device(device)
     wall = time.perf_counter() - start
     steps = (sim.state.time.numpy() - t0) / sim.nominal_step  # accepted steps, in nominal-step units
     beads = (lattice.row_count - 2) * lattice.column_count
-    stepped = beads if sim.active_region is None else (lattice.row_count - 2) * sim.active_region.extent.span
+    stepped = beads if window is None else (lattice.row_count - 2) * window.extent.span
     # bead-passes: RK4 iterations (one per accepted nominal step) or Chebyshev stencil passes
-    passes = (sim.active_region.passes.numpy().sum() - p0) if chebyshev else steps.sum()
+    passes = (window.passes.numpy().sum() - p0) if chebyshev else steps.sum()
     return {"wall": wall, "lattice": float(beads * steps.sum() / wall), "stepped": float(stepped * passes / wall),
-            "bytes_per_bead": device_bytes_per_bead(sim), "window": None if sim.active_region is None else
-            sim.active_region.extent.span, "lanes": "-" if sim.active_region is None else sim.active_region.lanes}
+            "bytes_per_bead": device_bytes_per_bead(sim), "window": None if window is None else window.extent.span,
+            "lanes": "-" if window is None else window.lanes}
 
 
 # Modelled traffic and arithmetic of one bead in one integrator iteration, counted from the
 # kernels' loads, stores and float operations at bead level (every level of the memory
-# hierarchy; not a hardware counter). Active region (warpcrack/active_region.py): four RK4
+# hierarchy; not a hardware counter). Active region (warpcrack/window/rk4.py): four RK4
 # stages, each bead reading the stage input at itself and its four neighbours, the accepted
 # state, the accumulator (stages 1-3) and three bond bytes, writing the stage output, the
 # accumulator and (stage 0) the start rate; the crossing search reads the trial at the bead,
@@ -300,7 +302,7 @@ def throughput(replicas: int, width: int, launches: int, device: str, path: str)
 # Every column (kernels.py): the same stages through the stage buffers (the last one also
 # reading and writing the rounding carry of its compensated sum), then the crossing search
 # (trial and accepted strains) and the break test.
-# Chebyshev (chebyshev.py), per stencil pass (the unit of its "stepped" rate): v_n at the
+# Chebyshev (window/chebyshev.py), per stencil pass (the unit of its "stepped" rate): v_n at the
 # bead and its four neighbours, the bead's four weights, v_{n-1} and the bound read, the
 # bound and v_{n+1} written; 11 FLOP of stencil, 3 of recurrence, 2 of bound. Its
 # per-step tables, crossings and combination are not counted.
@@ -320,14 +322,8 @@ def card_peaks(device: str):
 
 def device_bytes_per_bead(sim) -> float:
     """Device bytes of everything allocated per replica (state, bonds, scratch) over the beads."""
-    s, m = sim.state, sim.model
-    arrays = [s.displacement, s.bonds]
-    total = sum(a.capacity for a in arrays)
-    if sim.active_region is not None:
-        total += sim.active_region.device_bytes()
-    else:
-        total += sum(a.capacity for a in (m._stage_a, m._stage_b, m._stage_acc, m._rounding_carry))
-    return total / s.bonds.size
+    s = sim.state
+    return (s.displacement.capacity + s.bonds.capacity + sim.stepper.device_bytes()) / s.bonds.size
 
 
 # -- report ----------------------------------------------------------------------------------

@@ -26,13 +26,16 @@ run_config = run_settings
 
 
 def make_sim(strains, *, device="cpu", height=10, width=200, crack_length=50, crack_row=None, E=100.0, eta=80.0,
-             strain_critical=0.32, dt_safety=0.35, break_scope="all", far_field_tolerance=None,
-             window_integrator="chebyshev", series_tolerance=1e-6, steps_per_advance=8.0,
-             **run_overrides) -> Simulation:
-    """A multi-model static test; ``far_field_tolerance=None`` steps every column (brute force, RK4)."""
+             strain_critical=0.32, **overrides) -> Simulation:
+    """A multi-model static test on the production path (the schema's defaults: the window, its
+    integrator ``auto``), but for what ``overrides`` names: the model's keys (``dt_safety``,
+    ``break_scope``, ``far_field_tolerance``, ``window_integrator``, ``series_tolerance``,
+    ``steps_per_advance``; ``far_field_tolerance=None`` steps every column with RK4) and the
+    run's (conf/run)."""
     lattice = Lattice(height, width, 1.0, crack_length, height // 2 if crack_row is None else crack_row)
-    model = MultiRelaxationModel(E, eta, strain_critical, dt_safety, break_scope,
-                                 far_field_tolerance=far_field_tolerance, window_integrator=window_integrator,
-                                 series_tolerance=series_tolerance, steps_per_advance=steps_per_advance)
+    keys = ("dt_safety", "break_scope", "far_field_tolerance", "window_integrator", "series_tolerance",
+            "steps_per_advance")
+    model = MultiRelaxationModel(E, eta, strain_critical, **{k: overrides.pop(k) for k in keys if k in overrides})
+    run_overrides = overrides
     loading = StaticLoading(np.asarray(strains, dtype=np.float64))
     return Simulation(model, lattice, loading, run_config(**run_overrides), device)

@@ -3,6 +3,8 @@ relaxation, hand-made break states, and analytic crossing times."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import scipy.sparse as sp
@@ -13,7 +15,12 @@ from warpcrack.equilibrium import _bond_pairs
 from warpcrack.simulation import StopReason
 from warpcrack.lattice import BOND_RIGHT, BOND_UP
 
-from conftest import make_sim
+from conftest import make_sim as _make_sim
+
+
+def make_sim(strains, **kw):
+    """The every-column path, whose kernels these tests exercise (kernels.py)."""
+    return _make_sim(strains, far_field_tolerance=None, **kw)
 
 
 def stage0_force(sim, u):
@@ -66,7 +73,7 @@ def test_homogeneous_strain_without_crack_is_an_equilibrium(device):
     sim = make_sim([0.05, 0.3], device=device, height=10, width=40, crack_length=0, steps_per_advance=0.0)
     u0 = sim.state.displacement.numpy()[0].copy()
     for _ in range(200):
-        sim._iterate()
+        sim.advance(1)
     s = sim.state
     u = s.displacement.numpy()[s.parity.numpy()[0]]
     assert np.max(np.abs(u - u0)) < 1e-5
@@ -95,7 +102,7 @@ def test_single_bead_relaxes_exponentially_with_rk4_accuracy(device, dt_safety):
     u_top, u_start, steps = 0.2, 0.5, 40
     sim = chain_relaxation_sim(device, dt_safety, u_start)
     for _ in range(steps):
-        sim._iterate()
+        sim.advance(1)
     s = sim.state
     t = s.time.numpy()[0]
     u = s.displacement.numpy()[s.parity.numpy()[0], 0, 1]
@@ -123,7 +130,7 @@ def test_a_slow_creep_does_not_stall_in_float32(device):
     steps = int(np.log(abs(u_start - u_top / 2) / (ulp / 100)) / -np.log(growth)) + 1
     for done in (steps // 2, steps):
         while int(sim.state.time.numpy()[0] / sim.nominal_step + 0.5) < done:
-            sim._iterate()
+            sim.advance(1)
         s = sim.state
         n = int(round(s.time.numpy()[0] / sim.nominal_step))
         u = s.displacement.numpy()[s.parity.numpy()[0], 0, 1].astype(np.float64)
@@ -143,10 +150,15 @@ def test_break_time_is_located_inside_the_step(device, dt_safety, rtol):
     t_star = np.log((u_start - u_top / 2) / (u_top / 2 - ec)) / lam
     assert abs(t_star / sim.nominal_step - round(t_star / sim.nominal_step)) > 0.1  # not on a step end
     for _ in range(int(2 * t_star / sim.nominal_step) + 20):
-        sim._iterate()
-    ev = sim._drain_events()
+        sim.advance(1)
+    ev = sim.drain_events()
     assert ev["time"].size == sim.lattice.column_count and np.all(ev["row"] == 1)
     np.testing.assert_allclose(ev["time"], t_star, rtol=rtol)  # RK4 truncation error only
+
+
+def crossing_rule(sim):
+    """The break rule of the crossing tests: every spring breakable, a band of 1e-6, |u| <= 100."""
+    return replace(sim.rule, breakable_row=-1, strain_tolerance=1e-6, displacement_bound=100.0).on_device()
 
 
 def launch_break(sim, u, tol=1e-6):
@@ -154,11 +166,9 @@ def launch_break(sim, u, tol=1e-6):
     s.displacement.assign(np.stack([u, u]).astype(np.float32))
     s.accepted.assign(np.ones(sim.replica_count, np.int32))
     wp.launch(kernels.break_springs, dim=(sim.replica_count, sim.lattice.column_count), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
-                      wp.float32(sim.model.strain_critical), wp.float32(tol), wp.float32(1.0 / sim.lattice.spacing),
-                      sim.lattice.crack_row, sim.stop_column, s.tip, sim.lattice.height, s.stop_reason, s.events,
-                      0])
-    return sim._drain_events()
+              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
+                      replace(sim.rule, strain_tolerance=tol).on_device(), s.tip, s.stop_reason, s.events, 0])
+    return sim.drain_events()
 
 
 @pytest.mark.parametrize("factor, expected", [(1.001, [(1, 3, 0), (2, 2, 1), (2, 3, 1)]), (0.999, [])])
@@ -169,7 +179,7 @@ def test_one_displaced_bead_breaks_its_over_strained_springs(device, factor, exp
     ev = launch_break(sim, u)
     assert sorted(zip(ev["row"].tolist(), ev["column"].tolist(), ev["kind"].tolist())) == expected
     # tip: crack-layer (row 1) columns 0..2 were cut; a break at column 3 extends it to 4
-    assert sim._crack_lengths()[0] == (4 if expected else 3)
+    assert sim.crack_lengths()[0] == (4 if expected else 3)
 
 
 def test_break_rule_matches_numpy_reference_on_random_states(device):
@@ -200,12 +210,12 @@ def test_crack_layer_scope_breaks_only_the_crack_layer(device):
     s.displacement.assign(np.stack([u, u]))
     s.accepted.assign(np.ones(1, np.int32))
     wp.launch(kernels.break_springs, dim=(1, 11), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, sim.breakable_row,
-                      wp.float32(ec), wp.float32(1e-6), wp.float32(1.0), 1, 9, s.tip, 4, s.stop_reason, s.events,
-                      0])
-    ev = sim._drain_events()
+              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
+                      replace(sim.rule, strain_tolerance=1e-6, stop_column=9).on_device(), s.tip, s.stop_reason,
+                      s.events, 0])
+    ev = sim.drain_events()
     assert list(zip(ev["row"], ev["column"], ev["kind"])) == [(1, 5, 0)]
-    assert sim._crack_lengths()[0] == 3  # column 3..4 intact: the tip did not move
+    assert sim.crack_lengths()[0] == 3  # column 3..4 intact: the tip did not move
 
 
 @pytest.mark.parametrize("column, row, expected", [
@@ -215,7 +225,7 @@ def test_crack_layer_scope_breaks_only_the_crack_layer(device):
     (3, 1, StopReason.RUNNING),  # the tip spring itself
 ])
 def test_a_break_detached_from_the_tip_stops_the_replica_where_it_happens(device, column, row, expected):
-    """kernels.is_detached: a break more than one lattice height (4 columns here) from the tip
+    """breaking.is_detached: a break more than one lattice height (4 columns here) from the tip
     (column 3) is bulk failure; the replica stops in the kernel, with its reason."""
     sim = make_sim([0.0], device=device, height=4, width=12, crack_length=3, crack_row=1, edge_margin=2)
     assert sim.stop_column == 10
@@ -247,16 +257,14 @@ def test_crossing_fraction_is_the_linear_interpolant(device):
     u[1, 0, 2, 1] = 0.5  # trial: upper spring strain 0.5 -> crossing at (ec - 0.1)/(0.5 - 0.1)
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
-                      wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
-                      *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
+              inputs=[s.displacement, s.parity, s.bonds, s.active, crossing_rule(sim), s.step, s.top_offset,
+                      s.top_speed, *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
     np.testing.assert_allclose(s.crossing.numpy()[0], (ec - 0.1) / (0.5 - 0.1), rtol=1e-6)
     u[1, 0, 1, 2] = np.nan
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
-                      wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
-                      *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
+              inputs=[s.displacement, s.parity, s.bonds, s.active, crossing_rule(sim), s.step, s.top_offset,
+                      s.top_speed, *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
     assert s.blowup.numpy()[0] == 1
 
 
@@ -273,7 +281,6 @@ def test_shear_crossing_uses_the_signed_strain(device):
     u[1, 0, 1, 2] = 0.5  # trial
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.active, -1, wp.float32(ec), wp.float32(1e-6),
-                      wp.float32(1.0), wp.float32(100.0), s.step, s.top_offset, s.top_speed,
-                      *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
+              inputs=[s.displacement, s.parity, s.bonds, s.active, crossing_rule(sim), s.step, s.top_offset,
+                      s.top_speed, *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
     np.testing.assert_allclose(s.crossing.numpy()[0], (ec + 0.1) / 0.6, rtol=1e-6)

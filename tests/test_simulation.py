@@ -15,19 +15,24 @@ from warpcrack.simulation import Simulation
 from conftest import make_sim, run_config
 
 
-def test_threshold_brackets_the_quasi_static_prediction(device):
+@pytest.mark.parametrize("far_field_tolerance, bound", [
+    (None, 1e-3),  # every column: the field relaxes to the equilibrium itself
+    (1e-2, 1e-2),  # the window: its field is held to far_field_tolerance x the top (docs/NUMERICS.md)
+])
+def test_threshold_brackets_the_quasi_static_prediction(device, far_field_tolerance, bound):
     """eps_0 = eps_c / K with K from an independent Laplace solve: 3% below it the crack
     arrests (checked through the equilibrium), 5% above it the crack crosses the sample."""
     sim = make_sim([0.0], device=device, width=160, crack_length=50)
     eps0 = sim.model.strain_critical / stress_concentration(sim.lattice)
-    sim = make_sim([0.97 * eps0, 1.05 * eps0], device=device, width=160, crack_length=50, edge_margin=20)
+    sim = make_sim([0.97 * eps0, 1.05 * eps0], device=device, width=160, crack_length=50, edge_margin=20,
+                   far_field_tolerance=far_field_tolerance)
     out = sim.run()
     assert out.stop_reason.tolist() == [StopReason.ARRESTED, StopReason.REACHED_EDGE]
     assert out.final_crack_length[0] == 50
     # the arrested replica sits at the elastic equilibrium of its lattice
     lat = sim.lattice
     u_eq = equilibrium_displacement(out.final_bonds[0], sim.loading.top_offset(lat)[0])
-    assert np.max(np.abs(out.final_displacement[0] - u_eq)) < 1e-3 * sim.loading.top_offset(lat)[0]
+    assert np.max(np.abs(out.final_displacement[0] - u_eq)) < bound * sim.loading.top_offset(lat)[0]
 
 
 def test_same_config_gives_identical_results(device):
@@ -45,7 +50,7 @@ def test_time_limit_stops_a_replica(device):
 
 def test_unstable_step_is_detected_with_a_clear_error(device):
     # Unbreakable springs, so no break shortens the steps: the checkerboard mode must grow.
-    model = MultiRelaxationModel(100.0, 80.0, 1e3, 1.0)
+    model = MultiRelaxationModel(100.0, 80.0, 1e3, 1.0, far_field_tolerance=None)  # every column: RK4
     model.nominal_step = lambda: 1.6 * model.stable_step()  # beyond RK4's limit (the config cannot ask for this)
     sim = Simulation(model, Lattice(10, 60, 1.0, 20, 5), StaticLoading(np.array([0.2])), run_config(), device)
     with pytest.raises(NumericalInstabilityError, match="unstable"):

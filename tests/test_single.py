@@ -31,7 +31,7 @@ def test_homogeneous_strain_step_relaxes_with_one_time(device):
     u[:, 0] = (eps1 * y * np.ones((1, 31)))[None]
     sim.state.displacement.assign(u)
     for _ in range(5):
-        sim._iterate()
+        sim.advance(1)
     s = sim.state
     t = s.time.numpy()[0]
     got = s.displacement.numpy()[s.parity.numpy()[0], 0]

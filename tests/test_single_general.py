@@ -22,7 +22,7 @@ def test_two_unequal_kelvin_voigt_springs_in_series(device):
     model = GeneralSingleRelaxationModel(E1, eta, 10.0, dt_safety=0.2, modulus_up=up)
     sim = Simulation(model, lat, StaticLoading(np.array([eps])), run_config(), device)
     for _ in range(60):
-        sim._iterate()
+        sim.advance(1)
     s = sim.state
     t = s.time.numpy()[0]
     u = s.displacement.numpy()[s.parity.numpy()[0], 0, 1]

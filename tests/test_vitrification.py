@@ -168,7 +168,7 @@ def test_global_trigger_under_pulling_lands_a_step_on_t_J():
                      DynamicLoading(np.array([U]), 0.3), run_config(), "cpu")
     times = []
     while sim.state.time.numpy()[0] < t_j + 1.0 and sim.state.active.numpy()[0]:
-        sim._iterate()
+        sim.advance(1)
         times.append((float(sim.state.time.numpy()[0]), bool(vit.glassy_columns()[0].any())))
     before = [g for t, g in times if t < t_j * (1 - 1e-12)]
     after = [g for t, g in times if t >= t_j * (1 - 1e-12)]
@@ -186,7 +186,7 @@ def test_local_trigger_lands_on_the_tip_spring_crossing():
     switched = []
     for _ in range(4000):
         before = int(vit.latched_tip.numpy()[0])
-        sim._iterate()
+        sim.advance(1)
         latched = int(vit.latched_tip.numpy()[0])
         if latched != before:
             s = sim.state

@@ -3,7 +3,9 @@
 ``warpcrack.open(PATH)`` opens stored runs as xarray Datasets (see :mod:`warpcrack.datasets`).
 """
 
-__version__ = "0.1.0"
+from .version import __version__
+
+__all__ = ["__version__", "open"]
 
 
 def __getattr__(name):

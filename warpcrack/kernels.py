@@ -5,9 +5,8 @@ components decouple). Arrays carry a replica axis first: ``[R, rows, cols]`` wit
 ``rows = N + 1`` and ``cols = W + 1``. Row 0 is clamped at ``u = 0``; row ``N`` is driven,
 ``u_top(t) = top_offset + top_speed * t`` per replica; the left and right edges are free.
 
-Bonds are owned by their lower-left bead and packed in one ``uint8`` per bead:
-``BOND_UP`` is the vertical (tensile) spring (i, j)-(i, j+1), ``BOND_RIGHT`` the horizontal
-(shear) spring (i, j)-(i+1, j). A broken spring is a cleared bit, never a rebuilt topology.
+Bonds are bits of one ``uint8`` per bead, and a spring breaks by the rule of
+:mod:`warpcrack.breaking`, which every stepper shares.
 
 Displacement states are double-buffered per replica: ``state[parity[r], r]`` is the
 accepted state at ``time[r]``, ``state[1 - parity[r], r]`` the trial after one step.
@@ -15,10 +14,8 @@ accepted state at ``time[r]``, ``state[1 - parity[r], r]`` the trial after one s
 
 import warp as wp
 
-BOND_UP = wp.constant(wp.uint8(1))
-BOND_RIGHT = wp.constant(wp.uint8(2))
-KEEP_ALL_BUT_UP = wp.constant(wp.uint8(0xFE))
-KEEP_ALL_BUT_RIGHT = wp.constant(wp.uint8(0xFD))
+from .breaking import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, DeviceBreakRule, EventLog, break_bead, break_threshold, \
+    crack_tip_from, crossing_fraction, is_breakable, stop_code
 
 # Stage-time fractions of classical RK4, indexed by the stage that *reads* the buffer.
 RK4_STAGE_TIME = wp.constant(wp.vec4f(0.0, 0.5, 0.5, 1.0))
@@ -26,61 +23,9 @@ RK4_STAGE_TIME = wp.constant(wp.vec4f(0.0, 0.5, 0.5, 1.0))
 # The first RK4 step of a capped run, and the shortest capped step, as a fraction of the nominal one.
 FIRST_STEP_FRACTION = 1.0 / 64.0
 
-# Why a replica stops, written by the kernels where it happens (warpcrack.simulation.StopReason
-# mirrors these codes; when two coincide at one instant the larger code is kept).
-STOP_REACHED_EDGE = wp.constant(1)  # a crack-layer break at the stop column
-STOP_TIME_LIMIT = wp.constant(3)  # the replica's stop time (run.max_time, or the dynamic strain cap)
-STOP_BULK_FAILURE = wp.constant(4)  # a break detached from the crack (:func:`is_detached`)
-
-
-@wp.struct
-class EventLog:
-    """The break events the kernels append, in order of their atomic slot: ``count`` [1] int32
-    (events since the host last drained it); ``replica``, ``row``, ``column``, ``kind`` (0 the
-    vertical spring above the bead, 1 the shear spring to its right) [capacity] int32; ``span``
-    [capacity] int32, the columns one event stands for (``column .. column + span - 1``, the
-    same spring breaking in identical far-field columns at once; the host expands it);
-    ``time`` [capacity] float64 (time). Slots past the capacity are counted but not written."""
-
-    count: wp.array(dtype=wp.int32)
-    replica: wp.array(dtype=wp.int32)
-    row: wp.array(dtype=wp.int32)
-    column: wp.array(dtype=wp.int32)
-    kind: wp.array(dtype=wp.int32)
-    span: wp.array(dtype=wp.int32)
-    time: wp.array(dtype=wp.float64)
-
-
 @wp.func
 def top_displacement(top_offset: wp.float64, top_speed: wp.float64, t: wp.float64) -> wp.float32:
     return wp.float32(top_offset + top_speed * t)
-
-
-@wp.func
-def is_detached(i: int, tip: int, reach: int) -> bool:
-    """A break in column i is detached from the crack tip at column ``tip``: more than ``reach``
-    columns (one lattice height L / d) ahead of it or behind it. The tip's field decays along x
-    at least as exp(-pi |x| / L), so there the load of the bulk broke the spring, not the tip's
-    stress concentration: the sample fails in bulk (the dynamic test's eps_max)."""
-    return i > tip + reach or i < tip - reach
-
-
-@wp.func
-def is_breakable(j: int, is_vertical: int, breakable_row: int) -> bool:
-    # breakable_row < 0: every spring may break; otherwise only the crack-layer vertical springs.
-    if breakable_row < 0:
-        return True
-    return is_vertical == 1 and j == breakable_row
-
-
-@wp.func
-def crack_tip_from(bonds: wp.array3d(dtype=wp.uint8), r: int, crack_row: int, start: int) -> int:
-    """The first intact crack-layer spring of replica r at or after column ``start`` (a tip only
-    moves forward, so its last value is the start); the column count if none."""
-    c = start
-    while c < bonds.shape[2] and (bonds[r, crack_row, c] & BOND_UP) == wp.uint8(0):
-        c += 1
-    return c
 
 
 @wp.func
@@ -213,37 +158,13 @@ def multi_rk4_stage(
             carry[trial, r, rows - 1, i] = wp.float32(0.0)
 
 
-@wp.func
-def crossing_fraction(
-    e0: wp.float32,
-    e1: wp.float32,
-    strain_critical: wp.float32,
-    e_star: wp.float32,
-    exact_decay_steps: wp.float64,
-) -> wp.float32:
-    """Fraction of the step at which a strain rising from e0 < eps_c to e1 > eps_c crosses it.
-
-    ``exact_decay_steps = h / tau > 0``: the strain relaxes exponentially towards the fixed
-    equilibrium ``e_star`` (Kelvin-Voigt, fixed grip), so the crossing is in closed form,
-    ``tau ln((e* - e0) / (e* - eps_c)) / h``. Otherwise linear interpolation (regula falsi).
-    """
-    if exact_decay_steps > wp.float64(0.0) and e_star > strain_critical:
-        ratio = wp.float64(e_star - e0) / wp.float64(e_star - strain_critical)
-        return wp.float32(wp.log(ratio) / exact_decay_steps)
-    return (strain_critical - e0) / (e1 - e0)
-
-
 @wp.kernel
 def locate_crossings(
     state: wp.array4d(dtype=wp.float32),
     parity: wp.array(dtype=wp.int32),
     bonds: wp.array3d(dtype=wp.uint8),
     active: wp.array(dtype=wp.int32),
-    breakable_row: int,
-    strain_critical: wp.float32,
-    strain_tolerance: wp.float32,
-    inv_spacing: wp.float32,
-    displacement_bound: wp.float32,
+    rule: DeviceBreakRule,
     step: wp.array(dtype=wp.float64),
     top_offset: wp.array(dtype=wp.float64),
     top_speed: wp.array(dtype=wp.float64),
@@ -253,11 +174,11 @@ def locate_crossings(
     blowup: wp.array(dtype=wp.int32),
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
-    """Earliest strain crossing of strain_critical inside the trial step, per replica.
+    """Earliest strain crossing of eps_c (``rule.strain_critical``) inside the trial step, per replica.
 
     One thread per column. Writes ``crossing[r] = min`` over springs whose trial strain
-    overshoots ``strain_critical + strain_tolerance`` of the fraction of the step at which
-    they cross (``crossing`` must hold a value >= 1 beforehand). With ``inv_tau > 0`` and a
+    overshoots eps_c + the band of the fraction of the step at which they cross (``crossing``
+    must hold a value >= 1 beforehand). With ``inv_tau > 0`` and a
     fixed top, the crossing is the exact Kelvin-Voigt one, from the equilibrium
     ``top_offset * unit_equilibrium``; pass ``inv_tau = 0`` (and any array) otherwise.
     Flags ``blowup[r]`` when a trial displacement is not finite or leaves ``[-bound, bound]``.
@@ -270,14 +191,17 @@ def locate_crossings(
     cols = state.shape[3]
     p = parity[r]
     q = 1 - p
-    over = strain_critical + strain_tolerance
+    strain_critical = rule.strain_critical
+    breakable_row = rule.breakable_row
+    inv_spacing = rule.inv_spacing
+    over = strain_critical + rule.strain_tolerance
     exact = wp.float64(0.0)
     if inv_tau > wp.float64(0.0) and top_speed[r] == wp.float64(0.0):
         exact = step[r] * inv_tau
     top = top_offset[r]
     for j in range(rows):
         u1 = state[q, r, j, i]
-        if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
+        if not wp.isfinite(u1) or wp.abs(u1) > rule.displacement_bound:
             blowup[r] = 1
             return
         b = bonds[r, j, i]
@@ -342,82 +266,6 @@ def resolve_steps(
         stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
 
 
-@wp.func
-def record_event(
-    r: int,
-    j: int,
-    i: int,
-    kind: int,
-    span: int,
-    t: wp.float64,
-    events: EventLog,
-):
-    # the spring of this kind at bead (j, i), and in the span - 1 identical columns after it, broke at t
-    k = wp.atomic_add(events.count, 0, 1)
-    if k < events.time.shape[0]:
-        events.replica[k] = r
-        events.row[k] = j
-        events.column[k] = i
-        events.kind[k] = kind
-        events.span[k] = span
-        events.time[k] = t
-
-
-@wp.func
-def break_bead(
-    r: int,
-    j: int,
-    i: int,
-    t: wp.float64,
-    b: wp.uint8,
-    strain_up: wp.float32,
-    strain_right: wp.float32,
-    has_up: bool,
-    has_right: bool,
-    breakable_row: int,
-    threshold: wp.float32,
-    span: int,
-    events: EventLog,
-) -> wp.uint8:
-    """Bond bits of bead (j, i) once its breakable springs at ``threshold`` are removed; logs each break.
-
-    ``strain_up`` / ``strain_right``: strains of its vertical and shear springs (read only
-    where ``has_up`` / ``has_right``, i.e. where the neighbour exists). ``span``: the columns
-    whose vertical springs this bead stands for (1, or the far field a ghost column copies).
-    """
-    nb = b
-    if has_up and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-        if strain_up >= threshold:
-            nb = nb & KEEP_ALL_BUT_UP
-            record_event(r, j, i, 0, span, t, events)
-    if has_right and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-        if wp.abs(strain_right) >= threshold:
-            nb = nb & KEEP_ALL_BUT_RIGHT
-            record_event(r, j, i, 1, 1, t, events)
-    return nb
-
-
-@wp.func
-def ends_the_run(b: wp.uint8, nb: wp.uint8, j: int, i: int, crack_row: int, stop_column: int) -> bool:
-    # the crack-layer spring at stop_column - 1 or beyond just broke
-    return (b & BOND_UP) != wp.uint8(0) and (nb & BOND_UP) == wp.uint8(0) and j == crack_row and i + 1 >= stop_column
-
-
-@wp.func
-def stop_code(b: wp.uint8, nb: wp.uint8, j: int, i: int, crack_row: int, stop_column: int, tip: int,
-              reach: int) -> int:
-    """Why the breaks of bead (j, i) (bits b -> nb) stop the replica, at the instant of the
-    breaks: STOP_BULK_FAILURE for a break detached from the tip, STOP_REACHED_EDGE when the
-    crack-layer spring at the stop column broke, else 0. ``tip``: the crack length before them."""
-    if nb == b:
-        return 0
-    if is_detached(i, tip, reach):
-        return STOP_BULK_FAILURE
-    if ends_the_run(b, nb, j, i, crack_row, stop_column):
-        return STOP_REACHED_EDGE
-    return 0
-
-
 @wp.kernel
 def break_springs(
     state: wp.array4d(dtype=wp.float32),
@@ -426,25 +274,20 @@ def break_springs(
     accepted: wp.array(dtype=wp.int32),
     active: wp.array(dtype=wp.int32),
     time: wp.array(dtype=wp.float64),
-    breakable_row: int,
-    strain_critical: wp.float32,
-    strain_tolerance: wp.float32,
-    inv_spacing: wp.float32,
-    crack_row: int,
-    stop_column: int,
+    rule: DeviceBreakRule,
     tip: wp.array(dtype=wp.int32),
-    reach: int,
     stop_reason: wp.array(dtype=wp.int32),
     events: EventLog,
     column_offset: int,  # first column of the launch (threads cover columns offset..offset+dim-1)
 ):
-    """Remove for good every breakable spring whose strain reached strain_critical.
+    """Remove for good every breakable spring whose strain reached eps_c (within the band).
 
     Runs on the state just accepted; each bead owns its up and right bonds, so the bit
     updates never race. Event kind 0 = vertical (tensile), 1 = horizontal (shear). A break
-    of the crack-layer spring at ``stop_column - 1`` or beyond ends the replica, and so does a
-    break more than ``reach`` columns from the crack tip ``tip[r]`` (bulk failure), at the
-    time of the breaks; ``stop_reason[r]`` records why (the larger code when both coincide).
+    of the crack-layer spring at ``rule.stop_column - 1`` or beyond ends the replica, and so
+    does a break more than ``rule.reach`` columns from the crack tip ``tip[r]`` (bulk
+    failure), at the time of the breaks; ``stop_reason[r]`` records why (the larger code when
+    both coincide).
     """
     r, local_column = wp.tid()
     i = column_offset + local_column
@@ -453,7 +296,8 @@ def break_springs(
     rows = state.shape[2]
     cols = state.shape[3]
     p = parity[r]
-    threshold = strain_critical - strain_tolerance
+    threshold = break_threshold(rule)
+    inv_spacing = rule.inv_spacing
     for j in range(rows):
         b = bonds[r, j, i]
         u = state[p, r, j, i]
@@ -465,11 +309,11 @@ def break_springs(
             strain_up = (state[p, r, j + 1, i] - u) * inv_spacing
         if has_right:
             strain_right = (state[p, r, j, i + 1] - u) * inv_spacing
-        nb = break_bead(r, j, i, time[r], b, strain_up, strain_right, has_up, has_right, breakable_row, threshold,
-                        1, events)
+        nb = break_bead(r, j, i, time[r], b, strain_up, strain_right, has_up, has_right, rule.breakable_row,
+                        threshold, 1, events)
         if nb != b:
             bonds[r, j, i] = nb
-            code = stop_code(b, nb, j, i, crack_row, stop_column, tip[r], reach)
+            code = stop_code(b, nb, j, i, rule.crack_row, rule.stop_column, tip[r], rule.reach)
             if code != 0:
                 wp.atomic_max(stop_reason, r, code)
                 active[r] = 0

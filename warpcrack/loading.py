@@ -26,6 +26,7 @@ class StaticLoading:
     strain: np.ndarray  # [R] applied global strain, dimensionless
 
     name = "static"
+    top_free = False  # the top row is driven
 
     @property
     def replica_count(self) -> int:
@@ -34,6 +35,9 @@ class StaticLoading:
     def initial_displacement(self, lattice: Lattice) -> np.ndarray:
         u = self.strain[:, None, None] * lattice.bead_heights()[None, :, None]
         return np.broadcast_to(u, (self.replica_count, lattice.row_count, lattice.column_count)).astype(np.float32)
+
+    def top_load(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros(self.replica_count, dtype=np.float64)
 
     def top_offset(self, lattice: Lattice) -> np.ndarray:
         return self.strain.astype(np.float64) * lattice.sample_height
@@ -60,6 +64,7 @@ class DynamicLoading:
     strain_cap: float  # stop once the global strain reaches this
 
     name = "dynamic"
+    top_free = False  # the top row is driven
 
     @property
     def replica_count(self) -> int:
@@ -67,6 +72,9 @@ class DynamicLoading:
 
     def initial_displacement(self, lattice: Lattice) -> np.ndarray:
         return np.zeros((self.replica_count, lattice.row_count, lattice.column_count), dtype=np.float32)
+
+    def top_load(self, lattice: Lattice) -> np.ndarray:
+        return np.zeros(self.replica_count, dtype=np.float64)
 
     def top_offset(self, lattice: Lattice) -> np.ndarray:
         return np.zeros(self.replica_count, dtype=np.float64)
@@ -118,6 +126,31 @@ class CreepLoading:
 
     def replica_coords(self) -> dict:
         return {"stress": self.stress.astype(np.float64)}
+
+
+@dataclass(frozen=True)
+class Drive:
+    """What a loading does to R replicas of one lattice, evaluated once (:meth:`of`): the one
+    record the driver and the steppers read."""
+
+    name: str  # the protocol: static, dynamic or creep
+    replica_count: int
+    top_offset: np.ndarray  # [R] float64, length: u_top(0)
+    top_speed: np.ndarray  # [R] float64, length / time: u_top(t) = top_offset + top_speed t
+    top_load: np.ndarray  # [R] float64, force on each top bead over k (length); zero unless top_free
+    stop_time: np.ndarray  # [R] float64, time: a replica stops at the latest here
+    top_free: bool  # the top row is free and loaded (creep), not driven
+
+    @classmethod
+    def of(cls, loading, lattice: Lattice, max_time: float) -> "Drive":
+        return cls(loading.name, loading.replica_count, np.asarray(loading.top_offset(lattice), np.float64),
+                   np.asarray(loading.top_speed(lattice), np.float64),
+                   np.asarray(loading.top_load(lattice), np.float64),
+                   np.asarray(loading.stop_time(lattice, max_time), np.float64), bool(loading.top_free))
+
+    def top_displacement(self, time: np.ndarray) -> np.ndarray:
+        """[R] float64 (length): u_top at ``time`` [R] of a driven top row."""
+        return self.top_offset + self.top_speed * time
 
 
 def build_loading(cfg):

@@ -271,10 +271,19 @@ def simulate_creep(N: int, *, E: float, eta: float, stress: float, duration: flo
 
 
 class _TopRecorder:
-    """A writer that keeps the top-row displacement of replica 0 at each host read."""
+    """A writer (:class:`warpcrack.state.Writer`) that keeps the top-row displacement of replica
+    0 at each host read, in memory: nothing to flush or checkpoint."""
+
+    checkpoint_due = False
 
     def __init__(self):
         self.time, self.top = [], []
+
+    def flush(self) -> None:
+        pass
+
+    def write_checkpoint(self, ckpt: dict) -> None:
+        pass
 
     def on_sync(self, snap, status) -> None:
         if snap.running[0]:

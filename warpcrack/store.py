@@ -63,7 +63,7 @@ from pathlib import Path
 import numpy as np
 import zarr
 
-from . import __version__
+from .version import __version__
 from .metadata import UNIT_NAMES, annotate, attributes
 
 SCHEMA_VERSION = 3

@@ -124,7 +124,7 @@ def test_steps_without_breaks_are_the_matrix_exponential(speed):
     else:
         loading, t_end = DynamicLoading(np.array([speed]), 0.03), None
     sim = Simulation(model, lat, loading, run_settings(max_time=9.0, arrest_quiet_time=1e9), "cpu")
-    extent = sim.active_region.extent
+    extent = sim.stepper.extent
     assert lat.crack_length - extent.behind <= 0 and lat.crack_length + extent.ahead >= lat.width  # every column
     out = sim.run()
     assert out.events["time"].size == 0
@@ -154,7 +154,7 @@ STRAINS = [0.17, 0.2, 0.3]
 @pytest.fixture(scope="module")
 def rk4_reference():
     """Every column, RK4 at a fifth of the default step (V error ~1e-6 at eps = 0.3)."""
-    sim = make_sim(STRAINS, width=300, crack_length=100, dt_safety=0.07)
+    sim = make_sim(STRAINS, width=300, crack_length=100, dt_safety=0.07, far_field_tolerance=None)
     out = sim.run()
     return out, velocities(out, sim, len(STRAINS))
 
@@ -219,9 +219,9 @@ def test_a_step_spans_the_interval_between_breaks():
     sim = make_sim([0.2], width=300, crack_length=100, far_field_tolerance=1e-2, sync_steps=1)
     iterations, orders = 0, []
     while sim.state.active.numpy()[0]:
-        sim._launches[0].launch()
+        sim.advance()
         iterations += 1
-        orders.append(int(sim.active_region.order.numpy()[0]))
+        orders.append(int(sim.stepper.order.numpy()[0]))
     breaks = int(sim.state.event_count.numpy()[0])
     assert iterations < 1.1 * breaks
     steady = np.array(orders[breaks // 2:])

@@ -19,6 +19,7 @@ from warpcrack.config import run_settings
 from warpcrack.lattice import BOND_UP, Lattice
 from warpcrack.loading import DynamicLoading
 from warpcrack.models import MultiRelaxationModel
+from warpcrack.window import WindowStepper
 from warpcrack.simulation import Simulation, StopReason
 
 from conftest import make_sim
@@ -76,7 +77,7 @@ def test_velocity_converges_with_the_far_field_tolerance(static_runs):
 
 def test_window_is_much_smaller_than_the_lattice(static_runs):
     sim, _, _ = static_runs[1e-2]
-    extent = sim.active_region.extent
+    extent = sim.stepper.extent
     assert extent.span < 40  # of 301 columns
     assert sim.state.displacement.shape[0] == 1  # single-buffered: the trial lives in window scratch
 
@@ -87,7 +88,7 @@ def test_far_field_ahead_equals_the_uniform_column(static_runs):
     rows = sim.lattice.row_count
     for r, eps in enumerate(STRAINS):
         tip = out.final_crack_length[r]
-        ahead = out.final_displacement[r, :, min(tip + sim.active_region.extent.ahead + 2, WIDTH):]
+        ahead = out.final_displacement[r, :, min(tip + sim.stepper.extent.ahead + 2, WIDTH):]
         np.testing.assert_allclose(ahead, (eps * np.arange(rows))[:, None] * np.ones_like(ahead), atol=2e-6)
 
 
@@ -187,7 +188,7 @@ def lane_runs(lanes, integrator, monkeypatch):
     window shared by ``lanes`` = (threads, of which share a column) per replica (CPU fibers)."""
     import warp as wp
 
-    import warpcrack.window.region as region
+    import warpcrack.window.stepper as region
 
     monkeypatch.setattr(wp.config, "enable_cpu_blocks", lanes != (1, 1))
     monkeypatch.setattr(region, "window_lanes", lambda span, rows, replicas, device: lanes)
@@ -196,7 +197,7 @@ def lane_runs(lanes, integrator, monkeypatch):
     lat = Lattice(10, 200, 1.0, 80, 5)
     model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2, window_integrator=integrator)
     dynamic = Simulation(model, lat, DynamicLoading(np.array([0.01, 0.05]), 0.32), run_settings(), "cpu")
-    assert static.active_region.lanes == dynamic.active_region.lanes == lanes[0]
+    assert static.stepper.lanes == dynamic.stepper.lanes == lanes[0]
     return static.run(), dynamic.run()
 
 
@@ -249,14 +250,14 @@ def test_auto_integrator_takes_the_faster_on_each_device():
         assert window_integrator_for("chebyshev", 35, 11, 256, str(d)) == "chebyshev"
     model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2)  # the default: auto
     sim = Simulation(model, Lattice(10, 200, 1.0, 50, 5), DynamicLoading(np.array([0.01]), 0.32), run_settings(), "cpu")
-    assert model.window_integrator == "auto" and sim.active_region.integrator == "chebyshev"
+    assert model.window_integrator == "auto" and sim.stepper.integrator == "chebyshev"
 
 
 @pytest.mark.parametrize("integrator", ["rk4", "chebyshev"])
 def test_window_path_runs_on_every_device(device, integrator):
     sim = make_sim([0.25], device=device, width=160, crack_length=40, far_field_tolerance=1e-2,
                    window_integrator=integrator)
-    assert sim.active_region is not None
+    assert isinstance(sim.stepper, WindowStepper)
     out = sim.run()
     ref = make_sim([0.25], width=160, crack_length=40, far_field_tolerance=1e-2, window_integrator=integrator).run()
     assert out.stop_reason[0] == StopReason.REACHED_EDGE

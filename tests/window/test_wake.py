@@ -169,7 +169,7 @@ def test_torn_flaps_are_a_bulk_failure_with_every_spring_logged(integrator):
 
     sim, fast = run(1e-2)
     _, exact = run(None, 0.35 / 8)
-    parked = lattice.crack_length - sim.active_region.extent.behind - 1  # columns parked at t = 0
+    parked = lattice.crack_length - sim.stepper.extent.behind - 1  # columns parked at t = 0
     assert fast.stop_reason[0] == exact.stop_reason[0] == StopReason.BULK_FAILURE
     for out in (fast, exact):  # every event is a broken spring and every broken spring an event
         np.testing.assert_array_equal(lattice.bonds_after(out.events, 1), out.final_bonds)

@@ -1,27 +1,15 @@
-"""Lattice models, swappable behind one small interface used by the driver.
+"""Lattice models, swappable behind the protocols of :mod:`.base`.
 
-A model provides:
+* :class:`.base.Model`: what the driver asks of a model (its step, its break scope, its
+  extras, with defaults for a model that has none), and ``stepper(lattice, drive, device)``:
+  how its replicas advance;
+* :class:`.base.Stepper`: whole iterations between two host reads. Every column
+  (:class:`.every_column.EveryColumnStepper`: the model's trial step and the driver's break
+  kernels) or the window near the tip (:class:`warpcrack.window.WindowStepper`, the multi
+  model's default).
 
-* ``name``; ``strain_critical``; ``breakable_row(lattice)`` (-1: every spring may break);
-* ``nominal_step()``: the integrator step it wants, chosen from its stability limit;
-* ``bind(state, lattice)``: allocate its arrays on the state's device;
-* ``trial_step_launches(state)``: recorded Warp launches that write
-  ``state.displacement[1 - parity]`` = the state advanced by ``state.step`` per replica,
-  from ``state.displacement[parity]`` at ``state.time``.
-
-* ``crossing_inputs(state)``: the equilibrium array and ``1/tau`` for the closed-form
-  crossing of the crossing kernel (``1/tau = 0``: linear interpolation);
-* optional ``event_launches(state)`` (more crossing searches, before the step is resolved),
-  ``after_step_launches(state)`` (after the breaks) and ``vertical_moduli(r)`` (spring
-  moduli relative to E, for the arrest check), used by the vitrified tip;
-* optional ``active_region_extent(lattice)``: a :class:`warpcrack.active_region.WindowExtent`
-  (or None) to step only the columns near the tip, with the fused kernel of
-  :mod:`warpcrack.active_region` (the multi model's RK4; ``relax_rate`` gives its E/eta);
-* ``updates_after_breaks``: when True, the driver calls ``after_breaks(state, events)``
-  after every iteration that broke springs, before the next step (the single model
-  re-solves its equilibrium there).
-
-The driver owns event location, breaking and stop rules, so a model only integrates.
+The multi model (:mod:`.multi`), the single model with uniform moduli (:mod:`.single`, exact
+exponential steps) or heterogeneous ones (:mod:`.single_general`, RK4 with L-solves).
 """
 
 from .multi import MultiRelaxationModel

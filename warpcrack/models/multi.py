@@ -33,24 +33,30 @@ import numpy as np
 import warp as wp
 
 from .. import kernels
-from ..window import WindowExtent
+from ..config import MultiModelConfig
 from ..vitrification import TipVitrification
+from ..window import WindowExtent, WindowStepper
+from .base import Model, Stepper
+from .every_column import EveryColumnStepper
 
 RK4_REAL_STABILITY = 2.785293563405282  # |z| where R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24 = -1
 
 
+_DEFAULT = MultiModelConfig  # one default per setting: the schema's
+
+
 @dataclass
-class MultiRelaxationModel:
+class MultiRelaxationModel(Model):
     E: float
     eta: float
     strain_critical: float
-    dt_safety: float
-    break_scope: str = "all"
+    dt_safety: float = _DEFAULT.dt_safety
+    break_scope: str = _DEFAULT.break_scope
     vitrification: TipVitrification | None = None
-    far_field_tolerance: float | None = None  # active-region stepping (warpcrack.active_region); None: every column
-    window_integrator: str = "auto"  # the active region's stepper: "chebyshev" (warpcrack.chebyshev), "rk4" or "auto"
-    series_tolerance: float = 1e-6  # chebyshev: dropped tail of each step's series
-    steps_per_advance: float = 8.0  # RK4: at least this many steps between two tip advances (0: no such cap)
+    far_field_tolerance: float | None = _DEFAULT.far_field_tolerance  # the window's (warpcrack.window); None: every column
+    window_integrator: str = _DEFAULT.window_integrator  # the window's integrator: "chebyshev", "rk4" or "auto"
+    series_tolerance: float = _DEFAULT.series_tolerance  # chebyshev: dropped tail of each step's series
+    steps_per_advance: float = _DEFAULT.steps_per_advance  # RK4: at least this many steps between two tip advances
     _rounding_carry: wp.array | None = field(default=None, init=False, repr=False)  # set by bind
 
     name = "multi"
@@ -58,11 +64,11 @@ class MultiRelaxationModel:
 
     @classmethod
     def from_config(cls, cfg, vitrification: TipVitrification | None = None) -> "MultiRelaxationModel":
-        tol = cfg.get("far_field_tolerance", None)
+        """The model of a ``conf/model/multi`` node (every key is in the schema: no fallbacks)."""
+        tol = cfg.far_field_tolerance
         return cls(float(cfg.E), float(cfg.eta), float(cfg.strain_critical), float(cfg.dt_safety),
                    str(cfg.break_scope), vitrification, None if tol is None else float(tol),
-                   str(cfg.get("window_integrator", "auto")), float(cfg.get("series_tolerance", 1e-6)),
-                   float(cfg.get("steps_per_advance", 8.0)))
+                   str(cfg.window_integrator), float(cfg.series_tolerance), float(cfg.steps_per_advance))
 
     @property
     def relax_rate(self) -> float:
@@ -80,14 +86,17 @@ class MultiRelaxationModel:
     def nominal_step(self) -> float:
         return self.dt_safety * self.stable_step()
 
-    def active_region_extent(self, lattice) -> WindowExtent | None:
-        """Columns to integrate around the tip for ``far_field_tolerance`` (None: every column).
-
-        A vitrified tip steps with a split flow that the fused active-region kernel does not
-        carry, so it keeps the brute-force path."""
-        if self.far_field_tolerance is None or self.vitrification is not None:
-            return None
-        return WindowExtent.for_tolerance(lattice, self.far_field_tolerance)
+    def stepper(self, lattice, drive, device: str) -> Stepper:
+        """The one place where the multi model's integrator is chosen: the window
+        (:mod:`warpcrack.window`; its integrator ``window_integrator``) wherever it applies,
+        else every column with RK4. A vitrified tip steps with a split flow that the fused
+        window kernels do not carry, and a force-loaded top row is not uniform in time like a
+        driven one (the far field's closed forms assume a driven top): both step every column,
+        as does ``far_field_tolerance = None``."""
+        if self.far_field_tolerance is None or self.vitrification is not None or drive.top_free:
+            return EveryColumnStepper(self, lattice, device)
+        extent = WindowExtent.for_tolerance(lattice, self.far_field_tolerance)
+        return WindowStepper(self, extent, lattice, drive.replica_count, device)
 
     def breakable_row(self, lattice) -> int:
         return lattice.crack_row if self.break_scope == "crack_layer" else -1
@@ -147,6 +156,10 @@ class MultiRelaxationModel:
 
     def after_step_launches(self, state) -> list:
         return [] if self.vitrification is None else self.vitrification.update_launches()
+
+    def device_bytes(self) -> int:
+        arrays = (self._stage_a, self._stage_b, self._stage_acc, self._rounding_carry)
+        return sum(a.capacity for a in arrays if a is not None)
 
     def checkpoint(self) -> dict:
         """The model's own state beyond the driver's arrays (for checkpoints): the accepted

@@ -30,10 +30,11 @@ import warp as wp
 from .. import kernels
 from ..equilibrium import equilibrium_displacement, update_equilibrium_locally
 from ..lattice import BOND_RIGHT, BOND_UP
+from .base import Model
 
 
 @dataclass
-class SingleRelaxationModel:
+class SingleRelaxationModel(Model):
     E: float
     eta: float
     strain_critical: float

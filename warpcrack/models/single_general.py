@@ -31,6 +31,7 @@ import warp as wp
 
 from ..equilibrium import weighted_laplacian
 from ..lattice import BOND_RIGHT, BOND_UP
+from .base import Model
 from ..vitrification import TipVitrification
 from .multi import RK4_REAL_STABILITY
 
@@ -46,7 +47,7 @@ class HostStep:
 
 
 @dataclass
-class GeneralSingleRelaxationModel:
+class GeneralSingleRelaxationModel(Model):
     E: float
     eta: float
     strain_critical: float

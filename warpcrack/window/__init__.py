@@ -14,10 +14,10 @@ from break to break (:mod:`.chebyshev`). Both share the window's layout, votes a
 (:mod:`.layout`) and what follows an accepted step: breaks, tip-following, parking
 (:mod:`.moves`). On a GPU the block's lanes share the window's beads; on the CPU, where Warp
 runs a kernel on one thread, one lane walks the window. The lanes change the speed only,
-never the arithmetic. :mod:`.region` owns the arrays and the launch.
+never the arithmetic. :class:`.stepper.WindowStepper` owns the arrays and the launch.
 """
 
 from .extent import WindowExtent
-from .region import ActiveRegion, window_integrator_for
+from .stepper import WindowStepper, window_integrator_for
 
-__all__ = ["ActiveRegion", "WindowExtent", "window_integrator_for"]
+__all__ = ["WindowExtent", "WindowStepper", "window_integrator_for"]

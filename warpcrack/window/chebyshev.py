@@ -46,10 +46,11 @@ from typing import Any
 import numpy as np
 import warp as wp
 
-from ..kernels import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, EventLog, clamp_step, is_breakable, top_displacement
-from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier, clear_votes, \
-    load_window, store_window
-from .moves import break_window_springs, finish_replica, flaps_tear_now, follow_tip
+from ..breaking import BOND_RIGHT, BOND_UP, DeviceBreakRule, EventLog, break_threshold, is_breakable
+from ..kernels import clamp_step, top_displacement
+from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, block_barrier, \
+    clear_votes, column_start, lanes_of, load_window, store_window, window_at
+from .moves import accept_time, break_and_vote, follow_tip, leave_launch
 from .wake import Wake
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})
@@ -65,6 +66,27 @@ SERIES_ROWS = SAMPLES + 2
 sample_vector = wp.types.vector(length=SAMPLES, dtype=wp.float64)  # c_n at the SAMPLES theta, one n
 order_vector = wp.types.vector(length=MAX_ORDER + 1, dtype=wp.float32)  # c_n, n = 0..MAX_ORDER
 term_vector = wp.types.vector(length=MAX_ORDER + 1, dtype=wp.float64)  # one value per term n = 0..MAX_ORDER
+
+
+@wp.struct
+class SeriesTables:
+    """The Chebyshev steps' coefficient tables and the series' settings, for R replicas.
+
+    ``series`` [R, SERIES_ROWS, max_order + 1] float64 (dimensionless): each step's c_n at the
+    sample times, dhat_n (time) and c_n at the break; ``samples`` [R, max_order + 1] of SAMPLES
+    float64: c_n at the sample times, by term; ``order`` [R] int32: the current step's last term;
+    ``passes`` [R] float64: stencil passes made (a diagnostic). ``spectral_radius`` lambda
+    (1/time), ``longest`` the longest step (time), ``tolerance`` the dropped tail of a step's
+    series (relative)."""
+
+    series: wp.array3d(dtype=wp.float64)
+    samples: wp.array2d(dtype=sample_vector)
+    order: wp.array(dtype=wp.int32)
+    passes: wp.array(dtype=wp.float64)
+    spectral_radius: wp.float64
+    longest: wp.float64
+    max_order: int
+    tolerance: wp.float64
 
 
 def coefficient_peaks(count: int = MAX_ORDER + 1) -> tuple[np.ndarray, np.ndarray]:
@@ -225,30 +247,30 @@ def vector_section(n: int, base: int, section: int) -> int:
 
 
 @wp.func
-def set_weights(weights: wp.array(dtype=wp.vec4), window_bonds: wp.array(dtype=wp.uint8), r: int, lane_col: int,
-                col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, lo: int, hi: int, offset: int,
-                rows: int, sr: int, sk: int, sj: int, scale: wp.float32):
+def set_weights(weights: wp.array(dtype=wp.vec4), window_bonds: wp.array(dtype=wp.uint8), w: Window, lanes: Lanes,
+                scale: wp.float32):
     """weights[e] = (up, down, right, left) spring rates of this lane's interior beads, times
     (2 / lambda) E / eta where the spring is intact and coupled, else 0 (the ghost columns are
     isolated chains). A lane reads only its own beads' weights: no barrier needed."""
-    for i in range(first + lane_col, last + 1, col_lanes):
-        coupled = i >= lo and i <= hi
-        cb = r * sr + (i - offset) * sk
-        for j in range(lane_row, rows, row_lanes):
+    rows = w.rows
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        coupled = i >= w.lo and i <= w.hi
+        cb = column_start(w, i)
+        for j in range(lanes.lane_row, rows, lanes.row_lanes):
             if j == 0 or j == rows - 1:
                 continue
-            e = cb + j * sj
+            e = cb + j * w.sj
             b = window_bonds[e]
-            w = wp.vec4(0.0)
+            rates = wp.vec4(0.0)
             if (b & BOND_UP) != wp.uint8(0):
-                w[0] = scale
-            if (window_bonds[e - sj] & BOND_UP) != wp.uint8(0):
-                w[1] = scale
-            if coupled and i < last and (b & BOND_RIGHT) != wp.uint8(0):
-                w[2] = scale
-            if coupled and i > first and (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0):
-                w[3] = scale
-            weights[e] = w
+                rates[0] = scale
+            if (window_bonds[e - w.sj] & BOND_UP) != wp.uint8(0):
+                rates[1] = scale
+            if coupled and i < w.last and (b & BOND_RIGHT) != wp.uint8(0):
+                rates[2] = scale
+            if coupled and i > w.first and (window_bonds[e - w.sk] & BOND_RIGHT) != wp.uint8(0):
+                rates[3] = scale
+            weights[e] = rates
 
 
 @wp.func
@@ -290,20 +312,8 @@ def held_rows_update(scratch: wp.array(dtype=wp.float32), cb: int, rows: int, sj
 def bead_chebyshev_pass(
     scratch: wp.array(dtype=wp.float32),
     weights: wp.array(dtype=wp.vec4),
-    r: int,
-    lane_col: int,
-    col_lanes: int,
-    lane_row: int,
-    row_lanes: int,
-    first: int,
-    last: int,
-    lo: int,
-    hi: int,
-    offset: int,
-    rows: int,
-    sr: int,
-    sk: int,
-    sj: int,
+    w: Window,
+    lanes: Lanes,
     n: int,
     m: int,
     base: int,
@@ -319,19 +329,21 @@ def bead_chebyshev_pass(
     src = vector_section(n, base, section)
     prev = vector_section(n - 1, base, section)
     dst = (3 + n) * section
-    for i in range(first + lane_col, last + 1, col_lanes):
-        coupled = i >= lo and i <= hi
-        cb = r * sr + (i - offset) * sk
-        has_right = coupled and i < last
-        has_left = coupled and i > first
-        if lane_row == 0:
+    rows = w.rows
+    sj = w.sj
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        coupled = i >= w.lo and i <= w.hi
+        cb = column_start(w, i)
+        has_right = coupled and i < w.last
+        has_left = coupled and i > w.first
+        if lanes.lane_row == 0:
             held_rows_update(scratch, cb, rows, sj, n, m, prev, src, dst, bound, bound_scale, top_step)
-        for j in range(lane_row, rows - 1, row_lanes):
+        for j in range(lanes.lane_row, rows - 1, lanes.row_lanes):
             if j == 0:
                 continue
             e = cb + j * sj
             u_here = scratch[src + e]
-            q = scaled_rate(scratch, weights[e], src, e, sk, u_here, scratch[src + e + sj], scratch[src + e - sj],
+            q = scaled_rate(scratch, weights[e], src, e, w.sk, u_here, scratch[src + e + sj], scratch[src + e - sj],
                             has_left, has_right)
             recurrence_update(scratch, e, n, m, u_here, q, prev, dst, bound, bound_scale)
 
@@ -557,27 +569,14 @@ def chebyshev_crossings(
     scratch: wp.array(dtype=wp.float32),
     window_bonds: wp.array(dtype=wp.uint8),
     samples: wp.array2d(dtype=sample_vector),
-    r: int,
-    lane_col: int,
-    col_lanes: int,
-    lane_row: int,
-    row_lanes: int,
-    first: int,
-    last: int,
-    offset: int,
-    rows: int,
-    sr: int,
-    sk: int,
-    sj: int,
+    w: Window,
+    lanes: Lanes,
     base: int,
     section: int,
     bound: int,
     m: int,
     z: wp.float64,
-    breakable_row: int,
-    strain_critical: wp.float32,
-    strain_tolerance: wp.float32,
-    inv_spacing: wp.float32,
+    rule: DeviceBreakRule,
     slack: wp.float32,
     series_tolerance: wp.float64,
 ) -> wp.vec2:
@@ -586,17 +585,23 @@ def chebyshev_crossings(
     the step within the tolerance band of eps_c). Only springs whose bound reaches the band
     can break in the step, so only they are looked at; ``slack`` (strain) widens the bound by
     what the truncated series may add."""
-    threshold = strain_critical - strain_tolerance
+    threshold = break_threshold(rule)
     watch = threshold - slack
-    critical = wp.float64(strain_critical)
+    critical = wp.float64(rule.strain_critical)
     band = wp.float64(threshold)
-    resolution = wp.float64(0.25) * wp.float64(strain_tolerance)
+    resolution = wp.float64(0.25) * wp.float64(rule.strain_tolerance)
+    inv_spacing = rule.inv_spacing
     inv_d = wp.float64(inv_spacing)
+    breakable_row = rule.breakable_row
     crossing = wp.float32(2.0)
     at_critical = wp.float32(0.0)
-    for i in range(first + lane_col, last + 1, col_lanes):
-        cb = r * sr + (i - offset) * sk
-        for j in range(lane_row, rows, row_lanes):
+    r = w.r
+    rows = w.rows
+    sj = w.sj
+    sk = w.sk
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        cb = column_start(w, i)
+        for j in range(lanes.lane_row, rows, lanes.row_lanes):
             e = cb + j * sj
             b = window_bonds[e]
             if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
@@ -608,7 +613,7 @@ def chebyshev_crossings(
                                            wp.float64(s0), critical, band, inv_d, resolution, series_tolerance)
                     crossing = wp.min(crossing, found[0])
                     at_critical = wp.max(at_critical, found[1])
-            if i > first:
+            if i > w.first:
                 if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
                     s0 = (scratch[base + e] - scratch[base + e - sk]) * inv_spacing
                     if wp.abs(s0) >= threshold:
@@ -667,19 +672,18 @@ def out_of_bounds(u: wp.float32, displacement_bound: wp.float32) -> bool:
 
 
 @wp.func
-def combine_series(scratch: wp.array(dtype=wp.float32), series: wp.array3d(dtype=wp.float64), r: int,
-                   lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
-                   rows: int, sr: int, sk: int, sj: int, base: int, section: int, trial: int, m: int,
-                   top: wp.float32, displacement_bound: wp.float32) -> wp.float32:
+def combine_series(scratch: wp.array(dtype=wp.float32), series: wp.array3d(dtype=wp.float64), w: Window,
+                   lanes: Lanes, base: int, section: int, trial: int, m: int, top: wp.float32,
+                   displacement_bound: wp.float32) -> wp.float32:
     """trial = sum_n c_n(theta) v_n at this lane's beads, the state where the step ends.
     Returns 1 if it is not finite or out of bounds."""
-    c = break_coefficients(series, r, m)
+    c = break_coefficients(series, w.r, m)
     unstable = wp.float32(0.0)
-    for i in range(first + lane_col, last + 1, col_lanes):
-        cb = r * sr + (i - offset) * sk
-        for j in range(lane_row, rows, row_lanes):
-            e = cb + j * sj
-            u = held_row_value(combined_value(scratch, c, base, section, e, m), j, rows, top)
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        cb = column_start(w, i)
+        for j in range(lanes.lane_row, w.rows, lanes.row_lanes):
+            e = cb + j * w.sj
+            u = held_row_value(combined_value(scratch, c, base, section, e, m), j, w.rows, top)
             if out_of_bounds(u, displacement_bound):
                 unstable = wp.float32(1.0)
             scratch[trial + e] = u
@@ -709,23 +713,23 @@ def _column_functions(rows: int):
         return out
 
     @wp.func
-    def column_pass(columns: wp.array(dtype=column), column_weights: wp.array2d(dtype=column), r: int, span: int,
-                    first: int, last: int, lo: int, hi: int, offset: int, n: int, m: int, base: int, section: int,
-                    bound: int, bound_scale: wp.float32, top_step: wp.float32):
+    def column_pass(columns: wp.array(dtype=column), column_weights: wp.array2d(dtype=column), w: Window, span: int,
+                    n: int, m: int, base: int, section: int, bound: int, bound_scale: wp.float32,
+                    top_step: wp.float32):
         """Pass n over the window, a column at a time (offsets in columns, not beads)."""
         src = vector_section(n, base, section)
         prev = vector_section(n - 1, base, section)
         dst = (3 + n) * section
-        c0 = r * span - offset
-        left = columns[src + c0 + first]
-        for i in range(first, last + 1):
+        c0 = w.r * span - w.offset
+        left = columns[src + c0 + w.first]
+        for i in range(w.first, w.last + 1):
             c = c0 + i
             here = columns[src + c]
-            coupled = i >= lo and i <= hi
+            coupled = i >= w.lo and i <= w.hi
             right = here
-            if coupled and i < last:
+            if coupled and i < w.last:
                 right = columns[src + c + 1]
-            if not (coupled and i > first):
+            if not (coupled and i > w.first):
                 left = here
             q = wp.cw_mul(column_weights[c, 0], shifted_up(here) - here) \
                 + wp.cw_mul(column_weights[c, 1], shifted_down(here) - here) \
@@ -746,14 +750,14 @@ def _column_functions(rows: int):
             left = here
 
     @wp.func
-    def column_combine(columns: wp.array(dtype=column), series: wp.array3d(dtype=wp.float64), r: int, span: int,
-                       first: int, last: int, offset: int, m: int, base: int, section: int, trial: int,
-                       top: wp.float32, displacement_bound: wp.float32) -> wp.float32:
+    def column_combine(columns: wp.array(dtype=column), series: wp.array3d(dtype=wp.float64), w: Window, span: int,
+                       m: int, base: int, section: int, trial: int, top: wp.float32,
+                       displacement_bound: wp.float32) -> wp.float32:
         """trial = sum_n c_n(theta) v_n a column at a time; 1 if not finite or out of bounds."""
-        c = break_coefficients(series, r, m)
+        c = break_coefficients(series, w.r, m)
         unstable = wp.float32(0.0)
-        c0 = r * span - offset
-        for i in range(first, last + 1):
+        c0 = w.r * span - w.offset
+        for i in range(w.first, w.last + 1):
             k = c0 + i
             u = combined_value(columns, c, base, section, k, m)
             u[0] = wp.float32(0.0)
@@ -766,12 +770,12 @@ def _column_functions(rows: int):
 
     @wp.func
     def column_set_weights(column_weights: wp.array2d(dtype=column), window_bonds: wp.array(dtype=wp.uint8),
-                           r: int, span: int, first: int, last: int, lo: int, hi: int, offset: int, scale: wp.float32):
+                           w: Window, span: int, scale: wp.float32):
         """The weights of :func:`set_weights`, a column vector each."""
-        c0 = r * span - offset
-        for i in range(first, last + 1):
+        c0 = w.r * span - w.offset
+        for i in range(w.first, w.last + 1):
             c = c0 + i
-            coupled = i >= lo and i <= hi
+            coupled = i >= w.lo and i <= w.hi
             e = c * wp.static(rows)
             up = column()
             down = column()
@@ -783,9 +787,9 @@ def _column_functions(rows: int):
                     up[j] = scale
                 if (window_bonds[e + j - 1] & BOND_UP) != wp.uint8(0):
                     down[j] = scale
-                if coupled and i < last and (b & BOND_RIGHT) != wp.uint8(0):
+                if coupled and i < w.last and (b & BOND_RIGHT) != wp.uint8(0):
                     right[j] = scale
-                if coupled and i > first and (window_bonds[e + j - wp.static(rows)] & BOND_RIGHT) != wp.uint8(0):
+                if coupled and i > w.first and (window_bonds[e + j - wp.static(rows)] & BOND_RIGHT) != wp.uint8(0):
                     left[j] = scale
             column_weights[c, 0] = up
             column_weights[c, 1] = down
@@ -806,15 +810,12 @@ def _chebyshev_kernel(rows: int | None):
 
     @wp.func
     def update_weights(weights: wp.array(dtype=wp.vec4), column_weights: wp.array2d(dtype=column),
-                       window_bonds: wp.array(dtype=wp.uint8), r: int, lane_col: int, col_lanes: int, lane_row: int,
-                       row_lanes: int, first: int, last: int, lo: int, hi: int, offset: int, rows: int, sr: int,
-                       sk: int, sj: int, span: int, scale: wp.float32):
+                       window_bonds: wp.array(dtype=wp.uint8), w: Window, lanes: Lanes, span: int, scale: wp.float32):
         # the spring weights of the window's bonds, in this variant's layout
         if wp.static(by_column):
-            column_set_weights(column_weights, window_bonds, r, span, first, last, lo, hi, offset, scale)
+            column_set_weights(column_weights, window_bonds, w, span, scale)
         else:
-            set_weights(weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo, hi,
-                        offset, rows, sr, sk, sj, scale)
+            set_weights(weights, window_bonds, w, lanes, scale)
 
     @wp.kernel(enable_backward=False, module="unique")
     def multi_window_chebyshev(
@@ -838,32 +839,12 @@ def _chebyshev_kernel(rows: int | None):
         columns: wp.array(dtype=column),
         column_weights: wp.array2d(dtype=column),
         votes: wp.array3d(dtype=wp.float32),
-        series: wp.array3d(dtype=wp.float64),
-        samples: wp.array2d(dtype=sample_vector),
-        order: wp.array(dtype=wp.int32),
-        passes: wp.array(dtype=wp.float64),
-        section: int,
-        sr: int,
-        sk: int,
-        sj: int,
-        row_lanes: int,
+        tables: SeriesTables,
+        layout: Layout,
         iterations: int,
-        behind: int,
-        ahead: int,
         relax_rate: wp.float32,
-        spectral_radius: wp.float64,
-        longest: wp.float64,
         min_step: wp.float64,
-        max_order: int,
-        series_tolerance: wp.float64,
-        breakable_row: int,
-        strain_critical: wp.float32,
-        strain_tolerance: wp.float32,
-        inv_spacing: wp.float32,
-        displacement_bound: wp.float32,
-        crack_row: int,
-        stop_column: int,
-        reach: int,
+        rule: DeviceBreakRule,
         events: EventLog,
     ):
         """``iterations`` Chebyshev steps of replica r on its active region, each ending at the
@@ -873,21 +854,21 @@ def _chebyshev_kernel(rows: int | None):
 
         ``scratch`` [(3 + max_order) * section] float32 (length): sections 0 and 1 the accepted
         and trial windows (swapped on acceptance), 2 the bound beta, 3.. the vectors
-        v_1..v_max_order. ``series`` [R, SERIES_ROWS, max_order + 1] float64 and ``samples``
-        [R, max_order + 1] (SAMPLES float64 each): the step's coefficient tables; ``order`` [R]
-        its order; ``passes`` [R] float64 counts the stencil passes made (a diagnostic).
-        ``advance`` [R, 2] float64 (time): the last tip advance (-1: none yet) and the interval
-        before it (0: unknown), from which ``step[r]``, the next step's length, is predicted.
+        v_1..v_max_order. ``tables`` (:class:`SeriesTables`): the step's coefficient tables and
+        the series' settings. ``advance`` [R, 2] float64 (time): the last tip advance (-1: none
+        yet) and the interval before it (0: unknown), from which ``step[r]``, the next step's
+        length, is predicted.
         """
         r, lane = wp.tid()
-        lanes = wp.block_dim()
-        lane_row = lane % row_lanes
-        lane_col = lane / row_lanes
-        col_lanes = lanes / row_lanes
+        lanes = lanes_of(lane, wp.block_dim(), layout.row_lanes)
         rows = state.shape[2]
         cols = state.shape[3]
-        span = sr / rows  # columns of a replica's window section (one lane: a column is contiguous)
-        threshold = strain_critical - strain_tolerance
+        section = layout.section
+        series = tables.series
+        samples = tables.samples
+        spectral_radius = tables.spectral_radius
+        series_tolerance = tables.tolerance
+        span = layout.sr / rows  # columns of a replica's window section (one lane: a column is contiguous)
         bound = 2 * section
         two_over_lambda = wp.float32(wp.float64(2.0) / spectral_radius)
         half_lambda = wp.float32(wp.float64(0.5) * spectral_radius)
@@ -904,61 +885,46 @@ def _chebyshev_kernel(rows: int | None):
             clear_votes(votes, 0, r)
         held = int(0)
         loaded = int(1)
-        first = int(0)
-        last = int(0)
-        offset = int(0)
+        w = window_at(layout, r, tip, rows, cols)  # the window of the current iteration
         for it in range(iterations):
             slot = it % 2
-            lo = wp.max(tip - behind, 0)
-            hi = wp.min(tip + ahead, cols - 1)
-            first = wp.max(lo - 1, 0)
-            last = wp.min(hi + 1, cols - 1)
-            offset = tip - behind - 1
+            w = window_at(layout, r, tip, rows, cols)
             base = held * section
             if not running:
-                if lane == 0 and entered:
-                    finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
-                if loaded == 0:
-                    store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
-                                 offset, sr, sk, sj)
+                leave_launch(state, bonds, scratch, wake, stop_reason, base, w, lanes, entered, running, loaded, t,
+                             min_step, events)
                 return
             if loaded == 1:
-                load_window(state, bonds, scratch, window_bonds, base, r, lane_col, col_lanes, lane_row, row_lanes,
-                            first, last, offset, sr, sk, sj)
+                load_window(state, bonds, scratch, window_bonds, base, w, lanes)
                 block_barrier()  # the weights read the neighbours' bonds
-                update_weights(weights, column_weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes,
-                               first, last, lo, hi, offset, rows, sr, sk, sj, span, spring_weight)
+                update_weights(weights, column_weights, window_bonds, w, lanes, span, spring_weight)
                 loaded = 0
             trial = (1 - held) * section
-            h = clamp_step(wp.min(planned, longest), t, landing_time[r], min_step)
+            h = clamp_step(wp.min(planned, tables.longest), t, landing_time[r], min_step)
             h = clamp_step(h, t, stop_time[r], min_step)
             h = clamp_step(h, t, wake.failure[r], min_step)
             z = wp.float64(0.5) * spectral_radius * h
             if lane == 0:
-                fill_series(series, samples, order, r, z, spectral_radius, max_order, series_tolerance)
+                fill_series(series, samples, tables.order, r, z, spectral_radius, tables.max_order, series_tolerance)
             block_barrier()  # the window is loaded and the tables are written
-            m = order[r]
+            m = tables.order[r]
             if lane == 0:
-                passes[r] = passes[r] + wp.float64(float(m + 1))
+                tables.passes[r] = tables.passes[r] + wp.float64(float(m + 1))
             # the truncated series errs by at most 2 tolerance max|u| per bead, and |u| <= the top's travel
             travel = wp.float64(wp.abs(top_displacement(top_offset[r], top_speed[r], t + h)))
-            slack = wp.float32(wp.float64(4.0) * series_tolerance * travel) * inv_spacing
+            slack = wp.float32(wp.float64(4.0) * series_tolerance * travel) * rule.inv_spacing
             for n in range(m + 1):
                 bound_scale = wp.float32(series[r, DHAT_ROW, n]) * half_lambda
                 if wp.static(by_column):
-                    column_pass(columns, column_weights, r, span, first, last, lo, hi, offset, n, m, base / rows,
-                                section / rows, bound / rows, bound_scale, top_step)
+                    column_pass(columns, column_weights, w, span, n, m, base / rows, section / rows, bound / rows,
+                                bound_scale, top_step)
                 else:
-                    bead_chebyshev_pass(scratch, weights, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
-                                        hi, offset, rows, sr, sk, sj, n, m, base, section, bound, bound_scale,
-                                        top_step)
+                    bead_chebyshev_pass(scratch, weights, w, lanes, n, m, base, section, bound, bound_scale, top_step)
                 block_barrier()
                 if n == 0 and lane == 0:  # the other slot's last reads were before this barrier
                     clear_votes(votes, 1 - slot, r)
-            mine = chebyshev_crossings(scratch, window_bonds, samples, r, lane_col, col_lanes, lane_row, row_lanes,
-                                       first, last, offset, rows, sr, sk, sj, base, section, bound, m, z,
-                                       breakable_row, strain_critical, strain_tolerance, inv_spacing, slack,
-                                       series_tolerance)
+            mine = chebyshev_crossings(scratch, window_bonds, samples, w, lanes, base, section, bound, m, z, rule,
+                                       slack, series_tolerance)
             if mine[0] < wp.float32(2.0):
                 wp.atomic_min(votes, slot, r, VOTE_CROSSING, mine[0])
             if mine[1] > wp.float32(0.0):
@@ -976,11 +942,11 @@ def _chebyshev_kernel(rows: int | None):
             t_end = t + theta * h
             top = wp.float32(top_displacement(top_offset[r], top_speed[r], t_end))
             if wp.static(by_column):
-                unstable = column_combine(columns, series, r, span, first, last, offset, m, base / rows,
-                                          section / rows, trial / rows, top, displacement_bound)
+                unstable = column_combine(columns, series, w, span, m, base / rows, section / rows, trial / rows, top,
+                                          rule.displacement_bound)
             else:
-                unstable = combine_series(scratch, series, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
-                                          offset, rows, sr, sk, sj, base, section, trial, m, top, displacement_bound)
+                unstable = combine_series(scratch, series, w, lanes, base, section, trial, m, top,
+                                          rule.displacement_bound)
             if unstable > wp.float32(0.0):
                 wp.atomic_max(votes, slot, r, VOTE_UNSTABLE, wp.float32(1.0))
             block_barrier()  # the step's end state is complete before the breaks read neighbours
@@ -988,38 +954,21 @@ def _chebyshev_kernel(rows: int | None):
                 if lane == 0:
                     blowup[r] = 1
                     active[r] = 0
-                store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
-                             offset, sr, sk, sj)
+                store_window(state, scratch, base, w, lanes)
                 return
             # accept: the trial becomes the accepted window
             held = 1 - held
             base = trial
             t = t_end
-            torn = flaps_tear_now(wake, r, t, min_step)  # a parked flap tears at the grip: bulk failure
-            if t >= stop_time[r] or torn:
-                running = False
-            if lane == 0:
-                time[r] = t
-                if t >= stop_time[r]:
-                    stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
-                if not running:
-                    active[r] = 0
+            running = accept_time(time, stop_time, stop_reason, active, wake, r, lane, t, min_step)
             new_tip = tip
             if broke:
-                break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes,
-                                     lane_row, row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row,
-                                     threshold, inv_spacing, crack_row, stop_column, hi, tip, reach, events)
-                block_barrier()
-                if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
+                if break_and_vote(bonds, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events,
+                                  active, stop_reason):
                     running = False
-                    if lane == 0:
-                        active[r] = 0
-                        stop_reason[r] = wp.max(stop_reason[r], int(votes[slot, r, VOTE_ENDED]))
-                update_weights(weights, column_weights, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes,
-                               first, last, lo, hi, offset, rows, sr, sk, sj, span, spring_weight)
-                new_tip = follow_tip(state, bonds, scratch, wake, base, r, lane, lanes, lane_col, col_lanes,
-                                     lane_row, row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead,
-                                     crack_row, top_offset[r], top_speed[r], stop_time[r])
+                update_weights(weights, column_weights, window_bonds, w, lanes, span, spring_weight)
+                new_tip = follow_tip(state, bonds, scratch, wake, base, w, lanes, layout, t, tip, rule.crack_row,
+                                     top_offset[r], top_speed[r], stop_time[r])
             # the next step aims just past the predicted next tip advance
             if new_tip != tip:
                 if last_advance >= wp.float64(0.0):
@@ -1027,20 +976,17 @@ def _chebyshev_kernel(rows: int | None):
                 last_advance = t
                 tip = new_tip
                 loaded = 1
-            planned = longest
+            planned = tables.longest
             if interval > wp.float64(0.0):
                 planned = wp.min(wp.max(last_advance + wp.float64(PREDICTION_MARGIN) * interval - t,
-                                        wp.float64(SHORTEST_FRACTION) * interval), longest)
+                                        wp.float64(SHORTEST_FRACTION) * interval), tables.longest)
             if lane == 0:
                 window_tip[r] = tip
                 advance[r, 0] = last_advance
                 advance[r, 1] = interval
                 step[r] = planned
-        if lane == 0 and entered and not running:
-            finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
-        if loaded == 0:
-            store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first, last,
-                         offset, sr, sk, sj)
+        leave_launch(state, bonds, scratch, wake, stop_reason, held * section, w, lanes, entered, running, loaded, t,
+                     min_step, events)
 
     return multi_window_chebyshev
 

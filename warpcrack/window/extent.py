@@ -38,7 +38,7 @@ class WindowExtent:
         # the wake: the crack layer splits a column into a chain held at the bottom and one held at the top
         lower, upper = lattice.crack_row, lattice.height - lattice.crack_row - 1
         s_behind = min(_slowest_decay(lower, False), _slowest_decay(upper, False))
-        # both sides reach past one lattice height, the bulk-failure distance (kernels.is_detached):
+        # both sides reach past one lattice height, the bulk-failure distance (breaking.is_detached):
         # a break in the front ghost or in a parked column is then always detached from the tip
         reach = lattice.height + 2
         return cls(max(int(math.ceil(decades / s_behind)), reach), max(int(math.ceil(decades / s_ahead)), reach))

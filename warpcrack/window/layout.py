@@ -24,23 +24,103 @@ def block_barrier():
 
 
 
-@wp.func
-def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, r: int,
-                 lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
-                 sr: int, sk: int, sj: int):
-    # this lane's beads of the accepted window go back to the lattice state
-    for i in range(first + lane_col, last + 1, col_lanes):
-        cb = r * sr + (i - offset) * sk
-        for j in range(lane_row, state.shape[2], row_lanes):
-            state[0, r, j, i] = scratch[base + cb + j * sj]
+@wp.struct
+class Layout:
+    """The window's layout, fixed for a launch (host-filled): ``section`` beads per scratch
+    section (R x span x rows); bead (r, local column k, row j) of a section at element
+    ``r*sr + k*sk + j*sj``; ``row_lanes`` of a block's lanes share a column; the window spans
+    ``behind`` columns behind the tip and ``ahead`` ahead of it, plus a ghost column each side."""
 
+    section: int
+    sr: int
+    sk: int
+    sj: int
+    row_lanes: int
+    behind: int
+    ahead: int
+
+
+@wp.struct
+class Lanes:
+    """This thread's share of its replica's block: lane ``lane`` of ``lanes`` takes rows
+    ``lane_row``, + ``row_lanes``, ... of columns ``first + lane_col``, + ``col_lanes``, ..."""
+
+    lane: int
+    lanes: int
+    lane_row: int
+    row_lanes: int
+    lane_col: int
+    col_lanes: int
+
+
+@wp.func
+def lanes_of(lane: int, lanes: int, row_lanes: int) -> Lanes:
+    out = Lanes()
+    out.lane = lane
+    out.lanes = lanes
+    out.lane_row = lane % row_lanes
+    out.row_lanes = row_lanes
+    out.lane_col = lane / row_lanes
+    out.col_lanes = lanes / row_lanes
+    return out
+
+
+@wp.struct
+class Window:
+    """One replica's window in one iteration: replica ``r``; columns ``lo..hi`` coupled (the
+    window proper), ``first..last`` stepped (with the ghosts: isolated chains); local column
+    ``k = i - offset``; ``rows`` rows; the section strides (elements) of the layout."""
+
+    r: int
+    lo: int
+    hi: int
+    first: int
+    last: int
+    offset: int
+    rows: int
+    sr: int
+    sk: int
+    sj: int
+
+
+@wp.func
+def window_at(layout: Layout, r: int, tip: int, rows: int, cols: int) -> Window:
+    """The window of replica r around the crack tip at column ``tip``."""
+    w = Window()
+    w.r = r
+    w.lo = wp.max(tip - layout.behind, 0)
+    w.hi = wp.min(tip + layout.ahead, cols - 1)
+    w.first = wp.max(w.lo - 1, 0)
+    w.last = wp.min(w.hi + 1, cols - 1)
+    w.offset = tip - layout.behind - 1
+    w.rows = rows
+    w.sr = layout.sr
+    w.sk = layout.sk
+    w.sj = layout.sj
+    return w
+
+
+@wp.func
+def column_start(w: Window, i: int) -> int:
+    """Element of bead (column i, row 0) of the window in a section (add ``j * w.sj`` for row j)."""
+    return w.r * w.sr + (i - w.offset) * w.sk
+
+
+@wp.func
+def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, w: Window,
+                 lanes: Lanes):
+    # this lane's beads of the accepted window go back to the lattice state
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        cb = column_start(w, i)
+        for j in range(lanes.lane_row, w.rows, lanes.row_lanes):
+            state[0, w.r, j, i] = scratch[base + cb + j * w.sj]
 
 
 # the block's votes of one iteration, reduced with atomics: [slot, replica, VOTE_*]
 VOTE_CROSSING = wp.constant(0)  # earliest crossing fraction (min; 2 = none)
 VOTE_AT_CRITICAL = wp.constant(1)  # a spring ends within the tolerance of eps_c (max)
 VOTE_UNSTABLE = wp.constant(2)  # the trial is not finite or out of bounds (max)
-VOTE_ENDED = wp.constant(3)  # a break ended the run: its stop code (kernels.STOP_*; max)
+VOTE_ENDED = wp.constant(3)  # a break ended the run: its stop code (breaking.STOP_*; max)
 VOTES = 4
 
 
@@ -52,19 +132,16 @@ def clear_votes(votes: wp.array3d(dtype=wp.float32), slot: int, r: int):
     votes[slot, r, VOTE_ENDED] = wp.float32(0.0)
 
 
-
 @wp.func
 def load_window(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
-                scratch: wp.array(dtype=wp.float32), window_bonds: wp.array(dtype=wp.uint8), base: int, r: int,
-                lane_col: int, col_lanes: int, lane_row: int, row_lanes: int, first: int, last: int, offset: int,
-                sr: int, sk: int, sj: int):
+                scratch: wp.array(dtype=wp.float32), window_bonds: wp.array(dtype=wp.uint8), base: int, w: Window,
+                lanes: Lanes):
     # this lane's beads of the lattice state and bonds into the window
-    for i in range(first + lane_col, last + 1, col_lanes):
-        cb = r * sr + (i - offset) * sk
-        for j in range(lane_row, state.shape[2], row_lanes):
-            scratch[base + cb + j * sj] = state[0, r, j, i]
-            window_bonds[cb + j * sj] = bonds[r, j, i]
-
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        cb = column_start(w, i)
+        for j in range(lanes.lane_row, w.rows, lanes.row_lanes):
+            scratch[base + cb + j * w.sj] = state[0, w.r, j, i]
+            window_bonds[cb + j * w.sj] = bonds[w.r, j, i]
 
 
 # a block of at most 256 threads always launches: 64k registers per block at up to 255 per thread

@@ -11,39 +11,15 @@ from __future__ import annotations
 
 import warp as wp
 
-from ..kernels import BOND_RIGHT, BOND_UP, FIRST_STEP_FRACTION, RK4_STAGE_TIME, STOP_TIME_LIMIT, EventLog, \
-    capped_step, clamp_step, is_breakable, top_displacement
-from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_ENDED, VOTE_UNSTABLE, block_barrier, clear_votes, \
-    load_window, store_window
-from .moves import break_window_springs, finish_replica, flaps_tear_now, follow_tip
+from ..breaking import BOND_RIGHT, BOND_UP, DeviceBreakRule, EventLog, break_threshold, is_breakable, \
+    quadratic_crossing
+from ..kernels import FIRST_STEP_FRACTION, RK4_STAGE_TIME, capped_step, clamp_step, top_displacement
+from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, block_barrier, \
+    clear_votes, column_start, lanes_of, load_window, store_window, window_at
+from .moves import accept_time, break_and_vote, follow_tip, leave_launch
 from .wake import Wake
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # forward only: no adjoints to compile
-
-
-@wp.func
-def quadratic_crossing(e0: wp.float32, de0: wp.float32, e1: wp.float32, target: wp.float32) -> wp.float32:
-    """Fraction of the step at which the strain reaches ``target`` (e0 < target < e1).
-
-    The strain is interpolated by the quadratic through its start value e0, start slope
-    de0 (per step, from RK4's first stage) and end value e1: a crossing error of O(h^3)
-    instead of the chord's O(h^2), so the regula-falsi retries land on the break sooner.
-    Falls back to the chord where the quadratic has no root in the step.
-    """
-    chord = (target - e0) / (e1 - e0)
-    q = e1 - e0 - de0  # curvature term: e(s) = e0 + de0 s + q s^2
-    rise = target - e0
-    disc = de0 * de0 + wp.float32(4.0) * q * rise
-    if disc < wp.float32(0.0):
-        return chord
-    denom = de0 + wp.sqrt(disc)
-    if denom <= wp.float32(0.0):
-        return chord
-    s = wp.float32(2.0) * rise / denom
-    if s > wp.float32(0.0) and s <= wp.float32(1.0):
-        return s
-    return chord
-
 
 
 @wp.func
@@ -87,18 +63,8 @@ def add_shear_pull(pull: wp.float32, scratch: wp.array(dtype=wp.float32), window
 def column_walk_rk4_stage(
     scratch: wp.array(dtype=wp.float32),
     window_bonds: wp.array(dtype=wp.uint8),
-    r: int,
-    lane_col: int,
-    col_lanes: int,
-    first: int,
-    last: int,
-    lo: int,
-    hi: int,
-    offset: int,
-    rows: int,
-    sr: int,
-    sk: int,
-    sj: int,
+    w: Window,
+    lanes: Lanes,
     stage: int,
     src: int,
     dst: int,
@@ -116,15 +82,17 @@ def column_walk_rk4_stage(
 
     ``scratch`` holds the window sections (base, trial, stages, accumulator, start rate) at
     the element offsets ``src`` (stage input), ``dst`` (output), ``base`` (accepted state),
-    ``acc`` and ``rate0``; bead (r, local column k, row j) of a section is at
-    ``r*sr + k*sk + j*sj`` (``k = i - offset``). Reads the neighbouring beads' ``src``: the
-    block must be synchronised between stages.
+    ``acc`` and ``rate0`` (:class:`warpcrack.window.layout.Window` places a bead in a section).
+    Reads the neighbouring beads' ``src``: the block must be synchronised between stages.
     """
-    for i in range(first + lane_col, last + 1, col_lanes):
-        coupled = i >= lo and i <= hi
-        cb = r * sr + (i - offset) * sk
-        has_right = coupled and i < last
-        has_left = coupled and i > first
+    rows = w.rows
+    sj = w.sj
+    sk = w.sk
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        coupled = i >= w.lo and i <= w.hi
+        cb = column_start(w, i)
+        has_right = coupled and i < w.last
+        has_left = coupled and i > w.first
         u_below = wp.float32(0.0)
         u_here = scratch[src + cb + sj]
         below_intact = (window_bonds[cb] & BOND_UP) != wp.uint8(0)
@@ -157,20 +125,8 @@ def column_walk_rk4_stage(
 def bead_rk4_stage(
     scratch: wp.array(dtype=wp.float32),
     window_bonds: wp.array(dtype=wp.uint8),
-    r: int,
-    lane_col: int,
-    col_lanes: int,
-    lane_row: int,
-    row_lanes: int,
-    first: int,
-    last: int,
-    lo: int,
-    hi: int,
-    offset: int,
-    rows: int,
-    sr: int,
-    sk: int,
-    sj: int,
+    w: Window,
+    lanes: Lanes,
     stage: int,
     src: int,
     dst: int,
@@ -186,12 +142,15 @@ def bead_rk4_stage(
     first + lane_col, + col_lanes, ... <= last. The same arithmetic as
     :func:`column_walk_rk4_stage`, with a load per neighbour (a block of lanes on a GPU).
     """
-    for i in range(first + lane_col, last + 1, col_lanes):
-        coupled = i >= lo and i <= hi
-        cb = r * sr + (i - offset) * sk
-        has_right = coupled and i < last
-        has_left = coupled and i > first
-        for j in range(lane_row, rows, row_lanes):
+    rows = w.rows
+    sj = w.sj
+    sk = w.sk
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        coupled = i >= w.lo and i <= w.hi
+        cb = column_start(w, i)
+        has_right = coupled and i < w.last
+        has_left = coupled and i > w.first
+        for j in range(lanes.lane_row, rows, lanes.row_lanes):
             e = cb + j * sj
             if j == 0 or j == rows - 1:  # the boundary rows move as prescribed
                 if stage == 0:
@@ -220,27 +179,13 @@ def bead_rk4_stage(
 def window_crossings(
     scratch: wp.array(dtype=wp.float32),
     window_bonds: wp.array(dtype=wp.uint8),
-    r: int,
-    lane_col: int,
-    col_lanes: int,
-    lane_row: int,
-    row_lanes: int,
-    first: int,
-    last: int,
-    offset: int,
-    rows: int,
-    sr: int,
-    sk: int,
-    sj: int,
+    w: Window,
+    lanes: Lanes,
     trial: int,
     base: int,
     rate0: int,
     hf: wp.float32,
-    breakable_row: int,
-    strain_critical: wp.float32,
-    strain_tolerance: wp.float32,
-    inv_spacing: wp.float32,
-    displacement_bound: wp.float32,
+    rule: DeviceBreakRule,
 ) -> wp.vec3:
     """Strain crossings of the trial step at this lane's beads: the vertical spring above
     each bead and the shear spring to its left.
@@ -248,17 +193,23 @@ def window_crossings(
     Returns (earliest crossing fraction of the step, or 2; 1 if a spring ends within the
     tolerance of eps_c; 1 if the trial is unstable).
     """
-    over = strain_critical + strain_tolerance
-    threshold = strain_critical - strain_tolerance
+    strain_critical = rule.strain_critical
+    breakable_row = rule.breakable_row
+    inv_spacing = rule.inv_spacing
+    over = strain_critical + rule.strain_tolerance
+    threshold = break_threshold(rule)
     crossing = wp.float32(2.0)
     at_critical = wp.float32(0.0)
     unstable = wp.float32(0.0)
-    for i in range(first + lane_col, last + 1, col_lanes):
-        cb = r * sr + (i - offset) * sk
-        for j in range(lane_row, rows, row_lanes):
+    rows = w.rows
+    sj = w.sj
+    sk = w.sk
+    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
+        cb = column_start(w, i)
+        for j in range(lanes.lane_row, rows, lanes.row_lanes):
             e = cb + j * sj
             u1 = scratch[trial + e]
-            if not wp.isfinite(u1) or wp.abs(u1) > displacement_bound:
+            if not wp.isfinite(u1) or wp.abs(u1) > rule.displacement_bound:
                 unstable = wp.float32(1.0)
             b = window_bonds[e]
             if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
@@ -269,7 +220,7 @@ def window_crossings(
                         e0 = (scratch[base + e + sj] - scratch[base + e]) * inv_spacing
                         de0 = hf * (scratch[rate0 + e + sj] - scratch[rate0 + e]) * inv_spacing
                         crossing = wp.min(crossing, quadratic_crossing(e0, de0, e1, strain_critical))
-            if i > first:
+            if i > w.first:
                 if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
                     e1 = (u1 - scratch[trial + e - sk]) * inv_spacing
                     if wp.abs(e1) >= threshold:
@@ -306,33 +257,20 @@ def _window_iterations_kernel(column_walk: bool):
         window_bonds: wp.array(dtype=wp.uint8),
         scratch: wp.array(dtype=wp.float32),
         votes: wp.array3d(dtype=wp.float32),
-        section: int,
-        sr: int,
-        sk: int,
-        sj: int,
-        row_lanes: int,
+        layout: Layout,
         iterations: int,
-        behind: int,
-        ahead: int,
         relax_rate: wp.float32,
         nominal_step: wp.float64,
         min_step: wp.float64,
         steps_per_advance: wp.float64,
-        breakable_row: int,
-        strain_critical: wp.float32,
-        strain_tolerance: wp.float32,
-        inv_spacing: wp.float32,
-        displacement_bound: wp.float32,
-        crack_row: int,
-        stop_column: int,
-        reach: int,
+        rule: DeviceBreakRule,
         events: EventLog,
     ):
         """``iterations`` integrator iterations of replica r on its active region: one block per
         replica, its lanes sharing the window's beads (launch dim (R, lanes), block_dim lanes,
-        ``row_lanes`` of them per column group; one lane on the CPU runs the whole window).
+        ``layout.row_lanes`` of them per column group; one lane on the CPU runs the whole window).
 
-        The same iteration as the driver's brute-force path (RK4 trial step, earliest crossing,
+        The same iteration as the every-column path (RK4 trial step, earliest crossing,
         regula-falsi shortening, breaks on the accepted state), restricted to the columns
         ``tip - behind .. tip + ahead`` and one isolated ghost column each side. Every lane keeps
         its own copy of the replica's time, step and tip, updated identically from the block's
@@ -340,30 +278,27 @@ def _window_iterations_kernel(column_walk: bool):
 
         ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer), up
         to date whenever the kernel returns. Between window moves the accepted window lives in
-        ``scratch`` [6 * section] float32, six sections of R x span x rows beads: two state
-        buffers (accepted and trial, swapped on acceptance), RK4 stages a and b, the stage
-        accumulator (length/time) and the start rate (length/time); bead (r, k, j) of a section
-        is at ``r*sr + k*sk + j*sj``, local column ``k = i - (tip - behind - 1)`` (laid out so
-        that neighbouring lanes touch neighbouring words). ``window_bonds`` [section]
-        uint8 mirrors the window's bond bits. ``wake`` holds the parked columns behind the
-        window (:class:`warpcrack.wake.Wake`); columns ahead of the front ghost are copies of
+        ``scratch`` [6 * section] float32, six sections (:class:`warpcrack.window.layout.Layout`):
+        two state buffers (accepted and trial, swapped on acceptance), RK4 stages a and b, the
+        stage accumulator (length/time) and the start rate (length/time), laid out so that
+        neighbouring lanes touch neighbouring words. ``window_bonds`` [section] uint8 mirrors
+        the window's bond bits. ``wake`` holds the parked columns behind the window
+        (:class:`warpcrack.window.wake.Wake`); columns ahead of the front ghost are copies of
         it and are never written. A replica stops where its stop rule fires, inside the launch,
-        with ``stop_reason[r]`` saying why (kernels.STOP_*): the crack at the stop column, a
-        break detached from the tip (``reach`` columns, bulk failure) in the window, the ghost
-        or a parked flap, or its stop time. ``votes`` [2, R, VOTES] float32: the block's reductions,
-        double-buffered by iteration parity so one slot is cleared while the other is read.
-        ``advance`` [R, 2] float64 (time): the last tip advance (the crack's creation, t = 0, before
-        the first) and the interval before it; a step is at most 1 / ``steps_per_advance`` of the
-        time the next advance is expected to take (as :func:`warpcrack.kernels.advance_crack_tips`).
+        with ``stop_reason[r]`` saying why (breaking.STOP_*): the crack at the stop column, a
+        break detached from the tip (``rule.reach`` columns, bulk failure) in the window, the
+        ghost or a parked flap, or its stop time. ``votes`` [2, R, VOTES] float32: the block's
+        reductions, double-buffered by iteration parity so one slot is cleared while the other
+        is read. ``advance`` [R, 2] float64 (time): the last tip advance (the crack's creation,
+        t = 0, before the first) and the interval before it; a step is at most
+        1 / ``steps_per_advance`` of the time the next advance is expected to take (as
+        :func:`warpcrack.kernels.advance_crack_tips`).
         """
         r, lane = wp.tid()
-        lanes = wp.block_dim()
-        lane_row = lane % row_lanes  # this lane's beads: rows lane_row + k row_lanes of columns lane_col + k col_lanes
-        lane_col = lane / row_lanes
-        col_lanes = lanes / row_lanes
+        lanes = lanes_of(lane, wp.block_dim(), layout.row_lanes)
         rows = state.shape[2]
         cols = state.shape[3]
-        threshold = strain_critical - strain_tolerance
+        section = layout.section
         stage_a = 2 * section
         stage_b = 3 * section
         acc = 4 * section
@@ -379,27 +314,17 @@ def _window_iterations_kernel(column_walk: bool):
             clear_votes(votes, 0, r)
         held = int(0)  # which of sections 0 and 1 holds the accepted window
         loaded = int(1)  # 1: the window must be (re)loaded from the lattice state
-        first = int(0)  # the window of the current iteration (columns first..last, local column i - offset)
-        last = int(0)
-        offset = int(0)
+        w = window_at(layout, r, tip, rows, cols)  # the window of the current iteration
         for it in range(iterations):
             slot = it % 2
-            lo = wp.max(tip - behind, 0)
-            hi = wp.min(tip + ahead, cols - 1)
-            first = wp.max(lo - 1, 0)
-            last = wp.min(hi + 1, cols - 1)
-            offset = tip - behind - 1
+            w = window_at(layout, r, tip, rows, cols)
             base = held * section
             if not running:
-                if lane == 0 and entered:
-                    finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
-                if loaded == 0:
-                    store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first,
-                                 last, offset, sr, sk, sj)
+                leave_launch(state, bonds, scratch, wake, stop_reason, base, w, lanes, entered, running, loaded, t,
+                             min_step, events)
                 return
             if loaded == 1:
-                load_window(state, bonds, scratch, window_bonds, base, r, lane_col, col_lanes, lane_row, row_lanes,
-                            first, last, offset, sr, sk, sj)
+                load_window(state, bonds, scratch, window_bonds, base, w, lanes)
                 loaded = 0
                 block_barrier()
             trial = (1 - held) * section
@@ -421,19 +346,15 @@ def _window_iterations_kernel(column_walk: bool):
                 else:
                     dst = trial
                 if wp.static(column_walk):
-                    column_walk_rk4_stage(scratch, window_bonds, r, lane_col, col_lanes, first, last, lo, hi,
-                                          offset, rows, sr, sk, sj, stage, src, dst, base, acc, rate0, hf, top,
+                    column_walk_rk4_stage(scratch, window_bonds, w, lanes, stage, src, dst, base, acc, rate0, hf, top,
                                           top_rate, relax_rate)
                 else:
-                    bead_rk4_stage(scratch, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first, last, lo,
-                                   hi, offset, rows, sr, sk, sj, stage, src, dst, base, acc, rate0, hf, top, top_rate,
-                                   relax_rate)
+                    bead_rk4_stage(scratch, window_bonds, w, lanes, stage, src, dst, base, acc, rate0, hf, top,
+                                   top_rate, relax_rate)
                 block_barrier()
                 if stage == 0 and lane == 0:  # the other slot's last reads were before this barrier
                     clear_votes(votes, 1 - slot, r)
-            mine = window_crossings(scratch, window_bonds, r, lane_col, col_lanes, lane_row, row_lanes, first,
-                                    last, offset, rows, sr, sk, sj, trial, base, rate0, hf, breakable_row,
-                                    strain_critical, strain_tolerance, inv_spacing, displacement_bound)
+            mine = window_crossings(scratch, window_bonds, w, lanes, trial, base, rate0, hf, rule)
             if mine[0] < wp.float32(2.0):
                 wp.atomic_min(votes, slot, r, VOTE_CROSSING, mine[0])
             if mine[1] > wp.float32(0.0):
@@ -446,8 +367,7 @@ def _window_iterations_kernel(column_walk: bool):
                 if lane == 0:
                     blowup[r] = 1
                     active[r] = 0
-                store_window(state, scratch, base, r, lane_col, col_lanes, lane_row, row_lanes, first,
-                             last, offset, sr, sk, sj)
+                store_window(state, scratch, base, w, lanes)
                 return
             if crossing < wp.float32(1.0) and h > min_step:
                 h = wp.max(h * wp.float64(crossing), min_step)
@@ -459,30 +379,16 @@ def _window_iterations_kernel(column_walk: bool):
             base = trial
             t = t + h
             h = clamp_step(clamp_step(nominal_step, t, landing_time[r], min_step), t, stop_time[r], min_step)
-            torn = flaps_tear_now(wake, r, t, min_step)  # a parked flap tears at the grip: bulk failure
-            if t >= stop_time[r] or torn:
-                running = False
             if lane == 0:
-                time[r] = t
                 step[r] = h
-                if t >= stop_time[r]:
-                    stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
-                if not running:
-                    active[r] = 0
+            running = accept_time(time, stop_time, stop_reason, active, wake, r, lane, t, min_step)
             if votes[slot, r, VOTE_AT_CRITICAL] == wp.float32(0.0):
                 continue
-            break_window_springs(bonds, window_bonds, scratch, votes, slot, base, r, lane_col, col_lanes, lane_row,
-                                 row_lanes, first, last, offset, rows, sr, sk, sj, t, breakable_row, threshold,
-                                 inv_spacing, crack_row, stop_column, hi, tip, reach, events)
-            block_barrier()
-            if votes[slot, r, VOTE_ENDED] > wp.float32(0.0):
+            if break_and_vote(bonds, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events,
+                              active, stop_reason):
                 running = False
-                if lane == 0:
-                    active[r] = 0
-                    stop_reason[r] = wp.max(stop_reason[r], int(votes[slot, r, VOTE_ENDED]))
             # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
-            new_tip = follow_tip(state, bonds, scratch, wake, base, r, lane, lanes, lane_col, col_lanes, lane_row,
-                                 row_lanes, first, last, offset, hi, sr, sk, sj, t, tip, behind, ahead, crack_row,
+            new_tip = follow_tip(state, bonds, scratch, wake, base, w, lanes, layout, t, tip, rule.crack_row,
                                  top_offset[r], top_speed[r], stop_time[r])
             if new_tip != tip:
                 interval = t - last_advance
@@ -493,11 +399,9 @@ def _window_iterations_kernel(column_walk: bool):
                     window_tip[r] = tip
                     advance[r, 0] = last_advance
                     advance[r, 1] = interval
-        if lane == 0 and entered and not running:
-            finish_replica(bonds, wake, stop_reason, r, t, min_step, events)
-        if loaded == 0:  # the window has not moved since the last iteration loaded it
-            store_window(state, scratch, held * section, r, lane_col, col_lanes, lane_row, row_lanes, first,
-                         last, offset, sr, sk, sj)
+        # the window has not moved since the last iteration loaded it, unless loaded says so
+        leave_launch(state, bonds, scratch, wake, stop_reason, held * section, w, lanes, entered, running, loaded, t,
+                     min_step, events)
 
     return multi_window_iterations
 

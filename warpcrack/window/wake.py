@@ -33,7 +33,7 @@ breaks too, each an event (as every spring in the band breaks at a stop instant 
 
 import warp as wp
 
-from ..kernels import BOND_UP, EventLog, KEEP_ALL_BUT_UP, record_event
+from ..breaking import BOND_UP, KEEP_ALL_BUT_UP, EventLog, record_event
 
 WIDEST_MARCH = 1 << 16  # iterations of the certified march: a guard; a real search takes ~100
 

@@ -1,14 +1,15 @@
-"""The owner of active-region stepping: the window's device arrays, its launch and its host side."""
+"""The window stepper: owns active-region stepping's device arrays, its one launch and its host side."""
 
 from __future__ import annotations
 
 import numpy as np
 import warp as wp
 
+from ..kernels import FIRST_STEP_FRACTION
 from . import chebyshev
 from .far_field import fill_far_field
 from .extent import WindowExtent
-from .layout import VOTES, window_lanes
+from .layout import VOTES, Layout, window_lanes
 from .rk4 import WINDOW_ITERATIONS
 from .wake import Wake, examine_initial_wake
 
@@ -16,12 +17,10 @@ from .wake import Wake, examine_initial_wake
 def window_integrator_for(name: str, span: int, rows: int, replicas: int, device: str) -> str:
     """The window integrator that ``model.window_integrator = name`` runs ("auto": the faster).
 
-    Both are converged (tests/test_chebyshev.py), so "auto" is a speed setting. On the CPU the
-    Chebyshev steps are 8x faster than RK4. On a GPU they are faster once the replicas fill the
-    card with a lane per column: measured on an H200 (docs/PERFORMANCE.md), 3.4e11 against
-    2.9e11 lattice bead-updates/s at R = 4096 and 65536. With fewer replicas a block's lanes
-    wait on the step's serial coefficient tables, and RK4 is faster: 2.3e11 against 1.6e11 at
-    R = 256.
+    Both are converged (tests/window/test_chebyshev.py), so "auto" is a speed setting: Chebyshev
+    on the CPU, and on a GPU once the replicas fill the card with a lane per column; RK4 on a
+    GPU below that, where a block's lanes would wait on the step's serial coefficient tables
+    (the measurements: docs/PERFORMANCE.md, "Window integrator").
     """
     if name != "auto":
         return name
@@ -32,15 +31,21 @@ def window_integrator_for(name: str, span: int, rows: int, replicas: int, device
 
 
 
-class ActiveRegion:
-    """Device arrays and host helpers of active-region stepping for R replicas."""
+class WindowStepper:
+    """Active-region stepping of the multi model for R replicas: the window's device arrays,
+    the one launch that runs whole iterations of every replica, and the far field filled in
+    on the host (:class:`warpcrack.models.base.Stepper`)."""
 
-    def __init__(self, extent: WindowExtent, lattice, replica_count: int, device: str, integrator: str = "rk4"):
+    displacement_buffers = 1  # the accepted state; the trial lives in the window's scratch
+
+    def __init__(self, model, extent: WindowExtent, lattice, replica_count: int, device: str):
+        self.model = model
         self.extent = extent
         self.lattice = lattice
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
         span = extent.span
-        self.integrator = integrator = window_integrator_for(integrator, span, rows, R, device)
+        self.integrator = integrator = window_integrator_for(model.window_integrator, span, rows, R, device)
+        self.name = f"window {integrator}"
         self.section = R * span * rows  # beads of one scratch section
         if integrator == "chebyshev":
             sections = 3 + chebyshev.MAX_ORDER  # accepted, trial, bound, v_1..v_MAX_ORDER
@@ -84,7 +89,7 @@ class ActiveRegion:
         # advance, the Chebyshev window's predictor has none (-1), the RK4 window's step cap the crack's
         # creation at t = 0
         first = -1.0 if integrator == "chebyshev" else 0.0
-        self.advance = wp.array(np.tile([first, 0.0], (R, 1)), dtype=wp.float64, device=device)
+        self.tip_advance = wp.array(np.tile([first, 0.0], (R, 1)), dtype=wp.float64, device=device)
         self.window_tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
         parked = np.full((R, cols), np.nan)  # NaN: in the window, or ahead of it
         parked[:, : max(lattice.crack_length - extent.behind - 1, 0)] = 0.0
@@ -94,11 +99,22 @@ class ActiveRegion:
         self.flap_failure = wp.array(np.full(R, np.inf), dtype=wp.float64, device=device)
         self._device = device
 
-    def bind(self, state, model, breakable_row: int, strain_tolerance: float) -> None:
-        """The parked wake's arrays for this state, and the first breaks of the columns parked
-        before the first step (:mod:`warpcrack.wake`). Under a fixed grip, or when only the
-        crack layer may break, no parked spring can break: nothing to examine."""
+    def first_step(self) -> float:
+        """The first step (time): the Chebyshev window's longest; an RK4 step capped between tip
+        advances starts short on the freshly cut crack's transient (kernels.capped_step)."""
+        if self.integrator == "chebyshev":
+            return chebyshev.longest_step(self.model.spectral_radius, self.model.series_tolerance)
+        nominal = self.model.nominal_step()
+        return nominal * FIRST_STEP_FRACTION if self.model.steps_per_advance > 0 else nominal
+
+    def bind(self, state, rule, iterations: int) -> None:
+        """The parked wake's arrays for this state, the first breaks of the columns parked
+        before the first step (:mod:`warpcrack.window.wake`), and the launch. Under a fixed
+        grip, or when only the crack layer may break, no parked spring can break: nothing to
+        examine."""
+        model, breakable_row, strain_tolerance = self.model, rule.breakable_row, rule.strain_tolerance
         R, rows = state.time.shape[0], self.lattice.row_count
+        self.state = state
         pulled = bool(np.any(state.top_speed.numpy() != 0.0)) and breakable_row < 0
         wake = Wake()
         wake.parked_time, wake.break_time, wake.break_row = self.parked_time, self.parked_break_time, \
@@ -111,36 +127,43 @@ class ActiveRegion:
         wake.critical = wp.float64(model.strain_critical)
         wake.breakable_row = breakable_row
         self.wake = wake
-        if not pulled:
-            self.parked_break_time.fill_(np.inf)
-            return
-        wp.launch(examine_initial_wake, dim=R, device=self._device,
-                  inputs=[state.displacement, state.bonds, wake, state.stop_time, state.top_offset, state.top_speed])
-
-    def longest_step(self, model) -> float:
-        return chebyshev.longest_step(model.spectral_radius, model.series_tolerance)
-
-    def record_launch(self, s, model, iterations: int, nominal_step: float, breakable_row: int,
-                      strain_tolerance: float, displacement_bound: float, stop_column: int):
-        """The one launch that runs ``iterations`` whole iterations of every replica (recorded)."""
-        lat = self.lattice
-        self.min_step = 1e-9 * nominal_step  # the kernels' landing precision (time)
-        head = [s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
-                s.landing_time, s.blowup, self.window_tip, s.stop_reason, self.wake]
-        tail = [breakable_row, wp.float32(model.strain_critical), wp.float32(strain_tolerance),
-                wp.float32(1.0 / lat.spacing), wp.float32(displacement_bound), lat.crack_row, stop_column,
-                lat.height, s.events]
-        geometry = [self.section, *self.strides, self.row_lanes, int(iterations), self.extent.behind,
-                    self.extent.ahead, wp.float32(model.relax_rate)]
-        if self.integrator == "chebyshev":
-            inputs = [*head, self.advance, self.window_bonds, self.weights, self.scratch, self._columns,
-                      self._column_weights, self.votes, self.series, self.samples, self.order, self.passes,
-                      *geometry, wp.float64(model.spectral_radius), wp.float64(self.longest_step(model)),
-                      wp.float64(self.min_step), chebyshev.MAX_ORDER, wp.float64(model.series_tolerance), *tail]
+        if pulled:
+            wp.launch(examine_initial_wake, dim=R, device=self._device,
+                      inputs=[state.displacement, state.bonds, wake, state.stop_time, state.top_offset,
+                              state.top_speed])
         else:
-            inputs = [*head, self.advance, self.window_bonds, self.scratch, self.votes, *geometry,
-                      wp.float64(nominal_step), wp.float64(self.min_step),
-                      wp.float64(getattr(model, "steps_per_advance", 0.0)), *tail]
+            self.parked_break_time.fill_(np.inf)
+        self._iterations = int(iterations)
+        self._launch = self._record(state, rule)
+
+
+    def _record(self, s, rule):
+        """The one launch that runs whole iterations of every replica (recorded)."""
+        model = self.model
+        nominal_step = model.nominal_step()
+        self.min_step = 1e-9 * nominal_step  # the kernels' landing precision (time)
+        layout = Layout()
+        layout.section = self.section
+        layout.sr, layout.sk, layout.sj = self.strides
+        layout.row_lanes = self.row_lanes
+        layout.behind, layout.ahead = self.extent.behind, self.extent.ahead
+        head = [s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
+                s.landing_time, s.blowup, self.window_tip, s.stop_reason, self.wake, self.tip_advance,
+                self.window_bonds]
+        if self.integrator == "chebyshev":
+            tables = chebyshev.SeriesTables()
+            tables.series, tables.samples, tables.order, tables.passes = self.series, self.samples, self.order, \
+                self.passes
+            tables.spectral_radius = wp.float64(model.spectral_radius)
+            tables.longest = wp.float64(chebyshev.longest_step(model.spectral_radius, model.series_tolerance))
+            tables.max_order = chebyshev.MAX_ORDER
+            tables.tolerance = wp.float64(model.series_tolerance)
+            inputs = [*head, self.weights, self.scratch, self._columns, self._column_weights, self.votes, tables,
+                      layout, self._iterations, wp.float32(model.relax_rate), wp.float64(self.min_step)]
+        else:
+            inputs = [*head, self.scratch, self.votes, layout, self._iterations, wp.float32(model.relax_rate),
+                      wp.float64(nominal_step), wp.float64(self.min_step), wp.float64(model.steps_per_advance)]
+        inputs += [rule.on_device(), s.events]
         return wp.launch(self.kernel, dim=(s.time.shape[0], self.lanes), block_dim=self.lanes, device=s.device,
                          record_cmd=True, inputs=inputs)
 
@@ -149,25 +172,34 @@ class ActiveRegion:
                  self.passes) if self.integrator == "chebyshev" else ()
         return sum(a.capacity for a in (self.scratch, self.window_bonds, self.window_tip, self.parked_time,
                                         self.parked_break_time, self.parked_break_row, self.flap_failure,
-                                        self.wake.work, self.votes, self.advance, *extra))
+                                        self.wake.work, self.votes, self.tip_advance, *extra))
 
     def _persistent(self) -> dict:
         arrays = {"window_tip": self.window_tip, "parked_time": self.parked_time,
                   "parked_break_time": self.parked_break_time, "parked_break_row": self.parked_break_row,
-                  "flap_failure": self.flap_failure, "advance": self.advance}
+                  "flap_failure": self.flap_failure, "advance": self.tip_advance}
         return arrays
 
+    def advance(self, iterations: int) -> None:
+        """``iterations`` whole iterations of every replica: one launch."""
+        if iterations != self._iterations:
+            self._launch.set_param_by_name("iterations", int(iterations))
+            self._iterations = int(iterations)
+        self._launch.launch()
+
     def checkpoint(self) -> dict:
-        return {name: a.numpy().copy() for name, a in self._persistent().items()}
+        """The window's persistent arrays; with the raw accepted buffer, a bitwise resume."""
+        return {f"region_{name}": a.numpy().copy() for name, a in self._persistent().items()}
 
-    def restore(self, arrays: dict) -> None:
+    def restore(self, state, arrays: dict) -> None:
         for name, a in self._persistent().items():
-            a.assign(arrays[name])
+            a.assign(arrays[f"region_{name}"])
 
-    def materialize(self, raw: np.ndarray, bonds: np.ndarray, time: np.ndarray, top_offset: np.ndarray,
-                    top_speed: np.ndarray, relax_rate: float) -> tuple[np.ndarray, np.ndarray]:
-        """The full accepted field and bonds, [R, rows, cols] float32 (length) and uint8 bits,
-        from the device arrays as stored (:func:`warpcrack.window.far_field.fill_far_field`)."""
-        return fill_far_field(raw, bonds, time, top_offset, top_speed, relax_rate, self.window_tip.numpy(),
+    def accepted_fields(self) -> tuple[np.ndarray, np.ndarray]:
+        """The whole lattice's accepted field and bonds, the far field filled in exactly
+        (:func:`warpcrack.window.far_field.fill_far_field`)."""
+        s = self.state
+        return fill_far_field(s.accepted_buffer(), s.bonds.numpy(), s.time.numpy(), s.top_offset.numpy(),
+                              s.top_speed.numpy(), self.model.relax_rate, self.window_tip.numpy(),
                               self.parked_time.numpy(), self.parked_break_time.numpy(),
                               self.parked_break_row.numpy(), self.extent.ahead, self.min_step)

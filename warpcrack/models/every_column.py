@@ -1,0 +1,134 @@
+"""Every-column stepping: the model's trial step over the whole lattice, and the driver's
+kernels (:mod:`warpcrack.kernels`) that locate each break inside the step and apply it.
+
+Order of work in one iteration (all replicas in one launch each, no host read):
+
+1. the model's trial step: ``u(t + h_r)`` from the accepted state at ``t_r``;
+2. ``locate_crossings``: the earliest fraction of the step at which a breakable spring's
+   strain crosses ``strain_critical`` (linear interpolation, or the model's closed form), and
+   blow-up detection;
+3. ``resolve_steps``: a replica with a crossing redoes its step, shortened to land on it
+   (regula falsi, converging on the break time); otherwise it accepts the trial;
+4. ``break_springs``: on accepted states, springs at ``strain_critical`` (within the strain
+   tolerance) are removed and logged as events; a break at the stop column ends that replica,
+   and so does a break more than a lattice height from the crack tip (bulk failure), at the
+   time of the break;
+5. ``advance_crack_tips``: the crack tip after the breaks.
+
+Break times are therefore located inside the step, not rounded up to step ends (which would
+lock the break period to whole steps). On a GPU the iterations between two host reads replay
+as one CUDA graph.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import warp as wp
+
+from .. import kernels
+
+
+class EveryColumnStepper:
+    """Steps every column of R replicas with a model's trial step (RK4, or the single model's
+    exact exponential step); the columns launched shrink to the model's ``active_columns``."""
+
+    name = "every column"
+    displacement_buffers = 2  # accepted and trial, selected by state.parity
+
+    def __init__(self, model, lattice, device: str):
+        self.model = model
+        self.lattice = lattice
+        self.device = device
+        self._columns = (0, lattice.column_count - 1)  # launched columns (first, last)
+        self._graphs = {}  # iterations -> captured CUDA graph
+
+    def first_step(self) -> float:
+        """An RK4 step capped between tip advances starts short on the freshly cut crack's
+        transient (kernels.capped_step); otherwise the model's nominal step (time)."""
+        nominal = self.model.nominal_step()
+        return nominal * kernels.FIRST_STEP_FRACTION if self.model.steps_per_advance > 0 else nominal
+
+    def bind(self, state, rule, iterations: int) -> None:
+        self.state = state
+        self.model.bind(state, self.lattice)
+        self._launches = self._record(state, rule)
+        self._restrict_columns(self.model.active_columns(np.zeros(state.replica_count)))
+
+    def _record(self, s, rule) -> list:
+        """The launches of one iteration, recorded once: arrays never move, so they replay."""
+        lat, m = self.lattice, self.model
+        R = s.replica_count
+        grid = (R, lat.column_count)
+        nominal = m.nominal_step()
+        device_rule = rule.on_device()
+        trial = m.trial_step_launches(s)
+        locate = wp.launch(kernels.locate_crossings, dim=grid, device=s.device, record_cmd=True,
+                           inputs=[s.displacement, s.parity, s.bonds, s.active, device_rule, s.step, s.top_offset,
+                                   s.top_speed, *m.crossing_inputs(s), s.crossing, s.blowup, 0])
+        resolve = wp.launch(kernels.resolve_steps, dim=R, device=s.device, record_cmd=True,
+                            inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
+                                    wp.float64(nominal), wp.float64(1e-9 * nominal),
+                                    s.stop_time, s.landing_time, s.stop_reason])
+        brk = wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
+                        inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, device_rule, s.tip,
+                                s.stop_reason, s.events, 0])
+        tips = wp.launch(kernels.advance_crack_tips, dim=R, device=s.device, record_cmd=True,
+                         inputs=[s.bonds, rule.crack_row, s.accepted, s.time, s.tip, s.advance, s.step,
+                                 wp.float64(m.steps_per_advance),
+                                 wp.float64(nominal * kernels.FIRST_STEP_FRACTION)])
+        self._column_launches = trial + [locate, brk]  # launched over (replica, column)
+        return trial + [locate, *m.event_launches(s), resolve, brk, tips, *m.after_step_launches(s)]
+
+    def _restrict_columns(self, columns) -> None:
+        """Launch the column kernels over columns (first, last) only (None: all columns)."""
+        first, last = (0, self.lattice.column_count - 1) if columns is None else columns
+        if (first, last) == self._columns:
+            return
+        self._columns = (first, last)
+        for launch in self._column_launches:
+            launch.set_dim((self.state.replica_count, last - first + 1))
+            launch.set_param_by_name("column_offset", first)
+
+    def _iterate(self) -> None:
+        for launch in self._launches:
+            launch.launch()
+
+    def advance(self, iterations: int) -> None:
+        """``iterations`` iterations with no host read (one CUDA graph replay on GPUs), or, for a
+        model that updates itself after breaks, one at a time, the new events handed to it
+        before the next step."""
+        s = self.state
+        if self.model.updates_after_breaks:
+            handed = int(s.event_count.numpy()[0])  # every event buffered so far was handed
+            for _ in range(iterations):
+                self._iterate()
+                count = int(s.event_count.numpy()[0])
+                if count > handed:
+                    self.model.after_breaks(s, s.read_events(handed, count))
+                    handed = count
+                    self._restrict_columns(self.model.active_columns(s.time.numpy()))
+            return
+        if not wp.get_device(s.device).is_cuda:
+            for _ in range(iterations):
+                self._iterate()
+            return
+        if iterations not in self._graphs:
+            with wp.ScopedCapture(device=s.device) as capture:
+                for _ in range(iterations):
+                    self._iterate()
+            self._graphs[iterations] = capture.graph
+        wp.capture_launch(self._graphs[iterations])
+
+    def accepted_fields(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.state.accepted_buffer(), self.state.bonds.numpy().copy()
+
+    def device_bytes(self) -> int:
+        """Device bytes the stepper and its model hold beyond the state."""
+        return self.model.device_bytes()
+
+    def checkpoint(self) -> dict:
+        return {f"model_{k}": np.asarray(v) for k, v in self.model.checkpoint().items()}
+
+    def restore(self, state, arrays: dict) -> None:
+        self.model.restore(state, {k[6:]: v for k, v in arrays.items() if k.startswith("model_")})
+        self._restrict_columns(self.model.active_columns(state.time.numpy()))

@@ -1,0 +1,165 @@
+"""The state of a batch of replicas: device arrays, what a writer sees at a host read, and outcomes.
+
+Shared by the driver (:mod:`warpcrack.simulation`), the models' steppers and the writers; it
+holds data and the helpers that read it, never a step.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import IntEnum
+from typing import Protocol
+
+import numpy as np
+import warp as wp
+
+from . import breaking
+
+
+class StopReason(IntEnum):
+    """Why a replica stopped. The kernels write the codes they detect (``breaking.STOP_*``) at
+    the instant it happens; arrest is the host's rule."""
+
+    RUNNING = 0
+    REACHED_EDGE = 1  # the crack reached the stop column near the right edge
+    ARRESTED = 2  # quiet, and the equilibrium of the present crack breaks nothing more
+    TIME_LIMIT = 3  # run.max_time reached, or (dynamic) the strain cap
+    BULK_FAILURE = 4  # a spring broke more than a lattice height from the crack tip (breaking.is_detached)
+
+
+assert (StopReason.REACHED_EDGE, StopReason.TIME_LIMIT, StopReason.BULK_FAILURE) == \
+    (breaking.STOP_REACHED_EDGE, breaking.STOP_TIME_LIMIT, breaking.STOP_BULK_FAILURE)
+
+
+class NumericalInstabilityError(RuntimeError):
+    """The integration produced non-finite or out-of-bound displacements."""
+
+
+@dataclass
+class SimState:
+    """Device arrays of all replicas. R replicas, rows = N + 1, cols = W + 1."""
+
+    device: str
+    # [B, R, rows, cols] float32, length: B = 2 buffers, accepted and trial selected by parity (every-column
+    # stepping), or B = 1, the accepted state (window stepping keeps its trial in its own scratch)
+    displacement: wp.array
+    parity: wp.array  # [R] int32: which displacement buffer holds the accepted state
+    bonds: wp.array  # [R, rows, cols] uint8 bond bits (breaking.BOND_UP | BOND_RIGHT)
+    active: wp.array  # [R] int32, 1 while the replica integrates
+    time: wp.array  # [R] float64, time of the accepted state
+    step: wp.array  # [R] float64, size of the step being attempted
+    top_offset: wp.array  # [R] float64, length
+    top_speed: wp.array  # [R] float64, length / time
+    top_load: wp.array  # [R] float64, force on each top bead over k (length), when the top row is free
+    stop_time: wp.array  # [R] float64, time limit of each replica
+    landing_time: wp.array  # [R] float64, a time a step must end on (a scheduled model change; inf: none)
+    crossing: wp.array  # [R] float32, earliest crossing fraction in the trial step (>= 1: none)
+    accepted: wp.array  # [R] int32, 1 where the last trial was accepted
+    blowup: wp.array  # [R] int32, 1 once a non-finite or unbounded value appeared
+    tip: wp.array  # [R] int32, crack length (first intact crack-layer spring), kept by every-column stepping
+    stop_reason: wp.array  # [R] int32, why the kernels stopped the replica (StopReason; 0 running)
+    advance: wp.array  # [R, 2] float64 (time): the last tip advance (-1: none) and the interval before it
+    event_count: wp.array  # [1] int32, events logged since the last host read
+    event_replica: wp.array  # [capacity] int32
+    event_row: wp.array  # [capacity] int32
+    event_column: wp.array  # [capacity] int32
+    event_kind: wp.array  # [capacity] int32, 0 vertical, 1 horizontal
+    event_span: wp.array  # [capacity] int32, columns the event stands for (breaking.EventLog)
+    event_time: wp.array  # [capacity] float64
+    nominal_step: float = 0.0  # the step the model asked for (time)
+    strain_tolerance: float = 0.0  # band of the break test, from float32 rounding (dimensionless)
+    top_free: int = 0  # 1: the top row is free and loaded (creep test), not driven
+
+    @property
+    def replica_count(self) -> int:
+        return self.time.shape[0]
+
+    @property
+    def events(self) -> "breaking.EventLog":
+        """The six event arrays as the one struct the kernels take."""
+        log = breaking.EventLog()
+        log.count, log.replica, log.row = self.event_count, self.event_replica, self.event_row
+        log.column, log.kind, log.span, log.time = self.event_column, self.event_kind, self.event_span, \
+            self.event_time
+        return log
+
+
+    def read_events(self, start: int, stop: int) -> dict:
+        """Events ``start..stop`` of the device buffer, one per broken spring (a span is expanded
+        into its columns); dict of [n] arrays."""
+        if stop > self.event_time.shape[0]:
+            raise RuntimeError(f"{stop} spring breaks between two host reads overflowed the event buffer "
+                               f"({self.event_time.shape[0]}); lower run.sync_steps")
+        span = self.event_span[start:stop].numpy()
+        expand = lambda a: np.repeat(a[start:stop].numpy(), span)  # noqa: E731
+        first = np.repeat(np.cumsum(span) - span, span)  # where each expanded run starts
+        return {
+            "replica": expand(self.event_replica),
+            "row": expand(self.event_row),
+            "column": (expand(self.event_column) + np.arange(first.size) - first).astype(np.int32),
+            "kind": expand(self.event_kind),
+            "time": expand(self.event_time),
+        }
+
+    def accepted_buffer(self) -> np.ndarray:
+        """[R, rows, cols] float32 (length): the buffer holding each replica's accepted state, as
+        stored (the far field of window stepping not filled in)."""
+        disp, par = self.displacement.numpy(), self.parity.numpy()
+        return np.stack([disp[par[r], r] for r in range(self.replica_count)])
+
+
+@dataclass
+class Snapshot:
+    """What a writer sees at a host read; numpy copies, never device views."""
+
+    time: np.ndarray  # [R] float64
+    crack_length: np.ndarray  # [R] int32
+    running: np.ndarray  # [R] bool, running before this read's stop rules
+    events: dict  # name -> [n] arrays: replica, row, column, kind, time (sorted)
+    top_displacement: np.ndarray | None = None  # [R] float64 mean u of the top row (free-top runs only), length
+
+
+@dataclass
+class ReplicaOutcome:
+    stop_reason: np.ndarray  # [R] int32 (StopReason)
+    final_time: np.ndarray  # [R] float64
+    final_crack_length: np.ndarray  # [R] int32
+    final_displacement: np.ndarray  # [R, rows, cols] float32
+    final_bonds: np.ndarray  # [R, rows, cols] uint8
+    bulk_failure_time: np.ndarray = None  # [R] float64, the first break detached from the tip (NaN: none)
+    events: dict = field(default_factory=dict)  # all events of the run, sorted by (replica, time)
+    wall_seconds: float = 0.0
+    iterations: int = 0
+
+
+EVENT_DTYPES = {"replica": np.int32, "row": np.int32, "column": np.int32, "kind": np.int32, "time": np.float64}
+
+
+def sorted_events(events: dict) -> dict:
+    """Events (dict of [n] arrays) in a deterministic order: replica, time, row, column, kind."""
+    order = np.lexsort((events["kind"], events["column"], events["row"], events["time"], events["replica"]))
+    return {k: v[order] for k, v in events.items()}
+
+
+
+
+class Writer(Protocol):
+    """What the driver calls on each writer; a writer observes and never changes the state."""
+
+    checkpoint_due: bool  # True: hand it a checkpoint at this host read (``write_checkpoint``)
+
+    def on_sync(self, snapshot: Snapshot, status: np.ndarray) -> None:
+        """The host read's samples and events; ``status`` [R] int32 (StopReason) after its stop rules."""
+
+    def flush(self) -> None:
+        """Make what it holds durable now (before a checkpoint on a stop signal)."""
+
+    def write_checkpoint(self, ckpt: dict) -> None:
+        """Keep ``Simulation.checkpoint()`` output (name -> numpy array) to resume from."""
+
+
+def first_intact(bonds: np.ndarray, crack_row: int) -> np.ndarray:
+    """[R] int32 crack lengths of host bonds [R, rows, cols]: the first intact crack-layer
+    spring of each replica (the column count if none)."""
+    intact = (bonds[:, crack_row, :] & int(breaking.BOND_UP)) != 0
+    return np.where(intact.any(axis=1), np.argmax(intact, axis=1), bonds.shape[2]).astype(np.int32)
