@@ -433,7 +433,8 @@ def print_store_cost(quick: bool, device: str, repeats: int = 3) -> None:
 
     from hydra import compose, initialize_config_dir
 
-    from warpcrack.cli import CONFIG_DIR, run
+    from warpcrack.config import CONFIG_DIR
+    from warpcrack.tasks.curve import run
 
     print("## store protocol: flushes and checkpoints against one flush at the end")
     print()

@@ -6,8 +6,9 @@ import pytest
 from hydra import compose, initialize_config_dir
 from hydra.errors import ConfigCompositionException
 
-from warpcrack.cli import CONFIG_DIR
-from warpcrack.config import ConfigError, validate
+from warpcrack.config import CONFIG_DIR
+from warpcrack.config import ConfigError
+from warpcrack.tasks import validate
 
 EXPERIMENTS = sorted(p.stem for p in (Path(CONFIG_DIR) / "experiment").glob("*.yaml"))
 

@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 import zarr.storage._local as zarr_local
 
-from warpcrack.cli import run
+from warpcrack.tasks.curve import run
 from warpcrack.store import open_results
 
 from conftest import DEVICES

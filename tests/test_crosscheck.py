@@ -117,7 +117,7 @@ def test_the_bead_speed_of_a_stored_state_bounds_the_multi_model_rate(tmp_path):
     (tests/reference_vitrified.py): equal without vitrification; with it, at least the rate
     with every candidate glassy spring stiff and the rate with none."""
     from reference_vitrified import rate
-    from warpcrack.cli import run
+    from warpcrack.tasks.curve import run
     from warpcrack.crosscheck import QUIET, _maybe_glassy, bead_speed_multi
     from warpcrack.lattice import BOND_RIGHT, BOND_UP
     from warpcrack.store import open_results
@@ -148,7 +148,7 @@ def test_sync_cadence_changes_nothing(tmp_path):
     """run.sync_steps only sets when the host reads: the events are bitwise the same (CPU)."""
     base = ["+experiment=dynamic", "load.U=[0.01]", "lattice.width=400", "output.plots=false",
             "run.progress=false", "analysis.compare_static=false"]
-    from warpcrack.cli import run
+    from warpcrack.tasks.curve import run
     from warpcrack.store import open_results
 
     stores = []

@@ -16,7 +16,7 @@ import xarray as xr
 import yaml
 
 import warpcrack
-from warpcrack.cli import run
+from warpcrack.tasks.curve import run
 from warpcrack.metadata import UNIT_NAMES, attributes
 from warpcrack.store import open_results
 

@@ -47,7 +47,7 @@ def test_fast_pulling_breaks_the_bulk_near_the_top(device):
 
 
 from warpcrack.analysis import analyze_store  # noqa: E402
-from warpcrack.cli import run  # noqa: E402
+from warpcrack.tasks.curve import run  # noqa: E402
 from warpcrack.store import open_results  # noqa: E402
 
 from test_config import composed  # noqa: E402
@@ -75,7 +75,7 @@ def test_slow_pulling_reproduces_the_static_curve(tmp_path, model, U):
 def test_the_table_marks_only_unobserved_bounds_with_their_reason():
     """eps_max = eps_c is a measurement only where the bulk failed: a row whose tip reached the
     edge gets '*', one that hit its time limit '+', each with its own footnote."""
-    from warpcrack.cli import format_table
+    from warpcrack.tasks.curve import format_table
 
     summary = {"protocol": "dynamic", "model": "multi", "speed": [0.001, 0.01, 0.03],
                "relevant_speed_ratio": [0.008, 0.08, 0.24], "epsilon_min": [0.1515, 0.1553, 0.1637],

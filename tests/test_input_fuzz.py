@@ -18,8 +18,9 @@ from hydra.errors import HydraException
 from omegaconf import OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
-from warpcrack.cli import CONFIG_DIR
-from warpcrack.config import ConfigError, validate
+from warpcrack.config import CONFIG_DIR
+from warpcrack.config import ConfigError
+from warpcrack.tasks import validate
 
 TASKS = {"curve": [], "dynamic": ["+experiment=dynamic"], "jump": ["+experiment=jump"],
          "rheology": ["+experiment=rheology"], "advise": ["+experiment=advise"],

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import zarr
 
-from warpcrack.jump import dynamic_jump, format_jump, locate_jump, static_jump
+from warpcrack.tasks.jump import dynamic_jump, format_jump, locate_jump, static_jump
 
 from test_cli import cli
 from test_datasets import opened_by_xarray

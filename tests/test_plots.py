@@ -7,7 +7,7 @@ import pytest
 
 from warpcrack import plots
 from warpcrack.analysis import tip_history
-from warpcrack.cli import run
+from warpcrack.tasks.curve import run
 from warpcrack.inspect import main as inspect_main, plot_sweep, sweep_runs
 from warpcrack.store import ZarrWriter, open_results
 

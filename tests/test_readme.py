@@ -10,7 +10,8 @@ from pathlib import Path
 import pytest
 from hydra.core.override_parser.overrides_parser import OverridesParser
 
-from warpcrack.config import ConfigError, validate
+from warpcrack.config import ConfigError
+from warpcrack.tasks import validate
 from warpcrack.measured import analyze, load_csv
 
 from test_config import composed

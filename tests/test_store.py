@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import zarr
 
-from warpcrack.cli import run
+from warpcrack.tasks.curve import run
 from warpcrack.simulation import Snapshot
 from warpcrack.store import StoreError, ZarrWriter, open_results
 
@@ -92,12 +92,12 @@ def test_two_runs_never_share_a_store(tmp_path):
 
 
 def test_an_error_after_the_run_marks_the_store_failed(tmp_path, monkeypatch):
-    import warpcrack.cli as cli
+    import warpcrack.tasks.curve as curve
 
     def broken(*args, **kwargs):
         raise RuntimeError("analysis broke")
 
-    monkeypatch.setattr(cli, "_finish_static", broken)
+    monkeypatch.setattr(curve, "_finish_static", broken)
     with pytest.raises(RuntimeError):
         run(composed(*SMALL), tmp_path)
     ds = open_results(tmp_path / "results.zarr")

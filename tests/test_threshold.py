@@ -2,11 +2,11 @@
 
 import pytest
 
-from warpcrack.cli import run
-from warpcrack.config import ConfigError, validate
+from warpcrack.config import ConfigError
+from warpcrack.tasks import validate
 from warpcrack.equilibrium import stress_concentration
 from warpcrack.lattice import Lattice
-from warpcrack.threshold import bracket, find_threshold
+from warpcrack.tasks.threshold import bracket, find_threshold
 
 from test_config import composed
 
@@ -15,7 +15,7 @@ def test_bracket_contains_the_quasi_static_threshold(tmp_path):
     cfg = composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=50", "threshold.points=4",
                    "threshold.tolerance=0.007", "run.progress=false")
     validate(cfg)
-    result = find_threshold(cfg, tmp_path, run)
+    result = find_threshold(cfg, tmp_path)
     assert result["half_width"] <= 0.007
     assert result["low"] < result["quasi_static_epsilon_0"] < result["high"]
     assert (tmp_path / "round_0" / "results.zarr").exists()
@@ -25,7 +25,7 @@ def test_a_bad_bracket_is_reported(tmp_path):
     cfg = composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=50", "threshold.low=0.16",
                    "threshold.high=0.2", "threshold.points=2", "run.progress=false")
     with pytest.raises(ConfigError, match="do not bracket"):
-        find_threshold(cfg, tmp_path, run)
+        find_threshold(cfg, tmp_path)
 
 
 def test_the_default_bracket_follows_the_lattice(tmp_path):
@@ -38,7 +38,7 @@ def test_the_default_bracket_follows_the_lattice(tmp_path):
     estimate = 0.32 / stress_concentration(Lattice.from_config(cfg.lattice))
     assert bracket(cfg) == pytest.approx((0.85 * estimate, 1.15 * estimate), rel=1e-12)
     assert 1.15 * estimate < 0.13
-    result = find_threshold(cfg, tmp_path, run)
+    result = find_threshold(cfg, tmp_path)
     # at eps_c/K itself the equilibrium tip spring reaches eps_c: the replica there runs
     assert result["low"] < estimate <= result["high"] and result["half_width"] <= 0.004
     assert result["c1"] == pytest.approx(2.3, rel=0.1)  # the paper's c1, independent of N

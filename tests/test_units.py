@@ -8,7 +8,7 @@ length per time.)"""
 import numpy as np
 import pytest
 
-from warpcrack.cli import run
+from warpcrack.tasks.curve import run
 
 from test_config import composed
 

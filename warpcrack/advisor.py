@@ -22,7 +22,6 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
-import numpy as np
 
 from .rheology import chain_eigenvalues
 
@@ -98,27 +97,3 @@ def format_advice(a: Advice, confirmed: dict | None = None) -> str:
                      f"eps_max = {confirmed['epsilon_max']:.4f}"
                      + ("" if confirmed["epsilon_max_observed"] else " (not observed: the tip reached the edge)"))
     return "\n".join(lines)
-
-
-def confirm(advice: Advice, cfg, output_dir, run_curve) -> dict:
-    """Measure the dynamic window at U_max with the lattice model (multi, the advice's N and eta/E)."""
-    from omegaconf import OmegaConf
-
-    from .config import MultiModelConfig, with_model
-
-    if cfg.model.name != "multi":  # the advice is the multi model's: confirm it with that model
-        cfg = with_model(cfg, OmegaConf.merge(OmegaConf.structured(MultiModelConfig), {"E": cfg.model.E}))
-    sub = OmegaConf.merge(cfg, {
-        "task": "curve",
-        "model": {"name": "multi", "eta": float(cfg.model.E) * advice.eta_over_E,
-                  "strain_critical": advice.strain_critical},
-        "lattice": {"height": advice.N, "spacing": 1.0, "width": int(cfg.advise.confirm_width),
-                    "crack_length": 10 * advice.N},
-        "load": {"protocol": "dynamic", "U": [advice.U_max / advice.spacing]},  # lattice units: d = 1
-        "analysis": {"compare_static": False},
-        "output": {"plots": False},
-    })
-    summary = run_curve(sub, output_dir)
-    return {"width": int(cfg.advise.confirm_width), "epsilon_min": float(np.asarray(summary["epsilon_min"])[0]),
-            "epsilon_max": float(np.asarray(summary["epsilon_max"])[0]),
-            "epsilon_max_observed": bool(np.asarray(summary["epsilon_max_observed"])[0]), "store": summary["store"]}

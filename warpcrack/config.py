@@ -256,7 +256,7 @@ class Config:
     rheology: RheologyConfig = field(default_factory=RheologyConfig)
     advise: AdviseConfig = field(default_factory=AdviseConfig)
     paper: PaperConfig = field(default_factory=PaperConfig)
-    task: str = "curve"  # curve: V(eps); threshold: bracket epsilon_0; jump; rheology; advise (see cli.py)
+    task: str = "curve"  # curve: V(eps); threshold: bracket epsilon_0; jump; rheology; advise; paper (warpcrack/tasks/)
     experiment_name: str = "default"
 
 
@@ -386,9 +386,8 @@ def _static_strain_ceiling(strain: float, lat, m) -> float:
 
 
 def validate(cfg: Any) -> None:
-    """Check every range that the schema types cannot express. Raises ConfigError."""
-    from omegaconf import OmegaConf
-
+    """Check every range of the groups that the schema types cannot express, before any compute
+    (a task's own keys: :func:`warpcrack.tasks.validate`). Raises ConfigError, one line."""
     _resolved(cfg)
     unknown = _unknown_key(cfg)
     if unknown is not None:
@@ -400,7 +399,22 @@ def validate(cfg: Any) -> None:
         group = key.split(".")[0]
         allowed = " | ".join(f"{group}={c}" for c in CHOICES.get(group, ())) or "a value"
         raise ConfigError(f"{key} is not set (a bare schema was selected?): allowed {allowed}")
-    m, lat, load, run, ana = cfg.model, cfg.lattice, cfg.load, cfg.run, cfg.analysis
+    _check_model(cfg.model)
+    _check_lattice(cfg.lattice)
+    _check_load(cfg.load, cfg.lattice, cfg.model)
+    _check_run(cfg.run, cfg.load, cfg.lattice, cfg.model)
+    _check_analysis(cfg.analysis, cfg.load, cfg.lattice, cfg.run)
+    _check_vitrification(cfg.vitrification, cfg.model, cfg.lattice, cfg.task)
+    _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
+    _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
+          cfg.output.flush_seconds, "0 <= seconds <= 86400")
+    store = PurePath(str(cfg.output.store))
+    _need(len(store.parts) == 1 and store.name.endswith(".zarr"),  # one name: not absolute, no folder, no '..'
+          "output.store", str(cfg.output.store), "a name ending in .zarr, inside the run directory (no folders, "
+          "no '..'; choose the directory with hydra.run.dir)")
+
+
+def _check_model(m) -> None:
     _need(m.name in MODELS, "model.name", m.name, " | ".join(MODELS))
     schema = OmegaConf.get_type(m)
     if schema in MODEL_SCHEMAS.values():
@@ -414,7 +428,6 @@ def validate(cfg: Any) -> None:
     ec_lo, ec_hi = STRAIN_CRITICAL_RANGE
     _need(_finite(m.strain_critical) and ec_lo <= m.strain_critical <= ec_hi, "model.strain_critical",
           m.strain_critical, f"{ec_lo:g} <= eps_c <= {ec_hi:g} (float32 strain resolution)")
-    tau = m.eta / m.E
     _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
     # below 1e-3 a step is a thousandth of the stability limit: float32 rounds its updates away
     # long before, and the run only grows (the convergence tests stop at 0.0025)
@@ -438,6 +451,8 @@ def validate(cfg: Any) -> None:
             _need(_finite(m.far_field_tolerance) and 0 < m.far_field_tolerance <= 0.1, "model.far_field_tolerance",
                   m.far_field_tolerance, "0 < tolerance <= 0.1, or null (step every column)")
 
+
+def _check_lattice(lat) -> None:
     _need(2 <= lat.height <= MAX_HEIGHT, "lattice.height", lat.height, f"2 <= N <= {MAX_HEIGHT} (N springs in series)")
     _need(2 <= lat.width < INDEX_LIMIT // (lat.height + 1), "lattice.width", lat.width,
           f"2 <= W < {INDEX_LIMIT // (lat.height + 1)} (int32 bead indices)")
@@ -448,6 +463,9 @@ def validate(cfg: Any) -> None:
         _need(0 <= lat.crack_row < lat.height, "lattice.crack_row", lat.crack_row,
               f"0 <= crack_row < lattice.height = {lat.height}, or null")
 
+
+def _check_load(load, lat, m) -> None:
+    tau = m.eta / m.E
     _need(load.protocol in PROTOCOLS, "load.protocol", load.protocol, " | ".join(PROTOCOLS))
     if load.protocol == "static":
         strains = list(load.strain)
@@ -472,6 +490,9 @@ def validate(cfg: Any) -> None:
         _need(pull_duration <= MAX_TIME_IN_TAU * tau, "load.U", speeds,
               f"a test that ends within {MAX_TIME_IN_TAU:g} tau (strain_cap L / U)")
 
+
+def _check_run(run, load, lat, m) -> None:
+    tau = m.eta / m.E
     dev = str(run.device)
     _need(dev in ("auto", "cpu", "cuda") or (dev.startswith("cuda:") and dev[5:].isdigit()),
           "run.device", dev, "auto | cpu | cuda | cuda:N")
@@ -491,6 +512,8 @@ def validate(cfg: Any) -> None:
               "run.arrest_quiet_time", run.arrest_quiet_time, f"0 < time <= {MAX_TIME_IN_TAU:g} tau, or null")
     _need(1 <= run.sync_steps <= 10**6, "run.sync_steps", run.sync_steps, "1 <= steps <= 1e6")
 
+
+def _check_analysis(ana, load, lat, run) -> None:
     _need(_finite(ana.skip_start) and ana.skip_start >= 0, "analysis.skip_start", ana.skip_start, ">= 0")
     _need(_finite(ana.skip_end) and ana.skip_end >= 0, "analysis.skip_end", ana.skip_end, ">= 0")
     _need(ana.min_points >= 2, "analysis.min_points", ana.min_points, ">= 2")
@@ -507,7 +530,9 @@ def validate(cfg: Any) -> None:
           ana.skip_start + ana.skip_end,
           f"a stationary window of >= min_points = {ana.min_points} columns; now [{start:g}, {end:g}] between "
           f"a0 = {lat.crack_length} and the stop column {stop} (widen lattice.width or lower the skips)")
-    vit = cfg.vitrification
+
+
+def _check_vitrification(vit, m, lat, task: str) -> None:
     if vit.enabled:
         _need(_finite(vit.strain) and 0 < vit.strain < m.strain_critical, "vitrification.strain", vit.strain,
               f"0 < eps_J < model.strain_critical = {m.strain_critical}")
@@ -517,94 +542,6 @@ def validate(cfg: Any) -> None:
         _need(1 <= vit.zone_width <= lat.width, "vitrification.zone_width", vit.zone_width,
               f"1 <= zone_width <= lattice.width = {lat.width}")
         # (task = jump runs each model with its own integrator: checked on those runs' configs)
-        if cfg.task != "jump" and m.name == "single":
+        if task != "jump" and m.name == "single":
             _need(m.integrator == "general", "model.integrator", m.integrator,
                   "general with vitrification.enabled (the exact propagator needs uniform moduli)")
-    _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
-    _need(cfg.task != "threshold" or load.protocol == "static", "load.protocol", load.protocol,
-          "static with task = threshold (the threshold is a fixed-grip property)")
-    if cfg.task == "threshold":  # its bracket defaults from the lattice: checked only where it is used
-        from .threshold import bracket
-
-        th = cfg.threshold
-        for key in ("low", "high"):
-            if th[key] is not None:
-                _need(_finite(th[key]) and 0 < th[key] < m.strain_critical, f"threshold.{key}", th[key],
-                      f"0 < strain < model.strain_critical = {m.strain_critical}")
-        low, high = bracket(cfg)
-        # derived from eps_c/K: with no crack (K = 1) there is no threshold below eps_c, only bulk failure
-        ceiling = _static_strain_ceiling(high, lat, m)
-        _need(high < ceiling, "threshold.high", high,
-              f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g} (null derives it from eps_c/K "
-              f"of the lattice: lattice.crack_length = {lat.crack_length} concentrates too little stress for a "
-              "threshold below eps_c)")
-        _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
-        _need(th.points >= 2, "threshold.points", th.points, ">= 2")
-        # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
-        _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < high - low,
-              "threshold.tolerance", th.tolerance,
-              f"1e-5 eps_c = {1e-5 * m.strain_critical:g} <= tolerance < high - low = {high - low:g}")
-    _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
-          cfg.output.flush_seconds, "0 <= seconds <= 86400")
-    store = PurePath(str(cfg.output.store))
-    _need(len(store.parts) == 1 and store.name.endswith(".zarr"),  # one name: not absolute, no folder, no '..'
-          "output.store", str(cfg.output.store), "a name ending in .zarr, inside the run directory (no folders, "
-          "no '..'; choose the directory with hydra.run.dir)")
-    if cfg.task == "paper":  # its jump part: every run it will make
-        from omegaconf import OmegaConf
-
-        from .jump import validate_jump
-
-        validate_jump(OmegaConf.merge(cfg, {"task": "jump", "vitrification": {"enabled": True}}))
-    if cfg.task == "jump":
-        from .jump import validate_jump
-
-        validate_jump(cfg)  # and every run it will make
-    if cfg.task == "rheology":
-        rc = cfg.rheology
-        _need(4 <= rc.N_max <= 2000, "rheology.N_max", rc.N_max, "4 <= N_max <= 2000 (the power-law fits need "
-              "three N >= 2)")
-        _need(len(rc.plot_N) >= 1 and all(1 <= n <= rc.N_max for n in rc.plot_N), "rheology.plot_N",
-              list(rc.plot_N), f"a non-empty list of 1 <= N <= rheology.N_max = {rc.N_max}")
-        _need(all(1 <= n <= 200 for n in rc.simulate), "rheology.simulate", list(rc.simulate),
-              "a list of 1 <= N <= 200")
-        # the simulated creep strain sigma/E in float32: below 1e-20 it nears the denormals, above
-        # 1e3 the top row's displacement trips the divergence guard
-        _need(_finite(rc.stress) and 1e-20 <= rc.stress / m.E <= 1e3, "rheology.stress", rc.stress,
-              f"1e-20 <= stress / E <= 1e3 (the creep strain; E = {m.E:g})")
-        # the creep must reach tau_max to show its saturation; t_S needs a few tau_max
-        _need(_finite(rc.creep_duration) and 1 <= rc.creep_duration <= 1e3, "rheology.creep_duration",
-              rc.creep_duration, "1 <= duration <= 1e3 (units of tau_max)")
-        # w_R is searched from 1e-3 / tau_max, where E'' has left its line by ~1e-6
-        _need(_finite(rc.rubber_deviation) and 1e-5 <= rc.rubber_deviation <= 0.9, "rheology.rubber_deviation",
-              rc.rubber_deviation, "1e-5 <= deviation <= 0.9")
-        # t_S = t* (1 / (E D*))^(1/slope): a slope near 0 or 1 over- or underflows it
-        _need(_finite(rc.tangent_slope) and 0.05 <= rc.tangent_slope <= 0.95, "rheology.tangent_slope",
-              rc.tangent_slope, "0.05 <= slope <= 0.95")
-        _need(rc.frequencies >= 10, "rheology.frequencies", rc.frequencies, ">= 10")
-        _need(rc.times >= 10, "rheology.times", rc.times, ">= 10")
-        _need(rc.lattice_check.N >= 1 and rc.lattice_check.W >= 1, "rheology.lattice_check", dict(rc.lattice_check),
-              "N >= 1 and W >= 1")
-    if cfg.task == "advise":
-        ad = cfg.advise
-        # the material's tau_max, when given, takes precedence over the lattice's eta/E (the standard set's default)
-        _need(ad.tau_max is not None or ad.eta_over_E is not None, "advise.tau_max", ad.tau_max,
-              "a time, or advise.eta_over_E set")
-        for key in ("tau_max",) if ad.tau_max is not None else ("eta_over_E",):
-            if ad[key] is not None:
-                _need(_finite(ad[key]) and SCALE_RANGE[0] <= ad[key] <= SCALE_RANGE[1], f"advise.{key}", ad[key],
-                      f"{SCALE_RANGE[0]:g} <= value <= {SCALE_RANGE[1]:g}")
-        _need(_finite(ad.height) and ad.height > 0, "advise.height", ad.height, "> 0")
-        _need(_finite(ad.spacing) and 0 < ad.spacing and 1 <= round(ad.height / ad.spacing) <= 2000, "advise.spacing",
-              ad.spacing, "> 0 with 1 <= L/d <= 2000")
-        _need(_finite(ad.strain_critical) and ec_lo <= ad.strain_critical <= ec_hi, "advise.strain_critical",
-              ad.strain_critical, f"{ec_lo:g} <= eps_c <= {ec_hi:g}")
-        if ad.epsilon_0 is not None:
-            _need(_finite(ad.epsilon_0) and 0 < ad.epsilon_0 < ad.strain_critical, "advise.epsilon_0", ad.epsilon_0,
-                  f"0 < eps_0 < advise.strain_critical = {ad.strain_critical}")
-        # the shift of the bounds is linear in U: 1e-6 already asks for a pull of ~2e6 tau_max (standard set)
-        _need(_finite(ad.tolerance) and 1e-6 <= ad.tolerance < 0.5, "advise.tolerance", ad.tolerance,
-              "1e-6 <= tolerance < 0.5")
-        for key in ("c2_min", "c2_max"):
-            _need(_finite(ad[key]) and 0 < ad[key] <= 100, f"advise.{key}", ad[key], "0 < c2 <= 100")
-        _need(ad.confirm_width >= 100, "advise.confirm_width", ad.confirm_width, ">= 100")

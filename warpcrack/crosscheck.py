@@ -11,7 +11,7 @@ every approximation switched off:
 * single model: the equilibrium re-solved in full after every break
   (``model.equilibrium_update = full``); with the general integrator, also a quarter step.
 
-Both run through :func:`warpcrack.cli.run` into stores of their own and are compared from the
+Both run through :func:`warpcrack.tasks.curve.run` into stores of their own and are compared from the
 stores (:func:`compare`), so the writer and the reader are checked too:
 
 * each path's final bonds are the initial lattice less its logged breaks (every broken
@@ -99,7 +99,7 @@ QUIET = ["output.plots=false", "run.progress=false", "analysis.compare_static=fa
 def compose(overrides: list[str]):
     from hydra import compose as hydra_compose, initialize_config_dir
 
-    from .cli import CONFIG_DIR
+    from .config import CONFIG_DIR
 
     with initialize_config_dir(config_dir=CONFIG_DIR, version_base="1.3"):
         return hydra_compose(config_name="config", overrides=list(overrides))
@@ -107,7 +107,7 @@ def compose(overrides: list[str]):
 
 def run_both(overrides: list[str], folder: Path, step_divisor: float = 4.0):
     """Run the fast and the exact path of ``overrides`` into ``folder``/fast and /exact; their stores."""
-    from .cli import run
+    from .tasks.curve import run
     from .store import open_results
 
     fast_cfg = compose([*overrides, *QUIET])

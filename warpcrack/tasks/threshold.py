@@ -1,4 +1,4 @@
-"""The static propagation threshold epsilon_0, bracketed by simulation.
+"""task = threshold: the static propagation threshold epsilon_0, bracketed by simulation.
 
 Criterion (unbiased by run length): a replica is *below* the threshold when the driver
 stops it as ARRESTED (no break for ``run.arrest_quiet_time`` and the elastic equilibrium
@@ -21,14 +21,17 @@ from pathlib import Path
 import numpy as np
 from omegaconf import OmegaConf
 
-from .config import ConfigError
-from .equilibrium import static_threshold, stress_concentration
-from .lattice import Lattice
-from .simulation import StopReason
+from .. import config
+from ..config import ConfigError, _finite, _need, _static_strain_ceiling
+from ..equilibrium import static_threshold, stress_concentration
+from ..lattice import Lattice
+from ..state import StopReason
+from . import curve
 
 log = logging.getLogger(__name__)
 
 
+NAME = "threshold"
 BRACKET_WIDTH = 0.15  # the default bracket: eps_c / K times 1 -+ this (the two agree to ~1e-3 for N = 10)
 
 
@@ -47,7 +50,46 @@ def bracket(cfg, estimate: float | None = None) -> tuple[float, float]:
     return low, high
 
 
-def find_threshold(cfg, output_dir: str | Path, run_curve) -> dict:
+def validate(cfg) -> None:
+    """The threshold keys' ranges, with the bracket they derive from the lattice (ConfigError, one line)."""
+    m, lat, th = cfg.model, cfg.lattice, cfg.threshold
+    _need(cfg.load.protocol == "static", "load.protocol", cfg.load.protocol,
+          "static with task = threshold (the threshold is a fixed-grip property)")
+    for key in ("low", "high"):
+        if th[key] is not None:
+            _need(_finite(th[key]) and 0 < th[key] < m.strain_critical, f"threshold.{key}", th[key],
+                  f"0 < strain < model.strain_critical = {m.strain_critical}")
+    low, high = bracket(cfg)
+    # derived from eps_c/K: with no crack (K = 1) there is no threshold below eps_c, only bulk failure
+    ceiling = _static_strain_ceiling(high, lat, m)
+    _need(high < ceiling, "threshold.high", high,
+          f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g} (null derives it from eps_c/K "
+          f"of the lattice: lattice.crack_length = {lat.crack_length} concentrates too little stress for a "
+          "threshold below eps_c)")
+    _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
+    _need(th.points >= 2, "threshold.points", th.points, ">= 2")
+    # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
+    _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < high - low,
+          "threshold.tolerance", th.tolerance,
+          f"1e-5 eps_c = {1e-5 * m.strain_critical:g} <= tolerance < high - low = {high - low:g}")
+
+
+def run(cfg, output_dir: str | Path) -> dict:
+    """:func:`find_threshold`, its result kept as ``threshold.yaml`` in ``output_dir``."""
+    config.validate(cfg)
+    validate(cfg)
+    result = find_threshold(cfg, output_dir)
+    (Path(output_dir) / "threshold.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(result)))
+    result["folder"] = str(output_dir)
+    return result
+
+
+def report(result: dict) -> None:
+    print(format_threshold(result))
+    print(f"results: {result['folder']}")
+
+
+def find_threshold(cfg, output_dir: str | Path) -> dict:
     """Bracket epsilon_0; each round is an ordinary run stored under ``output_dir/round_K``."""
     output_dir = Path(output_dir)
     th = cfg.threshold
@@ -62,7 +104,7 @@ def find_threshold(cfg, output_dir: str | Path, run_curve) -> dict:
     while True:
         grid = np.linspace(low, high, th.points) if k == 0 else np.linspace(low, high, th.points + 2)[1:-1]
         round_cfg = OmegaConf.merge(cfg, {"load": {"strain": grid.tolist()}, "output": {"plots": False}, **first})
-        summary = run_curve(round_cfg, output_dir / f"round_{k}")
+        summary = curve.run(round_cfg, output_dir / f"round_{k}")
         reasons = summary["stop_reason"]
         arrested = [e for e, r in zip(grid, reasons) if r == StopReason.ARRESTED.name.lower()]
         propagated = [e for e, r in zip(grid, reasons) if r == StopReason.REACHED_EDGE.name.lower()]

@@ -1,4 +1,4 @@
-"""Reproduce the paper end to end (task = paper): every figure from simulations, and a table
+"""task = paper: reproduce the paper end to end, every figure from simulations, and a table
 that sets each quantitative claim beside the reproduced value, written to REPRODUCTION.md.
 
 Sections (each an ordinary run, or task, with its own store under the output folder):
@@ -28,14 +28,18 @@ from pathlib import Path
 import numpy as np
 from omegaconf import OmegaConf
 
-from .analysis import crack_velocity_scale, log_interpolate
-from .config import with_model
+from .. import config
+from ..analysis import crack_velocity_scale, critical_speeds, log_interpolate
+from ..config import with_model
+from ..device import select_device
+from ..store import open_results
+from . import curve, jump, rheology, threshold
 from .jump import model_config
-from .store import open_results
 
 log = logging.getLogger(__name__)
 
-REPOSITORY = Path(__file__).resolve().parent.parent
+NAME = "paper"
+REPOSITORY = Path(__file__).resolve().parents[2]
 THUMBNAILS = "docs/reproduction"  # thumbnails, relative to REPRODUCTION.md
 
 # parameter sets of Figs. 2(b)/3(b): one key changed at a time from the standard set
@@ -52,11 +56,22 @@ def derive(cfg, model: str, updates: dict, dotted: dict | None = None):
     return sub
 
 
-def run_paper(cfg, output_dir, run_curve) -> dict:
-    from .jump import run_jump
-    from .rheology import run_rheology
-    from .threshold import find_threshold
+def validate(cfg) -> None:
+    """Its jump part: every run it will make (ConfigError, one line); its other runs derive
+    from the standard set, checked as they start."""
+    jump.validate(OmegaConf.merge(cfg, {"task": "jump", "vitrification": {"enabled": True}}))
 
+
+def report(result: dict) -> None:
+    print(format_paper(result))
+    print(f"report: {result['report']}")
+
+
+def run(cfg, output_dir) -> dict:
+    """Every section, the claims table and REPRODUCTION.md (``paper.publish``: also into the repository)."""
+    config.validate(cfg)
+    validate(cfg)
+    run_curve = curve.run
     output_dir = Path(output_dir)
     output_dir.mkdir(parents=True, exist_ok=True)
     quick = bool(cfg.paper.quick)
@@ -100,20 +115,20 @@ def run_paper(cfg, output_dir, run_curve) -> dict:
     # c1 from the bracketed threshold
     th_cfg = derive(cfg, "multi", {"task": "threshold", "load": {"protocol": "static"}, "lattice": {"width": 400},
                                    "threshold": {"tolerance": 0.005 if quick else 0.0005}, "output": {"plots": False}})
-    threshold = timed("threshold", lambda: find_threshold(th_cfg, output_dir / "threshold", run_curve))
+    bracketed = timed("threshold", lambda: threshold.find_threshold(th_cfg, output_dir / "threshold"))
     claims.append({"claim": "c1 = N (eps_0/eps_c)^2 (G_min = c1 G_c d/L)", "paper": "~2.3 (all Fig. 2 data)",
-                   "reproduced": f"{threshold['c1']:.3f} (eps_0 = {threshold['epsilon_0']:.4f} +- "
-                                 f"{threshold['half_width']:.4f}, multi, N = 10)",
+                   "reproduced": f"{bracketed['c1']:.3f} (eps_0 = {bracketed['epsilon_0']:.4f} +- "
+                                 f"{bracketed['half_width']:.4f}, multi, N = 10)",
                    "how": "bracket of arrested / reached-edge static runs; quasi-static eps_c/K = "
-                          f"{threshold['quasi_static_epsilon_0']:.4f}",
-                   "value": threshold["c1"], "agrees": abs(threshold["c1"] / 2.3 - 1) < 0.05})
+                          f"{bracketed['quasi_static_epsilon_0']:.4f}",
+                   "value": bracketed["c1"], "agrees": abs(bracketed["c1"] / 2.3 - 1) < 0.05})
 
     # Fig. 4: the velocity jump
     jump_cfg = OmegaConf.merge(cfg, {"task": "jump", "vitrification": {"enabled": True}})
-    jump = timed("fig4", lambda: run_jump(jump_cfg, output_dir / "fig4", run_curve))
-    figures["Fig. 4(a,b)"] = [Path(jump["figure"])] if jump["figure"] else []
+    jumps = timed("fig4", lambda: jump.run(jump_cfg, output_dir / "fig4"))
+    figures["Fig. 4(a,b)"] = [Path(jumps["figure"])] if jumps["figure"] else []
     for name, expected in (("single", 0.39), ("multi", 0.47)):
-        res = jump["models"][name]
+        res = jumps["models"][name]
         g = [res["tests"][t]["G_J_over_Gc"] for t in ("static", "dynamic")]
         claims.append({"claim": f"jump at G_J/G_c, {name} model (eps_J = {res['strain_jump']})",
                        "paper": f"{expected}", "reproduced": f"static {g[0]:.4f}, dynamic {g[1]:.4f}; "
@@ -122,7 +137,7 @@ def run_paper(cfg, output_dir, run_curve) -> dict:
                        "value": g[1], "agrees": all(abs(x / expected - 1) < 0.02 for x in g) and res["agree"]})
 
     # Figs. A1-A3
-    rheo = timed("rheology", lambda: run_rheology(cfg, output_dir / "rheology"))
+    rheo = timed("rheology", lambda: rheology.run(cfg, output_dir / "rheology"))
     figures["Figs. A1-A3"] = [Path(f) for f in rheo["figures"]]
     claims += _claims_rheology(rheo)
 
@@ -180,8 +195,7 @@ def _claims_fig3(summary, cfg) -> list:
 
 def _parameter_sets(cfg, model: str, sets, folder: Path, run_curve, quick: bool) -> dict:
     """Dynamic runs at small U for each parameter set; the collapse measured on their V(eps) curves."""
-    from .analysis import critical_speeds
-    from .plots import collapse_figure
+    from ..plots import collapse_figure
 
     curves = []
     for label, dotted in sets:
@@ -243,7 +257,7 @@ def _collapse_claim(figure: str, model: str, c: dict) -> dict:
 
 
 def _claims_rheology(r: dict) -> list:
-    from .rheology import PAPER_FITS
+    PAPER_FITS = rheology.PAPER_FITS
 
     names = {"tau_max_over_tau0": "tau_max/tau_0", "tau_2nd_over_tau0": "tau_2nd/tau_0",
              "saturation_time": "t_S/(eta/E)", "glassy_modulus": "E_G", "rubber_frequency": "w_R eta/E"}
@@ -311,7 +325,6 @@ def write_report(output_dir: Path, claims: list, figures: dict, timings: dict, q
 
 
 def _device_name(cfg) -> str:
-    from .device import select_device
 
     import warp as wp
 

@@ -1,4 +1,4 @@
-"""The velocity jump in the static and the dynamic test (paper Sec. III.C, Fig. 4): task = jump.
+"""task = jump: the velocity jump in the static and the dynamic test (paper Sec. III.C, Fig. 4).
 
 For each model of ``jump.models`` (default both), with the crack tip vitrifying at eps_J
 (:mod:`warpcrack.vitrification`):
@@ -33,15 +33,18 @@ from pathlib import Path
 import numpy as np
 from omegaconf import OmegaConf
 
-from .analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
-from .equilibrium import static_threshold
-from .lattice import Lattice
-from .config import CONFIG_DIR, MODEL_SCHEMAS, with_model
-from .interrupt import RunInterrupted
-from .store import StoreLock, complete_task_store, open_results, open_task_store, write_task_array
+from .. import config
+from ..analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
+from ..config import CONFIG_DIR, MODEL_SCHEMAS, MODELS, ConfigError, with_model
+from ..equilibrium import static_threshold
+from ..interrupt import RunInterrupted
+from ..lattice import Lattice
+from ..store import StoreLock, complete_task_store, open_results, open_task_store, write_task_array
+from . import curve
 
 log = logging.getLogger(__name__)
 
+NAME = "jump"
 TESTS = ("static", "dynamic")
 LEFT_LIMIT = 1e-9  # V_b is read at eps_J (1 - LEFT_LIMIT): the slow branch at the jump
 
@@ -131,10 +134,8 @@ def sub_configs(cfg, name: str) -> tuple:
     return static_cfg, dynamic_cfg
 
 
-def validate_jump(cfg) -> None:
+def validate(cfg) -> None:
     """Check task = jump and every run it will make, before any compute (ConfigError, one line)."""
-    from .config import MODELS, ConfigError, validate
-
     jc = cfg.jump
     models = list(jc.models)
     if not models or any(m not in MODELS for m in models) or len(set(models)) != len(models):
@@ -164,8 +165,9 @@ def validate_jump(cfg) -> None:
             raise ConfigError(f"jump.{name}.strain = {mc.strain!r} is out of range: allowed 0 < eps_J < "
                               f"model.strain_critical = {cfg.model.strain_critical}")
         subs = sub_configs(cfg, name)
-        for sub in subs:
-            validate(sub)
+        for sub in subs:  # curve runs
+            config.validate(sub)
+            curve.validate(sub)
         # below the static threshold no crack runs slowly: there is no slow branch to jump from
         ec = float(subs[0].model.strain_critical)
         eps_0 = static_threshold(Lattice.from_config(subs[0].lattice), ec)
@@ -175,11 +177,10 @@ def validate_jump(cfg) -> None:
                               "threshold)")
 
 
-def run_jump(cfg, output_dir: str | Path, run_curve) -> dict:
+def run(cfg, output_dir: str | Path) -> dict:
     """All runs of task = jump, their measured jumps, the summary store and the figure."""
-    from .config import validate
-
-    validate(cfg)  # the task and every run it will make, before any compute
+    config.validate(cfg)  # the task and every run it will make, before any compute
+    validate(cfg)
     output_dir = Path(output_dir)
     output_dir.mkdir(parents=True, exist_ok=True)
     jc = cfg.jump
@@ -188,7 +189,7 @@ def run_jump(cfg, output_dir: str | Path, run_curve) -> dict:
         results = {}
         try:
             for name in jc.models:  # each run resumes, or is reused once complete
-                results[name] = _run_model(cfg, name, output_dir / name, run_curve)
+                results[name] = _run_model(cfg, name, output_dir / name)
         except BaseException as exc:
             status = "interrupted" if isinstance(exc, RunInterrupted) else "failed"
             summary_store.update_attributes({"status": status, "error": f"{exc.__class__.__name__}: {exc}"})
@@ -196,14 +197,14 @@ def run_jump(cfg, output_dir: str | Path, run_curve) -> dict:
         _write_summary(summary_store, output_dir / "jump.zarr", results, cfg)
     figure = None
     if cfg.output.plots:
-        from .plots import jump_figure
+        from ..plots import jump_figure
 
         figure = jump_figure(output_dir / "jump.zarr", output_dir / "fig4_jump.png")
     return {"models": results, "agreement": float(jc.agreement), "store": str(output_dir / "jump.zarr"),
             "figure": str(figure) if figure else None}
 
 
-def _run_model(cfg, name: str, folder: Path, run_curve) -> dict:
+def _run_model(cfg, name: str, folder: Path) -> dict:
     mc = cfg.jump[name]
     eps_j = float(mc.strain)
     static_cfg, dynamic_cfg = sub_configs(cfg, name)
@@ -212,9 +213,9 @@ def _run_model(cfg, name: str, folder: Path, run_curve) -> dict:
     G_c = float(energy_release_rate(E, ec, L))
     speed = float(dynamic_cfg.load.U[0])
     log.info("jump, %s model: static test at eps = %s", name, np.round(list(static_cfg.load.strain), 5).tolist())
-    static = run_curve(static_cfg, folder / "static")
+    static = curve.run(static_cfg, folder / "static")
     log.info("jump, %s model: dynamic test at U = %.4g (U/U_crit = %g)", name, speed, mc.speed_ratio)
-    dynamic = run_curve(dynamic_cfg, folder / "dynamic")
+    dynamic = curve.run(dynamic_cfg, folder / "dynamic")
 
     s_strain, s_velocity = np.asarray(static["strain"]), np.asarray(static["velocity"])
     static_result = static_jump(s_strain, s_velocity, E, L)
@@ -224,7 +225,7 @@ def _run_model(cfg, name: str, folder: Path, run_curve) -> dict:
     stop = ds.attrs["stop_column"] - cfg.analysis.skip_end * cfg.lattice.height
     dynamic_result = dynamic_jump(times, lengths, speed, E, L, int(cfg.jump.jump_window), stop,
                                   int(cfg.analysis.min_points))
-    curve = {k: ds[f"curve_{k}"].values for k in ("strain", "velocity")} if "curve_strain" in ds else \
+    dynamic_curve = {k: ds[f"curve_{k}"].values for k in ("strain", "velocity")} if "curve_strain" in ds else \
         {"strain": np.zeros(0), "velocity": np.zeros(0)}
     tests = {"static": static_result, "dynamic": dynamic_result}
     for t in tests.values():
@@ -242,7 +243,7 @@ def _run_model(cfg, name: str, folder: Path, run_curve) -> dict:
         "agree": bool(all(np.isfinite(d) and d <= cfg.jump.agreement for d in deviation.values())),
         "unmeasured": unmeasured,
         "static_curve": {"strain": s_strain, "velocity": s_velocity},
-        "dynamic_curve": curve,
+        "dynamic_curve": dynamic_curve,
         "stores": {t: str(Path(r["store"]).relative_to(folder.parent)) for t, r in (("static", static),
                                                                                 ("dynamic", dynamic))},
     }
@@ -287,3 +288,10 @@ def format_jump(summary: dict) -> str:
                      f"(V_b {100 * d['V_b']:.2f}%, V_a {100 * d['V_a']:.2f}%, G_J {100 * d['G_J']:.2f}%); "
                      f"U = {res['speed']:.4g}")
     return "\n".join(lines)
+
+
+def report(result: dict) -> None:
+    print(format_jump(result))
+    print(f"results: {result['store']}")
+    if result["figure"]:
+        print(f"figure:  {result['figure']}")

@@ -1,0 +1,205 @@
+"""task = rheology: the lattice's relaxation spectrum, creep compliance and complex moduli
+against N (paper Appendix B-C), the creep simulated on the lattice for a few N, and the
+power-law fits; a store, a table and figures. The physics is :mod:`warpcrack.rheology`'s.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from omegaconf import OmegaConf
+
+from .. import config
+from ..config import _finite, _need
+from ..device import select_device
+from ..rheology import Rheology, fit_power_law, lattice_spectrum, saturation_time, separable_spectrum, \
+    simulate_creep
+from ..store import StoreLock, complete_task_store, open_task_store, write_task_array
+
+NAME = "rheology"
+
+
+def validate(cfg) -> None:
+    """The rheology keys' ranges (ConfigError, one line)."""
+    rc, m = cfg.rheology, cfg.model
+    _need(4 <= rc.N_max <= 2000, "rheology.N_max", rc.N_max, "4 <= N_max <= 2000 (the power-law fits need "
+          "three N >= 2)")
+    _need(len(rc.plot_N) >= 1 and all(1 <= n <= rc.N_max for n in rc.plot_N), "rheology.plot_N",
+          list(rc.plot_N), f"a non-empty list of 1 <= N <= rheology.N_max = {rc.N_max}")
+    _need(all(1 <= n <= 200 for n in rc.simulate), "rheology.simulate", list(rc.simulate),
+          "a list of 1 <= N <= 200")
+    # the simulated creep strain sigma/E in float32: below 1e-20 it nears the denormals, above
+    # 1e3 the top row's displacement trips the divergence guard
+    _need(_finite(rc.stress) and 1e-20 <= rc.stress / m.E <= 1e3, "rheology.stress", rc.stress,
+          f"1e-20 <= stress / E <= 1e3 (the creep strain; E = {m.E:g})")
+    # the creep must reach tau_max to show its saturation; t_S needs a few tau_max
+    _need(_finite(rc.creep_duration) and 1 <= rc.creep_duration <= 1e3, "rheology.creep_duration",
+          rc.creep_duration, "1 <= duration <= 1e3 (units of tau_max)")
+    # w_R is searched from 1e-3 / tau_max, where E'' has left its line by ~1e-6
+    _need(_finite(rc.rubber_deviation) and 1e-5 <= rc.rubber_deviation <= 0.9, "rheology.rubber_deviation",
+          rc.rubber_deviation, "1e-5 <= deviation <= 0.9")
+    # t_S = t* (1 / (E D*))^(1/slope): a slope near 0 or 1 over- or underflows it
+    _need(_finite(rc.tangent_slope) and 0.05 <= rc.tangent_slope <= 0.95, "rheology.tangent_slope",
+          rc.tangent_slope, "0.05 <= slope <= 0.95")
+    _need(rc.frequencies >= 10, "rheology.frequencies", rc.frequencies, ">= 10")
+    _need(rc.times >= 10, "rheology.times", rc.times, ">= 10")
+    _need(rc.lattice_check.N >= 1 and rc.lattice_check.W >= 1, "rheology.lattice_check", dict(rc.lattice_check),
+          "N >= 1 and W >= 1")
+
+
+def report(result: dict) -> None:
+    print(format_rheology(result))
+    print(f"results: {result['store']}")
+    for f in result["figures"]:
+        print(f"figure:  {f}")
+
+
+PAPER_FITS = {  # paper Appendix B-C, for the comparison table
+    "tau_max_over_tau0": (2.49, 1.89), "tau_2nd_over_tau0": (0.189, 1.89), "saturation_time": (2.6, 1.86),
+    "glassy_modulus": (99.62, 1.14), "rubber_frequency": (5.48, -2.23),
+}
+
+
+def run(cfg, output_dir) -> dict:
+    """Spectra, creep, complex moduli and their fits for N = 1..rheology.N_max; store, table, figures."""
+    config.validate(cfg)
+    validate(cfg)
+    E, eta = float(cfg.model.E), float(cfg.model.eta)
+    output_dir = Path(output_dir)
+    output_dir.mkdir(parents=True, exist_ok=True)
+    with StoreLock(output_dir / "rheology.zarr"):
+        group = open_task_store(output_dir / "rheology.zarr", OmegaConf.to_container(cfg, resolve=True))
+        try:
+            result = _rheology(cfg, E, eta, select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose)))
+            _write_rheology(group, output_dir / "rheology.zarr", result)
+        except BaseException as exc:
+            group.update_attributes({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})
+            raise
+    figures = []
+    if cfg.output.plots:
+        from ..plots import rheology_figures
+
+        figures = rheology_figures(output_dir / "rheology.zarr", output_dir)
+    result.update({"store": str(output_dir / "rheology.zarr"), "figures": [str(f) for f in figures]})
+    return result
+
+
+def _rheology(cfg, E: float, eta: float, device: str) -> dict:
+    rc = cfg.rheology
+    Ns = np.arange(1, int(rc.N_max) + 1)
+    tau0 = eta / (4.0 * E)  # the limit of tau_min
+    models = [Rheology(E, eta, int(n)) for n in Ns]
+    per_N = {
+        "tau_min": np.array([m.times[-1] for m in models]),
+        "tau_2nd": np.array([m.times[1] if m.N > 1 else np.nan for m in models]),
+        "tau_max": np.array([m.times[0] for m in models]),
+        "glassy_modulus": np.array([m.glassy_modulus() for m in models]),
+        "rubber_frequency": np.array([m.rubber_frequency(float(rc.rubber_deviation)) for m in models]),
+        "saturation_time": np.array([m.saturation_time(float(rc.tangent_slope)) for m in models]),
+    }
+    spectrum = np.full((Ns.size, Ns.size), np.nan)
+    for k, m in enumerate(models):
+        spectrum[k, :m.N] = m.times
+    fit_from = 2  # tau_2nd, E_G, w_R need N >= 2
+    fits = {
+        "tau_max_over_tau0": fit_power_law(Ns, per_N["tau_max"] / tau0),
+        "tau_2nd_over_tau0": fit_power_law(Ns[fit_from - 1:], per_N["tau_2nd"][fit_from - 1:] / tau0),
+        "saturation_time": fit_power_law(Ns, per_N["saturation_time"] / (eta / E)),
+        "glassy_modulus": fit_power_law(Ns[fit_from - 1:], per_N["glassy_modulus"][fit_from - 1:]),
+        "rubber_frequency": fit_power_law(Ns[fit_from - 1:], per_N["rubber_frequency"][fit_from - 1:] * (eta / E)),
+    }
+    plot_N = [int(n) for n in rc.plot_N]
+    omega = np.geomspace(1e-5, 1e3, int(rc.frequencies)) * (E / eta)
+    t = np.geomspace(1e-2, 1e5, int(rc.times)) * (eta / E)
+    curves = {
+        "omega": omega, "time": t, "plot_N": np.array(plot_N),
+        "storage_modulus": np.stack([Rheology(E, eta, n).complex_modulus(omega).real for n in plot_N]),
+        "loss_modulus": np.stack([Rheology(E, eta, n).complex_modulus(omega).imag for n in plot_N]),
+        "creep_compliance": np.stack([Rheology(E, eta, n).creep_compliance(t) for n in plot_N]),
+        "single_storage": Rheology(E, eta).complex_modulus(omega).real,
+        "single_loss": Rheology(E, eta).complex_modulus(omega).imag,
+        "single_creep": Rheology(E, eta).creep_compliance(t),
+    }
+    simulated = {}
+    for n in rc.simulate:
+        n = int(n)
+        duration = float(float(rc.creep_duration) * Rheology(E, eta, n).times[0])
+        ts, D = simulate_creep(n, E=E, eta=eta, stress=float(rc.stress), duration=duration, device=device)
+        exact = Rheology(E, eta, n).creep_compliance(ts)
+        simulated[n] = {"time": ts, "compliance": D, "max_error": float(np.max(np.abs(D - exact)) * E),
+                        "saturation_time": saturation_time(ts, D, E, float(rc.tangent_slope)),
+                        "saturation_time_exact": Rheology(E, eta, n).saturation_time(float(rc.tangent_slope))}
+    lat = rc.lattice_check
+    check = {"N": int(lat.N), "W": int(lat.W), "lattice": lattice_spectrum(int(lat.N), int(lat.W)),
+             "separable": separable_spectrum(int(lat.N), int(lat.W))}
+    return {"N": Ns, "per_N": per_N, "spectrum": spectrum, "fits": fits, "curves": curves, "simulated": simulated,
+            "lattice_check": check, "tau0": tau0, "E": E, "eta": eta}
+
+
+def _write_rheology(group, path, r: dict) -> None:
+    def put(name, values, dims, dtype=np.float64, long_name=None):
+        write_task_array(group, name, values, dims, dtype, long_name)
+
+    put("N", r["N"], ("N",), np.int64)
+    for name, values in r["per_N"].items():
+        put(name, values, ("N",))
+    put("relaxation_time", r["spectrum"], ("N", "mode"))
+    c = r["curves"]
+    put("omega", c["omega"], ("omega",))
+    put("time", c["time"], ("time",), long_name="time since the creep stress was applied")
+    put("plot_N", c["plot_N"], ("plot_N",), np.int64)
+    for name in ("storage_modulus", "loss_modulus"):
+        put(name, c[name], ("plot_N", "omega"))
+    put("creep_compliance", c["creep_compliance"], ("plot_N", "time"))
+    put("single_storage_modulus", c["single_storage"], ("omega",))
+    put("single_loss_modulus", c["single_loss"], ("omega",))
+    put("single_creep_compliance", c["single_creep"], ("time",))
+    for n, sim in r["simulated"].items():
+        put(f"simulated_time_N{n}", sim["time"], (f"sample_N{n}",))
+        put(f"simulated_compliance_N{n}", sim["compliance"], (f"sample_N{n}",))
+    complete_task_store(path, {
+        "tau0": r["tau0"],
+        "fits": {k: {"c": f.c, "nu": f.nu, "c_stderr": f.c_stderr, "nu_stderr": f.nu_stderr}
+                 for k, f in r["fits"].items()},
+        "paper_fits": {k: {"c": c_, "nu": nu} for k, (c_, nu) in PAPER_FITS.items()},
+        "simulated_max_error": {str(n): s["max_error"] for n, s in r["simulated"].items()},
+        "simulated_saturation_time": {str(n): s["saturation_time"] for n, s in r["simulated"].items()},
+        "lattice_check": {"N": r["lattice_check"]["N"], "W": r["lattice_check"]["W"],
+                          "lattice": r["lattice_check"]["lattice"].tolist(),
+                          "separable": r["lattice_check"]["separable"].tolist()},
+    })
+
+
+def _or_unreached(t_s: float) -> str:
+    return f"{t_s:.4g}" if np.isfinite(t_s) else "not reached"
+
+
+def format_rheology(r: dict) -> str:
+    lines = [f"{'quantity':<22} {'this model (exact spectrum)':>30}   {'paper':>18}"]
+    labels = {"tau_max_over_tau0": "tau_max / tau_0", "tau_2nd_over_tau0": "tau_2nd / tau_0",
+              "saturation_time": "t_S / (eta/E)", "glassy_modulus": "E_G / (E units)",
+              "rubber_frequency": "w_R (eta/E)"}
+    for key, label in labels.items():
+        f = r["fits"][key]
+        c, nu = PAPER_FITS[key]
+        lines.append(f"{label:<22} {f.c:9.4g} +- {f.c_stderr:.2g} N^({f.nu:.4f} +- {f.nu_stderr:.1g})   "
+                     f"{c:7.4g} N^{nu:g}")
+    N = r["N"]
+    lines.append(f"single model: one relaxation time tau = eta/E = {r['eta'] / r['E']:.4g}; E' = E, E'' = eta w")
+    lines.append(f"tau_min / tau_0 at N = {N[-1]}: {r['per_N']['tau_min'][-1] / r['tau0']:.4f}  "
+                 f"(tau_0 = eta/(4E) = {r['tau0']:.4g}; the paper's tau_0 = (5/16) gamma/k)")
+    lines.append(f"E_G = N E exactly: max |E_G/(N E) - 1| = "
+                 f"{np.nanmax(np.abs(r['per_N']['glassy_modulus'] / (N * r['E']) - 1)):.1e}")
+    sims = ", ".join(f"N = {n}: {s['max_error']:.1e}" for n, s in r["simulated"].items())
+    lines.append(f"creep by simulation against the exact D(t), max |D_sim - D| E: {sims}")
+    sat = ", ".join(f"N = {n}: {_or_unreached(s['saturation_time'])} ({s['saturation_time_exact']:.4g})"
+                    for n, s in r["simulated"].items())
+    lines.append(f"t_S from the simulated creep curves (exact): {sat}")
+    if any(not np.isfinite(s["saturation_time"]) for s in r["simulated"].values()):
+        lines.append("  not reached: the simulated creep stops before its slope falls to rheology.tangent_slope; "
+                     "raise rheology.creep_duration")
+    chk = r["lattice_check"]
+    lines.append(f"2-D lattice spectrum (N = {chk['N']}, W = {chk['W']}) against the separable closed form: "
+                 f"max |diff| = {np.max(np.abs(chk['lattice'] - chk['separable'])):.1e}")
+    return "\n".join(lines)
