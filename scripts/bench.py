@@ -5,8 +5,8 @@
     python scripts/bench.py --device cuda --only throughput   # GPU step-loop throughput
 
 "Time to V": each case runs to its result (the stationary-window V of every replica) with
-warpcrack's defaults (conf/model: RK4 with breaks located inside the step, active-region
-stepping), and with the baselines of scripts/baselines/explicit.py (forward Euler, breaks at
+warpcrack's defaults (conf/model: the window near the tip, its integrator ``auto`` -
+Chebyshev steps from break to break on the CPU; ``--window-integrator`` picks one), and with the baselines of scripts/baselines/explicit.py (forward Euler, breaks at
 step ends; numpy and numba-parallel), each at the largest step 0.1 / 2^k whose V is within
 1% of warpcrack's for every replica (searched with numba; numpy runs the same step). Where
 a numpy run would take over 10 minutes its time is its measured cost per step times the

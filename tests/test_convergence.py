@@ -6,7 +6,7 @@ stability-limited steps) is where coarse steps fail: RK4's step is therefore als
 1 / steps_per_advance of the time between tip advances (kernels.capped_step), and V
 converges at fourth order in 1 / steps_per_advance. The runs step the active region with
 RK4 (``window_integrator="rk4"``, the same RK4 as every-column stepping, which
-tests/test_active_region.py checks it against). The reference is the Chebyshev window at a
+tests/window/test_region.py checks it against). The reference is the Chebyshev window at a
 1e-10 series tolerance: exact between breaks, its crossings refined to a quarter of the break
 band. (RK4 runs at other steps scatter by ~5e-5 at eps = 0.3: each lands its breaks anywhere
 in the band, so none of them is a tight reference.)"""

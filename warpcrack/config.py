@@ -58,11 +58,11 @@ class MultiModelConfig(MaterialConfig):
     name: str = "multi"
     dt_safety: float = 0.35  # RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
     steps_per_advance: float = 8.0  # RK4: at least this many steps between two tip advances
-    # step only the columns where the tip's disturbance exceeds this fraction (warpcrack/active_region.py);
+    # step only the columns where the tip's disturbance exceeds this fraction (warpcrack/window/);
     # None steps every column (brute force)
     far_field_tolerance: Optional[float] = 1e-2
-    # the active region's stepper: "chebyshev" exponential steps between breaks (warpcrack/chebyshev.py),
-    # "rk4", or "auto": the faster on the device (active_region.window_integrator_for)
+    # the window's integrator: "chebyshev" exponential steps between breaks (warpcrack/window/chebyshev.py),
+    # "rk4", or "auto": the faster on the device (warpcrack.window.window_integrator_for)
     window_integrator: str = "auto"
     series_tolerance: float = 1e-6  # chebyshev: the dropped tail of each step's series (relative)
 

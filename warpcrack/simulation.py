@@ -204,13 +204,9 @@ class Simulation:
             self._prior_events = events
 
     def run(self) -> ReplicaOutcome:
-        s, R = self.state, self.replica_count
-        lat = self.lattice
-        loop = self._loop
-        status, last_break = loop["status"], loop["last_break"]
-        last_arrest_check, bulk_failure_time = loop["last_arrest_check"], loop["bulk_failure_time"]
-        # Under a rising load a quiet crack is waiting, not arrested; under a force there is no fixed grip.
-        can_arrest = (self.drive.top_speed == 0.0) & (not self.drive.top_free)
+        """Advance every replica until each has stopped; a host read every ``run.sync_steps`` iterations."""
+        R, lat = self.replica_count, self.lattice
+        status = self._loop["status"]
         all_events = [self._prior_events]
         a0 = lat.crack_length
         span = max(self.stop_column - a0, 1)
@@ -224,68 +220,13 @@ class Simulation:
         try:
             while True:
                 self.advance()
-                loop["iterations"][0] += self.run_cfg.sync_steps
-                running_before = status == StopReason.RUNNING
-                t = s.time.numpy().copy()
-                active = s.active.numpy().copy()
-                tips = self.crack_lengths()
-                events = self.drain_events()
-                all_events.append(events)
-                blowup = s.blowup.numpy()
-                if blowup.any():
-                    bad = int(np.flatnonzero(blowup)[0])
-                    raise NumericalInstabilityError(
-                        f"replica {bad}: displacement became non-finite or exceeded {self.displacement_bound:.3g} "
-                        f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
-                        "parameters - lower model.dt_safety")
-                for r in np.unique(events["replica"]):
-                    last_break[r] = events["time"][events["replica"] == r].max()
-                # device-side stops, each at its instant: the stop column, bulk failure, the time limit
-                codes = s.stop_reason.numpy()
-                for r in np.flatnonzero(running_before & (active == 0) & (status == StopReason.RUNNING)):
-                    if codes[r] == StopReason.RUNNING:
-                        raise RuntimeError(f"replica {r} stopped at t = {t[r]:.6g} with no stop reason (a bug)")
-                    status[r] = codes[r]
-                    if status[r] == StopReason.BULK_FAILURE:
-                        bulk_failure_time[r] = t[r]
-                # host-side stop: arrest, checked at most once per quiet period
-                due = running_before & can_arrest & (active == 1) & (t - last_break >= self.arrest_quiet_time) \
-                    & (t - last_arrest_check >= self.arrest_quiet_time)
-                if due.any():
-                    field_now, bonds_host = self.accepted_fields()
-                    top = self.drive.top_displacement(t)
-                    stop = np.zeros(R, np.int32)
-                    for r in np.flatnonzero(due):
-                        last_arrest_check[r] = t[r]
-                        if self._has_arrested(r, bonds_host[r], field_now[r], top[r]):
-                            status[r] = StopReason.ARRESTED
-                            stop[r] = 1
-                    if stop.any():
-                        active = np.where(stop == 1, 0, active).astype(np.int32)
-                        s.active.assign(active)
-                top_u = None
-                if self.drive.top_free:  # a force-loaded top row: its displacement is the observable (creep compliance)
-                    field_now = self.accepted_fields()[0]
-                    top_u = np.array([field_now[r, -1].mean() for r in range(R)], dtype=np.float64)
-                snap = Snapshot(time=t, crack_length=tips, running=running_before, events=events,
-                                top_displacement=top_u)
-                for w in self.writers:
-                    w.on_sync(snap, status)
-                running = status == StopReason.RUNNING
-                # a stop signal: this host read is a safe point; leave a checkpoint to resume from
-                stopping = interrupt.pending() is not None and running.any()
-                ckpt = None  # taken once for every writer that checkpoints
-                for w in self.writers:
-                    if stopping:
-                        w.flush()
-                    if w.checkpoint_due and running.any():
-                        ckpt = self.checkpoint() if ckpt is None else ckpt
-                        w.write_checkpoint(ckpt)
-                if stopping:
-                    raise interrupt.RunInterrupted(interrupt.pending(), f" at t = {t[running].min():.6g}")
+                self._loop["iterations"][0] += self.run_cfg.sync_steps
+                snap = self._host_read()
+                all_events.append(snap.events)
+                self._hand_to_writers(snap)
                 if progress is not None:
-                    done = int(np.where(status != StopReason.RUNNING, span, np.clip(tips - a0, 0, span)).sum())
-                    running = status == StopReason.RUNNING
+                    t, running = snap.time, status == StopReason.RUNNING
+                    done = int(np.where(~running, span, np.clip(snap.crack_length - a0, 0, span)).sum())
                     if running.any():
                         progress.set_postfix(t=f"{t[running].min():.4g}", running=int(running.sum()), refresh=False)
                     progress.update(done - progress.n)
@@ -296,15 +237,88 @@ class Simulation:
                 progress.close()
         field_final, bonds_final = self.accepted_fields()
         events = sorted_events({k: np.concatenate([e[k] for e in all_events]) for k in all_events[0]})
-        outcome = ReplicaOutcome(
+        return ReplicaOutcome(
             stop_reason=status,
-            final_time=s.time.numpy().copy(),
+            final_time=self.state.time.numpy().copy(),
             final_crack_length=first_intact(bonds_final, lat.crack_row),  # the far field's copies included
             final_displacement=field_final,
             final_bonds=bonds_final,
-            bulk_failure_time=bulk_failure_time,
+            bulk_failure_time=self._loop["bulk_failure_time"],
             events=events,
             wall_seconds=wallclock.perf_counter() - start,
-            iterations=int(loop["iterations"][0]),
+            iterations=int(self._loop["iterations"][0]),
         )
-        return outcome
+
+    def _host_read(self) -> Snapshot:
+        """One host read: the per-replica arrays, the new events, and the stop rules (the device's,
+        each taken at its instant, then arrest); the loop state updated."""
+        s, R, loop = self.state, self.replica_count, self._loop
+        status = loop["status"]
+        running_before = status == StopReason.RUNNING
+        t = s.time.numpy().copy()
+        active = s.active.numpy().copy()
+        tips = self.crack_lengths()
+        events = self.drain_events()
+        blowup = s.blowup.numpy()
+        if blowup.any():
+            bad = int(np.flatnonzero(blowup)[0])
+            raise NumericalInstabilityError(
+                f"replica {bad}: displacement became non-finite or exceeded {self.displacement_bound:.3g} "
+                f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
+                "parameters - lower model.dt_safety")
+        for r in np.unique(events["replica"]):
+            loop["last_break"][r] = events["time"][events["replica"] == r].max()
+        # device-side stops, each at its instant: the stop column, bulk failure, the time limit
+        codes = s.stop_reason.numpy()
+        for r in np.flatnonzero(running_before & (active == 0) & (status == StopReason.RUNNING)):
+            if codes[r] == StopReason.RUNNING:
+                raise RuntimeError(f"replica {r} stopped at t = {t[r]:.6g} with no stop reason (a bug)")
+            status[r] = codes[r]
+            if status[r] == StopReason.BULK_FAILURE:
+                loop["bulk_failure_time"][r] = t[r]
+        self._check_arrest(t, active, running_before)
+        top_u = None
+        if self.drive.top_free:  # a force-loaded top row: its displacement is the observable (creep compliance)
+            field_now = self.accepted_fields()[0]
+            top_u = np.array([field_now[r, -1].mean() for r in range(R)], dtype=np.float64)
+        return Snapshot(time=t, crack_length=tips, running=running_before, events=events, top_displacement=top_u)
+
+    def _check_arrest(self, t: np.ndarray, active: np.ndarray, running_before: np.ndarray) -> None:
+        """The host's stop rule, arrest, checked at most once per quiet period. Under a rising load
+        a quiet crack is waiting, not arrested; under a force there is no fixed grip."""
+        loop = self._loop
+        if self.drive.top_free or not np.any(self.drive.top_speed == 0.0):
+            return
+        quiet = self.arrest_quiet_time
+        due = running_before & (self.drive.top_speed == 0.0) & (active == 1) & (t - loop["last_break"] >= quiet) \
+            & (t - loop["last_arrest_check"] >= quiet)
+        if not due.any():
+            return
+        field_now, bonds_host = self.accepted_fields()
+        top = self.drive.top_displacement(t)
+        stop = np.zeros(self.replica_count, np.int32)
+        for r in np.flatnonzero(due):
+            loop["last_arrest_check"][r] = t[r]
+            if self._has_arrested(r, bonds_host[r], field_now[r], top[r]):
+                loop["status"][r] = StopReason.ARRESTED
+                stop[r] = 1
+        if stop.any():
+            self.state.active.assign(np.where(stop == 1, 0, active).astype(np.int32))
+
+    def _hand_to_writers(self, snap: Snapshot) -> None:
+        """The snapshot to every writer, and a checkpoint where one is due. On a stop signal this
+        host read is a safe point: the writers flush, a checkpoint is left, and the run stops."""
+        status = self._loop["status"]
+        for w in self.writers:
+            w.on_sync(snap, status)
+        running = status == StopReason.RUNNING
+        stopping = interrupt.pending() is not None and running.any()
+        ckpt = None  # taken once for every writer that checkpoints
+        for w in self.writers:
+            if stopping:
+                w.flush()
+            if w.checkpoint_due and running.any():
+                ckpt = self.checkpoint() if ckpt is None else ckpt
+                w.write_checkpoint(ckpt)
+        if stopping:
+            raise interrupt.RunInterrupted(interrupt.pending(), f" at t = {snap.time[running].min():.6g}")

@@ -1,5 +1,5 @@
 # @package _global_
-# Paper Fig. 4: the velocity jump, both models, static and dynamic tests (warpcrack/jump.py).
+# Paper Fig. 4: the velocity jump, both models, static and dynamic tests (warpcrack/tasks/jump.py).
 # The tip column vitrifies (E -> E_G = 100 E) once the applied strain reaches eps_J:
 #   python -m warpcrack +experiment=jump
 #   python -m warpcrack +experiment=jump 'jump.models=[multi]' jump.multi.speed_ratio=0.05

@@ -11,9 +11,9 @@ dt_safety: 0.35        # RK4 (every column, or window_integrator=rk4): step = dt
 steps_per_advance: 8   # RK4: and at most 1/8 of the time between two tip advances, so a fast crack's
                        # breaks are resolved too (V converged to 1e-5; a vitrified tip's split step to 1e-4)
 far_field_tolerance: 0.01  # step only the columns near the tip, where its disturbance exceeds this fraction;
-                           # null: every column (V moves by < 2e-5: see tests/test_active_region.py)
+                           # null: every column (V moves by < 2e-5: see tests/window/test_region.py)
 window_integrator: auto  # the active region's stepper: chebyshev (exponential steps between breaks, break
-                         # times located exactly; warpcrack/chebyshev.py) | rk4 (uses dt_safety) | auto: the
+                         # times located exactly; warpcrack/window/chebyshev.py) | rk4 (uses dt_safety) | auto: the
                          # faster on the device (chebyshev on CPUs and on GPUs full of replicas, else rk4)
 series_tolerance: 1.0e-6      # chebyshev: dropped tail of each step's series (converged: V moves by
-                              # < 2e-5; see tests/test_chebyshev.py)
+                              # < 2e-5; see tests/window/test_chebyshev.py)

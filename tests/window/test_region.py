@@ -11,6 +11,7 @@ here cover both.
 import numpy as np
 import pytest
 import scipy.linalg
+import warp as wp
 
 from warpcrack.window.extent import WindowExtent, _slowest_decay
 from warpcrack.window.far_field import advance_isolated_chains
@@ -186,7 +187,6 @@ def test_dynamic_test_matches_every_column_stepping():
 def lane_runs(lanes, integrator, monkeypatch):
     """A static and a dynamic run (with a bulk failure and breaks off the crack row), the
     window shared by ``lanes`` = (threads, of which share a column) per replica (CPU fibers)."""
-    import warp as wp
 
     import warpcrack.window.stepper as region
 
@@ -222,35 +222,48 @@ def test_lanes_sharing_a_window_give_the_one_lane_result_bitwise(lanes, integrat
     assert list(many[1].stop_reason) == [StopReason.REACHED_EDGE, StopReason.BULK_FAILURE]
 
 
-def test_gpu_lanes_follow_the_replica_count():
-    """A lane per bead of every other column for few replicas, a lane per column once they
-    fill the card; one lane on the CPU."""
-    import warp as wp
+GPUS = [str(d) for d in wp.get_cuda_devices()]
+needs_gpu = pytest.mark.skipif(not GPUS, reason="no CUDA device: the GPU half runs on a GPU machine")
 
+
+def test_one_lane_walks_the_window_on_the_cpu():
     from warpcrack.window.layout import window_lanes
 
     assert window_lanes(35, 11, 256, "cpu") == (1, 1)
-    for d in wp.get_cuda_devices():
-        assert window_lanes(35, 11, 256, str(d)) == (11 * 18, 11)
-        assert window_lanes(35, 11, 65536, str(d)) == (64, 1)
 
 
-def test_auto_integrator_takes_the_faster_on_each_device():
-    """Chebyshev on the CPU and on a GPU full of replicas (a lane per column); RK4 on a GPU
-    with few replicas, where its blocks measured faster. Named integrators pass through."""
-    import warp as wp
+@needs_gpu
+def test_gpu_lanes_follow_the_replica_count():
+    """A lane per bead of every other column for few replicas, a lane per column once they
+    fill the card."""
+    from warpcrack.window.layout import window_lanes
 
+    for d in GPUS:
+        assert window_lanes(35, 11, 256, d) == (11 * 18, 11)
+        assert window_lanes(35, 11, 65536, d) == (64, 1)
+
+
+def test_auto_integrator_is_chebyshev_on_the_cpu():
+    """Named integrators pass through; ``auto`` (the default) takes Chebyshev on the CPU."""
     from warpcrack.window import window_integrator_for
 
     assert window_integrator_for("auto", 35, 11, 256, "cpu") == "chebyshev"
     assert window_integrator_for("rk4", 35, 11, 256, "cpu") == "rk4"
-    for d in wp.get_cuda_devices():
-        assert window_integrator_for("auto", 35, 11, 256, str(d)) == "rk4"
-        assert window_integrator_for("auto", 35, 11, 65536, str(d)) == "chebyshev"
-        assert window_integrator_for("chebyshev", 35, 11, 256, str(d)) == "chebyshev"
     model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2)  # the default: auto
     sim = Simulation(model, Lattice(10, 200, 1.0, 50, 5), DynamicLoading(np.array([0.01]), 0.32), run_settings(), "cpu")
     assert model.window_integrator == "auto" and sim.stepper.integrator == "chebyshev"
+
+
+@needs_gpu
+def test_auto_integrator_takes_the_faster_on_a_gpu():
+    """Chebyshev on a GPU full of replicas (a lane per column); RK4 with few replicas, where
+    its blocks measured faster (docs/PERFORMANCE.md). Named integrators pass through."""
+    from warpcrack.window import window_integrator_for
+
+    for d in GPUS:
+        assert window_integrator_for("auto", 35, 11, 256, d) == "rk4"
+        assert window_integrator_for("auto", 35, 11, 65536, d) == "chebyshev"
+        assert window_integrator_for("chebyshev", 35, 11, 256, d) == "chebyshev"
 
 
 @pytest.mark.parametrize("integrator", ["rk4", "chebyshev"])

@@ -12,6 +12,8 @@ The multi model (:mod:`.multi`), the single model with uniform moduli (:mod:`.si
 exponential steps) or heterogeneous ones (:mod:`.single_general`, RK4 with L-solves).
 """
 
+from .base import Model, Stepper
+from .every_column import EveryColumnStepper
 from .multi import MultiRelaxationModel
 from .single import SingleRelaxationModel
 from .single_general import GeneralSingleRelaxationModel
@@ -32,4 +34,5 @@ def build_model(cfg, vitrification_cfg=None):
     raise ValueError(f"unknown model.name {cfg.name!r}")
 
 
-__all__ = ["GeneralSingleRelaxationModel", "MultiRelaxationModel", "SingleRelaxationModel", "build_model"]
+__all__ = ["EveryColumnStepper", "GeneralSingleRelaxationModel", "Model", "MultiRelaxationModel",
+           "SingleRelaxationModel", "Stepper", "build_model"]

@@ -2,15 +2,16 @@
 
     gamma du_m/dt = k * sum over intact springs (u_m' - u_m),   k = E d, gamma = eta d.
 
-By default (``far_field_tolerance``) the driver steps only the columns near the tip
-(:mod:`warpcrack.active_region`), and steps them from break to break with the exact
-Chebyshev expansion of the linear flow between breaks (``window_integrator = chebyshev``,
-:mod:`warpcrack.chebyshev`): no time step, a series tolerance instead. ``auto`` (the default)
-takes it wherever it is the faster (:func:`warpcrack.active_region.window_integrator_for`).
+The model chooses how it is stepped (:meth:`MultiRelaxationModel.stepper`). By default
+(``far_field_tolerance``) only the columns near the tip are stepped (:mod:`warpcrack.window`),
+from break to break with the exact Chebyshev expansion of the linear flow between breaks
+(``window_integrator = chebyshev``, :mod:`warpcrack.window.chebyshev`): no time step, a series
+tolerance instead. ``auto`` (the default) takes it wherever it is the faster
+(:func:`warpcrack.window.window_integrator_for`).
 
 Every-column stepping (``far_field_tolerance = null``), ``window_integrator = rk4`` and the
-vitrified tip use classical RK4; the launches below are the every-column path. The driver
-locates each break inside a step, so the step only needs to resolve the smooth dynamics
+vitrified tip use classical RK4; the launches below are the every-column path. A break is
+located inside a step, so the step only needs to resolve the smooth dynamics
 between breaks; its size is a fraction ``dt_safety`` of RK4's stability limit on the
 negative real axis, ``2.785 / lambda_max``, with ``lambda_max <= 8 E / eta`` by Gershgorin
 (at most four springs per bead), and at most 1 / ``steps_per_advance`` of the time between

@@ -154,10 +154,8 @@ def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int,
     The lanes change only the speed: the result is the same bitwise (tested). On a GPU, few
     replicas need many lanes each to hide the latency between barriers: a lane per bead of
     every other column. Once the replicas fill the card with a lane per column (a warp or
-    two each), that is faster: fewer barriers per unit of work. Measured on an H100
-    (docs/PERFORMANCE.md), in lattice bead-updates/s: at R = 256, 2.4e11 for 198 lanes
-    against 1.1e11 for 64; from R = 4096 on, 2.7-2.9e11 for 64 against 2.4-2.5e11 for 198.
-    On the CPU Warp runs a block's threads one after another, so one lane walks the window
+    two each), that is faster: fewer barriers per unit of work (the measurements:
+    docs/PERFORMANCE.md, "Multi model: step-loop throughput"). On the CPU Warp runs a block's threads one after another, so one lane walks the window
     (``wp.config.enable_cpu_blocks`` lets the tests run many lanes there, as fibers, to
     check the barriers).
     """

@@ -20,7 +20,7 @@ def window_integrator_for(name: str, span: int, rows: int, replicas: int, device
     Both are converged (tests/window/test_chebyshev.py), so "auto" is a speed setting: Chebyshev
     on the CPU, and on a GPU once the replicas fill the card with a lane per column; RK4 on a
     GPU below that, where a block's lanes would wait on the step's serial coefficient tables
-    (the measurements: docs/PERFORMANCE.md, "Window integrator").
+    (the measurements: docs/PERFORMANCE.md, "Multi model: step-loop throughput").
     """
     if name != "auto":
         return name

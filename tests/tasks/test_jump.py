@@ -84,7 +84,7 @@ def assert_jump_claims(out):
 def test_jump_experiment_end_to_end(tmp_path):
     """``+experiment=jump`` from the command line. The default suite checks the same claims on
     the same runs (the jump defaults are the schema's) inside ``+experiment=paper
-    paper.quick=true`` (tests/test_paper.py), and the composition of conf/experiment/jump.yaml
+    paper.quick=true`` (tests/tasks/test_paper.py), and the composition of conf/experiment/jump.yaml
     in tests/test_config.py; this runs the jump twice over otherwise (~100 s on 2 CPU cores)."""
     out = tmp_path / "jump"
     p = cli("+experiment=jump", "run.progress=false", f"hydra.run.dir={out}", cwd=tmp_path)
