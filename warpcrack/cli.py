@@ -15,14 +15,12 @@ import hydra
 from omegaconf import DictConfig
 
 from . import interrupt
-from .config import CONFIG_DIR, ConfigError, register_configs
+from .config import CONFIG_DIR, ConfigError  # importing config registers its schemas with Hydra
 
 # Everything that imports Warp, scipy, zarr or matplotlib (the tasks) is imported where a run needs it, so
 # that --help and --cfg answer without loading them (tests/test_cli.py checks which modules they import).
 
 log = logging.getLogger("warpcrack")
-
-register_configs()
 
 
 @hydra.main(version_base="1.3", config_path=CONFIG_DIR, config_name="config")

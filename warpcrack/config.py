@@ -292,6 +292,9 @@ def register_configs() -> None:
     cs.store(group="schema/vitrification", name="vitrification", node=VitrificationConfig)
 
 
+register_configs()  # at import, as Hydra's structured configs are: whoever composes conf/ has imported this
+
+
 def _need(ok: bool, key: str, value: Any, allowed: str) -> None:
     if not ok:
         raise ConfigError(f"{key} = {value!r} is out of range: allowed {allowed}")
