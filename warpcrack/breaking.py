@@ -1,5 +1,6 @@
-"""The break rule, written once for every stepper: which springs may break, at what strain,
-when inside a step, what a break ends, and how it is logged.
+"""The spring law and the break rule, written once for every stepper: a spring's strain and
+pull, which springs may break and at what strain, when inside a step, what a break ends, and
+how it is logged.
 
 Bonds are owned by their lower-left bead and packed in one ``uint8`` per bead (the bits are
 :mod:`warpcrack.lattice`'s): ``BOND_UP`` is the vertical (tensile) spring (i, j)-(i, j+1),
@@ -89,6 +90,24 @@ class DeviceBreakRule:
 def break_threshold(rule: DeviceBreakRule) -> wp.float32:
     """The strain at which a spring breaks: eps_c less the band (in float32, as every stepper)."""
     return rule.strain_critical - rule.strain_tolerance
+
+
+@wp.func
+def spring_strain(u_low: wp.float32, u_high: wp.float32, inv_spacing: wp.float32) -> wp.float32:
+    """The strain of the spring from a bead at ``u_low`` to its neighbour above (or to its right)
+    at ``u_high``: their difference over d (dimensionless; signed, so a shear spring's sign says
+    which way it is sheared)."""
+    return (u_high - u_low) * inv_spacing
+
+
+@wp.func
+def spring_pull(pull: wp.float32, intact: bool, u_other: wp.float32, u_here: wp.float32) -> wp.float32:
+    """The linear spring law: ``pull`` plus the pull of one spring, intact or not, from the bead
+    at ``u_here`` towards its neighbour at ``u_other`` (length; the rate E / eta times the sum
+    is the bead's velocity)."""
+    if intact:
+        return pull + (u_other - u_here)
+    return pull
 
 
 @wp.struct

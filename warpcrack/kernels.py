@@ -15,7 +15,7 @@ accepted state at ``time[r]``, ``state[1 - parity[r], r]`` the trial after one s
 import warp as wp
 
 from .breaking import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, DeviceBreakRule, EventLog, break_bead, break_threshold, \
-    crack_tip_from, crossing_fraction, is_breakable, stop_code
+    crack_tip_from, crossing_fraction, is_breakable, spring_pull, spring_strain, stop_code
 
 # Stage-time fractions of classical RK4, indexed by the stage that *reads* the buffer.
 RK4_STAGE_TIME = wp.constant(wp.vec4f(0.0, 0.5, 0.5, 1.0))
@@ -120,16 +120,14 @@ def multi_rk4_stage(
             u_above = u_here  # the free top row has no spring above it
         b = bonds[r, j, i]
         pull = wp.float32(0.0)
-        if (b & BOND_UP) != wp.uint8(0):
-            pull += u_above - u_here
-        if (bonds[r, j - 1, i] & BOND_UP) != wp.uint8(0):
-            pull += u_below - u_here
+        pull = spring_pull(pull, (b & BOND_UP) != wp.uint8(0), u_above, u_here)
+        pull = spring_pull(pull, (bonds[r, j - 1, i] & BOND_UP) != wp.uint8(0), u_below, u_here)
         if has_right:
-            if (b & BOND_RIGHT) != wp.uint8(0):
-                pull += stage_read(state, stage_in, p, r, j, i + 1, stage) - u_here
+            if (b & BOND_RIGHT) != wp.uint8(0):  # the shear neighbours are read only where a spring holds
+                pull = spring_pull(pull, True, stage_read(state, stage_in, p, r, j, i + 1, stage), u_here)
         if has_left:
             if (bonds[r, j, i - 1] & BOND_RIGHT) != wp.uint8(0):
-                pull += stage_read(state, stage_in, p, r, j, i - 1, stage) - u_here
+                pull = spring_pull(pull, True, stage_read(state, stage_in, p, r, j, i - 1, stage), u_here)
         if top_free == 1 and j == rows - 1:
             pull += load
         f = relax_rate * pull
@@ -206,18 +204,18 @@ def locate_crossings(
             return
         b = bonds[r, j, i]
         if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-            e1 = (state[q, r, j + 1, i] - u1) * inv_spacing
+            e1 = spring_strain(u1, state[q, r, j + 1, i], inv_spacing)
             if e1 > over:
-                e0 = (state[p, r, j + 1, i] - state[p, r, j, i]) * inv_spacing
+                e0 = spring_strain(state[p, r, j, i], state[p, r, j + 1, i], inv_spacing)
                 e_star = wp.float32(0.0)
                 if exact > wp.float64(0.0):
                     e_star = wp.float32(top * (unit_equilibrium[r, j + 1, i] - unit_equilibrium[r, j, i])) * inv_spacing
                 wp.atomic_min(crossing, r, crossing_fraction(e0, e1, strain_critical, e_star, exact))
         if i + 1 < cols and (b & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-            e1 = (state[q, r, j, i + 1] - u1) * inv_spacing
+            e1 = spring_strain(u1, state[q, r, j, i + 1], inv_spacing)
             if wp.abs(e1) > over:
                 side = wp.sign(e1)  # which of +eps_c / -eps_c the shear strain crosses
-                e0 = side * (state[p, r, j, i + 1] - state[p, r, j, i]) * inv_spacing
+                e0 = side * spring_strain(state[p, r, j, i], state[p, r, j, i + 1], inv_spacing)
                 e_star = wp.float32(0.0)
                 if exact > wp.float64(0.0):
                     e_star = side * wp.float32(top * (unit_equilibrium[r, j, i + 1] - unit_equilibrium[r, j, i])) * inv_spacing
@@ -306,9 +304,9 @@ def break_springs(
         strain_up = wp.float32(0.0)
         strain_right = wp.float32(0.0)
         if has_up:
-            strain_up = (state[p, r, j + 1, i] - u) * inv_spacing
+            strain_up = spring_strain(u, state[p, r, j + 1, i], inv_spacing)
         if has_right:
-            strain_right = (state[p, r, j, i + 1] - u) * inv_spacing
+            strain_right = spring_strain(u, state[p, r, j, i + 1], inv_spacing)
         nb = break_bead(r, j, i, time[r], b, strain_up, strain_right, has_up, has_right, rule.breakable_row,
                         threshold, 1, events)
         if nb != b:

@@ -46,10 +46,10 @@ from typing import Any
 import numpy as np
 import warp as wp
 
-from ..breaking import BOND_RIGHT, BOND_UP, DeviceBreakRule, EventLog, break_threshold, is_breakable
+from ..breaking import BOND_RIGHT, BOND_UP, DeviceBreakRule, EventLog, break_threshold, is_breakable, spring_strain
 from ..kernels import clamp_step, top_displacement
-from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, block_barrier, \
-    clear_votes, column_start, lanes_of, load_window, store_window, window_at
+from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, WindowBuffers, \
+    block_barrier, clear_votes, column_start, lanes_of, load_window, store_window, window_at
 from .moves import accept_time, break_and_vote, follow_tip, leave_launch
 from .wake import Wake
 
@@ -374,7 +374,7 @@ def series_at(x: wp.float64, m: int) -> term_vector:
 
 
 @wp.func
-def spring_strain(c: term_vector, strain_terms: term_vector, m: int, two_sided: bool) -> wp.float64:
+def series_strain(c: term_vector, strain_terms: term_vector, m: int, two_sided: bool) -> wp.float64:
     # the spring's strain sum_n c_n S_n (its magnitude for a shear spring)
     s = wp.float64(0.0)
     for n in range(m + 1):
@@ -519,7 +519,7 @@ def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtyp
                     if lo < wp.float64(0.0) and ta < tb:
                         tq = wp.min(ta + w, tb)
                         cq = series_at(tq * z, m)
-                        sq = spring_strain(cq, strain_terms, m, two_sided)
+                        sq = series_strain(cq, strain_terms, m, two_sided)
                         if sq >= critical and tq - ta <= piece:
                             lo = ta
                             hi = tq
@@ -546,7 +546,7 @@ def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtyp
             mid = (lo * g_hi - hi * g_lo) / (g_hi - g_lo)
             if mid <= lo or mid >= hi:
                 mid = wp.float64(0.5) * (lo + hi)
-            g_mid = spring_strain(series_at(mid * z, m), strain_terms, m, two_sided) - critical
+            g_mid = series_strain(series_at(mid * z, m), strain_terms, m, two_sided) - critical
             if g_mid >= wp.float64(0.0):
                 hi = mid
                 g_hi = g_mid
@@ -605,7 +605,7 @@ def chebyshev_crossings(
             e = cb + j * sj
             b = window_bonds[e]
             if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-                s0 = (scratch[base + e + sj] - scratch[base + e]) * inv_spacing
+                s0 = spring_strain(scratch[base + e], scratch[base + e + sj], inv_spacing)
                 if s0 >= threshold:
                     crossing = wp.float32(0.0)
                 elif s0 + (scratch[bound + e] + scratch[bound + e + sj]) * inv_spacing >= watch:
@@ -615,7 +615,7 @@ def chebyshev_crossings(
                     at_critical = wp.max(at_critical, found[1])
             if i > w.first:
                 if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-                    s0 = (scratch[base + e] - scratch[base + e - sk]) * inv_spacing
+                    s0 = spring_strain(scratch[base + e - sk], scratch[base + e], inv_spacing)
                     if wp.abs(s0) >= threshold:
                         crossing = wp.float32(0.0)
                     elif wp.abs(s0) + (scratch[bound + e] + scratch[bound + e - sk]) * inv_spacing >= watch:
@@ -833,12 +833,10 @@ def _chebyshev_kernel(rows: int | None):
         stop_reason: wp.array(dtype=wp.int32),
         wake: Wake,
         advance: wp.array2d(dtype=wp.float64),
-        window_bonds: wp.array(dtype=wp.uint8),
+        buffers: WindowBuffers,
         weights: wp.array(dtype=wp.vec4),
-        scratch: wp.array(dtype=wp.float32),
         columns: wp.array(dtype=column),
         column_weights: wp.array2d(dtype=column),
-        votes: wp.array3d(dtype=wp.float32),
         tables: SeriesTables,
         layout: Layout,
         iterations: int,
@@ -852,7 +850,7 @@ def _chebyshev_kernel(rows: int | None):
         :func:`warpcrack.window.rk4.multi_window_iterations`, whose window, breaks and
         window moves it shares.
 
-        ``scratch`` [(3 + max_order) * section] float32 (length): sections 0 and 1 the accepted
+        ``buffers.scratch`` [(3 + max_order) * section] float32 (length): sections 0 and 1 the accepted
         and trial windows (swapped on acceptance), 2 the bound beta, 3.. the vectors
         v_1..v_max_order. ``tables`` (:class:`SeriesTables`): the step's coefficient tables and
         the series' settings. ``advance`` [R, 2] float64 (time): the last tip advance (-1: none
@@ -861,6 +859,9 @@ def _chebyshev_kernel(rows: int | None):
         """
         r, lane = wp.tid()
         lanes = lanes_of(lane, wp.block_dim(), layout.row_lanes)
+        scratch = buffers.scratch
+        window_bonds = buffers.window_bonds
+        votes = buffers.votes
         rows = state.shape[2]
         cols = state.shape[3]
         section = layout.section

@@ -41,6 +41,18 @@ class Layout:
 
 
 @wp.struct
+class WindowBuffers:
+    """The window's device buffers, shared by a replica's lanes: ``scratch`` [sections x section]
+    float32 (length, or length/time for RK4's rates), the sections of every replica's window;
+    ``window_bonds`` [section] uint8, their bond bits; ``votes`` [2, R, VOTES] float32, the block's
+    reductions of one iteration, double-buffered by its parity."""
+
+    scratch: wp.array(dtype=wp.float32)
+    window_bonds: wp.array(dtype=wp.uint8)
+    votes: wp.array3d(dtype=wp.float32)
+
+
+@wp.struct
 class Lanes:
     """This thread's share of its replica's block: lane ``lane`` of ``lanes`` takes rows
     ``lane_row``, + ``row_lanes``, ... of columns ``first + lane_col``, + ``col_lanes``, ..."""

@@ -8,7 +8,7 @@ from __future__ import annotations
 import warp as wp
 
 from ..breaking import BOND_UP, KEEP_ALL_BUT_UP, STOP_BULK_FAILURE, STOP_TIME_LIMIT, DeviceBreakRule, EventLog, \
-    break_bead, break_threshold, crack_tip_from, stop_code
+    break_bead, break_threshold, crack_tip_from, spring_strain, stop_code
 from .layout import VOTE_ENDED, Lanes, Layout, Window, block_barrier, column_start, store_window
 from .wake import Wake, examine_parked_column, tear_flaps
 
@@ -42,9 +42,9 @@ def break_window_springs(bonds: wp.array3d(dtype=wp.uint8), window_bonds: wp.arr
             strain_up = wp.float32(0.0)
             strain_right = wp.float32(0.0)
             if has_up:
-                strain_up = (scratch[base + e + w.sj] - u) * rule.inv_spacing
+                strain_up = spring_strain(u, scratch[base + e + w.sj], rule.inv_spacing)
             if has_right:
-                strain_right = (scratch[base + e + w.sk] - u) * rule.inv_spacing
+                strain_right = spring_strain(u, scratch[base + e + w.sk], rule.inv_spacing)
             nb = break_bead(w.r, j, i, t, b, strain_up, strain_right, has_up, has_right, rule.breakable_row,
                             threshold, span, events)
             if nb != b:

@@ -12,10 +12,10 @@ from __future__ import annotations
 import warp as wp
 
 from ..breaking import BOND_RIGHT, BOND_UP, DeviceBreakRule, EventLog, break_threshold, is_breakable, \
-    quadratic_crossing
+    quadratic_crossing, spring_pull, spring_strain
 from ..kernels import FIRST_STEP_FRACTION, RK4_STAGE_TIME, capped_step, clamp_step, top_displacement
-from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, block_barrier, \
-    clear_votes, column_start, lanes_of, load_window, store_window, window_at
+from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, WindowBuffers, \
+    block_barrier, clear_votes, column_start, lanes_of, load_window, store_window, window_at
 from .moves import accept_time, break_and_vote, follow_tip, leave_launch
 from .wake import Wake
 
@@ -52,10 +52,10 @@ def add_shear_pull(pull: wp.float32, scratch: wp.array(dtype=wp.float32), window
     # adds the shear springs to the right and left neighbours, where intact and inside the coupled window
     if has_right:
         if (b & BOND_RIGHT) != wp.uint8(0):
-            pull += scratch[src + e + sk] - u_here
+            pull = spring_pull(pull, True, scratch[src + e + sk], u_here)
     if has_left:
         if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0):
-            pull += scratch[src + e - sk] - u_here
+            pull = spring_pull(pull, True, scratch[src + e - sk], u_here)
     return pull
 
 
@@ -103,11 +103,8 @@ def column_walk_rk4_stage(
                 u_above = scratch[src + e + sj]
             b = window_bonds[e]
             above_intact = (b & BOND_UP) != wp.uint8(0)
-            pull = wp.float32(0.0)
-            if above_intact:
-                pull += u_above - u_here
-            if below_intact:
-                pull += u_below - u_here
+            pull = spring_pull(wp.float32(0.0), above_intact, u_above, u_here)
+            pull = spring_pull(pull, below_intact, u_below, u_here)
             pull = add_shear_pull(pull, scratch, window_bonds, src, e, sk, b, u_here, has_left, has_right)
             rk4_update(scratch, stage, e, relax_rate * pull, src, dst, base, acc, rate0, hf)
             u_below = u_here
@@ -166,11 +163,8 @@ def bead_rk4_stage(
             if j > 1:
                 u_below = scratch[src + e - sj]
             b = window_bonds[e]
-            pull = wp.float32(0.0)
-            if (b & BOND_UP) != wp.uint8(0):
-                pull += u_above - u_here
-            if (window_bonds[e - sj] & BOND_UP) != wp.uint8(0):
-                pull += u_below - u_here
+            pull = spring_pull(wp.float32(0.0), (b & BOND_UP) != wp.uint8(0), u_above, u_here)
+            pull = spring_pull(pull, (window_bonds[e - sj] & BOND_UP) != wp.uint8(0), u_below, u_here)
             pull = add_shear_pull(pull, scratch, window_bonds, src, e, sk, b, u_here, has_left, has_right)
             rk4_update(scratch, stage, e, relax_rate * pull, src, dst, base, acc, rate0, hf)
 
@@ -213,21 +207,21 @@ def window_crossings(
                 unstable = wp.float32(1.0)
             b = window_bonds[e]
             if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
-                e1 = (scratch[trial + e + sj] - u1) * inv_spacing
+                e1 = spring_strain(u1, scratch[trial + e + sj], inv_spacing)
                 if e1 >= threshold:
                     at_critical = wp.float32(1.0)
                     if e1 > over:
-                        e0 = (scratch[base + e + sj] - scratch[base + e]) * inv_spacing
+                        e0 = spring_strain(scratch[base + e], scratch[base + e + sj], inv_spacing)
                         de0 = hf * (scratch[rate0 + e + sj] - scratch[rate0 + e]) * inv_spacing
                         crossing = wp.min(crossing, quadratic_crossing(e0, de0, e1, strain_critical))
             if i > w.first:
                 if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
-                    e1 = (u1 - scratch[trial + e - sk]) * inv_spacing
+                    e1 = spring_strain(scratch[trial + e - sk], u1, inv_spacing)
                     if wp.abs(e1) >= threshold:
                         at_critical = wp.float32(1.0)
                         if wp.abs(e1) > over:
                             side = wp.sign(e1)
-                            e0 = side * (scratch[base + e] - scratch[base + e - sk]) * inv_spacing
+                            e0 = side * spring_strain(scratch[base + e - sk], scratch[base + e], inv_spacing)
                             de0 = side * hf * (scratch[rate0 + e] - scratch[rate0 + e - sk]) * inv_spacing
                             crossing = wp.min(crossing, quadratic_crossing(e0, de0, side * e1, strain_critical))
     return wp.vec3(crossing, at_critical, unstable)
@@ -254,9 +248,7 @@ def _window_iterations_kernel(column_walk: bool):
         stop_reason: wp.array(dtype=wp.int32),
         wake: Wake,
         advance: wp.array2d(dtype=wp.float64),
-        window_bonds: wp.array(dtype=wp.uint8),
-        scratch: wp.array(dtype=wp.float32),
-        votes: wp.array3d(dtype=wp.float32),
+        buffers: WindowBuffers,
         layout: Layout,
         iterations: int,
         relax_rate: wp.float32,
@@ -278,7 +270,7 @@ def _window_iterations_kernel(column_walk: bool):
 
         ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer), up
         to date whenever the kernel returns. Between window moves the accepted window lives in
-        ``scratch`` [6 * section] float32, six sections (:class:`warpcrack.window.layout.Layout`):
+        ``buffers.scratch`` [6 * section] float32, six sections (:class:`warpcrack.window.layout.Layout`):
         two state buffers (accepted and trial, swapped on acceptance), RK4 stages a and b, the
         stage accumulator (length/time) and the start rate (length/time), laid out so that
         neighbouring lanes touch neighbouring words. ``window_bonds`` [section] uint8 mirrors
@@ -296,6 +288,9 @@ def _window_iterations_kernel(column_walk: bool):
         """
         r, lane = wp.tid()
         lanes = lanes_of(lane, wp.block_dim(), layout.row_lanes)
+        scratch = buffers.scratch
+        window_bonds = buffers.window_bonds
+        votes = buffers.votes
         rows = state.shape[2]
         cols = state.shape[3]
         section = layout.section

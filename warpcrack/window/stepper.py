@@ -9,7 +9,7 @@ from ..kernels import FIRST_STEP_FRACTION
 from . import chebyshev
 from .far_field import fill_far_field
 from .extent import WindowExtent
-from .layout import VOTES, Layout, window_lanes
+from .layout import VOTES, Layout, WindowBuffers, window_lanes
 from .rk4 import WINDOW_ITERATIONS
 from .wake import Wake, examine_initial_wake
 
@@ -147,9 +147,10 @@ class WindowStepper:
         layout.sr, layout.sk, layout.sj = self.strides
         layout.row_lanes = self.row_lanes
         layout.behind, layout.ahead = self.extent.behind, self.extent.ahead
+        buffers = WindowBuffers()
+        buffers.scratch, buffers.window_bonds, buffers.votes = self.scratch, self.window_bonds, self.votes
         head = [s.displacement, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed, s.stop_time,
-                s.landing_time, s.blowup, self.window_tip, s.stop_reason, self.wake, self.tip_advance,
-                self.window_bonds]
+                s.landing_time, s.blowup, self.window_tip, s.stop_reason, self.wake, self.tip_advance, buffers]
         if self.integrator == "chebyshev":
             tables = chebyshev.SeriesTables()
             tables.series, tables.samples, tables.order, tables.passes = self.series, self.samples, self.order, \
@@ -158,11 +159,11 @@ class WindowStepper:
             tables.longest = wp.float64(chebyshev.longest_step(model.spectral_radius, model.series_tolerance))
             tables.max_order = chebyshev.MAX_ORDER
             tables.tolerance = wp.float64(model.series_tolerance)
-            inputs = [*head, self.weights, self.scratch, self._columns, self._column_weights, self.votes, tables,
-                      layout, self._iterations, wp.float32(model.relax_rate), wp.float64(self.min_step)]
+            inputs = [*head, self.weights, self._columns, self._column_weights, tables, layout, self._iterations,
+                      wp.float32(model.relax_rate), wp.float64(self.min_step)]
         else:
-            inputs = [*head, self.scratch, self.votes, layout, self._iterations, wp.float32(model.relax_rate),
-                      wp.float64(nominal_step), wp.float64(self.min_step), wp.float64(model.steps_per_advance)]
+            inputs = [*head, layout, self._iterations, wp.float32(model.relax_rate), wp.float64(nominal_step),
+                      wp.float64(self.min_step), wp.float64(model.steps_per_advance)]
         inputs += [rule.on_device(), s.events]
         return wp.launch(self.kernel, dim=(s.time.shape[0], self.lanes), block_dim=self.lanes, device=s.device,
                          record_cmd=True, inputs=inputs)
