@@ -1,5 +1,5 @@
-"""A non-editable install runs: the wheel carries Hydra's config tree (conf/ -> warpcrack/conf),
-and the installed package finds it from any working directory."""
+"""A non-editable install runs: the wheel carries every module and Hydra's config tree (conf/ ->
+warpcrack/conf), and the installed package finds it from any working directory."""
 
 import subprocess
 import sys
@@ -17,6 +17,10 @@ def test_the_wheel_carries_every_config_and_runs_from_anywhere(tmp_path):
     shipped = set(zipfile.ZipFile(wheel).namelist())
     configs = {f"warpcrack/conf/{p.relative_to(ROOT / 'conf').as_posix()}" for p in (ROOT / "conf").rglob("*.yaml")}
     assert configs and configs <= shipped, sorted(configs - shipped)
+    # every module of the checkout, subpackages included (pyproject lists them by hand)
+    modules = {p.relative_to(ROOT).as_posix() for p in (ROOT / "warpcrack").rglob("*.py")
+               if "__pycache__" not in p.parts}
+    assert "warpcrack/window/chebyshev.py" in modules and modules <= shipped, sorted(modules - shipped)
 
     site = tmp_path / "site"
     subprocess.run([*pip, "install", "--no-deps", "--target", str(site), str(wheel)], check=True, capture_output=True)
