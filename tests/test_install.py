@@ -1,6 +1,7 @@
 """A non-editable install runs: the wheel carries every module and Hydra's config tree (conf/ ->
 warpcrack/conf), and the installed package finds it from any working directory."""
 
+import shutil
 import subprocess
 import sys
 import zipfile
@@ -11,7 +12,11 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def test_the_wheel_carries_every_config_and_runs_from_anywhere(tmp_path):
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check", "-q"]
-    subprocess.run([*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(tmp_path / "wheel"), str(ROOT)],
+    # built from a clean copy: a checkout's stale build/ folder would lend the wheel what pyproject forgot
+    source = tmp_path / "source"
+    shutil.copytree(ROOT, source, ignore=shutil.ignore_patterns("build", ".git", "*.egg-info", ".venv", "outputs",
+                                                                 ".gpu", "__pycache__", ".hypothesis"))
+    subprocess.run([*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(tmp_path / "wheel"), str(source)],
                    check=True, capture_output=True)
     (wheel,) = (tmp_path / "wheel").glob("warpcrack-*.whl")
     shipped = set(zipfile.ZipFile(wheel).namelist())
