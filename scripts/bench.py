@@ -26,6 +26,9 @@ eps = 0.2 at W = 1000 and 6000, the crack advancing 150 columns.
 "Store" (issue 17): the store protocol's cost, each run flushing and checkpointing every 0.2 s
 and at every host read, as ratios against the same run flushing once at its end.
 
+"Start-up" (issue 20): whole processes, ``python -m warpcrack`` on a small job beside the numba
+script that reaches the same V, as a user times them.
+
 "Throughput": bead-updates per second of the multi model's step loop, counted over every
 bead of the lattice (the far field is advanced exactly, not stepped), with the device bytes
 held per bead.
@@ -464,11 +467,56 @@ def print_store_cost(quick: bool, device: str, repeats: int = 3) -> None:
     print()
 
 
+# -- start-up: whole command-line runs (issue 20) ----------------------------------------------
+STARTUP_JOB = ["+experiment=static", "load.strain=[0.3]"]  # the small job of issue 20
+
+
+def print_startup(quick: bool, device: str, rounds: int = 5) -> None:
+    """Whole processes, as a user starts them: ``python -m warpcrack`` on the small job (figures on,
+    then off) beside the numba Euler script at the largest step whose V is within 1% of warpcrack's
+    (found in this process, as in the time-to-V table). Rounds alternate the three commands; each
+    row gives the best and the median of its rounds, after one untimed round (caches warm)."""
+    import statistics
+    import subprocess
+    import tempfile
+
+    case = Case("static eps = 0.3", "multi", 1, 1000, multi_static([0.3], 1000, device),
+                lambda flavour, dt, max_steps: explicit.run_numba([0.3], dt=dt, width=1000))
+    dt, _ = baseline_step(case, case.warpcrack())
+    script = Path(__file__).resolve().parent / "baselines" / "explicit.py"
+    with tempfile.TemporaryDirectory() as folder:
+        commands = {
+            "python -m warpcrack " + " ".join(STARTUP_JOB) + " (figures on)":
+                lambda k: [sys.executable, "-m", "warpcrack", *STARTUP_JOB, f"run.device={device}",
+                           f"hydra.run.dir={folder}/on{k}"],
+            "the same, output.plots=false":
+                lambda k: [sys.executable, "-m", "warpcrack", *STARTUP_JOB, f"run.device={device}",
+                           "output.plots=false", f"hydra.run.dir={folder}/off{k}"],
+            f"numba Euler script, dt = {dt:g} (scripts/baselines/explicit.py)":
+                lambda k: [sys.executable, str(script), "--dt", str(dt)],
+        }
+        walls = {label: [] for label in commands}
+        for k in range(1 if quick else rounds + 1):
+            for label, command in commands.items():
+                start = time.perf_counter()
+                subprocess.run(command(k), check=True, capture_output=True)
+                if k > 0 or quick:
+                    walls[label].append(time.perf_counter() - start)
+    numba_best = min(walls[list(commands)[-1]])
+    print(f"## start-up: whole command-line runs, best and median of {len(walls[label])}")
+    print()
+    print("| command | best s | median s | best / numba script |")
+    print("|---|---|---|---|")
+    for label, times in walls.items():
+        print(f"| {label} | {min(times):.2f} | {statistics.median(times):.2f} | {min(times) / numba_best:.2f} |")
+    print()
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
     parser.add_argument("--device", default="cpu")
-    parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput", "store"),
+    parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput", "store", "startup"),
                         help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
                              "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
@@ -492,6 +540,8 @@ def main(argv=None) -> int:
         print_throughput(args.quick, device)
     if args.only in (None, "store"):
         print_store_cost(args.quick, device)
+    if args.only in (None, "startup") and explicit.HAVE_NUMBA:
+        print_startup(args.quick, device)
     return 0
 
 

@@ -70,9 +70,14 @@ HEAVY = ("warp", "scipy", "matplotlib", "xarray")
 
 
 def imported_by(module, *args, cwd):
-    """The heavy packages that ``python -m module args`` imports, and its stdout."""
+    """The heavy packages that ``python -m module args`` imports (in its own process), and its stdout.
+
+    ``python -m warpcrack`` leaves through os._exit (warpcrack.cli.run_and_exit): its main() is
+    called instead, which is the same but for the exit."""
+    run = ("from warpcrack.cli import main; main()" if module == "warpcrack"
+           else f"runpy.run_module({module!r}, run_name='__main__')")
     code = (f"import runpy, sys; sys.argv = [{module!r}, *{list(args)!r}]\n"
-            f"try:\n    runpy.run_module({module!r}, run_name='__main__')\nexcept SystemExit:\n    pass\n"
+            f"try:\n    {run}\nexcept SystemExit:\n    pass\n"
             f"print('IMPORTED', sorted(m for m in {HEAVY!r} if m in sys.modules))")
     p = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True, timeout=120)
     assert "IMPORTED" in p.stdout, p.stderr[-2000:]
@@ -103,6 +108,17 @@ def test_cfg_and_inspect_answer_without_loading_warp(tmp_path):
     assert p.returncode == 0, p.stderr
     heavy, listing = imported_by("warpcrack.inspect", str(tmp_path / "r"), cwd=tmp_path)
     assert heavy == "[]" and "status=complete" in listing and "eps = 0.25" in listing
+
+
+def test_a_small_static_run_draws_its_figures_without_importing_the_plotting_stack(tmp_path):
+    """Start-up: a multi-model static run imports no scipy, and its figures come from the child
+    that imported matplotlib and xarray beside it (warpcrack.figure_process)."""
+    heavy, shown = imported_by("warpcrack", *SMALL, "load.strain=[0.25]", f"hydra.run.dir={tmp_path / 'r'}",
+                               cwd=tmp_path)
+    assert heavy == "['warp']", heavy
+    figures = sorted(p.name for p in (tmp_path / "r").glob("*.png"))
+    assert figures == ["crack_length.png", "master_curve.png", "velocity_strain.png"]
+    assert all(f"figure:  {tmp_path / 'r' / name}" in shown for name in figures)
 
 
 def test_warp_is_quiet_unless_asked(tmp_path):

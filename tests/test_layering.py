@@ -100,11 +100,18 @@ def test_the_driver_knows_no_stepper_and_no_window():
 
 
 def test_every_task_has_its_validate_run_and_report():
-    from warpcrack.tasks import TASKS
+    from pathlib import Path
 
-    assert tuple(TASKS) == config.TASKS
-    for name, task in TASKS.items():
+    import warpcrack.tasks
+    from warpcrack.tasks import task_module
+
+    modules = sorted(p.stem for p in Path(warpcrack.tasks.__file__).parent.glob("*.py") if p.stem != "__init__")
+    assert sorted(config.TASKS) == modules  # the schema's names are the task modules, none stale
+    for name in config.TASKS:
+        task = task_module(name)
         assert task.NAME == name and all(callable(getattr(task, f)) for f in ("validate", "run", "report"))
+    with pytest.raises(KeyError, match="no task 'nope'"):
+        task_module("nope")
 
 
 LATTICE = Lattice(10, 200, 1.0, 50, 5)

@@ -1,3 +1,3 @@
-from warpcrack.cli import main
+from warpcrack.cli import run_and_exit
 
-main()
+run_and_exit()

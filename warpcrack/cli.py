@@ -1,6 +1,6 @@
 """Command line: ``python -m warpcrack [+experiment=NAME] [key=value ...]`` (a Hydra app).
 
-The Hydra entry point is a thin shell over the task registry (:data:`warpcrack.tasks.TASKS`):
+The Hydra entry point is a thin shell over the task registry (:mod:`warpcrack.tasks`):
 each task's ``run`` takes a composed config and an output folder, so tests, sweeps and
 launchers (which pickle the task function) call the same code. Bad input stops before any
 compute with one line on stderr, exit code 2.
@@ -9,27 +9,32 @@ compute with one line on stderr, exit code 2.
 from __future__ import annotations
 
 import logging
+import os
 import sys
 
 import hydra
 from omegaconf import DictConfig
 
-from . import interrupt
+from . import figure_process, interrupt
 from .config import CONFIG_DIR, ConfigError  # importing config registers its schemas with Hydra
 
 # Everything that imports Warp, scipy, zarr or matplotlib (the tasks) is imported where a run needs it, so
 # that --help and --cfg answer without loading them (tests/test_cli.py checks which modules they import).
 
 log = logging.getLogger("warpcrack")
+_single_run_in_this_process = False  # set by a run of Hydra's RUN mode: nothing else of ours is left to end
 
 
 @hydra.main(version_base="1.3", config_path=CONFIG_DIR, config_name="config")
 def hydra_entry(cfg: DictConfig) -> dict:
+    global _single_run_in_this_process
     from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
 
-    output_dir = HydraConfig.get().runtime.output_dir
+    hydra_cfg = HydraConfig.get()
+    _single_run_in_this_process = hydra_cfg.mode == RunMode.RUN
     with interrupt.stop_signals():
-        return _entry(cfg, output_dir)
+        return _entry(cfg, hydra_cfg.runtime.output_dir)
 
 
 def _entry(cfg: DictConfig, output_dir: str) -> dict:
@@ -38,11 +43,11 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
     from .device import DeviceError
     from .simulation import NumericalInstabilityError
     from .store import StoreError
-    from .tasks import TASKS, validate
+    from .tasks import task_module, validate
 
     try:
         validate(cfg)  # every task: before any compute
-        task = TASKS[cfg.task]
+        task = task_module(cfg.task)
         result = task.run(cfg, output_dir)
     except (ConfigError, DeviceError, StoreError, NumericalInstabilityError) as exc:
         print(f"warpcrack: error: {exc}", file=sys.stderr)
@@ -59,15 +64,60 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
     return result
 
 
-def main() -> None:
-    if sys.argv[1:] in (["--help"], ["-h"]):  # the app's page; with overrides, Hydra's (the composed config)
+def main() -> int:
+    """``python -m warpcrack ARGS`` (ARGS from sys.argv): the app's page for --help, else Hydra.
+    Returns the exit code."""
+    code = _run(sys.argv[1:])
+    figure_process.shutdown()
+    return code
+
+
+def run_and_exit() -> None:
+    """The console entry (``warpcrack``, ``python -m warpcrack``): :func:`main`, then, after a single
+    run, leave at once.
+
+    Everything is written and closed by then; what is skipped is the interpreter's teardown, which
+    unloads Warp's native libraries (0.2 to 0.4 s: docs/PERFORMANCE.md, "Start-up of the command line"),
+    and the wait for the figure child, which ends by itself once its input is closed. Anything else
+    (a multirun: its launcher's workers are ended by the teardown) exits the usual way."""
+    code = _run(sys.argv[1:])
+    if not _single_run_in_this_process:
+        figure_process.shutdown()
+        sys.exit(code)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    logging.shutdown()
+    figure_process.shutdown(wait=False)
+    os._exit(code)
+
+
+def _run(args: list[str]) -> int:
+    if args in (["--help"], ["-h"]):  # the app's page; with overrides, Hydra's (the composed config)
         from .help import app_help
 
         try:
             print(app_help(CONFIG_DIR), flush=True)
         except BrokenPipeError:  # `--help | head`: the reader has gone, as the Python docs advise
-            import os
-
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return
-    hydra_entry()
+        return 0
+    if _may_draw_figures(args):
+        figure_process.prestart()  # its matplotlib imports overlap Hydra's compose and the run
+    try:
+        hydra_entry()
+    except SystemExit as exc:
+        return _exit_code(exc.code)
+    return 0
+
+
+def _may_draw_figures(args: list[str]) -> bool:
+    """A plain run that draws figures (no Hydra flag such as --multirun or --cfg, plots not switched off)."""
+    return not any(a.startswith("-") or a.replace(" ", "").lower() == "output.plots=false" for a in args)
+
+
+def _exit_code(code) -> int:
+    if code is None:
+        return 0
+    if isinstance(code, int):
+        return code
+    print(code, file=sys.stderr)  # sys.exit("message"): Python prints it and exits with 1
+    return 1

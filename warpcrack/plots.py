@@ -305,19 +305,23 @@ def bound_shifts(ds, path: Path) -> Path:
     return _save(fig, path)
 
 
-def standard_figures(ds, folder: Path) -> list[Path]:
-    folder = Path(folder)
+def standard_figure_plan(ds) -> list[tuple]:
+    """The standard figures of a results Dataset: (the function that draws it, file name), in
+    order. Each is drawn from ``ds`` alone, so they can be drawn apart (:mod:`warpcrack.figure_process`)."""
     if ds.attrs["protocol"] == "dynamic":
-        figures = [crack_length_vs_time(ds, folder / "crack_length.png")]
+        plan = [(crack_length_vs_time, "crack_length.png")]
         if ds.sizes.get("curve_point", 0):
-            figures.append(dynamic_velocity_curves(ds, folder / "velocity_dynamic.png"))
+            plan.append((dynamic_velocity_curves, "velocity_dynamic.png"))
             if "curve_deviation" in ds:
-                figures.append(dynamic_deviation(ds, folder / "deviation.png"))
-        figures.append(bound_shifts(ds, folder / "bound_shifts.png"))
-        return figures
-    return [crack_length_vs_time(ds, folder / "crack_length.png"),
-            velocity_vs_strain(ds, folder / "velocity_strain.png"),
-            master_curve(ds, folder / "master_curve.png")]
+                plan.append((dynamic_deviation, "deviation.png"))
+        return plan + [(bound_shifts, "bound_shifts.png")]
+    return [(crack_length_vs_time, "crack_length.png"), (velocity_vs_strain, "velocity_strain.png"),
+            (master_curve, "master_curve.png")]
+
+
+def standard_figures(ds, folder: Path) -> list[Path]:
+    """Draw the standard figures of ``ds`` (:func:`standard_figure_plan`) into ``folder``."""
+    return [draw(ds, Path(folder) / file) for draw, file in standard_figure_plan(ds)]
 
 
 def jump_figure(jump_store: str | Path, path: Path) -> Path:

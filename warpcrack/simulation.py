@@ -24,7 +24,6 @@ import warp as wp
 from . import interrupt, kernels
 from .analysis import break_band
 from .breaking import BreakRule
-from .equilibrium import equilibrium_displacement, max_breakable_strain
 from .lattice import Lattice
 from .loading import Drive
 from .state import EVENT_DTYPES, NumericalInstabilityError, ReplicaOutcome, SimState, Snapshot, StopReason, \
@@ -167,6 +166,8 @@ class Simulation:
 
     # -- host-side stop rule: arrest ------------------------------------------------------
     def _has_arrested(self, r: int, bonds: np.ndarray, u: np.ndarray, top: float) -> bool:
+        from .equilibrium import equilibrium_displacement, max_breakable_strain  # scipy: only runs that may arrest
+
         # a vitrified zone changes the equilibrium: the model gives its vertical moduli (relative to E)
         u_eq = equilibrium_displacement(bonds, top, current=u, modulus_up=self.model.vertical_moduli(r))
         strain = max_breakable_strain(u_eq, bonds, self.lattice.spacing, self.breakable_row)

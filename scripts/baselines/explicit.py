@@ -210,3 +210,33 @@ if HAVE_NUMBA:
                 continue
             for i in range(cols):
                 u[r, j, i] += rate_dt * (top[r] * phi[r, j, i] - u[r, j, i])
+
+
+def fitted_velocity(times: dict, first: int, last: int) -> float:
+    """V (columns per time): the least-squares slope of column against advance time over columns first..last."""
+    cols = np.array([c for c in sorted(times) if first <= c <= last], dtype=np.float64)
+    return float(np.polyfit([times[int(c)] for c in cols], cols, 1)[0]) if cols.size >= 2 else float("nan")
+
+
+def main(argv=None) -> int:
+    """A whole baseline job, as a user scripts it: the static test of the multi model, V printed."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--strain", type=float, nargs="+", default=[0.3])
+    parser.add_argument("--dt", type=float, required=True, help="the Euler step (time)")
+    parser.add_argument("--width", type=int, default=1000)
+    parser.add_argument("--flavour", choices=("numba", "numpy"), default="numba")
+    args = parser.parse_args(argv)
+    height, crack_length, stop_margin = 10, 100, 20
+    run = run_numba if args.flavour == "numba" else run_numpy
+    times = run(args.strain, dt=args.dt, width=args.width, height=height, crack_length=crack_length,
+                stop_margin=stop_margin)
+    first, last = crack_length + 5 * height, args.width - stop_margin - 3 * height  # warpcrack's window
+    for strain, t in zip(args.strain, times):
+        print(f"strain {strain:.4f}  V {fitted_velocity(t, first, last):.6g}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,7 +1,7 @@
 """The Chebyshev window integrator (warpcrack/window/chebyshev.py) against closed forms and RK4.
 
-Its pieces have independent references: the series coefficients are scipy's exponentially
-scaled Bessel functions, their integrals a quadrature, and a step without breaks the matrix
+Its pieces have independent references: the series coefficients (device and host) are scipy's
+exponentially scaled Bessel functions, their integrals a quadrature, and a step without breaks the matrix
 exponential of the lattice's linear system. The whole method is then judged against
 every-column RK4 at a small step, and its V converges with the series tolerance.
 """
@@ -58,6 +58,31 @@ def test_series_coefficients_are_scipys_bessel_functions(m):
             if normalised:
                 want = want / want.sum()  # the truncated series sums to 1
             np.testing.assert_allclose(row, want, rtol=1e-10, atol=1e-13)
+
+
+def test_host_series_is_scipys_bessel_series():
+    """The host's Miller recurrence (no scipy at run time) against scipy's ive, over the steps' z."""
+    for z in np.geomspace(1e-4, 120.0, 200):
+        count = int(z + 12 * np.sqrt(z + 1) + 40)
+        want = ive(np.arange(count), z) * np.where(np.arange(count) == 0, 1.0, 2.0)
+        got = chebyshev.series_coefficients(z, count)
+        kept = want > 1e-250  # below, both underflow to ~0
+        np.testing.assert_allclose(got[kept], want[kept], rtol=1e-12)
+        assert np.all(np.abs(got[~kept]) < 1e-240)
+    assert chebyshev.series_coefficients(0.0, 5).tolist() == [1.0, 0.0, 0.0, 0.0, 0.0]
+
+
+def test_peak_table_is_where_each_coefficient_peaks():
+    """The literal table the kernels read is coefficient_peaks() (scipy's root finder), and each
+    x_n is a maximum of eps_n exp(-x) I_n(x)."""
+    xs, cs = chebyshev.coefficient_peaks()
+    np.testing.assert_allclose(chebyshev.PEAK_TABLE[0], xs, rtol=1e-13, atol=0)
+    np.testing.assert_allclose(chebyshev.PEAK_TABLE[1], cs, rtol=1e-13, atol=0)
+    for n in range(1, chebyshev.MAX_ORDER + 1):
+        x = chebyshev.PEAK_TABLE[0][n]
+        peak = 2.0 * ive(n, x)
+        assert peak == pytest.approx(chebyshev.PEAK_TABLE[1][n], rel=1e-14)
+        assert peak > 2.0 * ive(n, x * (1 - 1e-3)) and peak > 2.0 * ive(n, x * (1 + 1e-3))
 
 
 def test_order_tail_and_integrals_of_a_step():

@@ -15,9 +15,19 @@ exponential steps) or heterogeneous ones (:mod:`.single_general`, RK4 with L-sol
 from .base import Model, Stepper
 from .every_column import EveryColumnStepper
 from .multi import MultiRelaxationModel
-from .single import SingleRelaxationModel
-from .single_general import GeneralSingleRelaxationModel
 from ..vitrification import TipVitrification
+
+# the single models solve equilibria with scipy (:mod:`warpcrack.equilibrium`): imported on first use, so that
+# a multi-model run imports no scipy (its start-up: docs/PERFORMANCE.md, "Start-up of the command line")
+_LAZY = {"SingleRelaxationModel": ".single", "GeneralSingleRelaxationModel": ".single_general"}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(_LAZY[name], __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def build_model(cfg, vitrification_cfg=None):
@@ -27,9 +37,13 @@ def build_model(cfg, vitrification_cfg=None):
         return MultiRelaxationModel.from_config(cfg, vitrification)
     if cfg.name == "single":
         if cfg.integrator == "general":
+            from .single_general import GeneralSingleRelaxationModel
+
             return GeneralSingleRelaxationModel.from_config(cfg, vitrification)
         if vitrification is not None:  # config.validate says this in one line before any compute
             raise ValueError("model.integrator = exact needs uniform moduli; vitrification needs integrator = general")
+        from .single import SingleRelaxationModel
+
         return SingleRelaxationModel.from_config(cfg)
     raise ValueError(f"unknown model.name {cfg.name!r}")
 

@@ -10,21 +10,33 @@ any compute) and ``report(result)`` (the console lines).
 * ``rheology``: spectra, creep and moduli against N (paper Appendix B-C);
 * ``advise``: the fastest pull whose dynamic test gives the static curve;
 * ``paper``: all of the paper, and REPRODUCTION.md.
+
+The registry is the schema's list of names (:data:`warpcrack.config.TASKS`); a task's module is
+imported when it runs, so that a run imports only what its task needs (the start-up of a small
+job: docs/PERFORMANCE.md, "Start-up of the command line").
 """
 
 from __future__ import annotations
 
-from .. import config
-from . import advise, curve, jump, paper, rheology, threshold
+import importlib
+from types import ModuleType
 
-TASKS = {task.NAME: task for task in (curve, threshold, jump, rheology, advise, paper)}
-assert tuple(TASKS) == config.TASKS, "the registry and the schema's task names differ"
+from .. import config
+
+
+def task_module(name: str) -> ModuleType:
+    """The module of the task ``name`` (one of :data:`warpcrack.config.TASKS`), imported on first use."""
+    if name not in config.TASKS:
+        raise KeyError(f"no task {name!r}; the tasks are {', '.join(config.TASKS)}")
+    module = importlib.import_module(f"{__name__}.{name}")
+    assert module.NAME == name, f"{module.__name__} names itself {module.NAME!r}"
+    return module
 
 
 def validate(cfg) -> None:
     """Every check of ``cfg`` before any compute: the groups', then its task's (ConfigError, one line)."""
     config.validate(cfg)  # the task's name among them
-    TASKS[cfg.task].validate(cfg)
+    task_module(cfg.task).validate(cfg)
 
 
-__all__ = ["TASKS", "validate"]
+__all__ = ["task_module", "validate"]

@@ -18,7 +18,6 @@ from .. import config, interrupt
 from ..analysis import (analyze_dynamic, critical_speeds, crack_velocity_scale, energy_release_rate, log_interpolate,
                         replica_velocities, stationary_window)
 from ..device import select_device
-from ..equilibrium import static_threshold
 from ..lattice import Lattice
 from ..loading import build_loading
 from ..models import build_model
@@ -110,9 +109,9 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
             raise
     figures = []
     if cfg.output.plots:
-        from ..plots import standard_figures
+        from ..figure_process import standard_figures  # a prestarted child's, else drawn here
 
-        figures = standard_figures(open_results(store_path), output_dir)
+        figures = standard_figures(store_path, output_dir)
     summary.update({"store": str(store_path), "figures": [str(f) for f in figures], "protocol": loading.name,
                     "model": model.name, "stop_reason": [StopReason(int(s)).name.lower() for s in outcome.stop_reason],
                     "wall_seconds": outcome.wall_seconds})
@@ -169,6 +168,8 @@ def _static_summary(model, lattice, strain, energy_release_rate_, velocity) -> d
 
 
 def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir) -> dict:
+    from ..equilibrium import static_threshold  # scipy: a static run needs none
+
     epsilon_0 = static_threshold(lattice, model.strain_critical)
     result = analyze_dynamic(
         outcome.events, loading.speed, outcome.stop_reason, outcome.bulk_failure_time, height=lattice.height,

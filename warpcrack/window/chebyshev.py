@@ -92,7 +92,8 @@ class SeriesTables:
 def coefficient_peaks(count: int = MAX_ORDER + 1) -> tuple[np.ndarray, np.ndarray]:
     """Where f_n(x) = exp(-x) I_n(x) peaks, x_n (f_0 decreases from x = 0), and eps_n f_n(x_n):
     each c_n(theta) = eps_n f_n(theta z) rises to that peak and falls after it, which bounds its
-    variation over any interval of theta (:func:`variation_bound`)."""
+    variation over any interval of theta (:func:`variation_bound`). Solved with scipy; a run
+    reads the same numbers from :data:`PEAK_TABLE` (tests/window/test_chebyshev.py checks them)."""
     from scipy.optimize import brentq
     from scipy.special import ive
 
@@ -104,19 +105,52 @@ def coefficient_peaks(count: int = MAX_ORDER + 1) -> tuple[np.ndarray, np.ndarra
     return xs, cs
 
 
-_PEAK_X, _PEAK_C = coefficient_peaks()
-PEAK_X = wp.constant(term_vector(*_PEAK_X.tolist()))  # x_n at which c_n peaks (theta_n = x_n / z)
-PEAK_C = wp.constant(term_vector(*_PEAK_C.tolist()))  # the peak value of c_n (dimensionless)
+# coefficient_peaks() written out, n = 0..MAX_ORDER (shortest round-trip reprs: the same doubles), so that
+# importing the kernels needs no scipy (0.4 s of a small job's start-up)
+PEAK_TABLE = (
+    (
+        0.0, 1.5451272579925401, 4.561487437559762, 9.529040743110391, 16.516083627685727, 25.510193864887555,
+        36.507039088879154, 49.50515344009005, 64.50393648512302, 81.50310533722858, 100.50251243030772,
+        121.50207461475505, 144.5017421166902, 169.5014836527285, 196.50127875528526, 225.50111357449362,
+        256.50097846595634, 289.50086654585294, 324.500772793834, 361.50069347850314, 400.50062578029537,
+        441.5005675353946, 484.50051706185275, 529.5004730361429, 576.5004344042361,
+    ),
+    (
+        1.0, 0.43818394990106196, 0.23644543871981236, 0.15975740067900834, 0.12034066687956488, 0.09646094320085273,
+        0.08046831756998127, 0.06901604827194739, 0.060413470092869175, 0.05371570560711625, 0.048353671203246996,
+        0.04396428771368326, 0.040305057580016214, 0.037207870125995426, 0.03455252246219177, 0.03225079502444343,
+        0.0302364809419449, 0.028458925346307007, 0.026878713368031496, 0.02546471709604722, 0.02419202687346549,
+        0.02304047270977634, 0.021993548365099324, 0.021037615742851498, 0.0201613079485842,
+    ),
+)
+PEAK_X = wp.constant(term_vector(*PEAK_TABLE[0]))  # x_n at which c_n peaks (theta_n = x_n / z)
+PEAK_C = wp.constant(term_vector(*PEAK_TABLE[1]))  # the peak value of c_n (dimensionless)
 MARCH_GUARD = 1024  # pieces of one stretch's march: a guard; a stretch has at most z / 2 + 1 fine pieces
 
 
-# -- host reference of the series (scipy) -----------------------------------------------------
+# -- host side of the series (numpy) ---------------------------------------------------------
 
 def series_coefficients(z: float, count: int) -> np.ndarray:
-    """c_n = eps_n exp(-z) I_n(z), n < count: the Chebyshev coefficients of exp(z (x - 1))."""
-    from scipy.special import ive
-    c = ive(np.arange(count), z)
-    c[1:] *= 2.0
+    """c_n = eps_n exp(-z) I_n(z), n < count: the Chebyshev coefficients of exp(z (x - 1)).
+
+    Miller's method, as :func:`store_series` on the device (normalised over every n), started
+    far enough out that the terms kept are exact to ~1e-13 relative for z <= 120 (tested against
+    scipy.special.ive; numpy, so that a run imports no scipy)."""
+    c = np.zeros(count)
+    if z <= 1e-300:
+        c[0] = 1.0
+        return c
+    q = tail = 0.0
+    two_over_z = 2.0 / z
+    for k in range(count + 20 + int(z + 10.0 * math.sqrt(z + 1.0)), 0, -1):
+        q = 1.0 / (k * two_over_z + q)
+        tail = q * (1.0 + tail)
+        if k < count:
+            c[k] = q
+    f = c[0] = 1.0 / (1.0 + 2.0 * tail)
+    for n in range(1, count):
+        f *= c[n]
+        c[n] = 2.0 * f
     return c
 
 
