@@ -26,6 +26,8 @@ eps = 0.2 at W = 1000 and 6000, the crack advancing 150 columns.
 "Store" (issue 17): the store protocol's cost, each run flushing and checkpointing every 0.2 s
 and at every host read, as ratios against the same run flushing once at its end.
 
+"Tall lattices" (issue 20): the cost per tip advance of both models at N = 10 .. 160, W = 100 N.
+
 "Start-up" (issue 20): whole processes, ``python -m warpcrack`` on a small job beside the numba
 script that reaches the same V, as a user times them.
 
@@ -467,6 +469,61 @@ def print_store_cost(quick: bool, device: str, repeats: int = 3) -> None:
     print()
 
 
+# -- tall lattices: cost per break against N (issue 20) -------------------------------------------
+SCALING_HEIGHTS = (10, 20, 40, 80, 160)
+SINGLE_TALLEST = 80  # the single model's set-up (a sparse solve of 2.6M beads) at N = 160 is past this bench
+SCALING_STRAIN = 0.2  # G / G_c = (0.2 / 0.32)^2 = 0.39 at every N: above eps_0 = eps_c / K for all of them
+
+
+def scaling_run(model_name: str, height: int, advance: int, device: str, update: str = "local") -> dict:
+    """One static run at N = height, W = 100 N, a0 = 10 N, eps = SCALING_STRAIN, stopped once the tip
+    has advanced ``advance`` columns: its set-up and run wall times and its tip advances."""
+    width, a0 = 100 * height, 10 * height
+    lattice = Lattice(height, width, 1.0, a0, height // 2)
+    model = (default_multi() if model_name == "multi"
+             else SingleRelaxationModel(100.0, 80.0, STRAIN_CRITICAL, equilibrium_update=update))
+    start = time.perf_counter()
+    sim = Simulation(model, lattice, StaticLoading(np.array([SCALING_STRAIN])),
+                     run_settings(edge_margin=width - a0 - advance), device)
+    setup = time.perf_counter() - start
+    out = sim.run()
+    wall = time.perf_counter() - start - setup
+    ev = out.events
+    tip = (ev["row"] == lattice.crack_row) & (ev["kind"] == 0)
+    return {"setup": setup, "wall": wall, "advances": int(tip.sum()), "events": int(ev["time"].size),
+            "update": getattr(model, "update_seconds", 0.0)}
+
+
+def print_scaling(quick: bool, device: str) -> None:
+    """Cost per tip advance of both models against N at fixed G / G_c, W = 100 N, and the exponent
+    of a power-law fit over the last three N (where the time goes: the single model's update share)."""
+    heights = (10, 20) if quick else SCALING_HEIGHTS
+    print(f"## tall lattices: cost per tip advance against N (static, eps = {SCALING_STRAIN}, W = 100 N, "
+          f"a0 = 10 N)")
+    print()
+    print("| model | N | W | advances | set-up s | run s | ms per advance | equilibrium updates (share) |")
+    print("|---|---|---|---|---|---|---|---|")
+    for model_name, update in (("multi", None), ("single", "local"), ("single", "low_rank")):
+        label = model_name if update is None else f"single, {update} update"
+        scaling_run(model_name, 10, 20, device, update or "local")  # compile outside the timings
+        costs, done = [], []
+        for height in heights:
+            if model_name == "single" and height > SINGLE_TALLEST:
+                continue
+            advance = max(40, min(4 * height, 300)) if model_name == "multi" else 40
+            run = scaling_run(model_name, height, advance, device, update or "local")
+            per = run["wall"] / run["advances"]
+            costs.append(per)
+            done.append(height)
+            share = f"{run['update']:.2f} s ({run['update'] / run['wall']:.0%})" if model_name == "single" else "-"
+            print(f"| {label} | {height} | {100 * height} | {run['advances']} | {run['setup']:.2f} | "
+                  f"{run['wall']:.2f} | {1e3 * per:.2f} | {share} |", flush=True)
+        fit = min(3, len(done))
+        slope = np.polyfit(np.log(done[-fit:]), np.log(costs[-fit:]), 1)[0]
+        print(f"| {label} | exponent over N = {', '.join(map(str, done[-fit:]))} | | | | | N^{slope:.2f} | |")
+    print()
+
+
 # -- start-up: whole command-line runs (issue 20) ----------------------------------------------
 STARTUP_JOB = ["+experiment=static", "load.strain=[0.3]"]  # the small job of issue 20
 
@@ -516,7 +573,8 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
     parser.add_argument("--device", default="cpu")
-    parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput", "store", "startup"),
+    parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput", "store", "startup",
+                                           "scaling"),
                         help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
                              "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
@@ -540,6 +598,8 @@ def main(argv=None) -> int:
         print_throughput(args.quick, device)
     if args.only in (None, "store"):
         print_store_cost(args.quick, device)
+    if args.only in (None, "scaling"):
+        print_scaling(args.quick, device)
     if args.only in (None, "startup") and explicit.HAVE_NUMBA:
         print_startup(args.quick, device)
     return 0

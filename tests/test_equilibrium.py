@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from warpcrack.equilibrium import (equilibrium_displacement, max_breakable_strain, stress_concentration,
+from warpcrack.equilibrium import (FactoredStrip, _solve_strip, equilibrium_displacement, one_blas_thread, max_breakable_strain, stress_concentration,
                                    update_equilibrium_locally)
 from warpcrack.lattice import BOND_UP, Lattice
 
@@ -72,3 +72,73 @@ def test_local_update_handles_a_floating_cluster():
     update_equilibrium_locally(phi, bonds, (29, 30), lat.height)
     expected = equilibrium_displacement(bonds, 1.0, current=phi)
     np.testing.assert_allclose(phi, expected, atol=1e-9)
+
+
+def random_breaks(rng, lat, count):
+    """Springs broken one at a time near an advancing tip: the crack layer's vertical springs, shear
+    breaks beside them, now and then a spring far from the crack or next to a held row."""
+    col = lat.crack_length
+    for _ in range(count):
+        roll = rng.random()
+        if roll < 0.6:
+            yield BOND_UP, lat.crack_row, col
+            col += 1
+        elif roll < 0.85:
+            yield 2, int(rng.integers(lat.crack_row - 2, lat.crack_row + 3)), col + int(rng.integers(-3, 3))
+        elif roll < 0.95:
+            yield BOND_UP, int(rng.integers(1, lat.row_count - 2)), col + int(rng.integers(-20, 20))
+        else:
+            yield BOND_UP, int(rng.choice([0, lat.row_count - 2])), col  # a spring to a held row
+
+
+@pytest.mark.parametrize("height, width, seed", [(10, 500, 0), (10, 500, 1), (10, 500, 2), (20, 1200, 3),
+                                                 (40, 2400, 4), (40, 4000, 5)])
+def test_factored_strip_is_a_fresh_solve_of_its_window(height, width, seed):
+    """Differential test of the low-rank update at the sizes runs use (N up to 40, W = 100 N): after
+    every break, FactoredStrip.solve equals a fresh banded solve of the same window, or declines (a
+    spring to a held bead, a floating cluster); it declines nothing else."""
+    with one_blas_thread():  # as the model runs it (two test workers' BLAS threads would contend)
+        check_factored_strip(height, width, seed)
+
+
+def check_factored_strip(height, width, seed):
+    rng = np.random.default_rng(seed)
+    lat = Lattice(height, width, 1.0, 10 * height, height // 2)
+    bonds = lat.cut_initial_crack(lat.intact_bonds(1))[0]
+    phi = equilibrium_displacement(bonds, 1.0)
+    lo, hi = lat.crack_length - 8 * height, lat.crack_length + 10 * height
+    strip = FactoredStrip(phi, bonds, lo, hi)
+    solved = declined = 0
+    for bit, row, col in random_breaks(rng, lat, 3 * height):
+        if not lo <= col <= hi:
+            continue
+        bonds[row, col] &= ~np.uint8(bit)
+        x = strip.solve(phi, bonds)
+        held_row = bit == BOND_UP and row in (0, lat.row_count - 2)
+        held_column = bit == 2 and col in (lo - 1, hi)
+        if x is None:
+            assert held_row or held_column, (bit, row, col)  # no floating cluster in these sequences
+            declined += 1
+            strip = FactoredStrip(phi, bonds, lo, hi)
+            continue
+        want = _solve_strip(phi, bonds, lo, hi)
+        np.testing.assert_allclose(x, want, rtol=0, atol=1e-11)
+        solved += 1
+    assert solved >= 2 * height and declined < solved / 4  # the low-rank path did the work
+
+
+def test_factored_strip_declines_a_floating_cluster_and_repeats_bitwise():
+    lat = Lattice(4, 60, 1.0, 10, 2)
+    bonds = lat.cut_initial_crack(lat.intact_bonds(1))[0]
+    phi = equilibrium_displacement(bonds, 1.0)
+    strip = FactoredStrip(phi, bonds, 5, 50)
+    bonds[2, 30] &= ~np.uint8(BOND_UP)
+    bonds[2, 29] &= ~np.uint8(2)
+    first = strip.solve(phi, bonds)
+    assert first is not None
+    # made again from the bonds at its making and its springs in order, it gives the same bits
+    again = FactoredStrip(phi, strip.base_bonds, 5, 50, strip.springs).solve(phi, bonds)
+    assert np.array_equal(first, again)
+    bonds[1, 30] &= ~np.uint8(BOND_UP)
+    bonds[2, 30] &= ~np.uint8(2)  # bead (row 2, column 30) now floats: A is singular
+    assert strip.solve(phi, bonds) is None

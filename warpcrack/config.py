@@ -76,7 +76,7 @@ class SingleModelConfig(MaterialConfig):
     steps_per_advance: float = 8.0  # integrator=general: at least this many steps between two tip advances
     search_step: float = 1.0  # exact step length in units of tau = eta / E (results do not depend on it)
     equilibrium_tolerance: float = 1e-10  # local equilibrium re-solve, largest change left at the window edge
-    equilibrium_update: str = "local"  # "local" window re-solve after a break, or "full" (baseline)
+    equilibrium_update: str = "low_rank"  # "low_rank" factored window | "local" window re-solve | "full" (baseline)
     integrator: str = "exact"  # "exact" (uniform moduli), or "general" RK4 (heterogeneous moduli; uses dt_safety)
 
 
@@ -441,8 +441,8 @@ def _check_model(m) -> None:
         _need(_finite(m.search_step) and 1e-3 <= m.search_step <= 10, "model.search_step", m.search_step,
               "1e-3 <= step <= 10 (units of tau = eta/E)")
         _need(m.integrator in ("exact", "general"), "model.integrator", m.integrator, "exact | general")
-        _need(m.equilibrium_update in ("local", "full"), "model.equilibrium_update", m.equilibrium_update,
-              "local | full")
+        _need(m.equilibrium_update in ("low_rank", "local", "full"), "model.equilibrium_update", m.equilibrium_update,
+              "low_rank | local | full")
         _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
               m.equilibrium_tolerance, "0 < tolerance < 1e-3")
     else:

@@ -22,6 +22,21 @@ from scipy.sparse.csgraph import connected_components
 from .lattice import BOND_RIGHT, BOND_UP, Lattice
 
 
+_blas = None  # threadpoolctl's controller of the loaded BLAS libraries, made on first use
+
+
+def one_blas_thread():
+    """A context in which BLAS runs on one thread. The host's solves are many and small: on threads,
+    two processes side by side (a sweep's jobs, the test suite's workers) slow each other 2 to 5
+    times, their BLAS threads spinning on the same cores (docs/PERFORMANCE.md, "Tall lattices")."""
+    global _blas
+    if _blas is None:
+        from threadpoolctl import ThreadpoolController
+
+        _blas = ThreadpoolController()
+    return _blas.limit(limits=1, user_api="blas")
+
+
 def _bond_pairs(bonds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Flat bead indices (a, b) of every intact spring; bonds is [rows, cols] uint8."""
     rows, cols = bonds.shape
@@ -91,38 +106,210 @@ def _solve_strip(field: np.ndarray, bonds: np.ndarray, lo: int, hi: int) -> np.n
     and banded (bandwidth N - 1): one LAPACK banded Cholesky solve. Raises LinAlgError when
     the window holds a floating cluster (the matrix is then singular).
     """
-    rows, cols = bonds.shape
-    nf = rows - 2
-    width = hi - lo + 1
-    b = bonds[:, lo:hi + 1]
-    up = (b & BOND_UP) != 0  # [rows, width]: spring (i, j)-(i, j+1)
-    right = (b & BOND_RIGHT) != 0  # spring (i, j)-(i+1, j)
-    left = (bonds[:, lo - 1] & BOND_RIGHT) != 0 if lo > 0 else np.zeros(rows, bool)
-    # degree and right-hand side of each free bead, [nf, width]
-    up_f, down_f = up[1:-1], up[:-2]
-    right_f = right[1:-1].copy()
-    if hi == cols - 1:
-        right_f[:, -1] = False
-    left_f = np.zeros((nf, width), bool)
-    left_f[:, 1:] = right[1:-1, :-1]
-    left_f[:, 0] = left[1:-1]
-    degree = up_f.astype(float) + down_f + right_f + left_f
-    rhs = np.zeros((nf, width))
-    rhs[-1] += up_f[-1] * field[-1, lo:hi + 1]  # top row held
-    rhs[0] += down_f[0] * field[0, lo:hi + 1]  # bottom row held
-    if lo > 0:
-        rhs[:, 0] += left_f[:, 0] * field[1:-1, lo - 1]
-    if hi < cols - 1:
-        rhs[:, -1] += right_f[:, -1] * field[1:-1, hi + 1]
-    n = nf * width
-    band = np.zeros((nf + 1, n))  # upper form: band[nf + i - j, j] = A[i, j]
-    band[nf] = degree.T.ravel()
-    vert = np.zeros((nf, width))  # coupling of (j, i) to (j + 1, i), on the free rows only
-    vert[:-1] = up_f[:-1]
-    band[nf - 1, 1:] = -vert.T.ravel()[:-1]
-    band[0, nf:] = -right_f[:, :-1].T.ravel().astype(float)
-    solution = solve_banded_spd(band, rhs.T.ravel())
-    return solution.reshape(width, nf).T
+    system = StripSystem(field, bonds, lo, hi)
+    return solve_banded_spd(system.band(), system.rhs.T.ravel()).reshape(system.width, system.nf).T
+
+
+class StripSystem:
+    """The equilibrium equations A x = rhs of the free beads (rows 1..N-1) of columns lo..hi, with
+    every other bead held at ``field`` ([rows, cols]); x is [N - 1, width], numbered column-major.
+
+    Each free bead's intact springs to its four neighbours (``up``, ``down``, ``right``, ``left``,
+    [N - 1, width] bool; a spring to a held bead counts in the degree and moves its value to the
+    right-hand side)."""
+
+    def __init__(self, field: np.ndarray, bonds: np.ndarray, lo: int, hi: int):
+        rows, cols = bonds.shape
+        self.lo, self.hi, self.nf, self.width = lo, hi, rows - 2, hi - lo + 1
+        nf, width = self.nf, self.width
+        b = bonds[:, lo:hi + 1]
+        up = (b & BOND_UP) != 0  # [rows, width]: spring (i, j)-(i, j+1)
+        right = (b & BOND_RIGHT) != 0  # spring (i, j)-(i+1, j)
+        left = (bonds[:, lo - 1] & BOND_RIGHT) != 0 if lo > 0 else np.zeros(rows, bool)
+        self.up, self.down = up[1:-1], up[:-2]
+        self.right = right[1:-1].copy()
+        if hi == cols - 1:
+            self.right[:, -1] = False
+        self.left = np.zeros((nf, width), bool)
+        self.left[:, 1:] = right[1:-1, :-1]
+        self.left[:, 0] = left[1:-1]
+        self.degree = self.up.astype(float) + self.down + self.right + self.left
+        rhs = np.zeros((nf, width))
+        rhs[-1] += self.up[-1] * field[-1, lo:hi + 1]  # top row held
+        rhs[0] += self.down[0] * field[0, lo:hi + 1]  # bottom row held
+        if lo > 0:
+            rhs[:, 0] += self.left[:, 0] * field[1:-1, lo - 1]
+        if hi < cols - 1:
+            rhs[:, -1] += self.right[:, -1] * field[1:-1, hi + 1]
+        self.rhs = rhs
+
+    def band(self) -> np.ndarray:
+        """A in LAPACK's upper banded form, [N, n]: band[N - 1 + i - j, j] = A[i, j]."""
+        nf, n = self.nf, self.nf * self.width
+        band = np.zeros((nf + 1, n))
+        band[nf] = self.degree.T.ravel()
+        vert = np.zeros((nf, self.width))  # coupling of (j, i) to (j + 1, i), on the free rows only
+        vert[:-1] = self.up[:-1]
+        band[nf - 1, 1:] = -vert.T.ravel()[:-1]
+        band[0, nf:] = -self.right[:, :-1].T.ravel().astype(float)
+        return band
+
+    def residual(self, x: np.ndarray) -> np.ndarray:
+        """rhs - A x at every free bead ([N - 1, width]), the couplings inside the window only."""
+        coupled = np.zeros_like(x)
+        coupled[:-1] += self.up[:-1] * x[1:]
+        coupled[1:] += self.down[1:] * x[:-1]
+        coupled[:, :-1] += self.right[:, :-1] * x[:, 1:]
+        coupled[:, 1:] += self.left[:, 1:] * x[:, :-1]
+        return self.rhs - (self.degree * x - coupled)
+
+
+def _aligned_like(values: np.ndarray) -> np.ndarray:
+    """A copy of ``values`` (Fortran order) starting on a 64-byte boundary. BLAS kernels peel their
+    vector loops to the data's alignment, so a sum's order, and its last bit, can depend on where an
+    array happens to lie: pinned, two processes (a run and its resumption) compute the same bits."""
+    buffer = np.empty(values.size + 8)
+    start = (-buffer.ctypes.data % 64) // 8
+    out = buffer[start:start + values.size].reshape(values.shape, order="F")
+    out[...] = values
+    return out
+
+
+def _solve_spd_small(matrix: np.ndarray, rhs: np.ndarray, singular: float) -> np.ndarray | None:
+    """x with matrix x = rhs for a small symmetric positive definite matrix ([k, k]), by elimination
+    without pivoting, in array updates that sum in one fixed order (no BLAS reductions, whose last bit
+    depends on alignment); None if a pivot falls below ``singular`` times the largest diagonal entry."""
+    a, x = np.array(matrix, dtype=np.float64), np.array(rhs, dtype=np.float64)
+    k, scale = x.size, float(np.max(np.abs(np.diag(matrix)), initial=0.0))
+    for i in range(k):
+        pivot = a[i, i]
+        if not pivot > singular * scale:
+            return None
+        factor = a[i + 1:, i] / pivot
+        a[i + 1:, i:] -= factor[:, None] * a[i, i:][None, :]
+        x[i + 1:] -= factor * x[i]
+    for i in range(k - 1, -1, -1):
+        x[i] /= a[i, i]
+        x[:i] -= a[:i, i] * x[i]
+    return x
+
+
+class FactoredStrip:
+    """The equilibrium on a window of columns, factored once and then updated for each broken spring.
+
+    At its making, the window's matrix A0 (:class:`StripSystem`, the bonds of that moment) is
+    factored (banded Cholesky, O(n N^2) for n free beads) and x0 = A0^-1 rhs is solved. A spring
+    between two free beads a, b broken since removes u u^T from A (u = e_a - e_b; the right-hand
+    side is unchanged), so for the k springs broken so far, U = [u_1 .. u_k], by Woodbury
+
+        A^-1 rhs = x0 + G (I - U^T G)^-1 U^T x0,   G = A0^-1 U:
+
+    one banded solve per broken spring (O(n N)) and a k x k system, instead of a factorization per
+    break. G's columns are kept sorted by spring, each a pure function of A0 and its spring, so the
+    result depends only on the bonds at the making and now, not on how breaks were grouped between
+    calls: a checkpoint keeps the first (and the window), and a strip made again from them repeats
+    the arithmetic bitwise.
+    :meth:`solve` answers None where this does not apply (a spring to a held bead, a floating
+    cluster, which the residual shows); the caller then re-solves from scratch.
+    """
+
+    RESIDUAL_TOLERANCE = 1e-12  # max |rhs - A x| accepted (the field's units; rounding leaves ~1e-15)
+    SINGULAR_PIVOT = 1e-10  # a pivot of I - U^T G below this (relative): A singular, a floating cluster (exactly
+    # singular ones come out near 1e-16; the weakest connection a run makes, one spring, near 1 / N^2)
+
+    def __init__(self, field: np.ndarray, bonds: np.ndarray, lo: int, hi: int, springs=()):
+        from scipy.linalg import cho_solve_banded, cholesky_banded
+
+        self.lo, self.hi = lo, hi
+        self.base_bonds = bonds.copy()  # [rows, cols] uint8: the bonds at the making (a checkpoint keeps them)
+        self.bonds = self.base_bonds[:, lo:hi + 1]
+        self._system = StripSystem(field, bonds, lo, hi)
+        self._factor = _aligned_like(cholesky_banded(self._system.band(), check_finite=False))  # LinAlgError: floats
+        self._cho_solve = cho_solve_banded
+        self.x0 = self._solve(self._system.rhs).T.ravel()  # [n], column-major
+        self._keys: list[tuple[int, int, int]] = []  # (kind, row - 1, column - lo) of each row of G^T, sorted
+        self._ends = np.zeros((2, 0), dtype=np.int64)  # [2, k]: free-bead indices a, b of each spring
+        self._green = np.zeros((0, self.free_beads))  # [capacity, n]: G^T, its first k rows in use
+        for key in springs:
+            self._add(tuple(int(v) for v in key))
+
+    @property
+    def free_beads(self) -> int:
+        return self._system.nf * self._system.width
+
+    @property
+    def springs(self) -> np.ndarray:
+        """[k, 3] int64: (kind 0 vertical / 1 horizontal, free row, window column) of G's columns, sorted."""
+        return np.array(self._keys, dtype=np.int64).reshape(-1, 3)
+
+    def _solve(self, rhs: np.ndarray) -> np.ndarray:
+        nf, width = self._system.nf, self._system.width
+        b = _aligned_like(rhs.T.ravel())  # solved in place (overwrite_b): the pinned alignment is the one used
+        return self._cho_solve((self._factor, False), b, overwrite_b=True, check_finite=False).reshape(width, nf).T
+
+    def _add(self, key: tuple[int, int, int]) -> None:
+        """Insert A0^-1 u of the spring ``key`` into G at its sorted place (a tip's new springs come
+        last among their kind, so little moves)."""
+        import bisect
+
+        nf, k = self._system.nf, len(self._keys)
+        kind, row, column = key
+        a = row + column * nf
+        b = a + 1 if kind == 0 else a + nf
+        if k == self._green.shape[0]:  # grow by doubling: amortised O(n) per spring
+            grown = np.zeros((max(8, 2 * k), self.free_beads))
+            grown[:k] = self._green[:k]
+            self._green = grown
+        u = np.zeros(self.free_beads)
+        u[a], u[b] = 1.0, -1.0
+        at = bisect.bisect(self._keys, key)
+        self._green[at + 1:k + 1] = self._green[at:k].copy()
+        self._green[at] = self._solve(u.reshape(self._system.width, nf).T).T.ravel()
+        self._keys.insert(at, key)
+        self._ends = np.insert(self._ends, at, [a, b], axis=1)
+
+    def covers(self, first: int, last: int, margin: int) -> bool:
+        """Whether columns first..last lie at least ``margin`` columns inside the window."""
+        return self.lo + margin <= first and last <= self.hi - margin
+
+    def solve(self, field: np.ndarray, bonds: np.ndarray) -> np.ndarray | None:
+        """The window's equilibrium with the present ``bonds`` ([rows, cols]; the held beads at ``field``,
+        unchanged outside the window since the making), [N - 1, width], or None where this does not apply."""
+        base, now = self.bonds, bonds[:, self.lo:self.hi + 1]
+        nf, width = self._system.nf, self._system.width
+        present = StripSystem(field, bonds, self.lo, self.hi)
+        if not np.array_equal(present.rhs, self._system.rhs):
+            return None  # a spring to a held bead changed
+        # springs broken since the making between two free beads of the window; new ones join G in order
+        up_rows, up_cols = np.nonzero(((base & ~now) & BOND_UP)[1:-2])
+        right_rows, right_cols = np.nonzero(((base & ~now) & BOND_RIGHT)[1:-1, :-1])
+        broken = set(zip([0] * up_rows.size, up_rows.tolist(), up_cols.tolist()))
+        broken |= set(zip([1] * right_rows.size, right_rows.tolist(), right_cols.tolist()))
+        if not broken.issuperset(self._keys):
+            return None  # a spring healed: not this strip's kind of change
+        for key in sorted(broken.difference(self._keys)):
+            self._add(key)
+        a, b = self._ends
+        expected = self._system.degree.T.ravel().copy()
+        np.subtract.at(expected, a, 1.0)
+        np.subtract.at(expected, b, 1.0)
+        if not np.array_equal(present.degree.T.ravel(), expected):
+            return None  # a spring to a held bead broke
+        k = len(self._keys)
+        if k == 0:
+            return self.x0.reshape(width, nf).T
+        green = self._green[:k]  # G^T
+        capacitance = np.eye(k) - (green[:, a] - green[:, b]).T  # I - U^T G, positive definite as A is
+        y = _solve_spd_small(capacitance, self.x0[a] - self.x0[b], self.SINGULAR_PIVOT)
+        if y is None:
+            return None  # A is singular: a cluster of beads floats free of the held ones
+        x = self.x0.copy()
+        for j in range(k):  # x0 + G y, one spring at a time: the same sums in every process (BLAS's
+            x += y[j] * green[j]  # vectorised reductions depend on the arrays' alignment)
+        x = x.reshape(width, nf).T
+        if not np.all(np.abs(present.residual(x)) <= self.RESIDUAL_TOLERANCE):
+            return None  # rounding grew past the guard: re-solve from scratch
+        return x
 
 
 def solve_banded_spd(band: np.ndarray, rhs: np.ndarray) -> np.ndarray:

@@ -10,5 +10,5 @@ dt_safety: 0.1         # integrator=general: RK4 step fraction (0.35 errs by 3e-
 steps_per_advance: 8   # integrator=general: and at most 1/8 of the time between two tip advances
 search_step: 1.0       # exact step length in units of tau (results do not depend on it)
 equilibrium_tolerance: 1.0e-10
-equilibrium_update: local   # local window re-solve after a break | full sparse direct re-solve (baseline)
+equilibrium_update: low_rank  # low_rank: a factored window updated per broken spring | local: a window re-solved per break | full: the lattice re-solved (baseline)
 integrator: exact          # exact (uniform moduli) | general: RK4 with L-solves, for heterogeneous moduli

@@ -75,14 +75,32 @@ def test_equilibrium_tracks_the_full_solve_after_a_run(device):
     np.testing.assert_allclose(sim.model._phi[0], equilibrium_displacement(out.final_bonds[0], 1.0), atol=1e-8)
 
 
-def test_local_and_full_equilibrium_updates_give_the_same_crack(device):
+def test_low_rank_local_and_full_equilibrium_updates_give_the_same_crack(device):
     runs = []
-    for mode in ("local", "full"):
+    for mode in ("low_rank", "local", "full"):
         lattice = Lattice(10, 200, 1.0, 50, 5)
         model = SingleRelaxationModel(100.0, 80.0, 0.32, equilibrium_update=mode)
         sim = Simulation(model, lattice, StaticLoading(np.array([0.2, 0.3])), run_config(), device)
         runs.append(sim.run())
-    a, b = runs
+    a = runs[0]
+    for b in runs[1:]:
+        for key in ("replica", "row", "column", "kind"):
+            np.testing.assert_array_equal(a.events[key], b.events[key])
+        np.testing.assert_allclose(a.events["time"], b.events["time"], rtol=1e-6)
+
+
+def test_low_rank_update_is_the_local_one_on_a_tall_lattice():
+    """At a size users run (N = 40, W = 4000, 150 breaks), the factored window gives the break sequence
+    and V of the window re-solved per break, and refactors as the tip moves on."""
+    runs = []
+    for mode in ("low_rank", "local"):
+        lattice = Lattice(40, 4000, 1.0, 400, 20)
+        model = SingleRelaxationModel(100.0, 80.0, 0.32, equilibrium_update=mode)
+        sim = Simulation(model, lattice, StaticLoading(np.array([0.12])), run_config(edge_margin=3450), "cpu")
+        runs.append((sim.run(), model))
+    (a, low_rank), (b, _) = runs
+    assert a.events["column"].size >= 150
     for key in ("replica", "row", "column", "kind"):
         np.testing.assert_array_equal(a.events[key], b.events[key])
-    np.testing.assert_allclose(a.events["time"], b.events["time"], rtol=1e-6)
+    np.testing.assert_allclose(a.events["time"], b.events["time"], rtol=1e-9)
+    np.testing.assert_allclose(low_rank._phi[0], equilibrium_displacement(a.final_bonds[0], 1.0), atol=1e-8)

@@ -243,27 +243,37 @@ def test_gpu_lanes_follow_the_replica_count():
         assert window_lanes(35, 11, 65536, d) == (64, 1)
 
 
-def test_auto_integrator_is_chebyshev_on_the_cpu():
-    """Named integrators pass through; ``auto`` (the default) takes Chebyshev on the CPU."""
+def test_auto_integrator_is_chebyshev_on_every_device(device):
+    """Named integrators pass through; ``auto`` (the default) takes Chebyshev on every device, at
+    few replicas and at many: the answer must not depend on where a config runs (issue 20)."""
     from warpcrack.window import window_integrator_for
 
-    assert window_integrator_for("auto", 35, 11, 256, "cpu") == "chebyshev"
-    assert window_integrator_for("rk4", 35, 11, 256, "cpu") == "rk4"
-    model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2)  # the default: auto
-    sim = Simulation(model, Lattice(10, 200, 1.0, 50, 5), DynamicLoading(np.array([0.01]), 0.32), run_settings(), "cpu")
-    assert model.window_integrator == "auto" and sim.stepper.integrator == "chebyshev"
+    assert window_integrator_for("auto") == "chebyshev" and window_integrator_for("rk4") == "rk4"
+    for replicas in (1, 300):
+        model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35, far_field_tolerance=1e-2)  # the default: auto
+        sim = Simulation(model, Lattice(10, 200, 1.0, 50, 5), DynamicLoading(np.full(replicas, 0.01), 0.32),
+                         run_settings(), device)
+        assert model.window_integrator == "auto" and sim.stepper.integrator == "chebyshev"
 
 
 @needs_gpu
-def test_auto_integrator_takes_the_faster_on_a_gpu():
-    """Chebyshev on a GPU full of replicas (a lane per column); RK4 with few replicas, where
-    its blocks measured faster (docs/PERFORMANCE.md). Named integrators pass through."""
-    from warpcrack.window import window_integrator_for
+def test_the_default_run_gives_the_same_answer_on_the_cpu_and_on_cuda(tmp_path):
+    """The acceptance of issue 20, part 1: V of a static run, and eps_min and eps_max of a dynamic one,
+    agree within 2e-5 relative between the CPU and each GPU (the default path: Chebyshev window)."""
+    from test_config import composed
+    from warpcrack.tasks.curve import run
 
-    for d in GPUS:
-        assert window_integrator_for("auto", 35, 11, 256, d) == "rk4"
-        assert window_integrator_for("auto", 35, 11, 65536, d) == "chebyshev"
-        assert window_integrator_for("chebyshev", 35, 11, 256, d) == "chebyshev"
+    small = ["lattice.width=400", "run.progress=false", "output.plots=false"]
+    cases = {"static": ["load.strain=[0.16,0.2,0.25,0.3]"],
+             "dynamic": ["+experiment=dynamic", "load.U=[0.003,0.03,0.3]", "analysis.compare_static=false"]}
+    for name, overrides in cases.items():
+        results = {d: run(composed(*small, *overrides, f"run.device={d}"), tmp_path / f"{name}_{d}")
+                   for d in ["cpu", *GPUS]}
+        keys = ("velocity",) if name == "static" else ("epsilon_min", "epsilon_max")
+        for d in GPUS:
+            for key in keys:
+                a, b = np.asarray(results["cpu"][key], float), np.asarray(results[d][key], float)
+                np.testing.assert_allclose(b, a, rtol=2e-5, err_msg=f"{name} {key} on {d}")
 
 
 @pytest.mark.parametrize("integrator", ["rk4", "chebyshev"])

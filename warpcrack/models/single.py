@@ -10,9 +10,11 @@ present lattice with the one time tau = gamma / k = eta / E:
 where phi is the equilibrium at unit top displacement (u* is linear in u_top; a moving top
 makes u* move linearly in time). The step is therefore exact for any length: the driver's
 event location converges on the exact break time, and ``search_step`` only sets how far
-ahead a step looks. After every break, phi is re-solved on a window of columns around the
-broken springs (:func:`warpcrack.equilibrium.update_equilibrium_locally`), which costs far
-less than a full re-solve because the change decays over a few heights.
+ahead a step looks. After every break, phi is updated on a window of columns around the broken
+springs, factored once per few heights of advance and corrected per broken spring by low rank
+(:class:`warpcrack.equilibrium.FactoredStrip`), or re-solved per break
+(:func:`warpcrack.equilibrium.update_equilibrium_locally`, where the low-rank update does not apply):
+both cost far less than a full re-solve because the change decays over a few heights.
 
 Devices: phi lives on the device in float64 (it sets the break times through e* - eps_c,
 where float32 would cost ~1e-6 in time) beside the float32 state, with a host mirror that
@@ -28,7 +30,7 @@ import numpy as np
 import warp as wp
 
 from .. import kernels
-from ..equilibrium import equilibrium_displacement, update_equilibrium_locally
+from ..equilibrium import FactoredStrip, equilibrium_displacement, one_blas_thread, update_equilibrium_locally
 from ..lattice import BOND_RIGHT, BOND_UP
 from .base import Model
 
@@ -41,10 +43,19 @@ class SingleRelaxationModel(Model):
     break_scope: str = "all"
     search_step: float = 1.0  # step length in units of tau; the result does not depend on it
     equilibrium_tolerance: float = 1e-10  # local re-solve: largest change allowed on the window edge (phi units)
-    equilibrium_update: str = "local"  # "local" window re-solve, or "full" sparse direct re-solve (the baseline)
+    # "low_rank": a factored window updated per broken spring (FactoredStrip); "local": a window re-solved per
+    # break; "full": the lattice re-solved (the baseline)
+    equilibrium_update: str = "low_rank"
 
     name = "single"
     updates_after_breaks = True
+
+    # low_rank: a factored window reaches STRIP_MARGIN heights beyond the springs broken in it (the reach of
+    # update_equilibrium_locally's first window) and STRIP_AHEAD heights more ahead of the tip, so that the tip
+    # advances that far per factorization; it is made anew once its Green's columns would pass STRIP_BYTES
+    STRIP_MARGIN = 8
+    STRIP_AHEAD = 2
+    STRIP_BYTES = 256 * 2**20
 
     @classmethod
     def from_config(cls, cfg) -> "SingleRelaxationModel":
@@ -68,9 +79,11 @@ class SingleRelaxationModel(Model):
     def bind(self, state, lattice) -> None:
         self._lattice = lattice
         self._bonds = state.bonds.numpy().copy()  # host mirror, kept in step with the break events
-        self._phi = np.stack([equilibrium_displacement(b, 1.0) for b in self._bonds])  # [R, rows, cols] float64
+        with one_blas_thread():
+            self._phi = np.stack([equilibrium_displacement(b, 1.0) for b in self._bonds])  # [R, rows, cols] float64
         self._phi_device = wp.array(self._phi, dtype=wp.float64, device=state.device)
         self.solved_columns = 0  # columns re-solved so far (cost accounting)
+        self._strips: dict[int, FactoredStrip] = {}  # low_rank: each replica's factored window
         # Columns where u may still differ from u*: (replica, time of the change, first, last).
         # Under a fixed grip nothing else moves, so the driver steps only their union.
         self._fixed_grip = bool(np.all(state.top_speed.numpy() == 0.0))
@@ -85,15 +98,34 @@ class SingleRelaxationModel(Model):
         self.update_seconds = 0.0  # wall time spent updating the equilibrium
 
     def checkpoint(self) -> dict:
-        """phi and the moving-column windows (for checkpoints; phi is not re-solved, to stay bitwise)."""
+        """phi, the moving-column windows and each factored window's first bonds and columns (phi is
+        not re-solved, and a factored window is made again from the same bonds: bitwise)."""
         windows = np.array(self._windows, dtype=np.float64).reshape(-1, 4)
-        return {"phi": self._phi.copy(), "windows": windows}
+        R = self._bonds.shape[0]
+        strip_bonds = np.zeros_like(self._bonds)
+        strip_columns = np.full((R, 2), -1, dtype=np.int64)
+        springs = [self._strips[r].springs if r in self._strips else np.zeros((0, 3), np.int64) for r in range(R)]
+        strip_springs = np.full((R, max([1] + [len(k) for k in springs]), 3), -1, dtype=np.int64)  # -1: padding
+        for r, strip in self._strips.items():
+            strip_bonds[r], strip_columns[r] = strip.base_bonds, (strip.lo, strip.hi)
+            strip_springs[r, :len(springs[r])] = springs[r]
+        return {"phi": self._phi.copy(), "windows": windows, "strip_bonds": strip_bonds,
+                "strip_columns": strip_columns, "strip_springs": strip_springs}
 
     def restore(self, state, arrays: dict) -> None:
         self._bonds = state.bonds.numpy().copy()
         self._phi = np.array(arrays["phi"], dtype=np.float64)
         self._phi_device.assign(self._phi)
         self._windows = [(int(r), float(t), int(lo), int(hi)) for r, t, lo, hi in arrays["windows"]]
+        self._strips = {}
+        if "strip_columns" not in arrays:  # a checkpoint of the local or full update
+            return
+        with one_blas_thread():  # the same arithmetic as the run's (threads would sum in another order)
+            for r, (lo, hi) in enumerate(np.asarray(arrays["strip_columns"])):
+                if lo >= 0:
+                    springs = [key for key in np.asarray(arrays["strip_springs"][r]) if key[0] >= 0]
+                    self._strips[r] = FactoredStrip(self._phi[r], np.asarray(arrays["strip_bonds"][r]), int(lo),
+                                                    int(hi), springs)
 
     def crossing_inputs(self, state) -> list:
         """The equilibrium and 1/tau: fixed-grip crossings are then located in closed form."""
@@ -112,6 +144,11 @@ class SingleRelaxationModel(Model):
     def after_breaks(self, state, events: dict) -> None:
         """Update phi of every replica that lost springs (events: dict of [n] arrays)."""
         start = time.perf_counter()
+        with one_blas_thread():
+            self._update_equilibria(events)
+        self.update_seconds += time.perf_counter() - start
+
+    def _update_equilibria(self, events: dict) -> None:
         for r in np.unique(events["replica"]):
             sel = events["replica"] == r
             rows, cols, kinds = events["row"][sel], events["column"][sel], events["kind"][sel]
@@ -124,13 +161,47 @@ class SingleRelaxationModel(Model):
                 changed = np.flatnonzero(np.abs(self._phi[r] - old).max(axis=0) > self.equilibrium_tolerance)
                 lo, hi = (int(changed[0]), int(changed[-1])) if changed.size else (int(cols.min()), int(cols.max()))
                 self.solved_columns += self._lattice.column_count
+            elif self.equilibrium_update == "low_rank":
+                lo, hi = self._update_low_rank(int(r), int(cols.min()), int(cols.max()))
             else:
                 lo, hi = update_equilibrium_locally(self._phi[r], self._bonds[r], (int(cols.min()), int(cols.max())),
                                                     self._lattice.height, self.equilibrium_tolerance)
                 self.solved_columns += hi - lo + 1
             self._windows.append((int(r), float(events["time"][sel].max()), lo, hi))
             self._phi_device[int(r)].assign(self._phi[r])
-        self.update_seconds += time.perf_counter() - start
+
+    def _update_low_rank(self, r: int, first: int, last: int) -> tuple[int, int]:
+        """phi of replica r after springs of columns first..last broke, by its factored window
+        (made anew where the breaks near its edge, or its Green's columns fill STRIP_BYTES); where
+        that does not apply, or the change reaches the window's edge, by the local re-solve.
+        Returns the window re-solved (first, last column), as the local re-solve does."""
+        phi, bonds, cols = self._phi[r], self._bonds[r], self._lattice.column_count
+        margin = self.STRIP_MARGIN * self._lattice.height
+        strip = self._strips.get(r)
+        x = None
+        if (strip is not None and strip.covers(first, last, margin)
+                and (len(strip.springs) + 1) * strip.free_beads * 8 <= self.STRIP_BYTES):
+            x = strip.solve(phi, bonds)
+        if x is None:
+            lo, hi = max(0, first - margin), min(cols - 1, last + margin + self.STRIP_AHEAD * self._lattice.height)
+            try:
+                strip = FactoredStrip(phi, bonds, lo, hi)
+                x = strip.solve(phi, bonds)
+            except np.linalg.LinAlgError:  # a floating cluster in the window
+                strip = None
+        if strip is not None and x is not None:
+            change = np.abs(x - phi[1:-1, strip.lo:strip.hi + 1]).max(axis=0)
+            reached_edge = (strip.lo > 0 and change[0] > self.equilibrium_tolerance) or (
+                strip.hi < cols - 1 and change[-1] > self.equilibrium_tolerance)
+            if not reached_edge:
+                self._strips[r] = strip
+                phi[1:-1, strip.lo:strip.hi + 1] = x
+                self.solved_columns += strip.hi - strip.lo + 1
+                return strip.lo, strip.hi
+        self._strips.pop(r, None)
+        lo, hi = update_equilibrium_locally(phi, bonds, (first, last), self._lattice.height, self.equilibrium_tolerance)
+        self.solved_columns += hi - lo + 1
+        return lo, hi
 
     # A deviation u - u* decays as exp(-t / tau): after this many tau it is below float32
     # resolution of u, and the columns it occupied no longer move.

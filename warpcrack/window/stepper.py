@@ -14,21 +14,17 @@ from .rk4 import WINDOW_ITERATIONS
 from .wake import Wake, examine_initial_wake
 
 
-def window_integrator_for(name: str, span: int, rows: int, replicas: int, device: str) -> str:
-    """The window integrator that ``model.window_integrator = name`` runs ("auto": the faster).
+def window_integrator_for(name: str) -> str:
+    """The window integrator that ``model.window_integrator = name`` runs: "auto" is Chebyshev on
+    every device and at every replica count.
 
-    Both are converged (tests/window/test_chebyshev.py), so "auto" is a speed setting: Chebyshev
-    on the CPU, and on a GPU once the replicas fill the card with a lane per column; RK4 on a
-    GPU below that, where a block's lanes would wait on the step's serial coefficient tables
-    (the measurements: docs/PERFORMANCE.md, "Multi model: step-loop throughput").
+    Both integrators are converged (tests/window/test_chebyshev.py), but not to the same digits: RK4's
+    step leaves V about 9e-4 high at eps = 0.3, where Chebyshev's series is exact to its tolerance.
+    A config must give the same answer on a laptop and on a cluster (issue 20), so the default does
+    not switch integrators by device, whatever RK4's blocks gain on a GPU with few replicas
+    (docs/PERFORMANCE.md, "Multi model: step-loop throughput"); ``rk4`` is there to be asked for.
     """
-    if name != "auto":
-        return name
-    if not wp.get_device(device).is_cuda:
-        return "chebyshev"
-    _, row_lanes = window_lanes(span, rows, replicas, device)
-    return "chebyshev" if row_lanes == 1 else "rk4"
-
+    return "chebyshev" if name == "auto" else name
 
 
 class WindowStepper:
@@ -44,7 +40,7 @@ class WindowStepper:
         self.lattice = lattice
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
         span = extent.span
-        self.integrator = integrator = window_integrator_for(model.window_integrator, span, rows, R, device)
+        self.integrator = integrator = window_integrator_for(model.window_integrator)
         self.name = f"window {integrator}"
         self.section = R * span * rows  # beads of one scratch section
         if integrator == "chebyshev":
