@@ -239,4 +239,12 @@ def main(argv=None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    # run as the module scripts/bench.py imports (baselines.explicit): numba's cache names the module its
+    # compiled functions belong to, and a cache written under one name fails to load under the other
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+    from baselines.explicit import main as baseline_main
+
+    raise SystemExit(baseline_main())
