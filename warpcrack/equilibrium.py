@@ -238,6 +238,16 @@ class FactoredStrip:
         return self._system.nf * self._system.width
 
     @property
+    def spring_count(self) -> int:
+        """Springs broken since the making whose columns of G are held."""
+        return len(self._keys)
+
+    @property
+    def field_at_making(self) -> np.ndarray:
+        """x0, the window's equilibrium with the bonds at the making, [N - 1, width]."""
+        return self.x0.reshape(self._system.width, self._system.nf).T
+
+    @property
     def springs(self) -> np.ndarray:
         """[k, 3] int64: (kind 0 vertical / 1 horizontal, free row, window column) of G's columns, sorted."""
         return np.array(self._keys, dtype=np.int64).reshape(-1, 3)
@@ -297,7 +307,7 @@ class FactoredStrip:
             return None  # a spring to a held bead broke
         k = len(self._keys)
         if k == 0:
-            return self.x0.reshape(width, nf).T
+            return self.field_at_making
         green = self._green[:k]  # G^T
         capacitance = np.eye(k) - (green[:, a] - green[:, b]).T  # I - U^T G, positive definite as A is
         y = _solve_spd_small(capacitance, self.x0[a] - self.x0[b], self.SINGULAR_PIVOT)
@@ -318,6 +328,16 @@ def solve_banded_spd(band: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     return solveh_banded(band, rhs, check_finite=False)
 
 
+FIRST_WINDOW_MARGIN = 8  # heights: a window re-solved after a break reaches this far beyond it, to begin with
+
+
+def edge_change(new: np.ndarray, old: np.ndarray, lo: int, hi: int, cols: int) -> float:
+    """The largest change of a window's solution (``new`` against ``old``, [N - 1, width]) on its edge
+    columns lo and hi, each where it borders held columns (of a lattice of ``cols`` columns)."""
+    change = np.abs(new - old)
+    return max(change[:, 0].max() if lo > 0 else 0.0, change[:, -1].max() if hi < cols - 1 else 0.0)
+
+
 def update_equilibrium_locally(field: np.ndarray, bonds: np.ndarray, columns: tuple[int, int], height: int,
                                tolerance: float = 1e-10) -> tuple[int, int]:
     """Re-solve the equilibrium ``field`` ([rows, cols], in place) after local bond changes.
@@ -330,7 +350,7 @@ def update_equilibrium_locally(field: np.ndarray, bonds: np.ndarray, columns: tu
     covers the whole lattice. Returns the window (first, last column) used.
     """
     rows, cols = bonds.shape
-    margin = 8 * height
+    margin = FIRST_WINDOW_MARGIN * height
     while True:
         lo = max(0, columns[0] - margin)
         hi = min(cols - 1, columns[1] + 1 + margin)
@@ -346,8 +366,7 @@ def update_equilibrium_locally(field: np.ndarray, bonds: np.ndarray, columns: tu
             fixed[:, 0] |= glo < lo  # the held columns beyond the window
             fixed[:, -1] |= ghi > hi
             new = solve_laplace(sub_bonds, fixed, field[:, glo:ghi + 1])[1:-1, lo - glo:hi - glo + 1]
-        change = np.abs(new - old)
-        edge = max(change[:, 0].max() if lo > 0 else 0.0, change[:, -1].max() if hi < cols - 1 else 0.0)
+        edge = edge_change(new, old, lo, hi, cols)
         if edge <= tolerance or (lo == 0 and hi == cols - 1):
             field[1:-1, lo:hi + 1] = new
             return lo, hi

@@ -30,7 +30,8 @@ class FigureProcess:
 
     def __init__(self):
         package_parent = str(Path(__file__).resolve().parent.parent)  # the child imports this warpcrack
-        env = {**os.environ, "PYTHONPATH": os.pathsep.join([package_parent, os.environ.get("PYTHONPATH", "")])}
+        path = [package_parent, *filter(None, os.environ.get("PYTHONPATH", "").split(os.pathsep))]
+        env = {**os.environ, "PYTHONPATH": os.pathsep.join(path)}  # no empty entry: it would add the cwd
         self._process = subprocess.Popen([sys.executable, "-m", "warpcrack.figure_process"], stdin=subprocess.PIPE,
                                          stdout=subprocess.PIPE, env=env, text=True)
 
@@ -108,12 +109,13 @@ def serve() -> None:
     child ignores it and ends when the parent closes its input or exits. On Linux the child
     forks its drawing workers once its imports are done, so that a run's figures are drawn side
     by side, each from the same in-memory Dataset."""
+    import importlib
     import signal
 
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     replies = os.fdopen(os.dup(sys.stdout.fileno()), "w")
     os.dup2(sys.stderr.fileno(), sys.stdout.fileno())  # anything a library prints goes to stderr, not the replies
-    import xarray  # noqa: F401  (the store reader's: imported now, while the parent runs)
+    importlib.import_module("xarray")  # the store reader's: imported now, while the parent runs
 
     from . import plots
     from .store import open_results

@@ -30,7 +30,8 @@ import numpy as np
 import warp as wp
 
 from .. import kernels
-from ..equilibrium import FactoredStrip, equilibrium_displacement, one_blas_thread, update_equilibrium_locally
+from ..equilibrium import (FIRST_WINDOW_MARGIN, FactoredStrip, edge_change, equilibrium_displacement, one_blas_thread,
+                           update_equilibrium_locally)
 from ..lattice import BOND_RIGHT, BOND_UP
 from .base import Model
 
@@ -50,10 +51,9 @@ class SingleRelaxationModel(Model):
     name = "single"
     updates_after_breaks = True
 
-    # low_rank: a factored window reaches STRIP_MARGIN heights beyond the springs broken in it (the reach of
-    # update_equilibrium_locally's first window) and STRIP_AHEAD heights more ahead of the tip, so that the tip
+    # low_rank: a factored window reaches FIRST_WINDOW_MARGIN heights beyond the springs broken in it (the reach
+    # of update_equilibrium_locally's first window) and STRIP_AHEAD heights more ahead of the tip, so that the tip
     # advances that far per factorization; it is made anew once its Green's columns would pass STRIP_BYTES
-    STRIP_MARGIN = 8
     STRIP_AHEAD = 2
     STRIP_BYTES = 256 * 2**20
 
@@ -176,24 +176,22 @@ class SingleRelaxationModel(Model):
         that does not apply, or the change reaches the window's edge, by the local re-solve.
         Returns the window re-solved (first, last column), as the local re-solve does."""
         phi, bonds, cols = self._phi[r], self._bonds[r], self._lattice.column_count
-        margin = self.STRIP_MARGIN * self._lattice.height
+        margin = FIRST_WINDOW_MARGIN * self._lattice.height
         strip = self._strips.get(r)
         x = None
         if (strip is not None and strip.covers(first, last, margin)
-                and (len(strip.springs) + 1) * strip.free_beads * 8 <= self.STRIP_BYTES):
+                and (strip.spring_count + 1) * strip.free_beads * 8 <= self.STRIP_BYTES):
             x = strip.solve(phi, bonds)
         if x is None:
             lo, hi = max(0, first - margin), min(cols - 1, last + margin + self.STRIP_AHEAD * self._lattice.height)
             try:
-                strip = FactoredStrip(phi, bonds, lo, hi)
-                x = strip.solve(phi, bonds)
+                strip = FactoredStrip(phi, bonds, lo, hi)  # made with the present bonds: x0 is the answer
+                x = strip.field_at_making
             except np.linalg.LinAlgError:  # a floating cluster in the window
                 strip = None
-        if strip is not None and x is not None:
-            change = np.abs(x - phi[1:-1, strip.lo:strip.hi + 1]).max(axis=0)
-            reached_edge = (strip.lo > 0 and change[0] > self.equilibrium_tolerance) or (
-                strip.hi < cols - 1 and change[-1] > self.equilibrium_tolerance)
-            if not reached_edge:
+        if strip is not None:
+            old = phi[1:-1, strip.lo:strip.hi + 1]
+            if edge_change(x, old, strip.lo, strip.hi, cols) <= self.equilibrium_tolerance:
                 self._strips[r] = strip
                 phi[1:-1, strip.lo:strip.hi + 1] = x
                 self.solved_columns += strip.hi - strip.lo + 1
