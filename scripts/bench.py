@@ -537,8 +537,7 @@ def print_startup(quick: bool, device: str, rounds: int = 5) -> None:
     import subprocess
     import tempfile
 
-    case = Case("static eps = 0.3", "multi", 1, 1000, multi_static([0.3], 1000, device),
-                lambda flavour, dt, max_steps: explicit.run_numba([0.3], dt=dt, width=1000))
+    case = next(c for c in cases(False, device) if c.label == "static eps = 0.3")  # the time-to-V table's case
     dt, _ = baseline_step(case, case.warpcrack())
     script = Path(__file__).resolve().parent / "baselines" / "explicit.py"
     with tempfile.TemporaryDirectory() as folder:
