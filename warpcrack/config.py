@@ -19,7 +19,11 @@ from typing import Any, List, Optional
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, OmegaConf
 
+from . import grids, overrides
 from .analysis import break_band, velocity_scale
+
+grids.register()  # ${wc.linspace:...} and ${wc.geomspace:...} in any config
+overrides.make_list_parsing_linear()  # a literal list of 4096 values parses in linear time
 
 
 def _config_dir() -> str:
@@ -327,7 +331,15 @@ register_configs()  # at import, as Hydra's structured configs are: whoever comp
 
 def _need(ok: bool, key: str, value: Any, allowed: str) -> None:
     if not ok:
-        raise ConfigError(f"{key} = {value!r} is out of range: allowed {allowed}")
+        raise ConfigError(f"{key} = {_shown(value)} is out of range: allowed {allowed}")
+
+
+def _shown(value: Any, head: int = 3) -> str:
+    """``repr(value)``, a long list cut to its first and last entries and its length (one line)."""
+    if isinstance(value, (list, tuple)) and len(value) > 2 * head + 1:
+        items = [*map(repr, value[:head]), "...", *map(repr, value[-head:])]
+        return f"[{', '.join(items)}] ({len(value)} values)"
+    return repr(value)
 
 
 def _finite(x: Any) -> bool:
@@ -364,6 +376,12 @@ def _resolved(cfg: Any) -> None:
         plain = OmegaConf.to_container(cfg, resolve=True, throw_on_missing=False)
     except OmegaConfBaseException as exc:
         key = getattr(exc, "full_key", None) or "config"
+        grid_error = _grid_error(exc)
+        if grid_error is not None:  # a malformed ${wc.linspace:...} or ${wc.geomspace:...}
+            node = cfg
+            for part in str(key).split("."):  # the node as written: its interpolation string
+                node = node._get_node(part)
+            raise ConfigError(f"{key} = {node._value()} is malformed: {grid_error}") from None
         raise ConfigError(f"{key}: {str(exc).splitlines()[0]}") from None
 
     def walk(node, key):  # no setting is a list of lists or of mappings, and every number is finite
@@ -380,6 +398,15 @@ def _resolved(cfg: Any) -> None:
             raise ConfigError(f"{key} = {node!r} is out of range: allowed a finite number")
 
     walk(plain, "")
+
+
+def _grid_error(exc: BaseException) -> grids.GridError | None:
+    """The grid resolver's own error behind OmegaConf's wrapping of it, if that is what ``exc`` is."""
+    while exc is not None:
+        if isinstance(exc, grids.GridError):
+            return exc
+        exc = exc.__cause__ or exc.__context__
+    return None
 
 
 def _unknown_key(cfg: Any) -> str | None:
@@ -412,10 +439,39 @@ def _unknown_key(cfg: Any) -> str | None:
     return walk(cfg, Config, "")
 
 
-def _static_strain_ceiling(strain: float, lat, m) -> float:
+def _static_strain_ceiling(strain, lat, m):
     """The largest static strain a run resolves: eps_c less twice the break band that a strain of
-    this size has (closer, every spring of the bulk is at its breaking strain in float32)."""
-    return m.strain_critical - 2 * break_band(max(strain * lat.height, m.strain_critical) * lat.spacing, lat.spacing)
+    this size has (closer, every spring of the bulk is at its breaking strain in float32).
+    ``strain``: a number or an array of them (the ceiling of each)."""
+    import numpy as np
+
+    scale = np.maximum(np.asarray(strain, dtype=np.float64) * lat.height, m.strain_critical) * lat.spacing
+    ceiling = m.strain_critical - 2 * break_band(scale, lat.spacing)
+    return float(ceiling) if np.ndim(ceiling) == 0 else ceiling
+
+
+def largest_static_strain(lat, m) -> float:
+    """The largest strain (float64) that :func:`validate` accepts for a static test: below its own
+    :func:`_static_strain_ceiling`. Where a task derives strains, it clips them to this
+    (:func:`clip_static_strains`) instead of having them refused."""
+    import numpy as np
+
+    # for N eps >= eps_c the ceiling is eps_c - 16 eps32 N eps: the bound solves eps = ceiling(eps)
+    s = m.strain_critical / (1.0 + 16.0 * float(np.finfo(np.float32).eps) * lat.height)
+    while not s < _static_strain_ceiling(s, lat, m):
+        s = float(np.nextafter(s, 0.0))
+    return s
+
+
+def clip_static_strains(strains, lat, m):
+    """(strains clipped to :func:`largest_static_strain`, how many were clipped): for grids a task
+    derives from measurements (a dynamic test's eps_max, a bracket), which may land inside the
+    float32 break band below eps_c. Strains a user gives are checked, never clipped."""
+    import numpy as np
+
+    strains = np.asarray(strains, dtype=np.float64)
+    top = largest_static_strain(lat, m)
+    return np.minimum(strains, top), int(np.count_nonzero(strains > top))
 
 
 def validate(cfg: Any) -> None:
@@ -513,20 +569,20 @@ def _check_load(load, lat, m) -> None:
     if load.protocol == "static":
         strains = list(load.strain)
         _need(len(strains) >= 1, "load.strain", strains, "a non-empty list")
-        for k, s in enumerate(strains):
-            # at eps_c every spring of the bulk is at its breaking strain: no crack test, the sample fails at
-            # once; in float32 that holds within the break band of eps_c (twice it, for margin)
-            ok = _finite(s) and 0 <= s
-            ceiling = _static_strain_ceiling(s if ok else 0.0, lat, m)
-            _need(ok and s < ceiling, f"load.strain[{k}]", s,
-                  f"0 <= eps < model.strain_critical - 2 x the float32 break band = {ceiling:.9g}")
+        ok = [_finite(s) and 0 <= s for s in strains]
+        # at eps_c every spring of the bulk is at its breaking strain: no crack test, the sample fails at
+        # once; in float32 that holds within the break band of eps_c (twice it, for margin)
+        ceiling = _static_strain_ceiling([s if good else 0.0 for s, good in zip(strains, ok)], lat, m)
+        for k in (k for k, (s, good) in enumerate(zip(strains, ok)) if not (good and s < ceiling[k])):
+            _need(False, f"load.strain[{k}]", strains[k],
+                  f"0 <= eps < model.strain_critical - 2 x the float32 break band = {ceiling[k]:.9g}")
     else:
         speeds = list(load.U)
         _need(len(speeds) >= 1, "load.U", speeds, "a non-empty list")
         u_c = velocity_scale(m.E, m.eta, lat.spacing)
-        for k, u in enumerate(speeds):
-            _need(_finite(u) and 1e-12 * u_c <= u <= 1e4 * u_c, f"load.U[{k}]", u,
-                  f"1e-12 U_c <= U <= 1e4 U_c (U_c = E d / eta = {u_c:g})")
+        lo, hi = 1e-12 * u_c, 1e4 * u_c
+        for k in (k for k, u in enumerate(speeds) if not (_finite(u) and lo <= u <= hi)):
+            _need(False, f"load.U[{k}]", speeds[k], f"1e-12 U_c <= U <= 1e4 U_c (U_c = E d / eta = {u_c:g})")
         _need(_finite(load.strain_cap) and 0 < load.strain_cap <= 10 * m.strain_critical, "load.strain_cap",
               load.strain_cap, f"0 < cap <= 10 eps_c = {10 * m.strain_critical:g}")
         pull_duration = load.strain_cap * lat.height * lat.spacing / min(speeds)  # strain_cap L / U
