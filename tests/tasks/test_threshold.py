@@ -63,3 +63,19 @@ def test_the_zener_threshold_is_set_by_the_rubbery_modulus(tmp_path, ratio):
     zener = find_threshold(composed(*common, "model=zener", f"model.modulus_ratio={ratio}"), tmp_path / "zener")
     assert (zener["low"], zener["high"]) == (single["low"], single["high"])
     assert zener["c1"] == single["c1"] == pytest.approx(2.3, rel=0.1)
+
+
+def test_a_derived_bracket_end_in_the_break_band_is_clipped_not_refused():
+    """With no initial crack the lattice concentrates no stress (K = 1): eps_c / K puts the derived high at
+    eps_c itself, inside the float32 break band. It is clipped to the largest strain a static test resolves;
+    a high given by the user is still checked."""
+    from warpcrack.config import largest_static_strain
+
+    cfg = composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0", "run.progress=false")
+    validate(cfg)
+    low, high = bracket(cfg)
+    assert high == largest_static_strain(cfg.lattice, cfg.model) and low < high
+    validate(composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0", f"load.strain=[{high!r}]"))
+    with pytest.raises(ConfigError, match="^threshold.high"):
+        validate(composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0",
+                          "threshold.high=0.3199999"))

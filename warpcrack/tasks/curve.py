@@ -186,6 +186,7 @@ def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_d
                       "static_velocity": (("static_point",), ref["velocity"]),
                       "curve_static_velocity": (("curve_point",), static_v),
                       "curve_deviation": (("curve_point",), curve["velocity"] / static_v - 1.0)})
+        result["attrs"]["static_reference_clipped"] = ref["clipped"]  # strains moved out of the break band
     per_replica = {**result["per_replica"], "propagated": np.isfinite(result["per_replica"]["epsilon_min"]),
                    **_common_per_replica(outcome)}
     names = {"per_replica": sorted(result["per_replica"]), "attrs": sorted(result["attrs"])}  # to rebuild the summary
@@ -195,16 +196,28 @@ def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_d
 
 
 def _static_reference(cfg, strains: np.ndarray, epsilon_0: float, folder: Path) -> dict:
-    """Static V at strains spanning the dynamic curve, on a narrower lattice (V does not depend on W)."""
+    """Static V at strains spanning the dynamic curve, on a narrower lattice (V does not depend on W).
+
+    The grid is derived from the measured curve, whose top may lie inside the float32 break band
+    below eps_c, where a static test is refused: it is clipped to the largest strain a static test
+    accepts (:func:`warpcrack.config.clip_static_strains`), never refused, and the log says so."""
     lo = max(1.03 * epsilon_0, float(strains.min()))
     hi = max(float(strains.max()), lo * 1.01)
-    grid = np.geomspace(lo, hi, cfg.analysis.static_points)
+    grid, clipped = config.clip_static_strains(np.geomspace(lo, hi, cfg.analysis.static_points), cfg.lattice,
+                                               cfg.model)
+    if clipped:
+        log.warning("static reference: %d of its strains (up to %.9g, from the dynamic curve) lie in the float32 "
+                    "break band below eps_c; clipped to %.9g, the largest a static test resolves", clipped, hi,
+                    grid.max())
+    grid = np.unique(grid)  # clipped ends may coincide
     ref_cfg = OmegaConf.merge(cfg, {"load": {"protocol": "static", "strain": grid.tolist()},
                                     "lattice": {"width": min(cfg.lattice.width, cfg.analysis.static_width)},
                                     "output": {"plots": False}})
-    log.info("static reference: %d strains in [%.4f, %.4f] on W = %d", grid.size, lo, hi, ref_cfg.lattice.width)
+    log.info("static reference: %d strains in [%.4f, %.4f] on W = %d", grid.size, grid.min(), grid.max(),
+             ref_cfg.lattice.width)
     summary = run(ref_cfg, folder)
-    return {"strain": np.asarray(summary["strain"]), "velocity": np.asarray(summary["velocity"])}
+    return {"strain": np.asarray(summary["strain"]), "velocity": np.asarray(summary["velocity"]),
+            "clipped": clipped}
 
 
 def _report_critical_speeds(model, lattice, speeds) -> None:

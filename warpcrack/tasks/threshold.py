@@ -46,8 +46,16 @@ def bracket(cfg, estimate: float | None = None) -> tuple[float, float]:
     if estimate is None:
         estimate = static_threshold(Lattice.from_config(cfg.lattice), ec)
     low = float(th.low) if th.low is not None else (1.0 - BRACKET_WIDTH) * estimate
-    high = float(th.high) if th.high is not None else min((1.0 + BRACKET_WIDTH) * estimate, 0.5 * (estimate + ec))
-    return low, high
+    if th.high is not None:
+        return low, float(th.high)
+    high = min((1.0 + BRACKET_WIDTH) * estimate, 0.5 * (estimate + ec))
+    # derived, so clipped to what a static test resolves rather than refused (a lattice that concentrates
+    # almost no stress puts it in the float32 break band below eps_c)
+    clipped, n = config.clip_static_strains([high], cfg.lattice, cfg.model)
+    if n:
+        log.warning("threshold.high: the derived %.9g lies in the float32 break band below eps_c; clipped to %.9g",
+                    high, clipped[0])
+    return low, float(clipped[0])
 
 
 def validate(cfg) -> None:
@@ -59,14 +67,13 @@ def validate(cfg) -> None:
         if th[key] is not None:
             _need(_finite(th[key]) and 0 < th[key] < m.strain_critical, f"threshold.{key}", th[key],
                   f"0 < strain < model.strain_critical = {m.strain_critical}")
-    low, high = bracket(cfg)
-    # derived from eps_c/K: with no crack (K = 1) there is no threshold below eps_c, only bulk failure
+    low, high = bracket(cfg)  # a derived end is clipped into range, a given one checked
     ceiling = _static_strain_ceiling(high, lat, m)
     _need(high < ceiling, "threshold.high", high,
-          f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g} (null derives it from eps_c/K "
-          f"of the lattice: lattice.crack_length = {lat.crack_length} concentrates too little stress for a "
-          "threshold below eps_c)")
-    _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
+          f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g}")
+    _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}" + (
+        "" if th.high is not None else f" (null derives it from eps_c/K of the lattice: lattice.crack_length = "
+        f"{lat.crack_length} concentrates too little stress for a threshold below eps_c)"))
     _need(th.points >= 2, "threshold.points", th.points, ">= 2")
     # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
     _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < high - low,
