@@ -75,7 +75,8 @@ def test_a_derived_bracket_end_in_the_break_band_is_clipped_not_refused():
     validate(cfg)
     low, high = bracket(cfg)
     assert high == largest_static_strain(cfg.lattice, cfg.model) and low < high
-    validate(composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0", f"load.strain=[{high!r}]"))
+    validate(composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0",
+                      f"load.strain=[{high!r}]"))
     with pytest.raises(ConfigError, match="^threshold.high"):
         validate(composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0",
                           "threshold.high=0.3199999"))
