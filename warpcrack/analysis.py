@@ -35,24 +35,99 @@ def energy_release_rate(E: float, strain, sample_height: float):
     return 0.5 * E * np.asarray(strain, dtype=np.float64) ** 2 * sample_height
 
 
+@dataclass(frozen=True)
+class TipHistories:
+    """The tip advances of R replicas, concatenated replica by replica (compressed rows).
+
+    ``offsets`` [R + 1] int64: replica r's advances are ``offsets[r]:offsets[r + 1]``; ``time`` [n]
+    float64 (time) of each advance, non-decreasing within a replica; ``length`` [n] int64 (columns):
+    the crack length after it, increasing within a replica."""
+
+    offsets: np.ndarray
+    time: np.ndarray
+    length: np.ndarray
+
+    @property
+    def replica_count(self) -> int:
+        return self.offsets.size - 1
+
+    @property
+    def replica(self) -> np.ndarray:
+        """[n] int64: the replica of each advance."""
+        return np.repeat(np.arange(self.replica_count), np.diff(self.offsets))
+
+    def of(self, r: int) -> tuple[np.ndarray, np.ndarray]:
+        """(time [m], crack_length [m]) of replica r."""
+        a, b = self.offsets[r], self.offsets[r + 1]
+        return self.time[a:b], self.length[a:b]
+
+    def where(self, keep: np.ndarray) -> "TipHistories":
+        """The advances where ``keep`` [n] bool is True, each replica's kept in order."""
+        counts = np.bincount(self.replica[keep], minlength=self.replica_count)
+        return TipHistories(np.concatenate([[0], np.cumsum(counts)]), self.time[keep], self.length[keep])
+
+
+def tip_histories(replica: np.ndarray, time: np.ndarray, column: np.ndarray, replica_count: int,
+                  initial_length: int, block_beads: int = 2**22) -> TipHistories:
+    """The tip history of every replica from its crack-layer vertical breaks, in O(events + R W).
+
+    replica, time, column: [n] of those breaks (time; columns), any order. The crack length is
+    the first intact column; a break advances the tip when it takes the first intact spring, to
+    the next column still intact. Breaks of one replica are taken in time order, a stable sort
+    keeping the given order among equal times. In that order, a column's break advances the tip
+    exactly when it comes after the breaks of every column from ``initial_length`` up to it, so
+    with ``rank`` [R, cols] the order of each column's first break, the advancing columns are the
+    running maxima of ``rank`` along a replica, and the length after one is the next such column.
+    Replicas are taken in blocks of about ``block_beads`` entries of ``rank`` (memory)."""
+    replica = np.asarray(replica, dtype=np.int64)
+    time = np.asarray(time, dtype=np.float64)
+    column = np.asarray(column, dtype=np.int64)
+    keep = column >= initial_length  # the initial crack's columns are cut from the start
+    replica, time, column = replica[keep], time[keep], column[keep]
+    order = np.lexsort((np.arange(replica.size), time, replica))  # by replica, then time, then as given
+    replica, time, column = replica[order], time[order], column[order]
+    width = int(column.max(initial=initial_length - 1)) - initial_length + 2  # + one column never broken
+    never = np.iinfo(np.int64).max
+    bounds = np.searchsorted(replica, np.arange(replica_count + 1))
+    block = max(1, block_beads // width)
+    times, lengths, counts = [], [], []
+    for lo in range(0, replica_count, block):
+        hi = min(lo + block, replica_count)
+        first, last = bounds[lo], bounds[hi]
+        rank = np.full((hi - lo, width), never, dtype=np.int64)
+        # the order of each (replica, column)'s first break
+        np.minimum.at(rank, (replica[first:last] - lo, column[first:last] - initial_length),
+                      np.arange(first, last, dtype=np.int64))
+        earlier = np.maximum.accumulate(rank, axis=1)
+        advances = np.empty_like(rank, dtype=bool)
+        advances[:, 0] = True
+        advances[:, 1:] = rank[:, 1:] > earlier[:, :-1]
+        r, c = np.nonzero(advances)  # per replica: the advancing columns, then the first never broken
+        broke = rank[r, c] != never
+        after = np.flatnonzero(broke) + 1  # the next advancing column of the same replica: the new length
+        times.append(time[rank[r[broke], c[broke]]])
+        lengths.append(c[after] + initial_length)
+        counts.append(np.bincount(r[broke], minlength=hi - lo))
+    counts = np.concatenate(counts) if counts else np.zeros(0, np.int64)
+    offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
+    cat = lambda parts, dtype: np.concatenate(parts).astype(dtype) if parts else np.zeros(0, dtype)  # noqa: E731
+    return TipHistories(offsets, cat(times, np.float64), cat(lengths, np.int64))
+
+
+def crack_tip_histories(events: dict, replica_count: int, crack_row: int, crack_length: int) -> TipHistories:
+    """:func:`tip_histories` of a run's event log (dict of [n] arrays: replica, row, column, kind, time)."""
+    sel = (events["row"] == crack_row) & (events["kind"] == 0)  # the crack layer's vertical springs
+    return tip_histories(events["replica"][sel], events["time"][sel], events["column"][sel], replica_count,
+                         crack_length)
+
+
 def tip_history(event_time: np.ndarray, event_column: np.ndarray, initial_length: int) -> tuple[np.ndarray, np.ndarray]:
     """Crack length after each tip advance, from one replica's crack-layer vertical breaks.
 
     event_time, event_column: [n] break times (time) and columns, any order.
-    Returns (time [m], crack_length [m]) at the events that advanced the tip.
-    """
-    order = np.argsort(event_time, kind="stable")
-    broken = set()
-    tip = initial_length
-    times, lengths = [], []
-    for t, c in zip(event_time[order], event_column[order]):
-        broken.add(int(c))
-        if int(c) == tip:
-            while tip in broken:
-                tip += 1
-            times.append(float(t))
-            lengths.append(tip)
-    return np.asarray(times, dtype=np.float64), np.asarray(lengths, dtype=np.int64)
+    Returns (time [m], crack_length [m]) at the events that advanced the tip (:func:`tip_histories`)."""
+    event_time = np.asarray(event_time)
+    return tip_histories(np.zeros(event_time.size, np.int64), event_time, event_column, 1, initial_length).of(0)
 
 
 @dataclass(frozen=True)
@@ -64,25 +139,92 @@ class VelocityFit:
     ok: bool
 
 
-def fit_velocity(times: np.ndarray, lengths: np.ndarray, window: tuple[float, float], min_points: int) -> VelocityFit:
-    """Slope of crack length vs time over tip positions inside ``window`` (columns)."""
-    sel = (lengths >= window[0]) & (lengths <= window[1])
-    n = int(sel.sum())
-    if n < max(min_points, 4):
-        return VelocityFit(float("nan"), float("nan"), n, float("nan"), False)
-    t, a = times[sel], lengths[sel].astype(np.float64)
-    if t.max() == t.min():  # the tip crossed the window at one instant (a cascade of breaks): V is infinite
-        return VelocityFit(float("inf"), 0.0, n, 0.0, True)
+@dataclass(frozen=True)
+class VelocityFits:
+    """One :class:`VelocityFit` per replica, as [R] arrays (iterating gives the fits)."""
+
+    velocity: np.ndarray  # [R] float64, d / time
+    stderr: np.ndarray  # [R] float64
+    points: np.ndarray  # [R] int64
+    steadiness: np.ndarray  # [R] float64
+    ok: np.ndarray  # [R] bool
+
+    def __len__(self) -> int:
+        return self.velocity.size
+
+    def __getitem__(self, r: int) -> VelocityFit:
+        return VelocityFit(float(self.velocity[r]), float(self.stderr[r]), int(self.points[r]),
+                           float(self.steadiness[r]), bool(self.ok[r]))
+
+    def __iter__(self):
+        return (self[r] for r in range(len(self)))
+
+
+def _segment_sums(values: np.ndarray, segment: np.ndarray, count: int) -> np.ndarray:
+    return np.bincount(segment, weights=values, minlength=count)
+
+
+def _segment_slopes(t: np.ndarray, a: np.ndarray, segment: np.ndarray, count: int):
+    """Least-squares slope of a against t in each segment ([n] values, [n] segment ids in 0..count-1):
+    (slope [count], centred t [n], mean a [count], sum of centred t^2 [count], size [count])."""
+    size = np.bincount(segment, minlength=count)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        tc = t - (_segment_sums(t, segment, count) / size)[segment]
+        a_mean = _segment_sums(a, segment, count) / size
+        stt = _segment_sums(tc * tc, segment, count)
+        slope = _segment_sums(tc * (a - a_mean[segment]), segment, count) / stt
+    return slope, tc, a_mean, stt, size
+
+
+def _distinct_counts(t: np.ndarray, segment: np.ndarray, count: int) -> np.ndarray:
+    """[count]: distinct values of t in each segment, t sorted within a segment."""
+    new = np.ones(t.size, dtype=np.int64)
+    new[1:] = (t[1:] != t[:-1]) | (segment[1:] != segment[:-1])
+    return np.bincount(segment, weights=new, minlength=count).astype(np.int64)
+
+
+def fit_velocities(histories: TipHistories, window: tuple[float, float], min_points: int) -> VelocityFits:
+    """The slope of crack length against time over the tip positions inside ``window`` (columns), for
+    every replica at once. Fewer than ``max(min_points, 4)`` positions: NaN, not ok; a window crossed at
+    one instant (a cascade): inf; halves of fewer than two distinct times (springs failing in bursts): NaN.
+    ``steadiness`` compares the slopes of the two halves of the window's positions."""
+    R = histories.replica_count
+    sel = (histories.length >= window[0]) & (histories.length <= window[1])
+    seg = histories.replica[sel]
+    t, a = histories.time[sel], histories.length[sel].astype(np.float64)
+    slope, tc, a_mean, stt, n = _segment_slopes(t, a, seg, R)
+    start = np.concatenate([[0], np.cumsum(n)])[:-1]
+    rank = np.arange(t.size) - start[seg]  # position inside its replica's window
     half = n // 2
-    if min(np.unique(t[:half]).size, np.unique(t[half:]).size) < 2:  # springs failing together: no slope
-        return VelocityFit(float("nan"), float("nan"), n, float("nan"), False)
-    t0 = t.mean()
-    slope, intercept = np.polyfit(t - t0, a, 1)
-    resid = a - (slope * (t - t0) + intercept)
-    stderr = float(np.sqrt(resid @ resid / (n - 2) / np.sum((t - t0) ** 2)))
-    v1 = np.polyfit(t[:half], a[:half], 1)[0]
-    v2 = np.polyfit(t[half:], a[half:], 1)[0]
-    return VelocityFit(float(slope), stderr, n, float(abs(v1 - v2) / slope), bool(slope > 0))
+    second = rank >= half[seg]
+    halves = 2 * seg + second  # segment ids of the two halves
+    v_half = _segment_slopes(t, a, halves, 2 * R)[0].reshape(R, 2)
+    distinct = _distinct_counts(t, halves, 2 * R).reshape(R, 2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        resid = a - (slope[seg] * tc + a_mean[seg])
+        stderr = np.sqrt(_segment_sums(resid * resid, seg, R) / (n - 2) / stt)
+        steadiness = np.abs(v_half[:, 0] - v_half[:, 1]) / slope
+    few = n < max(min_points, 4)
+    t_min = np.full(R, np.inf)
+    t_max = np.full(R, -np.inf)
+    np.minimum.at(t_min, seg, t)
+    np.maximum.at(t_max, seg, t)
+    instant = ~few & (t_max == t_min)
+    bursts = ~few & ~instant & (distinct.min(axis=1) < 2)
+    nan = few | bursts
+    velocity = np.where(nan, np.nan, np.where(instant, np.inf, slope))
+    stderr = np.where(nan, np.nan, np.where(instant, 0.0, stderr))
+    steadiness = np.where(nan, np.nan, np.where(instant, 0.0, steadiness))
+    ok = ~nan & (instant | (slope > 0))
+    return VelocityFits(velocity, stderr, n.astype(np.int64), steadiness, ok)
+
+
+def fit_velocity(times: np.ndarray, lengths: np.ndarray, window: tuple[float, float], min_points: int) -> VelocityFit:
+    """Slope of crack length vs time over tip positions inside ``window`` (columns): :func:`fit_velocities`
+    of one replica (``times`` non-decreasing)."""
+    times = np.asarray(times, dtype=np.float64)
+    one = TipHistories(np.array([0, times.size]), times, np.asarray(lengths, dtype=np.int64))
+    return fit_velocities(one, window, min_points)[0]
 
 
 def break_band(displacement_scale: float, spacing: float) -> float:
@@ -98,14 +240,9 @@ def stationary_window(crack_length: int, stop_column: int, height: int, skip_sta
 
 
 def replica_velocities(events: dict, replica_count: int, crack_row: int, crack_length: int,
-                       window: tuple[float, float], min_points: int) -> list[VelocityFit]:
-    """One VelocityFit per replica from the run's event log (dict of [n] arrays)."""
-    fits = []
-    for r in range(replica_count):
-        sel = (events["replica"] == r) & (events["row"] == crack_row) & (events["kind"] == 0)
-        t, a = tip_history(events["time"][sel], events["column"][sel], crack_length)
-        fits.append(fit_velocity(t, a, window, min_points))
-    return fits
+                       window: tuple[float, float], min_points: int) -> VelocityFits:
+    """The fits of every replica from the run's event log (dict of [n] arrays)."""
+    return fit_velocities(crack_tip_histories(events, replica_count, crack_row, crack_length), window, min_points)
 
 
 # -- dynamic (constant-speed) test ----------------------------------------------------------
@@ -116,32 +253,54 @@ def critical_speeds(E: float, eta: float, spacing: float, height: int) -> tuple[
     return u_c, u_c / height
 
 
+def local_velocity_curves(histories: TipHistories, half_window: int, window: tuple[float, float],
+                          chunk: int = 2**18) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """V along accelerating cracks: the least-squares slope over +-``half_window`` tip advances, for
+    every replica at once.
+
+    Returns (replica, time, crack length, V), each [m], at every tip advance whose whole fitting
+    stencil (of its own replica) lies inside ``window`` (columns) and holds at least three distinct
+    times (springs failing together have no velocity); the applied strain at ``time`` gives V(eps).
+    The stencils are taken ``chunk`` at a time (memory)."""
+    k = int(half_window)
+    n = histories.time.size
+    replica = histories.replica
+    centre = np.arange(k, n - k)
+    same = replica[centre - k] == replica[centre + k] if centre.size else np.zeros(0, bool)
+    inside = same & (histories.length[centre - k] >= window[0]) & (histories.length[centre + k] <= window[1])
+    centre = centre[inside]
+    offsets = np.arange(-k, k + 1)
+    slopes, kept = [], []
+    for lo in range(0, centre.size, chunk):
+        at = centre[lo:lo + chunk]
+        t = histories.time[at[:, None] + offsets]  # [m, 2k + 1]
+        a = histories.length[at[:, None] + offsets].astype(np.float64)
+        distinct = 1 + np.count_nonzero(t[:, 1:] != t[:, :-1], axis=1)
+        tc = t - t.mean(axis=1, keepdims=True)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            slope = (tc * (a - a.mean(axis=1, keepdims=True))).sum(axis=1) / (tc * tc).sum(axis=1)
+        good = distinct >= 3
+        slopes.append(slope[good])
+        kept.append(at[good])
+    at = np.concatenate(kept) if kept else np.zeros(0, np.int64)
+    velocity = np.concatenate(slopes) if slopes else np.zeros(0)
+    return replica[at], histories.time[at], histories.length[at], velocity
+
+
 def local_velocity_curve(times: np.ndarray, lengths: np.ndarray, half_window: int,
                          window: tuple[float, float]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """V along an accelerating crack: least-squares slope over +-half_window tip advances.
 
     Returns (time, crack length, V) at every tip advance whose whole fitting stencil lies
-    inside ``window`` (columns); the applied strain at ``time`` gives V(eps).
+    inside ``window`` (columns): :func:`local_velocity_curves` of one replica (``times`` non-decreasing).
     """
-    n = times.size
-    k = half_window
-    out_t, out_a, out_v = [], [], []
-    for i in range(k, n - k):
-        if lengths[i - k] < window[0] or lengths[i + k] > window[1]:
-            continue
-        t = times[i - k:i + k + 1]
-        a = lengths[i - k:i + k + 1].astype(np.float64)
-        if np.unique(t).size < 3:  # springs failing together: no velocity to fit
-            continue
-        out_t.append(times[i])
-        out_a.append(lengths[i])
-        out_v.append(np.polyfit(t - t.mean(), a, 1)[0])
-    return np.asarray(out_t), np.asarray(out_a), np.asarray(out_v)
+    times = np.asarray(times, dtype=np.float64)
+    one = TipHistories(np.array([0, times.size]), times, np.asarray(lengths, dtype=np.int64))
+    return local_velocity_curves(one, half_window, window)[1:]
 
 
-def dynamic_bounds(first_advance_strain: float, bulk_failure_strain: float, reached_edge: bool,
-                   strain_critical: float) -> tuple[float, float]:
-    """(eps_min, eps_max) of one dynamic replica.
+def dynamic_bounds(first_advance_strain, bulk_failure_strain, reached_edge, strain_critical: float):
+    """(eps_min, eps_max, observed) of dynamic replicas (numbers, or [R] arrays alike).
 
     eps_min: the global strain at the first tip advance (NaN if the tip never moved).
     eps_max: the least upper bound of the V(eps) relation: the onset of bulk failure when
@@ -150,9 +309,11 @@ def dynamic_bounds(first_advance_strain: float, bulk_failure_strain: float, reac
     bound the breaking rule implies, not a measurement (the tip may simply have reached the
     edge first; a wider lattice, or the strain cap, shows which).
     """
-    observed = bool(np.isfinite(bulk_failure_strain))
-    eps_max = bulk_failure_strain if observed else strain_critical
-    return first_advance_strain, eps_max, observed
+    observed = np.isfinite(bulk_failure_strain)
+    eps_max = np.where(observed, bulk_failure_strain, strain_critical)
+    if np.ndim(observed) == 0:
+        return float(first_advance_strain), float(eps_max), bool(observed)
+    return np.asarray(first_advance_strain, dtype=np.float64), eps_max, observed
 
 
 def fit_through_origin(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
@@ -198,26 +359,19 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
     L = height * spacing
     R = speed.size
     u_c, u_cm = critical_speeds(E, eta, spacing, height)
-    eps_min, eps_max = np.full(R, np.nan), np.full(R, np.nan)
-    observed = np.zeros(R, bool)
-    curve = {k: [] for k in ("replica", "time", "strain", "crack_length", "velocity")}
     window = (crack_length + skip_start * height, stop_column - skip_end * height)
-    for r in range(R):
-        sel = (events["replica"] == r) & (events["row"] == crack_row) & (events["kind"] == 0)
-        t, a = tip_history(events["time"][sel], events["column"][sel], crack_length)
-        first = speed[r] * t[0] / L if t.size else float("nan")
-        bulk = speed[r] * bulk_failure_time[r] / L
-        if np.isfinite(bulk_failure_time[r]):  # after the bulk fails, tip advances are no crack growth
-            keep = t < bulk_failure_time[r]
-            t, a = t[keep], a[keep]
-        eps_min[r], eps_max[r], observed[r] = dynamic_bounds(first, bulk, int(stop_reason[r]) == 1, strain_critical)
-        ct, ca, cv = local_velocity_curve(t, a, half_window, window)
-        curve["replica"].append(np.full(ct.size, r, np.int32))
-        curve["time"].append(ct)
-        curve["strain"].append(speed[r] * ct / L)
-        curve["crack_length"].append(ca.astype(np.int32))
-        curve["velocity"].append(cv)
-    curve = {k: np.concatenate(v) if v else np.zeros(0) for k, v in curve.items()}
+    histories = crack_tip_histories(events, R, crack_row, crack_length)
+    moved = np.diff(histories.offsets) > 0
+    first_time = np.full(R, np.nan)
+    first_time[moved] = histories.time[histories.offsets[:-1][moved]]
+    bulk = speed * bulk_failure_time / L
+    eps_min, eps_max, observed = dynamic_bounds(speed * first_time / L, bulk, stop_reason == 1, strain_critical)
+    # after the bulk fails, tip advances are no crack growth
+    failed = bulk_failure_time[histories.replica]
+    histories = histories.where(~(np.isfinite(failed) & (histories.time >= failed)))
+    replica, ct, ca, cv = local_velocity_curves(histories, half_window, window)
+    curve = {"replica": replica.astype(np.int32), "time": ct, "strain": speed[replica] * ct / L,
+             "crack_length": ca.astype(np.int32), "velocity": cv}
     ratio = speed / (u_cm if model == "multi" else u_c)
     delta_min = (eps_min - epsilon_0) / epsilon_0
     delta_max = (strain_critical - eps_max) / strain_critical

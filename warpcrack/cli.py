@@ -42,6 +42,7 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
     gets one line on stderr and exit code 2."""
     from .device import DeviceError
     from .simulation import NumericalInstabilityError
+    from .state import EventLogOverflowError
     from .store import StoreError
     from .tasks import task_module, validate
 
@@ -49,7 +50,7 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
         validate(cfg)  # every task: before any compute
         task = task_module(cfg.task)
         result = task.run(cfg, output_dir)
-    except (ConfigError, DeviceError, StoreError, NumericalInstabilityError) as exc:
+    except (ConfigError, DeviceError, StoreError, NumericalInstabilityError, EventLogOverflowError) as exc:
         print(f"warpcrack: error: {exc}", file=sys.stderr)
         sys.exit(2)
     except interrupt.RunInterrupted as exc:

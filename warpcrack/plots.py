@@ -20,7 +20,7 @@ from matplotlib.ticker import FixedLocator, FuncFormatter, MaxNLocator, NullForm
 
 from omegaconf import OmegaConf  # noqa: E402
 
-from .analysis import crack_velocity_scale, energy_release_rate, tip_history  # noqa: E402
+from .analysis import crack_tip_histories, crack_velocity_scale, energy_release_rate  # noqa: E402
 from .equilibrium import static_threshold  # noqa: E402
 from .lattice import Lattice  # noqa: E402
 
@@ -115,18 +115,17 @@ def crack_length_from_events(ds) -> list[tuple[np.ndarray, np.ndarray]]:
 
     Returns one pair (time [m + 2], crack_length [m + 2]) per replica (time in the store's
     units, length in columns d): (0, a0), then (t_i, a_i) at each tip advance
-    (:func:`analysis.tip_history`), then (final_time, a_m). Draw it with ``drawstyle="steps-post"``.
+    (:func:`analysis.crack_tip_histories`), then (final_time, a_m). Draw it with ``drawstyle="steps-post"``.
     """
     lat = ds.attrs["config"]["lattice"]
     a0 = int(lat["crack_length"])
     crack_row = lat["height"] // 2 if lat["crack_row"] is None else lat["crack_row"]
-    replica, row = ds["event_replica"].values, ds["event_row"].values
-    kind, time, column = ds["event_kind"].values, ds["event_time"].values, ds["event_column"].values
+    events = {k: ds[f"event_{k}"].values for k in ("replica", "row", "column", "kind", "time")}
     final_time = ds["final_time"].values if "final_time" in ds else None
+    tips = crack_tip_histories(events, ds.sizes["replica"], crack_row, a0)
     histories = []
     for r in range(ds.sizes["replica"]):
-        sel = (replica == r) & (row == crack_row) & (kind == 0)
-        t, a = tip_history(time[sel], column[sel], a0)
+        t, a = tips.of(r)
         last = a[-1] if a.size else a0
         end = t[-1] if t.size else 0.0
         if final_time is not None and np.isfinite(final_time[r]):

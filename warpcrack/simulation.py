@@ -34,6 +34,15 @@ log = logging.getLogger(__name__)
 __all__ = ["NumericalInstabilityError", "ReplicaOutcome", "SimState", "Simulation", "Snapshot", "StopReason"]
 
 
+def event_capacity(replicas: int, sync_steps: int, springs: int) -> int:
+    """Slots of the event log between two host reads: 16 per replica and iteration (a run breaks about
+    one), but no more than 2^22 (117 MB) where 4 per replica and iteration fit in that, never fewer
+    than 65536, and never more than twice the springs. An overflow stops the run in one line (lower
+    run.sync_steps)."""
+    per_iteration = replicas * sync_steps
+    return int(min(2 * springs, max(65536, min(16 * per_iteration, max(4 * per_iteration, 2**22)))))
+
+
 class Simulation:
     """Runs one model under one loading protocol on R replicas until each one stops."""
 
@@ -103,8 +112,10 @@ class Simulation:
         R, lat, drive = self.replica_count, self.lattice, self.drive
         u0 = self.loading.initial_displacement(lat)
         bonds = lat.cut_initial_crack(lat.intact_bonds(R))
-        capacity = int(min(2 * bonds.size, max(65536, 16 * R * self.run_cfg.sync_steps)))
+        capacity = event_capacity(R, int(self.run_cfg.sync_steps), bonds.size)
         z = lambda dtype, n=R: wp.zeros(n, dtype=dtype, device=device)  # noqa: E731
+        # only the first event_count entries are ever read: no fill needed (hundreds of MB at R = 4096)
+        log_slots = lambda dtype: wp.empty(capacity, dtype=dtype, device=device)  # noqa: E731
         state = SimState(
             device=device,
             displacement=wp.array(np.stack([u0] * self.stepper.displacement_buffers), dtype=wp.float32,
@@ -126,12 +137,12 @@ class Simulation:
             stop_reason=z(wp.int32),
             advance=wp.zeros((R, 2), dtype=wp.float64, device=device),  # the crack was made at t = 0
             event_count=z(wp.int32, 1),
-            event_replica=z(wp.int32, capacity),
-            event_row=z(wp.int32, capacity),
-            event_column=z(wp.int32, capacity),
-            event_kind=z(wp.int32, capacity),
-            event_span=z(wp.int32, capacity),
-            event_time=z(wp.float64, capacity),
+            event_replica=log_slots(wp.int32),
+            event_row=log_slots(wp.int32),
+            event_column=log_slots(wp.int32),
+            event_kind=log_slots(wp.int32),
+            event_span=log_slots(wp.int32),
+            event_time=log_slots(wp.float64),
             nominal_step=self.nominal_step,
             strain_tolerance=float(self.rule.strain_tolerance),
             top_free=int(drive.top_free),
@@ -267,8 +278,7 @@ class Simulation:
                 f"replica {bad}: displacement became non-finite or exceeded {self.displacement_bound:.3g} "
                 f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
                 "parameters - lower model.dt_safety")
-        for r in np.unique(events["replica"]):
-            loop["last_break"][r] = events["time"][events["replica"] == r].max()
+        np.maximum.at(loop["last_break"], events["replica"], events["time"])  # breaks come later than before
         # device-side stops, each at its instant: the stop column, bulk failure, the time limit
         codes = s.stop_reason.numpy()
         for r in np.flatnonzero(running_before & (active == 0) & (status == StopReason.RUNNING)):

@@ -35,6 +35,10 @@ class NumericalInstabilityError(RuntimeError):
     """The integration produced non-finite or out-of-bound displacements."""
 
 
+class EventLogOverflowError(RuntimeError):
+    """More springs broke between two host reads than the event log holds (message: one line)."""
+
+
 @dataclass
 class SimState:
     """Device arrays of all replicas. R replicas, rows = N + 1, cols = W + 1."""
@@ -88,7 +92,7 @@ class SimState:
         """Events ``start..stop`` of the device buffer, one per broken spring (a span is expanded
         into its columns); dict of [n] arrays."""
         if stop > self.event_time.shape[0]:
-            raise RuntimeError(f"{stop} spring breaks between two host reads overflowed the event buffer "
+            raise EventLogOverflowError(f"{stop} spring breaks between two host reads overflowed the event buffer "
                                f"({self.event_time.shape[0]}); lower run.sync_steps")
         span = self.event_span[start:stop].numpy()
         expand = lambda a: np.repeat(a[start:stop].numpy(), span)  # noqa: E731

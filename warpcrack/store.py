@@ -71,8 +71,10 @@ SCHEMA_VERSION = 3
 # metadata (open_results adds the first two in memory). Both are read, never resumed.
 READABLE_SCHEMAS = (1, 2, 3)
 STATUSES = ("running", "complete", "failed", "interrupted")
-SAMPLE_CHUNK = 512
-EVENT_CHUNK = 8192
+EVENT_CHUNK = 2**17  # events per chunk (1 MiB of times): a flush appends to one or two chunks
+CHUNK_BYTES = 4 * 2**20  # the field, checkpoint arrays and results: chunks of a few MiB, cut along the first axis
+SERIES_CHUNK_BYTES = 2**20  # the time series: replicas x samples blocks, so that a flush rewrites little
+SERIES_REPLICAS = 1024  # replicas per time-series chunk
 CHECKPOINT_SLOTS = ("checkpoint_a", "checkpoint_b")  # written in turn: the current one is never touched
 COMMITTED_DIMS = {"sample": "committed_samples", "event": "committed_events"}
 
@@ -151,18 +153,18 @@ class ZarrWriter:
                 for name, values in replica_coords.items():
                     _create(root, name, (R,), np.float64, ("replica",), np.nan)[:] = values
                 self.coordinates = " ".join(replica_coords)  # of every array along replica
-                _create(root, "time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=(R, SAMPLE_CHUNK),
+                _create(root, "time", (R, 0), np.float64, ("replica", "sample"), np.nan, chunks=series_chunks(R),
                         coordinates=self.coordinates)
-                _create(root, "crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=(R, SAMPLE_CHUNK),
+                _create(root, "crack_length", (R, 0), np.int32, ("replica", "sample"), -1, chunks=series_chunks(R),
                         coordinates=self.coordinates)
                 for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
                                     ("event_column", np.int32), ("event_kind", np.int8)):
                     _create(root, name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
                 # the final field, written now as fill so that every chunk exists from the start
                 _create(root, "displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
-                        chunks=(1, rows, cols), coordinates=self.coordinates)[...] = np.nan
+                        chunks=chunks_along_first((R, rows, cols), 4), coordinates=self.coordinates)[...] = np.nan
                 _create(root, "bonds", (R, rows, cols), np.uint8, ("replica", "row", "column"), 0,
-                        chunks=(1, rows, cols), coordinates=self.coordinates)[...] = 0
+                        chunks=chunks_along_first((R, rows, cols), 1), coordinates=self.coordinates)[...] = 0
                 record = sorted(name for name, _ in root.arrays())  # what a partial store holds
                 root.update_attributes({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
                                         "status": "running", "committed_samples": 0, "committed_events": 0,
@@ -232,7 +234,7 @@ class ZarrWriter:
                 arr = arrays.get(key)
                 if arr is None or arr.shape != values.shape or arr.dtype != values.dtype:
                     arr = _create(group, key, values.shape, values.dtype, None, 0,
-                                  chunks=values.shape if values.size else (1,), overwrite=True)
+                                  chunks=chunks_along_first(values.shape, values.itemsize), overwrite=True)
                     arrays[key] = arr
                 if values.size:
                     arr[...] = values
@@ -307,7 +309,8 @@ class ZarrWriter:
             fill = False if values.dtype == bool else (-1 if values.dtype.kind in "iu" else np.nan)
             coordinates = {"replica": self.coordinates, "static_point": "static_strain"}.get(dims[0])
             arr = _create(self.root, name, values.shape, values.dtype, tuple(dims), fill,
-                          chunks=values.shape if values.size else (1,), overwrite=True, coordinates=coordinates)
+                          chunks=chunks_along_first(values.shape, values.itemsize), overwrite=True,
+                          coordinates=coordinates)
             if values.size:
                 arr[...] = values
         self.root["displacement"][:] = displacement
@@ -331,6 +334,24 @@ def _writing():
     """Zarr's config for the writer's array handles: write every chunk, empty ones too (so that a
     missing chunk is damage, :func:`_check_chunks`). Arrays take it when opened."""
     return zarr.config.set({"array.write_empty_chunks": True})
+
+
+def chunks_along_first(shape: tuple, itemsize: int, target: int = CHUNK_BYTES) -> tuple:
+    """Chunks of an array of ``shape``: whole along every axis but the first, which is cut so that a
+    chunk holds about ``target`` bytes (one entry at least); every length at least 1, for an empty
+    array too, and () for a scalar."""
+    shape = tuple(int(n) for n in shape)
+    if not shape:
+        return ()
+    row = itemsize * int(np.prod([max(n, 1) for n in shape[1:]], dtype=np.int64))
+    return (max(1, min(shape[0], target // row)), *(max(n, 1) for n in shape[1:]))
+
+
+def series_chunks(replica_count: int) -> tuple[int, int]:
+    """Chunks of the (replica, sample) time series: up to SERIES_REPLICAS replicas by enough samples for
+    about SERIES_CHUNK_BYTES of float64 (64 to 4096), so that each flush rewrites at most that per block."""
+    replicas = max(1, min(replica_count, SERIES_REPLICAS))
+    return replicas, int(np.clip(SERIES_CHUNK_BYTES // (8 * replicas), 64, 4096))
 
 
 def _holder() -> dict:

@@ -287,3 +287,23 @@ def test_window_path_runs_on_every_device(device, integrator):
     a, b = crack_row_break_times(out, 0), crack_row_break_times(ref, 0)
     assert sorted(a) == sorted(b)
     assert max(abs(a[c] - b[c]) / a[c] for c in a) < 1e-5
+
+
+def test_the_far_field_of_a_batch_is_bitwise_that_of_each_replica_alone():
+    """The far field is filled for every replica at once (and by each shard for its own): a replica's
+    chains get the same bits whatever shares the pass, down to one replica alone."""
+    from warpcrack.window.far_field import fill_far_field
+
+    lat = Lattice(10, 300, 1.0, 60, 5)
+    model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35)
+    sim = Simulation(model, lat, DynamicLoading(np.array([0.004, 0.01, 0.03, 0.06]), 0.32), run_settings(), "cpu")
+    sim.advance(150)
+    st, s = sim.stepper, sim.state
+    args = (s.accepted_buffer(), s.bonds.numpy(), s.time.numpy(), s.top_offset.numpy(), s.top_speed.numpy())
+    more = (st.window_tip.numpy(), st.parked_time.numpy(), st.parked_break_time.numpy(), st.parked_break_row.numpy())
+    assert np.isfinite(more[1]).sum(axis=1).min() > 0  # every replica has parked columns
+    together = fill_far_field(*args, model.relax_rate, *more, st.extent.ahead, st.min_step)
+    for r in range(4):
+        alone = fill_far_field(*(a[r:r + 1] for a in args), model.relax_rate, *(a[r:r + 1] for a in more),
+                               st.extent.ahead, st.min_step)
+        assert together[0][r].tobytes() == alone[0][0].tobytes() and together[1][r].tobytes() == alone[1][0].tobytes()

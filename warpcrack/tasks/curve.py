@@ -34,7 +34,7 @@ def validate(cfg) -> None:
 
 
 def report(summary: dict) -> None:
-    print(format_table(summary))
+    print(format_table(summary, SCREEN_ROWS, summary.get("table")))
     print(f"results: {summary['store']}")
     for f in summary["figures"]:
         print(f"figure:  {f}")
@@ -68,7 +68,7 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
         mode = check_resumable(store_path, resolved) if store_path.exists() else "new"
         if mode == "complete":
             log.info("%s is complete with this config: its results are reused", store_path)
-            return _summary_from_store(store_path, model, lattice)
+            return _with_table(_summary_from_store(store_path, model, lattice), output_dir)
         sim = Simulation(model, lattice, loading, cfg.run, device)
         attrs = {
             "model": model.name,
@@ -115,6 +115,16 @@ def run(cfg: DictConfig, output_dir: str | Path) -> dict:
     summary.update({"store": str(store_path), "figures": [str(f) for f in figures], "protocol": loading.name,
                     "model": model.name, "stop_reason": [StopReason(int(s)).name.lower() for s in outcome.stop_reason],
                     "wall_seconds": outcome.wall_seconds})
+    return _with_table(summary, output_dir)
+
+
+def _with_table(summary: dict, output_dir: Path) -> dict:
+    """The summary, with the whole table written to ``table.txt`` beside the store when it is longer
+    than a screen (the console shows its head, tail and extremes: :func:`format_table`)."""
+    if len(table_parts(summary)[1]) > SCREEN_ROWS:
+        path = Path(output_dir) / "table.txt"
+        path.write_text(format_table(summary) + "\n")
+        summary["table"] = str(path)
     return summary
 
 
@@ -145,16 +155,16 @@ def _finish_static(cfg, model, lattice, loading, sim, outcome, writer) -> dict:
                                cfg.analysis.skip_start, cfg.analysis.skip_end)
     fits = replica_velocities(outcome.events, loading.replica_count, lattice.crack_row, lattice.crack_length,
                               window, cfg.analysis.min_points)
-    velocity = np.array([f.velocity for f in fits])
+    velocity = fits.velocity
     strain = loading.replica_coords()["strain"]
     per_replica = {
         "energy_release_rate": energy_release_rate(model.E, strain, lattice.sample_height),
         "velocity": velocity,
-        "velocity_stderr": np.array([f.stderr for f in fits]),
-        "velocity_points": np.array([f.points for f in fits], dtype=np.int32),
-        "velocity_steadiness": np.array([f.steadiness for f in fits]),
+        "velocity_stderr": fits.stderr,
+        "velocity_points": fits.points.astype(np.int32),
+        "velocity_steadiness": fits.steadiness,
         # the crack ran: it reached the stop column, or it was still running steadily at the time limit
-        "propagated": (outcome.stop_reason == StopReason.REACHED_EDGE) | np.array([f.ok for f in fits], dtype=bool),
+        "propagated": (outcome.stop_reason == StopReason.REACHED_EDGE) | fits.ok,
         **_common_per_replica(outcome),
     }
     writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds)
@@ -230,34 +240,59 @@ def _report_critical_speeds(model, lattice, speeds) -> None:
                         "deviate from the static one", u, label.split(" =")[0], relevant, u / relevant)
 
 
-def format_table(summary: dict) -> str:
+SCREEN_ROWS = 40  # a table of more replicas is printed as its head, tail and extremes
+
+
+def table_parts(summary: dict) -> tuple[str, list[str], list[str], np.ndarray]:
+    """(header, a row per replica, the notes below, [R] float64 the value whose extremes are shown:
+    V for a static test, eps_min for a dynamic one)."""
     if summary["protocol"] == "dynamic":
         ratio = "U/U_c,m" if summary["model"] == "multi" else "U/U_c"
-        lines = [f"{'U':>9} {ratio:>8} {'eps_min':>8} {'eps_max':>8} {'Delta_min':>9} {'Delta_max':>9}  stop"]
-        marks = []
+        header = f"{'U':>9} {ratio:>8} {'eps_min':>8} {'eps_max':>8} {'Delta_min':>9} {'Delta_max':>9}  stop"
+        rows, marks = [], set()
         for k, u in enumerate(summary["speed"]):
-            r = summary["relevant_speed_ratio"][k]
             mark = " "
             if not summary["epsilon_max_observed"][k]:
                 mark = "*" if summary["stop_reason"][k] == "reached_edge" else "+"
-            marks.append(mark)
-            lines.append(f"{u:9.4g} {r:8.4g} {summary['epsilon_min'][k]:8.4f} {summary['epsilon_max'][k]:7.4f}{mark} "
-                         f"{summary['delta_min'][k]:9.4f} {summary['delta_max'][k]:9.4f}  {summary['stop_reason'][k]}")
+            marks.add(mark)
+            rows.append(f"{u:9.4g} {summary['relevant_speed_ratio'][k]:8.4g} {summary['epsilon_min'][k]:8.4f} "
+                        f"{summary['epsilon_max'][k]:7.4f}{mark} {summary['delta_min'][k]:9.4f} "
+                        f"{summary['delta_max'][k]:9.4f}  {summary['stop_reason'][k]}")
+        notes = []
         if "*" in marks:
-            lines.append("* no bulk failure seen (the tip reached the edge first): eps_max = eps_c is the bound the "
+            notes.append("* no bulk failure seen (the tip reached the edge first): eps_max = eps_c is the bound the "
                          "breaking rule implies, not a measurement; a wider lattice observes it")
         if "+" in marks:
-            lines.append("+ no bulk failure before the run stopped (time limit or arrest): eps_max = eps_c is implied, "
+            notes.append("+ no bulk failure before the run stopped (time limit or arrest): eps_max = eps_c is implied, "
                          "not measured; raise run.max_time or load.strain_cap")
-        lines.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m over all U:  "
+        notes.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m over all U:  "
                      f"c2(min) = {summary['c2_min']:.3f} +- {summary['c2_min_stderr']:.3f},  "
                      f"c2(max) = {summary['c2_max']:.3f} +- {summary['c2_max_stderr']:.3f}")
-        lines.append(f"  over U/U_c,m <= {summary['linear_regime']}:  "
+        notes.append(f"  over U/U_c,m <= {summary['linear_regime']}:  "
                      f"c2(min) = {summary['c2_min_linear']:.3f} +- {summary['c2_min_linear_stderr']:.3f},  "
                      f"c2(max) = {summary['c2_max_linear']:.3f} +- {summary['c2_max_linear_stderr']:.3f}")
-        return "\n".join(lines)
-    lines = [f"{'strain':>8} {'G/G_c':>8} {'V':>11} {'V/V_c':>11}  stop"]
-    for e, g, v, vv, s in zip(summary["strain"], summary["G_over_Gc"], summary["velocity"], summary["V_over_Vc"],
-                              summary["stop_reason"]):
-        lines.append(f"{e:8.4f} {g:8.4f} {v:11.6g} {vv:11.6g}  {s}")
-    return "\n".join(lines)
+        return header, rows, notes, np.asarray(summary["epsilon_min"], dtype=np.float64)
+    header = f"{'strain':>8} {'G/G_c':>8} {'V':>11} {'V/V_c':>11}  stop"
+    rows = [f"{e:8.4f} {g:8.4f} {v:11.6g} {vv:11.6g}  {s}" for e, g, v, vv, s in
+            zip(summary["strain"], summary["G_over_Gc"], summary["velocity"], summary["V_over_Vc"],
+                summary["stop_reason"])]
+    return header, rows, [], np.asarray(summary["velocity"], dtype=np.float64)
+
+
+def format_table(summary: dict, screen_rows: int | None = None, full_table: str | None = None) -> str:
+    """The table of the run. With more than ``screen_rows`` replicas: its first and last rows, the rows
+    of the extremes (fastest and slowest V; lowest and highest eps_min), and where the whole one is."""
+    header, rows, notes, key = table_parts(summary)
+    if screen_rows is None or len(rows) <= screen_rows:
+        return "\n".join([header, *rows, *notes])
+    part = screen_rows // 4
+    shown = [header, *rows[:part], f"{'...':>8}  ({len(rows) - 2 * part} more rows)", *rows[-part:]]
+    finite = np.flatnonzero(np.isfinite(key))
+    if finite.size:
+        label = ("V", "fastest", "slowest") if summary["protocol"] == "static" else ("eps_min", "highest", "lowest")
+        high, low = finite[np.argmax(key[finite])], finite[np.argmin(key[finite])]
+        shown += [f"{label[1]} {label[0]}:", rows[high], f"{label[2]} {label[0]}:", rows[low]]
+    measured = np.count_nonzero(np.isfinite(key))
+    shown.append(f"{len(rows)} replicas, {measured} with a finite {'V' if summary['protocol'] == 'static' else 'eps_min'}"
+                 + (f"; the whole table: {full_table}" if full_table else ""))
+    return "\n".join([*shown, *notes])
