@@ -154,10 +154,11 @@ def _undefined_by_design(path: str, result) -> bool:
 
 
 def numbers(tree, path="result") -> dict:
-    """Every number of a nested result by its path, but the wall time: what must be finite
-    where defined, and what a setting that changes no result must leave bitwise equal."""
+    """Every number of a nested result by its path, but the wall times (of the run and of its phases):
+    what must be finite where defined, and what a setting that changes no result must leave bitwise equal."""
     if isinstance(tree, dict):
-        return {p: v for k, sub in tree.items() if k != "wall_seconds" for p, v in numbers(sub, f"{path}.{k}").items()}
+        return {p: v for k, sub in tree.items() if k not in ("wall_seconds", "phases")
+                for p, v in numbers(sub, f"{path}.{k}").items()}
     if isinstance(tree, (list, tuple)):
         return {p: v for k, sub in enumerate(tree) for p, v in numbers(sub, f"{path}[{k}]").items()}
     if isinstance(tree, (np.ndarray, np.number, float, int)) and not isinstance(tree, bool):

@@ -24,7 +24,7 @@ import warp as wp
 
 from . import lattice
 
-wp.set_module_options({"enable_backward": False})
+wp.set_module_options({"enable_backward": False, "optimization_level": 3})
 
 BOND_UP = wp.constant(wp.uint8(lattice.BOND_UP))
 BOND_RIGHT = wp.constant(wp.uint8(lattice.BOND_RIGHT))
@@ -274,3 +274,18 @@ def crack_tip_from(bonds: wp.array3d(dtype=wp.uint8), r: int, crack_row: int, st
     while c < bonds.shape[2] and (bonds[r, crack_row, c] & BOND_UP) == wp.uint8(0):
         c += 1
     return c
+
+
+@wp.kernel
+def find_crack_tips(
+    bonds: wp.array3d(dtype=wp.uint8),
+    crack_row: int,
+    tip: wp.array(dtype=wp.int32),
+):
+    """Crack length per replica: the column of the first intact crack-layer vertical spring.
+
+    ``tip`` must hold the column count beforehand (a fully cut layer keeps that value).
+    """
+    r, i = wp.tid()
+    if (bonds[r, crack_row, i] & BOND_UP) != wp.uint8(0):
+        wp.atomic_min(tip, r, i)

@@ -41,11 +41,14 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
     """Validate, run and report ``cfg.task`` (:mod:`warpcrack.tasks`); a bad config, device or store
     gets one line on stderr and exit code 2."""
     from .device import DeviceError
+    from .shards import ShardError
     from .simulation import NumericalInstabilityError
     from .state import EventLogOverflowError
     from .store import StoreError
     from .tasks import task_module, validate
+    from .timing import process_seconds
 
+    started = process_seconds()  # Python's start, the imports and Hydra's compose
     try:
         validate(cfg)  # every task: before any compute
         task = task_module(cfg.task)
@@ -53,6 +56,9 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
     except (ConfigError, DeviceError, StoreError, NumericalInstabilityError, EventLogOverflowError) as exc:
         print(f"warpcrack: error: {exc}", file=sys.stderr)
         sys.exit(2)
+    except ShardError as exc:
+        print(f"warpcrack: error: {exc}", file=sys.stderr)
+        sys.exit(1)
     except interrupt.RunInterrupted as exc:
         print(f"warpcrack: {exc}; the store is resumable: run the same command again (output folder {output_dir})",
               file=sys.stderr)
@@ -62,7 +68,18 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
               f"same command again (output folder {output_dir})", file=sys.stderr)
         sys.exit(130)
     task.report(result)
+    print(wall_time_line(started, result.get("phases")), flush=True)
     return result
+
+
+def wall_time_line(started: float, phases: dict | None) -> str:
+    """``wall time: T s (the whole process: start-up S s, ...)``, its phases the largest first."""
+    from .timing import Phases, process_seconds
+
+    parts = Phases()
+    parts.add("start-up", started)
+    parts.merge(phases or {})
+    return f"wall time: {process_seconds():.1f} s, the whole process ({parts.line()})"
 
 
 def main() -> int:

@@ -133,7 +133,10 @@ class LoadConfig:
 class RunConfig:
     """Device, stop rules and host-sync cadence of the driver."""
 
-    device: str = "auto"  # auto | cpu | cuda | cuda:N
+    device: str = "auto"  # auto | cpu | cuda | cuda:N, or several: cuda:0,cuda:1 | cuda:all (a shard on each)
+    workers: Any = "auto"  # processes the replicas are sharded across: auto (the cores a large run pays for) | N
+    shard: Optional[int] = None  # run only shard K of run.workers (a job of a sweep; python -m warpcrack.merge)
+    kernel_cache: Optional[str] = None  # Warp's kernel cache folder (null: WARP_CACHE_PATH, else ~/.cache/warp)
     max_time: float = 1.0e5  # time limit per replica (units of eta/E when d = 1)
     edge_margin: int = 20  # stop a replica when its crack tip is this many columns from the right edge
     arrest_quiet_time: Optional[float] = None  # no break for this long triggers the arrest check (None: 5 eta N^2 / E)
@@ -300,6 +303,20 @@ BREAK_SCOPES = ("all", "crack_layer")
 WINDOW_INTEGRATORS = ("auto", "chebyshev", "rk4")
 TASKS = ("curve", "threshold", "jump", "zener_jump", "rheology", "advise", "paper")
 TRIGGERS = ("global", "local")
+
+
+def from_resolved(resolved: dict):
+    """The structured config (the schemas of its model and groups) of a config stored as a plain dict
+    (a store's ``config`` attribute), so that it validates and runs as the composed one did."""
+    cfg = OmegaConf.structured(Config)
+    name = resolved.get("model", {}).get("name")
+    if name not in MODEL_SCHEMAS:
+        raise ConfigError(f"model.name = {name!r} is out of range: allowed {' | '.join(MODELS)} (a stored config)")
+    cfg.model = OmegaConf.structured(MODEL_SCHEMAS[name])
+    cfg.lattice = OmegaConf.structured(LatticeConfig)
+    cfg.load = OmegaConf.structured(LoadConfig)
+    cfg.vitrification = OmegaConf.structured(VitrificationConfig)
+    return OmegaConf.merge(cfg, resolved)
 
 
 def run_settings(**overrides):
@@ -495,6 +512,8 @@ def validate(cfg: Any) -> None:
     _check_analysis(cfg.analysis, cfg.load, cfg.lattice, cfg.run)
     _check_vitrification(cfg.vitrification, cfg.model, cfg.lattice, cfg.task)
     _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
+    _need(cfg.run.shard is None or cfg.task == "curve", "run.shard", cfg.run.shard,
+          f"null with task = {cfg.task} (a shard is a part of one curve run)")
     _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
           cfg.output.flush_seconds, "0 <= seconds <= 86400")
     store = PurePath(str(cfg.output.store))
@@ -593,8 +612,17 @@ def _check_load(load, lat, m) -> None:
 def _check_run(run, load, lat, m) -> None:
     tau = m.eta / m.E
     dev = str(run.device)
-    _need(dev in ("auto", "cpu", "cuda") or (dev.startswith("cuda:") and dev[5:].isdigit()),
-          "run.device", dev, "auto | cpu | cuda | cuda:N")
+    names = [name.strip() for name in dev.split(",")]
+    one = lambda name: name in ("auto", "cpu", "cuda") or (name.startswith("cuda:") and name[5:].isdigit())  # noqa: E731
+    _need(all(one(name) for name in names) or dev == "cuda:all", "run.device", dev,
+          "auto | cpu | cuda | cuda:N, several of them separated by commas, or cuda:all")
+    workers = run.workers
+    _need(workers == "auto" or (isinstance(workers, int) and not isinstance(workers, bool) and 1 <= workers <= 4096),
+          "run.workers", workers, "auto | an integer 1 <= N <= 4096")
+    if run.shard is not None:
+        _need(isinstance(workers, int) and workers >= 2, "run.workers", workers,
+              "the number of shards (an integer >= 2) with run.shard")
+        _need(0 <= run.shard < workers, "run.shard", run.shard, f"0 <= K < run.workers = {workers}, or null")
     _need(_finite(run.max_time) and 0 < run.max_time <= MAX_TIME_IN_TAU * tau, "run.max_time", run.max_time,
           f"0 < max_time <= {MAX_TIME_IN_TAU:g} tau = {MAX_TIME_IN_TAU * tau:g}")
     replicas = len(list(load.strain if load.protocol == "static" else load.U))

@@ -43,6 +43,13 @@ def _ask(signum, frame) -> None:
     _pending.append(signum)
 
 
+def request(signum: int) -> None:
+    """Ask for a stop as the signal ``signum`` would, from code (a shard's worker, told by its parent);
+    a request already pending stays the one honoured."""
+    if not _pending:
+        _pending.append(signum)
+
+
 @contextmanager
 def stop_signals():
     """Handle SIGINT and SIGTERM as stop requests for the duration (main thread only; elsewhere,

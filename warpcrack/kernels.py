@@ -17,6 +17,8 @@ import warp as wp
 from .breaking import BOND_RIGHT, BOND_UP, STOP_TIME_LIMIT, DeviceBreakRule, EventLog, break_bead, break_threshold, \
     crack_tip_from, crossing_fraction, is_breakable, spring_pull, spring_strain, stop_code
 
+wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # as every module: one PCH, no adjoints
+
 # Stage-time fractions of classical RK4, indexed by the stage that *reads* the buffer.
 RK4_STAGE_TIME = wp.constant(wp.vec4f(0.0, 0.5, 0.5, 1.0))
 
@@ -361,21 +363,6 @@ def capped_step(h: wp.float64, t: wp.float64, last_advance: wp.float64, interval
         return h
     expected = wp.max(interval, t - last_advance)
     return wp.min(h, wp.max(expected / steps_per_advance, shortest_step))
-
-
-@wp.kernel
-def find_crack_tips(
-    bonds: wp.array3d(dtype=wp.uint8),
-    crack_row: int,
-    tip: wp.array(dtype=wp.int32),
-):
-    """Crack length per replica: the column of the first intact crack-layer vertical spring.
-
-    ``tip`` must hold the column count beforehand (a fully cut layer keeps that value).
-    """
-    r, i = wp.tid()
-    if (bonds[r, crack_row, i] & BOND_UP) != wp.uint8(0):
-        wp.atomic_min(tip, r, i)
 
 
 @wp.kernel

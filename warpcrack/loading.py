@@ -7,7 +7,8 @@ A protocol is a swappable part with a small contract, used by the driver:
 * ``top_offset``, ``top_speed``: ``[R]`` float64; the top row sits at
   ``u_top(t) = top_offset + top_speed * t`` (length, length/time);
 * ``stop_time(lattice, max_time)``: ``[R]`` float64, when each replica stops at the latest;
-* ``replica_coords()``: per-replica parameters stored beside the results (name -> ``[R]``).
+* ``replica_coords()``: per-replica parameters stored beside the results (name -> ``[R]``);
+* ``subset(replicas)``: the same protocol for some of its replicas (a shard of a run).
 """
 
 from __future__ import annotations
@@ -51,6 +52,10 @@ class StaticLoading:
     def replica_coords(self) -> dict:
         return {"strain": self.strain.astype(np.float64)}
 
+    def subset(self, replicas: np.ndarray) -> "StaticLoading":
+        """The same test of the replicas ``replicas`` [k] (indices) only (a shard's)."""
+        return StaticLoading(self.strain[replicas])
+
 
 @dataclass(frozen=True)
 class DynamicLoading:
@@ -87,6 +92,10 @@ class DynamicLoading:
 
     def replica_coords(self) -> dict:
         return {"speed": self.speed.astype(np.float64)}
+
+    def subset(self, replicas: np.ndarray) -> "DynamicLoading":
+        """The same test of the replicas ``replicas`` [k] (indices) only (a shard's)."""
+        return DynamicLoading(self.speed[replicas], self.strain_cap)
 
 
 @dataclass(frozen=True)

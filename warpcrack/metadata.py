@@ -52,6 +52,9 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "delta_min": ("1", "Delta_min = (eps_min - eps_0) / eps_0"),
     "delta_max": ("1", "Delta_max = (eps_c - eps_max) / eps_c"),
     "bulk_failure_strain": ("1", "strain at which a bulk spring broke (NaN: none)"),
+    # a shard's store (run.workers): what the merge needs beyond the results store's record
+    "bulk_failure_time": ("time", "time at which a bulk spring broke (NaN: none)"),
+    "sample_events": ("1", "break events logged at this host sample (they follow those of the samples before)"),
     # time series and events
     "time": ("time", "time of the host sample (NaN once the replica stopped)"),
     "crack_length": ("d", "crack length at the host sample (-1 once the replica stopped)"),

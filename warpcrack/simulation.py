@@ -21,13 +21,15 @@ import time as wallclock
 import numpy as np
 import warp as wp
 
-from . import interrupt, kernels
+from . import breaking, interrupt, kernel_cache
 from .analysis import break_band
 from .breaking import BreakRule
 from .lattice import Lattice
 from .loading import Drive
+from .progress import Bar, Progress
 from .state import EVENT_DTYPES, NumericalInstabilityError, ReplicaOutcome, SimState, Snapshot, StopReason, \
     Writer, first_intact, sorted_events
+from .timing import Phases
 
 log = logging.getLogger(__name__)
 
@@ -43,10 +45,37 @@ def event_capacity(replicas: int, sync_steps: int, springs: int) -> int:
     return int(min(2 * springs, max(65536, min(16 * per_iteration, max(4 * per_iteration, 2**22)))))
 
 
-class Simulation:
-    """Runs one model under one loading protocol on R replicas until each one stops."""
+def break_rule(model, lattice: Lattice, drive: Drive, edge_margin: int) -> BreakRule:
+    """The break rule of a run of ``model`` on ``lattice`` under ``drive`` (all its replicas: a shard
+    of them takes the rule of the whole run, so that it breaks the same springs at the same instants)."""
+    top_max = float(np.max(np.abs(drive.top_offset) + np.abs(drive.top_speed) * drive.stop_time
+                           + lattice.height * np.abs(drive.top_load)))  # a loaded chain stretches to N load
+    # A strain is a difference of two float32 displacements of size <= top_max: its rounding
+    # error is about eps * top_max / d. The band must exceed that (else the break-time
+    # iteration stalls on noise) and stays well below eps_c.
+    u_scale = max(top_max, model.strain_critical * lattice.spacing)
+    return BreakRule(
+        strain_critical=model.strain_critical,
+        strain_tolerance=break_band(u_scale, lattice.spacing),
+        breakable_row=model.breakable_row(lattice),
+        spacing=lattice.spacing,
+        # a bounded diffusion obeys the maximum principle: |u| <= max |boundary value|
+        displacement_bound=2.0 * top_max + 10.0 * lattice.spacing,
+        crack_row=lattice.crack_row,
+        stop_column=lattice.column_count - 1 - int(edge_margin),
+        reach=lattice.height,  # bulk failure: a break more than a lattice height from the tip
+    )
 
-    def __init__(self, model, lattice: Lattice, loading, run_cfg, device: str, writers: tuple[Writer, ...] = ()):
+
+class Simulation:
+    """Runs one model under one loading protocol on R replicas until each one stops.
+
+    ``rule``: the break rule, by default that of these replicas (:func:`break_rule`; a shard passes its
+    run's); ``progress``: what it tells of its progress (default: a bar if ``run.progress``, else
+    nothing); ``phases``: where it adds the seconds of its phases (compile, stepping, host reads)."""
+
+    def __init__(self, model, lattice: Lattice, loading, run_cfg, device: str, writers: tuple[Writer, ...] = (),
+                 rule: BreakRule | None = None, progress: Progress | None = None, phases: Phases | None = None):
         self.model = model
         self.lattice = lattice
         self.loading = loading
@@ -54,28 +83,18 @@ class Simulation:
         self.writers = list(writers)
         self.replica_count = loading.replica_count
         self.nominal_step = model.nominal_step()
+        self.phases = phases if phases is not None else Phases()
+        self.progress = progress if progress is not None else (Bar() if run_cfg.progress else Progress())
         quiet = run_cfg.arrest_quiet_time
         self.arrest_quiet_time = float(quiet) if quiet is not None else 5.0 * model.eta * lattice.height ** 2 / model.E
+        set_up = wallclock.perf_counter()
         self.drive = drive = Drive.of(loading, lattice, run_cfg.max_time)
         self.stop_time = drive.stop_time
-        top_max = float(np.max(np.abs(drive.top_offset) + np.abs(drive.top_speed) * drive.stop_time
-                               + lattice.height * np.abs(drive.top_load)))  # a loaded chain stretches to N load
-        # A strain is a difference of two float32 displacements of size <= top_max: its rounding
-        # error is about eps * top_max / d. The band must exceed that (else the break-time
-        # iteration stalls on noise) and stays well below eps_c.
-        u_scale = max(top_max, model.strain_critical * lattice.spacing)
-        self.rule = BreakRule(
-            strain_critical=model.strain_critical,
-            strain_tolerance=break_band(u_scale, lattice.spacing),
-            breakable_row=model.breakable_row(lattice),
-            spacing=lattice.spacing,
-            # a bounded diffusion obeys the maximum principle: |u| <= max |boundary value|
-            displacement_bound=2.0 * top_max + 10.0 * lattice.spacing,
-            crack_row=lattice.crack_row,
-            stop_column=lattice.column_count - 1 - int(run_cfg.edge_margin),
-            reach=lattice.height,  # bulk failure: a break more than a lattice height from the tip
-        )
+        self.rule = rule if rule is not None else break_rule(model, lattice, drive, run_cfg.edge_margin)
         self.stepper = model.stepper(lattice, drive, device)
+        self.progress.start(self.replica_count * self._span, f"{model.name}/{loading.name}")
+        modules = [(breaking.find_crack_tips.module, None), *self.stepper.kernel_modules()]
+        compile_seconds = kernel_cache.load(modules, device, announce=self.progress.note)
         self.state = self._allocate(device)
         self.stepper.bind(self.state, self.rule, self.run_cfg.sync_steps)
         first = self.state.step.numpy()  # the first step, too, ends on a landing time and on the stop time
@@ -90,6 +109,13 @@ class Simulation:
                       "bulk_failure_time": np.full(self.replica_count, np.nan),
                       "iterations": np.zeros(1, np.int64)}
         self._prior_events = {k: np.zeros(0, t) for k, t in EVENT_DTYPES.items()}  # logged before a restore
+        self.phases.add("compile", compile_seconds)
+        self.phases.add("set-up", wallclock.perf_counter() - set_up - compile_seconds)
+
+    @property
+    def _span(self) -> int:
+        """Columns a crack advances from a0 to the stop column (at least 1): the progress of a replica."""
+        return max(self.rule.stop_column - self.lattice.crack_length, 1)
 
     # what the rest of the code reads of the break rule
     @property
@@ -158,7 +184,7 @@ class Simulation:
     def crack_lengths(self) -> np.ndarray:
         """[R] int32: the crack length of every replica now, from its bonds."""
         self._tip_read.fill_(self.lattice.column_count)
-        wp.launch(kernels.find_crack_tips, dim=(self.replica_count, self.lattice.column_count),
+        wp.launch(breaking.find_crack_tips, dim=(self.replica_count, self.lattice.column_count),
                   device=self.state.device, inputs=[self.state.bonds, self.lattice.crack_row, self._tip_read])
         return self._tip_read.numpy().copy()
 
@@ -221,33 +247,27 @@ class Simulation:
         status = self._loop["status"]
         all_events = [self._prior_events]
         a0 = lat.crack_length
-        span = max(self.stop_column - a0, 1)
-        progress = None
-        if self.run_cfg.progress:
-            from tqdm.auto import tqdm
-
-            progress = tqdm(total=R * span, unit="col", desc=f"{self.model.name}/{self.loading.name}",
-                            mininterval=1.0, leave=False)
+        span = self._span
         start = wallclock.perf_counter()
         try:
             while True:
-                self.advance()
+                with self.phases.phase("stepping"):
+                    self.advance()
                 self._loop["iterations"][0] += self.run_cfg.sync_steps
-                snap = self._host_read()
+                with self.phases.phase("host reads"):
+                    snap = self._host_read()
                 all_events.append(snap.events)
-                self._hand_to_writers(snap)
-                if progress is not None:
-                    t, running = snap.time, status == StopReason.RUNNING
-                    done = int(np.where(~running, span, np.clip(snap.crack_length - a0, 0, span)).sum())
-                    if running.any():
-                        progress.set_postfix(t=f"{t[running].min():.4g}", running=int(running.sum()), refresh=False)
-                    progress.update(done - progress.n)
-                if not (status == StopReason.RUNNING).any():
+                with self.phases.phase("store"):
+                    self._hand_to_writers(snap)
+                running = status == StopReason.RUNNING
+                done = int(np.where(~running, span, np.clip(snap.crack_length - a0, 0, span)).sum())
+                self.progress.update(done, int(running.sum()), float(snap.time[running].min()) if running.any() else 0.0)
+                if not running.any():
                     break
         finally:
-            if progress is not None:
-                progress.close()
-        field_final, bonds_final = self.accepted_fields()
+            self.progress.close()
+        with self.phases.phase("host reads"):
+            field_final, bonds_final = self.accepted_fields()
         events = sorted_events({k: np.concatenate([e[k] for e in all_events]) for k in all_events[0]})
         return ReplicaOutcome(
             stop_reason=status,

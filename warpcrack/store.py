@@ -134,7 +134,7 @@ class ZarrWriter:
     The caller holds the store's :class:`StoreLock` for the writer's whole life."""
 
     def __init__(self, path: str | Path, replica_count: int, grid_shape: tuple[int, int], attrs: dict,
-                 replica_coords: dict, flush_seconds: float = 2.0):
+                 replica_coords: dict, flush_seconds: float = 2.0, sample_events: bool = False):
         self.path = Path(path)
         self.replica_count = replica_count
         self.flush_seconds = flush_seconds
@@ -160,6 +160,8 @@ class ZarrWriter:
                 for name, dtype in (("event_time", np.float64), ("event_replica", np.int32), ("event_row", np.int32),
                                     ("event_column", np.int32), ("event_kind", np.int8)):
                     _create(root, name, (0,), dtype, ("event",), 0, chunks=(EVENT_CHUNK,))
+                if sample_events:  # a shard's store: where each host read's events begin, for the merge
+                    _create(root, "sample_events", (0,), np.int64, ("sample",), 0, chunks=(EVENT_CHUNK,))
                 # the final field, written now as fill so that every chunk exists from the start
                 _create(root, "displacement", (R, rows, cols), np.float32, ("replica", "row", "column"), np.nan,
                         chunks=chunks_along_first((R, rows, cols), 4), coordinates=self.coordinates)[...] = np.nan
@@ -174,6 +176,7 @@ class ZarrWriter:
         except OSError as exc:
             raise StoreError(f"{self.path}: cannot create the store ({exc.strerror or exc})") from None
         self.root = _open(self.path, "r+")
+        self.sample_events = sample_events
         self._samples: list[tuple[np.ndarray, np.ndarray]] = []
         self._events: list[dict] = []
         self._committed_samples = 0
@@ -205,6 +208,9 @@ class ZarrWriter:
                              "writer": _holder()})
         for name in ("time", "crack_length"):
             self.root[name].resize((replica_count, n_samples))
+        self.sample_events = "sample_events" in self.root
+        if self.sample_events:
+            self.root["sample_events"].resize((n_samples,))
         events = {}
         for key in ("time", "replica", "row", "column", "kind"):
             arr = self.root[f"event_{key}"]
@@ -247,11 +253,20 @@ class ZarrWriter:
     def on_sync(self, snapshot, status: np.ndarray) -> None:
         t = np.where(snapshot.running, snapshot.time, np.nan)
         a = np.where(snapshot.running, snapshot.crack_length, -1).astype(np.int32)
-        self._samples.append((t, a))
+        self._samples.append((t, a, snapshot.events["time"].size))
         if snapshot.events["time"].size:
             self._events.append(snapshot.events)
         if wallclock.monotonic() - self._last_flush >= self.flush_seconds:
             self.flush()
+
+    def append(self, time: np.ndarray, crack_length: np.ndarray, events: dict, sample_events: np.ndarray) -> None:
+        """A whole record at once (the merge of a sharded run): ``time`` and ``crack_length`` [R, n] of n host
+        samples, the events (dict of [m] arrays) in the order they were logged, ``sample_events`` [n] of them
+        per sample; one flush."""
+        self._samples.extend((time[:, k], crack_length[:, k], int(c)) for k, c in enumerate(sample_events))
+        if events["time"].size:
+            self._events.append(events)
+        self.flush()
 
     def flush(self) -> None:
         with _writing():
@@ -266,6 +281,10 @@ class ZarrWriter:
                 arr = self.root[name]
                 arr.resize((self.replica_count, n1))
                 arr[:, n0:n1] = block
+            if self.sample_events:
+                arr = self.root["sample_events"]
+                arr.resize((n1,))
+                arr[n0:n1] = np.array([s[2] for s in self._samples], dtype=np.int64)
             self._committed_samples = n1
             self._samples = []
         if self._events:
@@ -518,7 +537,10 @@ def open_task_store(path: str | Path, config: dict):
     return group
 
 
-VOLATILE_KEYS = (("run", "progress"), ("run", "verbose"), ("output", "flush_seconds"), ("output", "plots"))
+# keys that change no result: the progress bar, Warp's messages, the flush cadence, plots, where kernels are
+# cached, and how many processes share the replicas (a sharded run is bitwise the same: tests/test_shards.py)
+VOLATILE_KEYS = (("run", "progress"), ("run", "verbose"), ("output", "flush_seconds"), ("output", "plots"),
+                 ("run", "kernel_cache"), ("run", "workers"))
 
 
 def _comparable(config: dict | None) -> dict | None:

@@ -66,17 +66,18 @@ def test_the_zener_threshold_is_set_by_the_rubbery_modulus(tmp_path, ratio):
 
 
 def test_a_derived_bracket_end_in_the_break_band_is_clipped_not_refused():
-    """With no initial crack the lattice concentrates no stress (K = 1): eps_c / K puts the derived high at
-    eps_c itself, inside the float32 break band. It is clipped to the largest strain a static test resolves;
-    a high given by the user is still checked."""
+    """The derived high, min(1.15, (1 + eps_c/eps_0)/2) eps_0, lies in the float32 break band below eps_c
+    for a lattice that concentrates almost no stress (eps_0 = eps_c/K within 1.2e-5 of eps_c): it is
+    clipped to the largest strain a static test resolves, where the range check would refuse it. A
+    lattice with no crack at all (K = 1) has no threshold below eps_c, which is refused before compute
+    (test_config), and a high given by the user is checked, never clipped."""
     from warpcrack.config import largest_static_strain
 
-    cfg = composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0", "run.progress=false")
-    validate(cfg)
-    low, high = bracket(cfg)
-    assert high == largest_static_strain(cfg.lattice, cfg.model) and low < high
-    validate(composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0",
-                      f"load.strain=[{high!r}]"))
+    cfg = composed("+experiment=threshold", "lattice.width=200", "run.progress=false")
+    top = largest_static_strain(cfg.lattice, cfg.model)
+    estimate = 0.5 * (top + 2 * top - 0.32 + 1e-7)  # between 2 top - eps_c and top: (eps_0 + eps_c)/2 > top
+    low, high = bracket(cfg, estimate)
+    assert high == top and low == pytest.approx(0.85 * estimate)
+    validate(composed("+experiment=threshold", "lattice.width=400", f"load.strain=[{high!r}]"))
     with pytest.raises(ConfigError, match="^threshold.high"):
-        validate(composed("+experiment=threshold", "lattice.width=200", "lattice.crack_length=0",
-                          "threshold.high=0.3199999"))
+        validate(composed("+experiment=threshold", "lattice.width=400", "threshold.high=0.3199999"))

@@ -30,6 +30,10 @@ class Stepper(Protocol):
     name: str  # what it is, for logs: "every column", "window rk4", "window chebyshev"
     displacement_buffers: int  # of state.displacement: 2 (accepted and trial, by parity), or 1
 
+    def kernel_modules(self) -> list:
+        """(Warp module, block_dim or None) of every kernel it launches: the driver loads them before
+        the run (compiling them on a first run: :mod:`warpcrack.kernel_cache`)."""
+
     def first_step(self) -> float:
         """The first step to try (time), before the driver lands it on a landing or stop time."""
 

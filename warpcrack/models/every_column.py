@@ -42,6 +42,11 @@ class EveryColumnStepper:
         self._columns = (0, lattice.column_count - 1)  # launched columns (first, last)
         self._graphs = {}  # iterations -> captured CUDA graph
 
+    def kernel_modules(self) -> list:
+        """(Warp module, block_dim) of every kernel it launches: the model's trial steps and the break
+        kernels all live in :mod:`warpcrack.kernels`."""
+        return [(kernels.locate_crossings.module, None)]
+
     def first_step(self) -> float:
         """An RK4 step capped between tip advances starts short on the freshly cut crack's
         transient (kernels.capped_step); otherwise the model's nominal step (time)."""

@@ -97,7 +97,10 @@ class MultiRelaxationModel(Model):
         if self.far_field_tolerance is None or self.vitrification is not None or drive.top_free:
             return EveryColumnStepper(self, lattice, device)
         extent = WindowExtent.for_tolerance(lattice, self.far_field_tolerance)
-        return WindowStepper(self, extent, lattice, drive.replica_count, device)
+        # a pull that may break any row can tear the flaps parked behind the tip: their first breaks
+        # are searched before the run (warpcrack.window.wake)
+        pulled = bool(np.any(drive.top_speed != 0.0)) and self.breakable_row(lattice) < 0
+        return WindowStepper(self, extent, lattice, drive.replica_count, device, pulled)
 
     def breakable_row(self, lattice) -> int:
         return lattice.crack_row if self.break_scope == "crack_layer" else -1

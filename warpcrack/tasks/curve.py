@@ -3,6 +3,10 @@
 One simulation of every replica into one store, its analysis, and figures. The store's lock
 is taken before the store is looked at; a complete store of the same config is the result,
 a partial one resumes from its checkpoint (docs/ROBUSTNESS.md, "Crash safety").
+
+With ``run.workers`` above 1 (or ``auto`` on a large run) the replicas are sharded across worker
+processes (:mod:`warpcrack.shards`) and merged into the same store, bitwise; with ``run.shard=K``
+a job runs only shard K (a Slurm array), and ``python -m warpcrack.merge`` joins the shards.
 """
 
 from __future__ import annotations
@@ -14,16 +18,19 @@ from pathlib import Path
 import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
-from .. import config, interrupt
+from .. import config, shards
 from ..analysis import (analyze_dynamic, critical_speeds, crack_velocity_scale, energy_release_rate, log_interpolate,
                         replica_velocities, stationary_window)
 from ..device import select_device
 from ..lattice import Lattice
 from ..loading import build_loading
 from ..models import build_model
+from ..progress import Bar, Progress, ShardBars
+from ..recording import recording, store_mode
 from ..simulation import Simulation
 from ..state import StopReason
-from ..store import StoreError, StoreLock, ZarrWriter, check_resumable, open_results
+from ..store import StoreError, StoreLock, ZarrWriter, open_results
+from ..timing import Phases
 
 NAME = "curve"
 log = logging.getLogger("warpcrack")
@@ -34,88 +41,160 @@ def validate(cfg) -> None:
 
 
 def report(summary: dict) -> None:
+    if "shard" in summary:
+        s = summary["shard"]
+        print(f"shard {s['index']} of {s['count']} complete: {summary['store']}")
+        print("when every shard is complete, make the run's one store: python -m warpcrack.merge SWEEP_DIR")
+        return
     print(format_table(summary, SCREEN_ROWS, summary.get("table")))
     print(f"results: {summary['store']}")
     for f in summary["figures"]:
         print(f"figure:  {f}")
     if summary.get("reused"):
         print("reused: the store was complete with this config (a new run needs its own directory)")
-    else:
-        print(f"wall time: {summary['wall_seconds']:.1f} s")
 
 
-def run(cfg: DictConfig, output_dir: str | Path) -> dict:
+def run(cfg: DictConfig, output_dir: str | Path, phases: Phases | None = None) -> dict:
     """Run one experiment into ``output_dir``; returns a summary with per-replica results.
 
     The store's lock is taken before the store is looked at. A complete store of the same
     config is the result (reused: a relaunched finished job, or a finished phase of a longer
-    one); a partial one resumes from its checkpoint (docs/ROBUSTNESS.md, "Crash safety")."""
+    one); a partial one resumes from its checkpoint (docs/ROBUSTNESS.md, "Crash safety"), in one
+    process or in the shards it started with. ``phases``: where the seconds of each phase go."""
     config.validate(cfg)
     validate(cfg)
-    device = select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose))
+    phases = phases if phases is not None else Phases()
     output_dir = Path(output_dir)
     try:
         output_dir.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise StoreError(f"{output_dir}: cannot create the run directory ({exc.strerror})") from None
-    lattice = Lattice.from_config(cfg.lattice)
-    model = build_model(cfg.model, cfg.vitrification)
-    loading = build_loading(cfg.load)
+    with phases.phase("set-up"):
+        from .. import kernel_cache
 
+        kernel_cache.configure(cfg.run.kernel_cache)
+        lattice = Lattice.from_config(cfg.lattice)
+        model = build_model(cfg.model, cfg.vitrification)
+        loading = build_loading(cfg.load)
+        resolved = OmegaConf.to_container(cfg, resolve=True)
+    if cfg.run.shard is not None:  # a job of a sharded sweep: this shard only (python -m warpcrack.merge joins them)
+        return _run_one_shard(cfg, resolved, loading, lattice, output_dir, phases)
     store_path = output_dir / cfg.output.store
-    resolved = OmegaConf.to_container(cfg, resolve=True)
     with StoreLock(store_path):
-        mode = check_resumable(store_path, resolved) if store_path.exists() else "new"
+        mode = store_mode(store_path, resolved)
         if mode == "complete":
             log.info("%s is complete with this config: its results are reused", store_path)
+            shutil.rmtree(output_dir / shards.FOLDER, ignore_errors=True)  # a merge killed before its clean-up
             return _with_table(_summary_from_store(store_path, model, lattice), output_dir)
-        sim = Simulation(model, lattice, loading, cfg.run, device)
-        attrs = {
-            "model": model.name,
-            "protocol": loading.name,
-            "device": device,
-            "config": resolved,
-            "stop_reason_names": {int(s): s.name.lower() for s in StopReason},
-            "nominal_step": sim.nominal_step,
-            "strain_tolerance": float(sim.strain_tolerance),  # the break band: a spring breaks at eps_c - this
-            "stop_column": sim.stop_column,
-        }
-        if mode == "resume":  # a killed or interrupted run of this config: continue from its last checkpoint
-            writer, checkpoint, events = ZarrWriter.resume(store_path, loading.replica_count,
-                                                           flush_seconds=float(cfg.output.flush_seconds))
-            sim.restore(checkpoint, events)
-            log.info("resuming %s from its checkpoint at t = %s", store_path, np.round(checkpoint["state_time"], 4))
-        else:
-            if mode == "restart":  # killed before its first checkpoint: nothing to keep
+        plan = None if mode == "resume" else _plan(cfg, loading, lattice, output_dir)  # a checkpoint: one process
+        if plan is not None:
+            if mode == "restart":  # a merge cut short: the shards hold the run
                 shutil.rmtree(store_path)
-            writer = ZarrWriter(store_path, loading.replica_count, (lattice.row_count, lattice.column_count), attrs,
-                                loading.replica_coords(), flush_seconds=float(cfg.output.flush_seconds))
-        sim.writers.append(writer)
-        log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name, loading.name,
-                 loading.replica_count, device, sim.nominal_step, model.stable_step())
-        if loading.name == "dynamic":
-            _report_critical_speeds(model, lattice, loading.speed)
-        try:
-            outcome = sim.run()
+            summary, outcome = _run_sharded(cfg, resolved, model, lattice, loading, plan, store_path, output_dir,
+                                            phases)
+        else:
+            with phases.phase("set-up"):
+                device = select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose))
+            sim = Simulation(model, lattice, loading, cfg.run, device, phases=phases)  # adds set-up and compile
+            log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name,
+                     loading.name, loading.replica_count, device, sim.nominal_step, model.stable_step())
             if loading.name == "dynamic":
-                summary = _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir)
-            else:
-                summary = _finish_static(cfg, model, lattice, loading, sim, outcome, writer)
-        except interrupt.RunInterrupted as exc:  # resumable: the driver left a checkpoint
-            writer.interrupt(exc.signal_name)
-            raise
-        except BaseException as exc:  # never leave a store looking complete, or running, after an error
-            writer.fail(f"{exc.__class__.__name__}: {exc}")
-            raise
+                _report_critical_speeds(model, lattice, loading.speed)
+            with recording(store_path, mode, sim, resolved, device, float(cfg.output.flush_seconds)) as writer:
+                outcome = sim.run()
+                summary = _finish(cfg, model, lattice, loading, sim.stop_column, outcome, writer, output_dir, phases)
+    return finished_summary(cfg, summary, outcome, model, loading, store_path, output_dir, phases)
+
+
+def finished_summary(cfg, summary: dict, outcome, model, loading, store_path: Path, output_dir: Path,
+                     phases: Phases) -> dict:
+    """A run's summary once its store is complete: its figures drawn, what it was, and the whole table
+    written beside the store when it is longer than a screen."""
     figures = []
     if cfg.output.plots:
         from ..figure_process import standard_figures  # a prestarted child's, else drawn here
 
-        figures = standard_figures(store_path, output_dir)
+        with phases.phase("figures"):
+            figures = standard_figures(store_path, output_dir)
     summary.update({"store": str(store_path), "figures": [str(f) for f in figures], "protocol": loading.name,
                     "model": model.name, "stop_reason": [StopReason(int(s)).name.lower() for s in outcome.stop_reason],
-                    "wall_seconds": outcome.wall_seconds})
-    return _with_table(summary, output_dir)
+                    "wall_seconds": outcome.wall_seconds, "phases": phases.seconds})
+    with phases.phase("report"):
+        return _with_table(summary, output_dir)
+
+
+def _finish(cfg, model, lattice, loading, stop_column: int, outcome, writer, output_dir, phases: Phases) -> dict:
+    if loading.name == "dynamic":
+        return _finish_dynamic(cfg, model, lattice, loading, stop_column, outcome, writer, output_dir, phases)
+    return _finish_static(cfg, model, lattice, loading, stop_column, outcome, writer, phases)
+
+
+# -- sharded runs (warpcrack/shards.py) ---------------------------------------------------------------------
+
+def _plan(cfg, loading, lattice, output_dir: Path):
+    """The shards of this run: those it started with (a relaunch), else run.workers' (None: one process)."""
+    plan = shards.saved_plan(output_dir)
+    if plan is not None:
+        return plan
+    devices = shards.device_list(cfg.run.device)
+    count = shards.shard_count(cfg.run.workers, loading.replica_count, lattice.row_count * lattice.column_count,
+                               devices)
+    if count == 1:
+        return None
+    plan = shards.Plan.dealt(loading.replica_count, count, devices)
+    shards.save_plan(output_dir, plan)
+    return plan
+
+
+def _run_sharded(cfg, resolved, model, lattice, loading, plan, store_path: Path, output_dir: Path, phases: Phases):
+    """Every shard of ``plan`` in its worker (resumed where it stopped), then the merge into ``store_path``."""
+    span = max(lattice.column_count - 1 - int(cfg.run.edge_margin) - lattice.crack_length, 1)
+    log.info("%s model, %s test, %d replicas in %d shards on %s", model.name, loading.name, loading.replica_count,
+             plan.count, ", ".join(dict.fromkeys(plan.devices)))
+    if loading.name == "dynamic":
+        _report_critical_speeds(model, lattice, loading.speed)
+    bars = ShardBars(Bar() if cfg.run.progress else Progress(), plan.count, loading.replica_count * span,
+                     f"{model.name}/{loading.name}")
+    try:
+        with phases.phase("shards"):
+            slowest = shards.run_all(resolved, plan, output_dir, bars)
+    finally:
+        bars.close()
+    phases.merge({k: v for k, v in slowest.items()}, prefix="shard ")
+    stores = [plan.store(output_dir / shards.FOLDER, k) for k in range(plan.count)]
+    summary, outcome = merge_run(cfg, resolved, model, lattice, loading, stores, store_path, output_dir, phases)
+    shutil.rmtree(output_dir / shards.FOLDER, ignore_errors=True)  # the merged store holds everything now
+    return summary, outcome
+
+
+def merge_run(cfg, resolved: dict, model, lattice, loading, stores: list[Path], store_path: Path, output_dir: Path,
+              phases: Phases):
+    """The complete shard stores ``stores`` merged into the run's store at ``store_path`` (bitwise the store one
+    process writes), then its analysis: (summary, outcome). The caller holds the store's lock."""
+    with phases.phase("merge"):
+        merged = shards.merge(stores)
+        writer = ZarrWriter(store_path, loading.replica_count, (lattice.row_count, lattice.column_count),
+                            {**merged.attrs, "config": resolved}, loading.replica_coords(),
+                            flush_seconds=float(cfg.output.flush_seconds))
+    try:
+        with phases.phase("merge"):
+            writer.append(merged.time, merged.crack_length, merged.store_events, merged.sample_events)
+        summary = _finish(cfg, model, lattice, loading, int(merged.attrs["stop_column"]), merged.outcome, writer,
+                          output_dir, phases)
+    except BaseException as exc:  # never leave a store looking complete after an error; the shards stay
+        writer.fail(f"{exc.__class__.__name__}: {exc}")
+        raise
+    return summary, merged.outcome
+
+
+def _run_one_shard(cfg, resolved, loading, lattice, output_dir: Path, phases: Phases) -> dict:
+    """A job of a sharded sweep (``run.shard=K`` of ``run.workers`` shards): shard K into ``output_dir``."""
+    count = int(cfg.run.workers)
+    plan = shards.Plan.dealt(loading.replica_count, count, shards.device_list(cfg.run.device))
+    store = plan.store(output_dir, int(cfg.run.shard))
+    phases.merge(shards.run_shard(resolved, int(cfg.run.shard), plan, store,
+                                  Bar() if cfg.run.progress else Progress()))
+    return {"shard": {"index": int(cfg.run.shard), "count": count}, "store": str(store), "phases": phases.seconds}
 
 
 def _with_table(summary: dict, output_dir: Path) -> dict:
@@ -150,11 +229,12 @@ def _common_per_replica(outcome) -> dict:
             "final_crack_length": outcome.final_crack_length.astype(np.int32)}
 
 
-def _finish_static(cfg, model, lattice, loading, sim, outcome, writer) -> dict:
-    window = stationary_window(lattice.crack_length, sim.stop_column, lattice.height,
+def _finish_static(cfg, model, lattice, loading, stop_column: int, outcome, writer, phases: Phases) -> dict:
+    window = stationary_window(lattice.crack_length, stop_column, lattice.height,
                                cfg.analysis.skip_start, cfg.analysis.skip_end)
-    fits = replica_velocities(outcome.events, loading.replica_count, lattice.crack_row, lattice.crack_length,
-                              window, cfg.analysis.min_points)
+    with phases.phase("analysis"):
+        fits = replica_velocities(outcome.events, loading.replica_count, lattice.crack_row, lattice.crack_length,
+                                  window, cfg.analysis.min_points)
     velocity = fits.velocity
     strain = loading.replica_coords()["strain"]
     per_replica = {
@@ -167,7 +247,8 @@ def _finish_static(cfg, model, lattice, loading, sim, outcome, writer) -> dict:
         "propagated": (outcome.stop_reason == StopReason.REACHED_EDGE) | fits.ok,
         **_common_per_replica(outcome),
     }
-    writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds)
+    with phases.phase("store"):
+        writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds)
     return _static_summary(model, lattice, strain, per_replica["energy_release_rate"], velocity)
 
 
@@ -177,20 +258,23 @@ def _static_summary(model, lattice, strain, energy_release_rate_, velocity) -> d
     return {"strain": strain, "G_over_Gc": energy_release_rate_ / Gc, "velocity": velocity, "V_over_Vc": velocity / Vc}
 
 
-def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_dir) -> dict:
+def _finish_dynamic(cfg, model, lattice, loading, stop_column: int, outcome, writer, output_dir,
+                    phases: Phases) -> dict:
     from ..equilibrium import static_threshold  # scipy: a static run needs none
 
-    epsilon_0 = static_threshold(lattice, model.strain_critical)
-    result = analyze_dynamic(
-        outcome.events, loading.speed, outcome.stop_reason, outcome.bulk_failure_time, height=lattice.height,
-        spacing=lattice.spacing, crack_row=lattice.crack_row, crack_length=lattice.crack_length,
-        stop_column=sim.stop_column, E=model.E, eta=model.eta, strain_critical=model.strain_critical,
-        epsilon_0=epsilon_0, half_window=cfg.analysis.local_window, skip_start=cfg.analysis.skip_start,
-        skip_end=cfg.analysis.skip_end, model=model.name)
+    with phases.phase("analysis"):
+        epsilon_0 = static_threshold(lattice, model.strain_critical)
+        result = analyze_dynamic(
+            outcome.events, loading.speed, outcome.stop_reason, outcome.bulk_failure_time, height=lattice.height,
+            spacing=lattice.spacing, crack_row=lattice.crack_row, crack_length=lattice.crack_length,
+            stop_column=stop_column, E=model.E, eta=model.eta, strain_critical=model.strain_critical,
+            epsilon_0=epsilon_0, half_window=cfg.analysis.local_window, skip_start=cfg.analysis.skip_start,
+            skip_end=cfg.analysis.skip_end, model=model.name)
     curve = result["curve"]
     extra = {f"curve_{k}": (("curve_point",), v) for k, v in curve.items()}
     if cfg.analysis.compare_static and curve["strain"].size:
-        ref = _static_reference(cfg, curve["strain"], epsilon_0, Path(output_dir) / "static_reference")
+        with phases.phase("static reference"):
+            ref = _static_reference(cfg, curve["strain"], epsilon_0, Path(output_dir) / "static_reference")
         static_v = log_interpolate(curve["strain"], ref["strain"], ref["velocity"])
         extra.update({"static_strain": (("static_point",), ref["strain"]),
                       "static_velocity": (("static_point",), ref["velocity"]),
@@ -200,8 +284,9 @@ def _finish_dynamic(cfg, model, lattice, loading, sim, outcome, writer, output_d
     per_replica = {**result["per_replica"], "propagated": np.isfinite(result["per_replica"]["epsilon_min"]),
                    **_common_per_replica(outcome)}
     names = {"per_replica": sorted(result["per_replica"]), "attrs": sorted(result["attrs"])}  # to rebuild the summary
-    writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds, extra=extra,
-                  attrs={**result["attrs"], "summary_names": names})
+    with phases.phase("store"):
+        writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds, extra=extra,
+                      attrs={**result["attrs"], "summary_names": names})
     return {"speed": loading.speed, **result["per_replica"], **result["attrs"]}
 
 
@@ -222,7 +307,9 @@ def _static_reference(cfg, strains: np.ndarray, epsilon_0: float, folder: Path) 
     grid = np.unique(grid)  # clipped ends may coincide
     ref_cfg = OmegaConf.merge(cfg, {"load": {"protocol": "static", "strain": grid.tolist()},
                                     "lattice": {"width": min(cfg.lattice.width, cfg.analysis.static_width)},
-                                    "output": {"plots": False}})
+                                    "output": {"plots": False},
+                                    # a few replicas on a narrow lattice: as many workers as that pays for
+                                    "run": {"workers": "auto", "shard": None}})
     log.info("static reference: %d strains in [%.4f, %.4f] on W = %d", grid.size, grid.min(), grid.max(),
              ref_cfg.lattice.width)
     summary = run(ref_cfg, folder)

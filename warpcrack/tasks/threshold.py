@@ -67,13 +67,18 @@ def validate(cfg) -> None:
         if th[key] is not None:
             _need(_finite(th[key]) and 0 < th[key] < m.strain_critical, f"threshold.{key}", th[key],
                   f"0 < strain < model.strain_critical = {m.strain_critical}")
-    low, high = bracket(cfg)  # a derived end is clipped into range, a given one checked
+    estimate = None
+    if th.high is None:  # derived from eps_c/K: with no crack (K = 1) there is no threshold below eps_c at all
+        estimate = static_threshold(Lattice.from_config(lat), float(m.strain_critical))
+        top = config.largest_static_strain(lat, m)
+        _need(estimate < top, "threshold.high", None, f"a derived bracket below the largest static strain {top:.9g}: "
+              f"null derives it from eps_c/K = {estimate:.9g} of the lattice, and lattice.crack_length = "
+              f"{lat.crack_length} concentrates too little stress for a threshold below eps_c")
+    low, high = bracket(cfg, estimate)  # a derived end is clipped into range, a given one checked
     ceiling = _static_strain_ceiling(high, lat, m)
     _need(high < ceiling, "threshold.high", high,
           f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g}")
-    _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}" + (
-        "" if th.high is not None else f" (null derives it from eps_c/K of the lattice: lattice.crack_length = "
-        f"{lat.crack_length} concentrates too little stress for a threshold below eps_c)"))
+    _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
     _need(th.points >= 2, "threshold.points", th.points, ">= 2")
     # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
     _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < high - low,

@@ -34,8 +34,9 @@ class WindowStepper:
 
     displacement_buffers = 1  # the accepted state; the trial lives in the window's scratch
 
-    def __init__(self, model, extent: WindowExtent, lattice, replica_count: int, device: str):
+    def __init__(self, model, extent: WindowExtent, lattice, replica_count: int, device: str, pulled: bool = False):
         self.model = model
+        self.pulled = pulled  # the top moves and any row may break: the parked wake is examined (bind)
         self.extent = extent
         self.lattice = lattice
         rows, cols, R = lattice.row_count, lattice.column_count, replica_count
@@ -95,6 +96,10 @@ class WindowStepper:
         self.flap_failure = wp.array(np.full(R, np.inf), dtype=wp.float64, device=device)
         self._device = device
 
+    def kernel_modules(self) -> list:
+        """(Warp module, block_dim) of every kernel it launches, to load before the run."""
+        return [(self.kernel.module, self.lanes)] + ([(examine_initial_wake.module, None)] if self.pulled else [])
+
     def first_step(self) -> float:
         """The first step (time): the Chebyshev window's longest; an RK4 step capped between tip
         advances starts short on the freshly cut crack's transient (kernels.capped_step)."""
@@ -111,7 +116,7 @@ class WindowStepper:
         model, breakable_row, strain_tolerance = self.model, rule.breakable_row, rule.strain_tolerance
         R, rows = state.time.shape[0], self.lattice.row_count
         self.state = state
-        pulled = bool(np.any(state.top_speed.numpy() != 0.0)) and breakable_row < 0
+        pulled = self.pulled
         wake = Wake()
         wake.parked_time, wake.break_time, wake.break_row = self.parked_time, self.parked_break_time, \
             self.parked_break_row

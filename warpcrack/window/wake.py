@@ -35,6 +35,8 @@ import warp as wp
 
 from ..breaking import BOND_UP, KEEP_ALL_BUT_UP, EventLog, record_event
 
+wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # as every module: one PCH, no adjoints
+
 WIDEST_MARCH = 1 << 16  # iterations of the certified march: a guard; a real search takes ~100
 
 
