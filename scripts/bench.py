@@ -3,6 +3,9 @@
     python scripts/bench.py            # full table (about 40 min on 2 cores, most of it the baselines)
     python scripts/bench.py --quick    # every path once on small sizes (CI: runs, not speed)
     python scripts/bench.py --device cuda --only throughput   # GPU step-loop throughput
+    python scripts/bench.py --only sweep      # where a 64 .. 16384-replica sweep's wall time goes, per phase
+    python scripts/bench.py --only workers    # R = 1024, W = 1000 with 1, 2, ... worker processes
+    python scripts/bench.py --only compile    # the default run from a cold and a warm kernel cache
 
 "Time to V": each case runs to its result (the stationary-window V of every replica) with
 warpcrack's defaults (conf/model: the window near the tip, its integrator ``auto`` -
@@ -40,6 +43,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import os
 import platform
 import sys
 import time
@@ -568,12 +572,240 @@ def print_startup(quick: bool, device: str, rounds: int = 5) -> None:
     print()
 
 
+# -- studies at scale (issue 30): where a sweep's wall time goes -----------------------------------------
+
+SWEEP_SIZES = (64, 1024, 4096, 16384)
+# phase -> the functions whose time it is (module, attribute path); the outermost call of a phase counts once.
+# Names that both this build and an older one have, so that the same script times either on PYTHONPATH.
+SWEEP_PHASES = {
+    "compile": [("warpcrack.kernel_cache", "load")],
+    "set-up": [("warpcrack.simulation", "Simulation.__init__")],
+    "stepping": [("warpcrack.simulation", "Simulation.advance")],
+    "host reads": [("warpcrack.simulation", "Simulation._host_read"),
+                   ("warpcrack.simulation", "Simulation.accepted_fields")],
+    "analysis": [("warpcrack.tasks.curve", "replica_velocities"), ("warpcrack.tasks.curve", "analyze_dynamic")],
+    "store": [("warpcrack.store", "ZarrWriter.__init__"), ("warpcrack.store", "ZarrWriter.on_sync"),
+              ("warpcrack.store", "ZarrWriter.flush"), ("warpcrack.store", "ZarrWriter.write_checkpoint"),
+              ("warpcrack.store", "ZarrWriter.finish"), ("warpcrack.store", "ZarrWriter.append")],
+}
+
+
+class PhaseTimers:
+    """Wraps SWEEP_PHASES' functions with timers for the duration (a phase nested in itself counts once;
+    compile is taken out of set-up, in which it runs)."""
+
+    def __init__(self):
+        self.seconds = {}
+        self._depth = {}
+        self._undo = []
+
+    def __enter__(self):
+        import importlib
+
+        for phase, targets in SWEEP_PHASES.items():
+            for module_name, path in targets:
+                try:
+                    owner = importlib.import_module(module_name)
+                    *parents, name = path.split(".")
+                    for parent in parents:
+                        owner = getattr(owner, parent)
+                    original = getattr(owner, name)
+                except (ImportError, AttributeError):  # an older build without it
+                    continue
+                setattr(owner, name, self._timed(phase, original))
+                self._undo.append((owner, name, original))
+        return self
+
+    def __exit__(self, *exc):
+        for owner, name, original in reversed(self._undo):
+            setattr(owner, name, original)
+
+    def _timed(self, phase, function):
+        import functools
+
+        @functools.wraps(function)
+        def timed(*args, **kwargs):
+            depth = self._depth.get(phase, 0)
+            self._depth[phase] = depth + 1
+            start = time.perf_counter()
+            try:
+                return function(*args, **kwargs)
+            finally:
+                self._depth[phase] = depth
+                if depth == 0:
+                    elapsed = time.perf_counter() - start
+                    self.seconds[phase] = self.seconds.get(phase, 0.0) + elapsed
+                    if phase == "compile":  # it ran inside set-up
+                        self.seconds["set-up"] = self.seconds.get("set-up", 0.0) - elapsed
+        return timed
+
+
+def _composed(overrides: list[str]):
+    from hydra import compose, initialize_config_dir
+
+    from warpcrack.config import CONFIG_DIR
+
+    with initialize_config_dir(config_dir=CONFIG_DIR, version_base="1.3"):
+        return compose(config_name="config", overrides=overrides)
+
+
+def sweep_run(replicas: int, width: int, device: str, protocol: str, folder: Path) -> dict:
+    """One sweep of ``replicas`` strains (or speeds), composed from a literal list as a user's script
+    writes it, run in this process in one worker: the seconds of each phase."""
+    import contextlib
+    import io
+
+    from warpcrack.tasks import curve
+
+    values = np.linspace(0.16, 0.31, replicas) if protocol == "static" else np.geomspace(1e-3, 0.25, replicas)
+    key = "load.strain" if protocol == "static" else "load.U"
+    literal = "[" + ",".join(repr(float(v)) for v in values) + "]"
+    common = [f"lattice.width={width}", f"run.device={device}", "run.progress=false", "output.plots=false",
+              *(["load=dynamic", "analysis.compare_static=false"] if protocol == "dynamic" else [])]
+    try:
+        _composed(["run.workers=1"])
+        common.append("run.workers=1")  # this build shards: time one process, as an older build runs
+    except Exception:  # noqa: BLE001 - an older build has no run.workers
+        pass
+    start = time.perf_counter()
+    cfg = _composed([*common, f"{key}={literal}"])
+    compose = time.perf_counter() - start
+    grid = float("nan")
+    try:
+        start = time.perf_counter()
+        _composed([*common, f"{key}=${{wc.{'linspace' if protocol == 'static' else 'geomspace'}:"
+                            f"{values[0]!r},{values[-1]!r},{replicas}}}"])
+        grid = time.perf_counter() - start
+    except Exception:  # noqa: BLE001 - an older build has no grids
+        pass
+    with PhaseTimers() as timers:
+        start = time.perf_counter()
+        summary = curve.run(cfg, folder)
+        total = time.perf_counter() - start
+        start = time.perf_counter()
+        with contextlib.redirect_stdout(io.StringIO()):
+            curve.report(summary)
+        report = time.perf_counter() - start
+    phases = dict(timers.seconds)
+    phases["other"] = total - sum(phases.values())
+    return {"compose": compose, "compose (grid)": grid, **phases, "report": report,
+            "total": compose + total + report}
+
+
+def print_sweep(quick: bool, device: str, protocols=("static", "dynamic")) -> None:
+    """Where the wall time of a sweep goes, at R = 64, 1024, 4096 and 16384 (W = 300 on the CPU, 1000 on a
+    GPU), after an untimed run that compiles the kernels: composing the literal list, set-up, compile,
+    stepping, host reads, analysis, store and report, in this process, one worker."""
+    import tempfile
+
+    width = 1000 if device.startswith("cuda") else 300
+    sizes = (8, 32) if quick else SWEEP_SIZES
+    columns = ("compose", "compose (grid)", "set-up", "compile", "stepping", "host reads", "analysis", "store",
+               "report", "other", "total")
+    with tempfile.TemporaryDirectory() as folder:
+        for protocol in protocols:
+            sweep_run(2, width, device, protocol, Path(folder) / f"warm_{protocol}")  # the kernels compiled
+            print(f"## sweep: {protocol} test, W = {width}, seconds per phase (one process)")
+            print()
+            print("| R | " + " | ".join(columns) + " | all but stepping |")
+            print("|---" * (len(columns) + 2) + "|")
+            for R in sizes:
+                t = sweep_run(R, width, device, protocol, Path(folder) / f"{protocol}_{R}")
+                cells = [f"{t.get(c, 0.0):.2f}" for c in columns]
+                share = 1.0 - t.get("stepping", 0.0) / t["total"]
+                print(f"| {R} | " + " | ".join(cells) + f" | {share:.1%} |", flush=True)
+            print()
+
+
+def print_workers(quick: bool, device: str, counts=None, replicas: int = 1024, width: int = 1000) -> None:
+    """The stepping phase and the whole command with 1, 2, ... workers (R = 1024, W = 1000 by default), each
+    store bitwise compared with one worker's."""
+    import subprocess
+    import tempfile
+
+    import zarr
+
+    if quick:
+        replicas, width = 16, 200
+    counts = counts or sorted({1, 2, *([] if quick else [n for n in (4, 8, 16) if n <= os.cpu_count()])})
+    grid = f"${{wc.linspace:0.16,0.31,{replicas}}}"
+    rows, reference = [], None
+    with tempfile.TemporaryDirectory() as folder:
+        for n in counts:
+            out = Path(folder) / f"w{n}"
+            start = time.perf_counter()
+            p = subprocess.run([sys.executable, "-m", "warpcrack", f"run.device={device}", f"run.workers={n}",
+                                "output.plots=false", "run.progress=false", f"lattice.width={width}",
+                                f"load.strain={grid}", f"hydra.run.dir={out}"], capture_output=True, text=True)
+            wall = time.perf_counter() - start
+            if p.returncode != 0:
+                raise RuntimeError(p.stderr[-2000:])
+            line = [ln for ln in p.stdout.splitlines() if ln.startswith("wall time:")][-1]
+            stepping = _phase_of(line, "shard stepping" if n > 1 else "stepping")
+            group = zarr.open_group(str(out / "results.zarr"), mode="r")
+            arrays = {name: a[...].tobytes() for name, a in group.arrays()}
+            reference = reference or arrays
+            rows.append((n, stepping, wall, arrays == reference))
+    print(f"## workers: R = {replicas}, W = {width}, whole command-line runs ({os.cpu_count()} cores)")
+    print()
+    print("| workers | stepping s | speed-up | whole command s | speed-up | store bitwise equal to 1 worker |")
+    print("|---|---|---|---|---|---|")
+    for n, stepping, wall, same in rows:
+        print(f"| {n} | {stepping:.2f} | {rows[0][1] / stepping:.2f} | {wall:.2f} | {rows[0][2] / wall:.2f} | "
+              f"{'yes' if same else 'NO'} |")
+    print()
+
+
+def print_compile(quick: bool, device: str, rounds: int = 3) -> None:
+    """The default run (``python -m warpcrack``) from a cold kernel cache (an empty WARP_CACHE_PATH each
+    time: every module compiled) and from a warm one: whole-process wall times and the compile phase,
+    best and median of ``rounds``."""
+    import statistics
+    import subprocess
+    import tempfile
+
+    rounds = 1 if quick else rounds
+    results = {"cold cache": [], "warm cache": []}
+    with tempfile.TemporaryDirectory() as folder:
+        warm = Path(folder) / "warm_cache"
+        for k in range(rounds + 1):
+            for label in results:
+                cache = Path(folder) / f"cold_{k}" if label == "cold cache" else warm
+                env = {**os.environ, "WARP_CACHE_PATH": str(cache)}
+                start = time.perf_counter()
+                p = subprocess.run([sys.executable, "-m", "warpcrack", f"run.device={device}",
+                                    f"hydra.run.dir={folder}/{label[:4]}{k}"], env=env, capture_output=True,
+                                   text=True)
+                wall = time.perf_counter() - start
+                if p.returncode != 0:
+                    raise RuntimeError(p.stderr[-2000:])
+                line = [ln for ln in p.stdout.splitlines() if ln.startswith("wall time:")][-1]
+                if k > 0 or label == "cold cache":  # the warm cache's first run fills it
+                    results[label].append((wall, _phase_of(line, "compile")))
+    print(f"## compile: the default run from a cold and a warm kernel cache ({device})")
+    print()
+    print("| kernel cache | runs | best s | median s | compile phase, median s |")
+    print("|---|---|---|---|---|")
+    for label, runs in results.items():
+        walls = [w for w, _ in runs]
+        print(f"| {label} | {len(runs)} | {min(walls):.2f} | {statistics.median(walls):.2f} | "
+              f"{statistics.median(c for _, c in runs):.2f} |")
+    print()
+
+
+def _phase_of(line: str, name: str) -> float:
+    import re
+
+    match = re.search(rf"(?:\(|, ){re.escape(name)} ([0-9.]+) s", line)
+    return float(match.group(1)) if match else float("nan")
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
     parser.add_argument("--device", default="cpu")
     parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput", "store", "startup",
-                                           "scaling"),
+                                           "scaling", "sweep", "workers", "compile"),
                         help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
                              "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
@@ -601,6 +833,12 @@ def main(argv=None) -> int:
         print_scaling(args.quick, device)
     if args.only in (None, "startup") and explicit.HAVE_NUMBA:
         print_startup(args.quick, device)
+    if args.only in (None, "sweep"):
+        print_sweep(args.quick, device)
+    if args.only in (None, "workers"):
+        print_workers(args.quick, device)
+    if args.only in (None, "compile"):
+        print_compile(args.quick, device)
     return 0
 
 

@@ -17,7 +17,7 @@ from pathlib import Path, PurePath
 from typing import Any, List, Optional
 
 from hydra.core.config_store import ConfigStore
-from omegaconf import MISSING, OmegaConf
+from omegaconf import MISSING, ListConfig, OmegaConf
 
 from . import grids, overrides
 from .analysis import break_band, velocity_scale
@@ -133,14 +133,18 @@ class LoadConfig:
 class RunConfig:
     """Device, stop rules and host-sync cadence of the driver."""
 
-    device: str = "auto"  # auto | cpu | cuda | cuda:N, or several: cuda:0,cuda:1 | cuda:all (a shard on each)
+    device: Any = "auto"  # auto | cpu | cuda | cuda:N, or several: [cuda:0,cuda:1] | cuda:all (a shard on each)
     workers: Any = "auto"  # processes the replicas are sharded across: auto (the cores a large run pays for) | N
     shard: Optional[int] = None  # run only shard K of run.workers (a job of a sweep; python -m warpcrack.merge)
     kernel_cache: Optional[str] = None  # Warp's kernel cache folder (null: WARP_CACHE_PATH, else ~/.cache/warp)
     max_time: float = 1.0e5  # time limit per replica (units of eta/E when d = 1)
     edge_margin: int = 20  # stop a replica when its crack tip is this many columns from the right edge
-    arrest_quiet_time: Optional[float] = None  # no break for this long triggers the arrest check (None: 5 eta N^2 / E)
+    arrest_quiet_time: Optional[float] = None  # no break for this long triggers the arrest check (None: the model's)
     sync_steps: int = 200  # integrator iterations between host reads (stop rules, writers, progress)
+    # stop a replica as propagating (stop reason steady) once its crack has run this many lattice heights past
+    # a0, the second half of them at a steady V (its two quarters within steady_tolerance); null: never
+    steady_heights: Optional[float] = None
+    steady_tolerance: float = 0.05
     progress: bool = True  # tqdm progress bar on stderr
     verbose: bool = False  # Warp's start-up banner, its CUDA driver notes and its kernel-load lines
 
@@ -276,6 +280,10 @@ class ThresholdConfig:
     high: Optional[float] = None
     points: int = 6  # strains per round, batched as replicas of one launch
     tolerance: float = 0.005  # stop when the bracket half-width is at most this
+    # "propagates" once the crack has run this many heights past a0, its last half at a steady V (run.steady_*);
+    # null: once it reaches the stop column (the edge)
+    steady_heights: Optional[float] = 8.0
+    steady_tolerance: float = 0.05  # the two quarters' V agree within this (relative)
 
 
 @dataclass
@@ -611,11 +619,13 @@ def _check_load(load, lat, m) -> None:
 
 def _check_run(run, load, lat, m) -> None:
     tau = m.eta / m.E
-    dev = str(run.device)
-    names = [name.strip() for name in dev.split(",")]
-    one = lambda name: name in ("auto", "cpu", "cuda") or (name.startswith("cuda:") and name[5:].isdigit())  # noqa: E731
-    _need(all(one(name) for name in names) or dev == "cuda:all", "run.device", dev,
-          "auto | cpu | cuda | cuda:N, several of them separated by commas, or cuda:all")
+    dev = run.device
+    names = [dev] if isinstance(dev, str) else list(dev) if isinstance(dev, (list, ListConfig)) else [dev]
+    one = lambda name: isinstance(name, str) and (name in ("auto", "cpu", "cuda") or  # noqa: E731
+                                                  (name.startswith("cuda:") and name[5:].isdigit()))
+    _need(names and (all(one(name) for name in names) or names == ["cuda:all"]), "run.device",
+          dev if isinstance(dev, str) else names, "auto | cpu | cuda | cuda:N, a list of them ([cuda:0,cuda:1]: "
+          "a shard on each), or cuda:all")
     workers = run.workers
     _need(workers == "auto" or (isinstance(workers, int) and not isinstance(workers, bool) and 1 <= workers <= 4096),
           "run.workers", workers, "auto | an integer 1 <= N <= 4096")
@@ -638,6 +648,12 @@ def _check_run(run, load, lat, m) -> None:
         _need(_finite(run.arrest_quiet_time) and 0 < run.arrest_quiet_time <= MAX_TIME_IN_TAU * tau,
               "run.arrest_quiet_time", run.arrest_quiet_time, f"0 < time <= {MAX_TIME_IN_TAU:g} tau, or null")
     _need(1 <= run.sync_steps <= 10**6, "run.sync_steps", run.sync_steps, "1 <= steps <= 1e6")
+    if run.steady_heights is not None:
+        room = (lat.width - run.edge_margin - lat.crack_length) / lat.height
+        _need(_finite(run.steady_heights) and 2 <= run.steady_heights < room, "run.steady_heights",
+              run.steady_heights, f"2 <= heights < (width - edge_margin - crack_length) / N = {room:g}, or null")
+        _need(_finite(run.steady_tolerance) and 0 < run.steady_tolerance < 1, "run.steady_tolerance",
+              run.steady_tolerance, "0 < tolerance < 1")
 
 
 def _check_analysis(ana, load, lat, run) -> None:

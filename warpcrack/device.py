@@ -1,4 +1,5 @@
-"""Warp start-up and device choice (``run.device = auto | cpu | cuda | cuda:N``)."""
+"""Warp start-up and device choice (``run.device = auto | cpu | cuda | cuda:N``, a list of them such as
+``[cuda:0,cuda:1]``, or ``cuda:all``: the last two for a run sharded across devices, :mod:`warpcrack.shards`)."""
 
 from __future__ import annotations
 
@@ -44,6 +45,19 @@ def _native_stderr_muted():
         os.dup2(saved, 2)
         os.close(saved)
         os.close(devnull)
+
+
+def device_names(spec) -> list[str]:
+    """The names ``run.device`` gives: one (a string), several (a list), or ``cuda:all`` as it is."""
+    if isinstance(spec, str):
+        return [spec.strip()]
+    return [str(name).strip() for name in spec]
+
+
+def first_device(spec) -> str:
+    """The device a task that runs in one process takes from ``run.device``: its first (cuda:all: cuda:0)."""
+    name = device_names(spec)[0]
+    return "cuda:0" if name == "cuda:all" else name
 
 
 def select_device(name: str, verbose: bool = False) -> str:

@@ -14,6 +14,8 @@ current mean (no internal strain), which is their equilibrium up to a rigid shif
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
@@ -393,8 +395,10 @@ def max_breakable_strain(u: np.ndarray, bonds: np.ndarray, spacing: float, break
     return float(vals.max()) if vals.size else 0.0
 
 
+@functools.lru_cache(maxsize=64)
 def stress_concentration(lattice: Lattice, crack_length: int | None = None) -> float:
-    """K: the largest spring strain of the equilibrium at unit applied strain, for a straight crack."""
+    """K: the largest spring strain of the equilibrium at unit applied strain, for a straight crack
+    (one solve per lattice and process: a task asks for it in its validation and its run alike)."""
     a = lattice.crack_length if crack_length is None else crack_length
     bonds = lattice.intact_bonds(1)[0]
     bonds[lattice.crack_row, :a] &= ~np.uint8(BOND_UP)

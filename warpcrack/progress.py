@@ -61,23 +61,20 @@ class Bar(Progress):
 
 
 class Reporter(Progress):
-    """A shard's progress, sent to the parent process through ``queue`` (at most every ``interval`` s)."""
+    """A shard's progress, sent to the parent process through the pipe ``conn`` (at most every ``interval`` s)."""
 
-    def __init__(self, queue, shard: int, interval: float = 0.5):
-        self.queue, self.shard, self.interval = queue, shard, interval
+    def __init__(self, conn, shard: int, interval: float = 0.5):
+        self.conn, self.shard, self.interval = conn, shard, interval
         self._last = -float("inf")
 
-    def start(self, total: int, label: str) -> None:
-        self.queue.put(("start", self.shard, total, label))
-
     def note(self, text: str) -> None:
-        self.queue.put(("note", self.shard, text))
+        self.conn.send(("note", self.shard, text))
 
     def update(self, done: int, running: int, earliest_time: float) -> None:
         now = time.monotonic()
         if now - self._last >= self.interval or running == 0:
             self._last = now
-            self.queue.put(("update", self.shard, done, running, earliest_time))
+            self.conn.send(("update", self.shard, done, running, earliest_time))
 
 
 class ShardBars:

@@ -29,7 +29,6 @@ import os
 import signal
 import sys
 import threading
-import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -55,34 +54,36 @@ def usable_cores() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def device_list(spec: str) -> list[str]:
-    """The devices ``run.device`` names: one (auto, cpu, cuda, cuda:N), several separated by commas,
-    or ``cuda:all`` (every CUDA device of this machine)."""
-    names = [name.strip() for name in str(spec).split(",") if name.strip()]
+def device_list(spec, verbose: bool = False) -> list[str]:
+    """The devices ``run.device`` names: one (cpu, cuda, cuda:N; auto resolved), a list of them, or
+    ``cuda:all`` (every CUDA device of this machine). ``verbose``: Warp's start-up messages (run.verbose)."""
+    from .device import device_names, init_warp, select_device
+
+    names = device_names(spec)
+    if names == ["auto"]:
+        return [select_device("auto", verbose=verbose)]
     if names == ["cuda:all"]:
-        from .device import init_warp
         import warp as wp
 
-        init_warp()
+        init_warp(verbose)
         names = [str(d) for d in wp.get_cuda_devices()]
+        if not names:
+            from .device import DeviceError
+
+            raise DeviceError("run.device = 'cuda:all': this machine has no CUDA device: allowed auto | cpu")
     return names
 
 
 def shard_count(workers, replica_count: int, beads_per_replica: int, devices: list[str]) -> int:
     """How many shards ``run.workers`` asks for: a number (at most one per replica), or ``auto``: one per
-    listed device when several are listed, else, on the CPU, one per core while each has at least
-    BEADS_PER_WORKER beads (a small run stays in this process), else 1."""
+    device when several are given (:func:`device_list`), else, on the CPU, one per core while each has at
+    least BEADS_PER_WORKER beads (a small run stays in this process), else 1."""
     if str(workers) != "auto":
         return max(1, min(int(workers), replica_count))
     if len(devices) > 1:
         return min(len(devices), replica_count)
-    if devices[0] not in ("cpu", "auto"):
+    if devices[0] != "cpu":  # one GPU: one process feeds it
         return 1
-    if devices[0] == "auto":
-        from .device import select_device
-
-        if select_device("auto") != "cpu":
-            return 1
     work = replica_count * beads_per_replica // BEADS_PER_WORKER
     return int(max(1, min(usable_cores(), replica_count, work)))
 
@@ -211,9 +212,11 @@ def _die_with_parent() -> None:
         os._exit(1)
 
 
-def _worker(resolved: dict, index: int, plan_json: str, store: str, queue, stop, stop_signal) -> None:
-    """A worker process's life: shard ``index``, its progress and its end sent through ``queue``; a stop
-    asked by the parent (``stop`` set, ``stop_signal`` the signal) is honoured as that signal."""
+def _worker(resolved: dict, index: int, plan_json: str, store: str, report, control) -> None:
+    """A worker process's life: shard ``index``, its progress and its end sent through the pipe ``report``;
+    a stop the parent asks through the pipe ``control`` (the signal's number) is honoured as that signal.
+    A pipe each way per worker, no lock shared with the others: a worker killed mid-message leaves the
+    rest able to speak."""
     from . import interrupt
     from .progress import Reporter
 
@@ -221,13 +224,15 @@ def _worker(resolved: dict, index: int, plan_json: str, store: str, queue, stop,
     code = 0
     with interrupt.stop_signals():
         def relay():
-            stop.wait()
-            interrupt.request(stop_signal.value or signal.SIGTERM)
+            try:
+                interrupt.request(int(control.recv()))
+            except (EOFError, OSError):  # the parent is gone: stop at the next host read
+                interrupt.request(signal.SIGTERM)
 
         threading.Thread(target=relay, daemon=True).start()
         try:
-            phases = run_shard(resolved, index, Plan.from_json(plan_json), Path(store), Reporter(queue, index))
-            queue.put(("done", index, phases))
+            phases = run_shard(resolved, index, Plan.from_json(plan_json), Path(store), Reporter(report, index))
+            report.send(("done", index, phases))
         except interrupt.RunInterrupted as exc:
             code = exc.exit_code
         except KeyboardInterrupt:
@@ -238,10 +243,9 @@ def _worker(resolved: dict, index: int, plan_json: str, store: str, queue, stop,
 
             line = str(exc).splitlines()[0] if str(exc) else exc.__class__.__name__
             one_line = isinstance(exc, (ConfigError, StoreError))
-            queue.put(("error", index, line if one_line else f"{exc.__class__.__name__}: {line}"))
+            report.send(("error", index, line if one_line else f"{exc.__class__.__name__}: {line}"))
             code = 2 if one_line else 1
-    queue.close()
-    queue.join_thread()  # the messages are sent before the process ends
+    report.close()
     sys.stdout.flush()
     sys.stderr.flush()
     os._exit(code)
@@ -261,58 +265,65 @@ def run_all(resolved: dict, plan: Plan, folder: Path, bars) -> dict:
         per_shard = [run_shard(resolved, k, plan, stores[k], Progress()) for k in range(plan.count)]
         return _slowest(per_shard)
     import multiprocessing as mp
+    from multiprocessing.connection import wait
 
     ctx = mp.get_context("spawn")  # a fresh interpreter: Warp and CUDA are not fork-safe
-    queue, stop, stop_signal = ctx.Queue(), ctx.Event(), ctx.Value("i", 0)
-    workers = [ctx.Process(target=_worker, name=f"warpcrack-shard-{k}", daemon=False,
-                           args=(resolved, k, plan.to_json(), str(stores[k]), queue, stop, stop_signal))
-               for k in range(plan.count)]
-    for w in workers:
+    workers, reports, controls = [], {}, []
+    for k in range(plan.count):
+        report_in, report_out = ctx.Pipe(duplex=False)
+        control_in, control_out = ctx.Pipe(duplex=False)
+        w = ctx.Process(target=_worker, name=f"warpcrack-shard-{k}", daemon=False,
+                        args=(resolved, k, plan.to_json(), str(stores[k]), report_out, control_in))
         w.start()
-    errors, per_shard = {}, []
+        report_out.close()  # the worker holds its ends; EOF here once it is gone
+        control_in.close()
+        workers.append(w)
+        reports[report_in] = k
+        controls.append(control_out)
+    errors, per_shard, stopped, culprits = {}, [], False, []
+
+    def stop_all(signum: int) -> None:
+        for conn in controls:
+            try:
+                conn.send(int(signum))
+            except OSError:  # that worker is gone already
+                pass
+
     try:
-        while True:
-            _drain(queue, bars, errors, per_shard, wait=0.2)
+        while reports:
+            for conn in wait(list(reports), timeout=0.2):
+                try:
+                    message = conn.recv()
+                except (EOFError, OSError):  # the worker ended (or died mid-message)
+                    del reports[conn]
+                    continue
+                if message[0] == "error":
+                    errors[message[1]] = message[2]
+                elif message[0] == "done":
+                    per_shard.append(message[2])
+                else:
+                    bars.handle(message)
             pending = interrupt.pending()
-            if pending is not None and not stop.is_set():
-                stop_signal.value = int(pending)
-                stop.set()
-            ended = [w for w in workers if w.exitcode is not None]
-            if any(w.exitcode != 0 for w in ended) and not stop.is_set():
-                stop.set()  # one shard failed: the others checkpoint and stop, all resumable
-            if len(ended) == len(workers):
-                break
+            failed = [k for k, w in enumerate(workers) if w.exitcode not in (None, 0)]
+            if not stopped and (pending is not None or failed):
+                culprits = failed  # what ended the run, before the others were asked to stop
+                stop_all(pending if pending is not None else signal.SIGTERM)  # all checkpoint, all resumable
+                stopped = True
     finally:
         for w in workers:
             w.join()
-        _drain(queue, bars, errors, per_shard, wait=0.0)
+        for conn in controls:
+            conn.close()
     if interrupt.pending() is not None:
         raise interrupt.RunInterrupted(interrupt.pending(), " (every shard checkpointed)")
-    failed = [(k, w.exitcode) for k, w in enumerate(workers) if w.exitcode != 0]
+    failed = [(k, workers[k].exitcode) for k in culprits] + [(k, w.exitcode) for k, w in enumerate(workers)
+                                                            if w.exitcode != 0 and k not in culprits]
     if failed:
         k, code = failed[0]
         why = errors.get(k) or (f"killed by {signal.Signals(-code).name}" if code < 0 else f"exit code {code}")
         raise ShardError(f"shard {k} of {plan.count} failed: {why}; every shard keeps its checkpoint: run the same "
                          f"command again to resume")
     return _slowest(per_shard)
-
-
-def _drain(queue, bars, errors: dict, per_shard: list, wait: float) -> None:
-    import queue as queues
-
-    deadline = time.monotonic() + wait
-    while True:
-        try:
-            message = queue.get(timeout=max(0.0, deadline - time.monotonic())) if wait else queue.get_nowait()
-        except queues.Empty:
-            return
-        if message[0] == "error":
-            errors[message[1]] = message[2]
-        elif message[0] == "done":
-            per_shard.append(message[2])
-        else:
-            bars.handle(message)
-        wait = 0.0  # take whatever else is there, then return
 
 
 def _slowest(per_shard: list[dict]) -> dict:

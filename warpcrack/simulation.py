@@ -86,7 +86,7 @@ class Simulation:
         self.phases = phases if phases is not None else Phases()
         self.progress = progress if progress is not None else (Bar() if run_cfg.progress else Progress())
         quiet = run_cfg.arrest_quiet_time
-        self.arrest_quiet_time = float(quiet) if quiet is not None else 5.0 * model.eta * lattice.height ** 2 / model.E
+        self.arrest_quiet_time = float(quiet) if quiet is not None else model.arrest_quiet_time(lattice)
         set_up = wallclock.perf_counter()
         self.drive = drive = Drive.of(loading, lattice, run_cfg.max_time)
         self.stop_time = drive.stop_time
@@ -107,8 +107,11 @@ class Simulation:
                       "last_break": np.zeros(self.replica_count),  # time of the last break per replica
                       "last_arrest_check": np.full(self.replica_count, -np.inf),
                       "bulk_failure_time": np.full(self.replica_count, np.nan),
+                      # the crack length at which the steady rule next looks at a replica (run.steady_heights)
+                      "next_steady_check": np.full(self.replica_count, self._first_steady_check()),
                       "iterations": np.zeros(1, np.int64)}
         self._prior_events = {k: np.zeros(0, t) for k, t in EVENT_DTYPES.items()}  # logged before a restore
+        self._crack_layer_events: list[dict] = []  # the steady rule's record: the crack layer's vertical breaks
         self.phases.add("compile", compile_seconds)
         self.phases.add("set-up", wallclock.perf_counter() - set_up - compile_seconds)
 
@@ -240,6 +243,7 @@ class Simulation:
         self.stepper.restore(s, ckpt)
         if events:
             self._prior_events = events
+            self._crack_layer_events = [self._crack_layer(events)]
 
     def run(self) -> ReplicaOutcome:
         """Advance every replica until each has stopped; a host read every ``run.sync_steps`` iterations."""
@@ -308,6 +312,7 @@ class Simulation:
             if status[r] == StopReason.BULK_FAILURE:
                 loop["bulk_failure_time"][r] = t[r]
         self._check_arrest(t, active, running_before)
+        self._check_steady(t, tips, events)
         top_u = None
         if self.drive.top_free:  # a force-loaded top row: its displacement is the observable (creep compliance)
             field_now = self.accepted_fields()[0]
@@ -336,6 +341,59 @@ class Simulation:
         if stop.any():
             self.state.active.assign(np.where(stop == 1, 0, active).astype(np.int32))
 
+    # -- host-side stop rule: a steady crack propagates (run.steady_heights) -------------------------
+    def _first_steady_check(self) -> float:
+        """The crack length at which the steady rule first looks (inf: the rule is off)."""
+        heights = self.run_cfg.steady_heights
+        if heights is None:
+            return np.inf
+        return self.lattice.crack_length + float(heights) * self.lattice.height
+
+    def _crack_layer(self, events: dict) -> dict:
+        sel = (events["row"] == self.lattice.crack_row) & (events["kind"] == 0)
+        return {k: events[k][sel] for k in ("replica", "time", "column")}
+
+    def _check_steady(self, t: np.ndarray, tips: np.ndarray, events: dict) -> None:
+        """Stop, as ``STEADY``, a replica whose crack has advanced ``run.steady_heights`` (H) lattice heights
+        past a0 and whose last H/2 heights ran at a steady V: the least-squares V of their two quarters
+        (by crack length) agree within ``run.steady_tolerance``. The first H/2 are the start's transient.
+        A replica that is not steady yet is looked at again after another half height. The criterion is
+        tested against running to the edge on generated cases (tests/test_steady.py)."""
+        loop = self._loop
+        if not np.isfinite(loop["next_steady_check"]).any():
+            return
+        self._crack_layer_events.append(self._crack_layer(events))
+        due = np.flatnonzero((loop["status"] == StopReason.RUNNING) & (tips >= loop["next_steady_check"]))
+        if not due.size:
+            return
+        from .analysis import tip_histories
+
+        record = {k: np.concatenate([e[k] for e in self._crack_layer_events]) for k in ("replica", "time", "column")}
+        self._crack_layer_events = [record]
+        mine = np.isin(record["replica"], due)
+        index = np.full(self.replica_count, -1)
+        index[due] = np.arange(due.size)
+        histories = tip_histories(index[record["replica"][mine]], record["time"][mine], record["column"][mine],
+                                  due.size, self.lattice.crack_length)
+        L = self.lattice.height
+        half = 0.5 * float(self.run_cfg.steady_heights) * L
+        stop = np.zeros(self.replica_count, bool)
+        for k, r in enumerate(due):
+            times, lengths = histories.of(k)
+            now = lengths[-1] if lengths.size else self.lattice.crack_length
+            quarters = [(now - half, now - half / 2), (now - half / 2, now + 0.5)]
+            speeds = [_slope(times, lengths, lo, hi) for lo, hi in quarters]
+            steady = all(np.isfinite(v) and v > 0 for v in speeds) and \
+                abs(speeds[1] - speeds[0]) <= float(self.run_cfg.steady_tolerance) * speeds[1]
+            if steady:
+                loop["status"][r] = StopReason.STEADY
+                stop[r] = True
+            else:
+                loop["next_steady_check"][r] = now + 0.5 * L
+        if stop.any():
+            active = self.state.active.numpy()
+            self.state.active.assign(np.where(stop, 0, active).astype(np.int32))
+
     def _hand_to_writers(self, snap: Snapshot) -> None:
         """The snapshot to every writer, and a checkpoint where one is due. On a stop signal this
         host read is a safe point: the writers flush, a checkpoint is left, and the run stops."""
@@ -353,3 +411,14 @@ class Simulation:
                 w.write_checkpoint(ckpt)
         if stopping:
             raise interrupt.RunInterrupted(interrupt.pending(), f" at t = {snap.time[running].min():.6g}")
+
+
+def _slope(times: np.ndarray, lengths: np.ndarray, lo: float, hi: float) -> float:
+    """The least-squares V (columns per time) of the tip advances with lo <= crack length < hi (NaN: fewer
+    than 3 at distinct times)."""
+    sel = (lengths >= lo) & (lengths < hi)
+    t, a = times[sel], lengths[sel].astype(np.float64)
+    if np.unique(t).size < 3:
+        return float("nan")
+    tc = t - t.mean()
+    return float((tc * (a - a.mean())).sum() / (tc * tc).sum())

@@ -25,6 +25,7 @@ class StopReason(IntEnum):
     ARRESTED = 2  # quiet, and the equilibrium of the present crack breaks nothing more
     TIME_LIMIT = 3  # run.max_time reached, or (dynamic) the strain cap
     BULK_FAILURE = 4  # a spring broke more than a lattice height from the crack tip (breaking.is_detached)
+    STEADY = 5  # the crack ran steadily for run.steady_heights lattice heights: it propagates (decided early)
 
 
 assert (StopReason.REACHED_EDGE, StopReason.TIME_LIMIT, StopReason.BULK_FAILURE) == \

@@ -84,6 +84,13 @@ class Model:
         """The only row whose springs may break, or -1: every row."""
         raise NotImplementedError
 
+    def arrest_quiet_time(self, lattice: "Lattice") -> float:
+        """How long a crack must break nothing before the driver asks whether the equilibrium of the present
+        crack breaks anything more (time; ``run.arrest_quiet_time`` overrides it). By default five times the
+        slowest relaxation of a chain of N springs with friction on its beads, eta N^2 / E: strains may still
+        rise that long after a break."""
+        return 5.0 * self.eta * lattice.height ** 2 / self.E
+
     def stepper(self, lattice: "Lattice", drive: "Drive", device: str) -> Stepper:
         """The stepper of this model on ``lattice`` under ``drive`` on ``device``: every column."""
         return EveryColumnStepper(self, lattice, device)

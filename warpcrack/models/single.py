@@ -36,6 +36,19 @@ from ..lattice import BOND_RIGHT, BOND_UP
 from .base import Model
 
 
+def unit_equilibria(bonds: np.ndarray) -> np.ndarray:
+    """[R, rows, cols] float64 (length per unit top displacement): the equilibrium phi of each replica's
+    bonds [R, rows, cols], solved once per distinct bond pattern (replicas start from the same cut)."""
+    solved: dict[bytes, np.ndarray] = {}
+    out = np.empty(bonds.shape, dtype=np.float64)
+    for r, b in enumerate(bonds):
+        key = b.tobytes()
+        if key not in solved:
+            solved[key] = equilibrium_displacement(b, 1.0)
+        out[r] = solved[key]
+    return out
+
+
 @dataclass
 class SingleRelaxationModel(Model):
     E: float
@@ -73,6 +86,13 @@ class SingleRelaxationModel(Model):
     def nominal_step(self) -> float:
         return self.search_step * self.tau
 
+    def arrest_quiet_time(self, lattice) -> float:
+        """5 tau. Between breaks every bead approaches the equilibrium of the present crack as one exponential,
+        u - u* ~ exp(-t / tau) (tau_c for the Zener lattice), so every spring's strain moves monotonically from
+        its present value to its equilibrium one: if the equilibrium breaks nothing, nothing ever breaks, and the
+        arrest check is a proof whenever it is made. Five tau spares equilibrium solves right after a break."""
+        return 5.0 * self.tau
+
     def breakable_row(self, lattice) -> int:
         return lattice.crack_row if self.break_scope == "crack_layer" else -1
 
@@ -80,7 +100,7 @@ class SingleRelaxationModel(Model):
         self._lattice = lattice
         self._bonds = state.bonds.numpy().copy()  # host mirror, kept in step with the break events
         with one_blas_thread():
-            self._phi = np.stack([equilibrium_displacement(b, 1.0) for b in self._bonds])  # [R, rows, cols] float64
+            self._phi = unit_equilibria(self._bonds)  # [R, rows, cols] float64
         self._phi_device = wp.array(self._phi, dtype=wp.float64, device=state.device)
         self.solved_columns = 0  # columns re-solved so far (cost accounting)
         self._strips: dict[int, FactoredStrip] = {}  # low_rank: each replica's factored window

@@ -21,7 +21,7 @@ from omegaconf import DictConfig, OmegaConf
 from .. import config, shards
 from ..analysis import (analyze_dynamic, critical_speeds, crack_velocity_scale, energy_release_rate, log_interpolate,
                         replica_velocities, stationary_window)
-from ..device import select_device
+from ..device import first_device, select_device
 from ..lattice import Lattice
 from ..loading import build_loading
 from ..models import build_model
@@ -94,7 +94,7 @@ def run(cfg: DictConfig, output_dir: str | Path, phases: Phases | None = None) -
                                             phases)
         else:
             with phases.phase("set-up"):
-                device = select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose))
+                device = select_device(first_device(cfg.run.device), verbose=bool(cfg.run.verbose))
             sim = Simulation(model, lattice, loading, cfg.run, device, phases=phases)  # adds set-up and compile
             log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name,
                      loading.name, loading.replica_count, device, sim.nominal_step, model.stable_step())
@@ -136,7 +136,7 @@ def _plan(cfg, loading, lattice, output_dir: Path):
     plan = shards.saved_plan(output_dir)
     if plan is not None:
         return plan
-    devices = shards.device_list(cfg.run.device)
+    devices = shards.device_list(cfg.run.device, verbose=bool(cfg.run.verbose))
     count = shards.shard_count(cfg.run.workers, loading.replica_count, lattice.row_count * lattice.column_count,
                                devices)
     if count == 1:
@@ -190,7 +190,8 @@ def merge_run(cfg, resolved: dict, model, lattice, loading, stores: list[Path], 
 def _run_one_shard(cfg, resolved, loading, lattice, output_dir: Path, phases: Phases) -> dict:
     """A job of a sharded sweep (``run.shard=K`` of ``run.workers`` shards): shard K into ``output_dir``."""
     count = int(cfg.run.workers)
-    plan = shards.Plan.dealt(loading.replica_count, count, shards.device_list(cfg.run.device))
+    devices = shards.device_list(cfg.run.device, bool(cfg.run.verbose))
+    plan = shards.Plan.dealt(loading.replica_count, count, devices)
     store = plan.store(output_dir, int(cfg.run.shard))
     phases.merge(shards.run_shard(resolved, int(cfg.run.shard), plan, store,
                                   Bar() if cfg.run.progress else Progress()))
@@ -243,8 +244,8 @@ def _finish_static(cfg, model, lattice, loading, stop_column: int, outcome, writ
         "velocity_stderr": fits.stderr,
         "velocity_points": fits.points.astype(np.int32),
         "velocity_steadiness": fits.steadiness,
-        # the crack ran: it reached the stop column, or it was still running steadily at the time limit
-        "propagated": (outcome.stop_reason == StopReason.REACHED_EDGE) | fits.ok,
+        # the crack ran: it reached the stop column, was stopped as steady, or ran steadily to the time limit
+        "propagated": np.isin(outcome.stop_reason, (StopReason.REACHED_EDGE, StopReason.STEADY)) | fits.ok,
         **_common_per_replica(outcome),
     }
     with phases.phase("store"):

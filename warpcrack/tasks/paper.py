@@ -31,7 +31,7 @@ from omegaconf import OmegaConf
 from .. import config
 from ..analysis import crack_velocity_scale, critical_speeds, log_interpolate
 from ..config import with_model
-from ..device import select_device
+from ..device import first_device, select_device
 from ..store import open_results
 from . import curve, jump, rheology, threshold
 from .jump import model_config
@@ -330,7 +330,7 @@ def _device_name(cfg) -> str:
 
     import warp as wp
 
-    dev = select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose))
+    dev = select_device(first_device(cfg.run.device), verbose=bool(cfg.run.verbose))
     return wp.get_device(dev).name if dev != "cpu" else "CPU"
 
 

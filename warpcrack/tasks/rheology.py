@@ -12,7 +12,7 @@ from omegaconf import OmegaConf
 
 from .. import config
 from ..config import _finite, _need
-from ..device import select_device
+from ..device import first_device, select_device
 from ..rheology import Rheology, ZenerRheology, fit_power_law, lattice_spectrum, saturation_time, \
     separable_spectrum, simulate_creep, simulate_zener_pull
 from ..store import StoreLock, complete_task_store, open_task_store, write_task_array
@@ -74,7 +74,7 @@ def run(cfg, output_dir) -> dict:
     with StoreLock(output_dir / "rheology.zarr"):
         group = open_task_store(output_dir / "rheology.zarr", OmegaConf.to_container(cfg, resolve=True))
         try:
-            result = _rheology(cfg, E, eta, select_device(str(cfg.run.device), verbose=bool(cfg.run.verbose)))
+            result = _rheology(cfg, E, eta, select_device(first_device(cfg.run.device), verbose=bool(cfg.run.verbose)))
             _write_rheology(group, output_dir / "rheology.zarr", result)
         except BaseException as exc:
             group.update_attributes({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})

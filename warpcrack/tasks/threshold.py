@@ -3,8 +3,14 @@
 Criterion (unbiased by run length): a replica is *below* the threshold when the driver
 stops it as ARRESTED (no break for ``run.arrest_quiet_time`` and the elastic equilibrium
 of its present crack strains no breakable spring to ``strain_critical``), and *above* it
-when its crack reaches the stop column. A replica stopped by the time limit is undecided
-and does not move the bracket. Each round batches ``threshold.points`` strains across the
+when its crack propagates: it has run ``threshold.steady_heights`` (H) lattice heights past
+a0, the last H/2 of them at a steady V (the V of their two quarters agree within
+``threshold.steady_tolerance``; the driver stops it as STEADY), or it reaches the stop
+column (with ``threshold.steady_heights = null``, the only way). A crack past its start's
+transient in a uniform strip under a fixed grip that runs steadily keeps running: the
+steady answer equals the run to the edge on generated cases near the threshold
+(tests/test_steady.py), at a tenth of the breaks. A replica stopped by the time limit is
+undecided and does not move the bracket. Each round batches ``threshold.points`` strains across the
 current bracket (both ends included in the first round, to check that they bracket) and
 keeps the tightest arrested/propagated pair; rounds stop once the half-width is at most
 ``threshold.tolerance``.
@@ -32,6 +38,7 @@ log = logging.getLogger(__name__)
 
 
 NAME = "threshold"
+PROPAGATED = (StopReason.REACHED_EDGE.name.lower(), StopReason.STEADY.name.lower())
 BRACKET_WIDTH = 0.15  # the default bracket: eps_c / K times 1 -+ this (the two agree to ~1e-3 for N = 10)
 
 
@@ -80,6 +87,13 @@ def validate(cfg) -> None:
           f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g}")
     _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
     _need(th.points >= 2, "threshold.points", th.points, ">= 2")
+    if th.steady_heights is not None:
+        room = (lat.width - cfg.run.edge_margin - lat.crack_length) / lat.height
+        _need(_finite(th.steady_heights) and 2 <= th.steady_heights < room, "threshold.steady_heights",
+              th.steady_heights, f"2 <= heights < (width - edge_margin - crack_length) / N = {room:g}, or null (run "
+              "to the edge)")
+        _need(_finite(th.steady_tolerance) and 0 < th.steady_tolerance < 1, "threshold.steady_tolerance",
+              th.steady_tolerance, "0 < tolerance < 1")
     # a bracket finer than float32 resolves strains (~1e-7 eps_c, the break band) is rounding, not a threshold
     _need(_finite(th.tolerance) and 1e-5 * m.strain_critical <= th.tolerance < high - low,
           "threshold.tolerance", th.tolerance,
@@ -115,17 +129,22 @@ def find_threshold(cfg, output_dir: str | Path) -> dict:
     k = 0
     while True:
         grid = np.linspace(low, high, th.points) if k == 0 else np.linspace(low, high, th.points + 2)[1:-1]
-        round_cfg = OmegaConf.merge(cfg, {"load": {"strain": grid.tolist()}, "output": {"plots": False}, **first})
+        round_cfg = OmegaConf.merge(cfg, {"load": {"strain": grid.tolist()}, "output": {"plots": False}, **first,
+                                          "run": {"steady_heights": th.steady_heights,
+                                                  "steady_tolerance": th.steady_tolerance,
+                                                  # a host read every half height: the steady rule looks that often
+                                                  "sync_steps": min(int(cfg.run.sync_steps),
+                                                                    max(1, lattice.height // 2))}})
         summary = curve.run(round_cfg, output_dir / f"round_{k}")
         reasons = summary["stop_reason"]
         arrested = [e for e, r in zip(grid, reasons) if r == StopReason.ARRESTED.name.lower()]
-        propagated = [e for e, r in zip(grid, reasons) if r == StopReason.REACHED_EDGE.name.lower()]
+        propagated = [e for e, r in zip(grid, reasons) if r in PROPAGATED]
         undecided = [e for e, r in zip(grid, reasons) if r == StopReason.TIME_LIMIT.name.lower()]
         rounds.append({"strain": [float(e) for e in grid], "stop_reason": list(reasons)})
         if k == 0 and (not arrested or min(arrested) != low or not propagated or max(propagated) != high):
             raise ConfigError(f"threshold.low = {low:.6g} / threshold.high = {high:.6g} do not bracket the threshold "
                               f"(outcomes {dict(zip(np.round(grid, 5).tolist(), reasons))}): allowed a low that "
-                              "arrests and a high that reaches the edge")
+                              "arrests and a high that propagates")
         new_low = float(max([low] + [e for e in arrested if e < high]))
         new_high = float(min([high] + [e for e in propagated if e > new_low]))
         log.info("round %d: bracket [%.5f, %.5f] (undecided: %s)", k, new_low, new_high, undecided)
@@ -150,7 +169,7 @@ def find_threshold(cfg, output_dir: str | Path) -> dict:
 def format_threshold(result: dict) -> str:
     return "\n".join([
         f"epsilon_0 = {result['epsilon_0']:.4f} +- {result['half_width']:.4f}  "
-        f"(arrests at {result['low']:.4f}, reaches the edge at {result['high']:.4f})",
+        f"(arrests at {result['low']:.4f}, propagates at {result['high']:.4f})",
         f"c1 = N (epsilon_0/epsilon_c)^2 = {result['c1']:.3f}",
         f"quasi-static prediction epsilon_c / K = {result['quasi_static_epsilon_0']:.4f}  (K = {result['concentration_factor']:.4f})",
     ])
