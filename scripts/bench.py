@@ -629,7 +629,12 @@ class PhaseTimers:
             self._depth[phase] = depth + 1
             start = time.perf_counter()
             try:
-                return function(*args, **kwargs)
+                result = function(*args, **kwargs)
+                if phase == "stepping":  # a GPU launch returns at once: its time is the kernels'
+                    import warp as wp
+
+                    wp.synchronize()
+                return result
             finally:
                 self._depth[phase] = depth
                 if depth == 0:
@@ -674,7 +679,7 @@ def sweep_run(replicas: int, width: int, device: str, protocol: str, folder: Pat
     try:
         start = time.perf_counter()
         _composed([*common, f"{key}=${{wc.{'linspace' if protocol == 'static' else 'geomspace'}:"
-                            f"{values[0]!r},{values[-1]!r},{replicas}}}"])
+                            f"{float(values[0])!r},{float(values[-1])!r},{replicas}}}"])
         grid = time.perf_counter() - start
     except Exception:  # noqa: BLE001 - an older build has no grids
         pass
@@ -692,14 +697,15 @@ def sweep_run(replicas: int, width: int, device: str, protocol: str, folder: Pat
             "total": compose + total + report}
 
 
-def print_sweep(quick: bool, device: str, protocols=("static", "dynamic")) -> None:
+def print_sweep(quick: bool, device: str, protocols=("static", "dynamic"), sizes=None, width=None) -> None:
     """Where the wall time of a sweep goes, at R = 64, 1024, 4096 and 16384 (W = 300 on the CPU, 1000 on a
     GPU), after an untimed run that compiles the kernels: composing the literal list, set-up, compile,
     stepping, host reads, analysis, store and report, in this process, one worker."""
     import tempfile
 
-    width = 1000 if device.startswith("cuda") else 300
-    sizes = (8, 32) if quick else SWEEP_SIZES
+    width = width or (1000 if device.startswith("cuda") else 300)
+    sizes = (8, 32) if quick else (sizes or SWEEP_SIZES)
+    protocols = ("static",) if quick else protocols
     columns = ("compose", "compose (grid)", "set-up", "compile", "stepping", "host reads", "analysis", "store",
                "report", "other", "total")
     with tempfile.TemporaryDirectory() as folder:
@@ -726,7 +732,7 @@ def print_workers(quick: bool, device: str, counts=None, replicas: int = 1024, w
     import zarr
 
     if quick:
-        replicas, width = 16, 200
+        replicas, width = 8, 300
     counts = counts or sorted({1, 2, *([] if quick else [n for n in (4, 8, 16) if n <= os.cpu_count()])})
     grid = f"${{wc.linspace:0.16,0.31,{replicas}}}"
     rows, reference = [], None
@@ -809,6 +815,11 @@ def main(argv=None) -> int:
                         help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
                              "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
+    parser.add_argument("--sizes", help="sweep: replica counts, comma-separated (default 64,1024,4096,16384)")
+    parser.add_argument("--protocols", default="static,dynamic", help="sweep: static, dynamic or both")
+    parser.add_argument("--width", type=int, help="sweep and workers: the lattice width W")
+    parser.add_argument("--replicas", type=int, default=1024, help="workers: the replicas (default 1024)")
+    parser.add_argument("--counts", help="workers: worker counts, comma-separated (default 1, 2 and up to the cores)")
     parser.add_argument("--window-integrator", choices=("auto", "chebyshev", "rk4"),
                         help="warpcrack's multi-model window integrator in the time-to-V table (default: the schema's)")
     args = parser.parse_args(argv)
@@ -833,10 +844,11 @@ def main(argv=None) -> int:
         print_scaling(args.quick, device)
     if args.only in (None, "startup") and explicit.HAVE_NUMBA:
         print_startup(args.quick, device)
+    numbers = lambda text: tuple(int(x) for x in text.split(",")) if text else None  # noqa: E731
     if args.only in (None, "sweep"):
-        print_sweep(args.quick, device)
+        print_sweep(args.quick, device, tuple(args.protocols.split(",")), numbers(args.sizes), args.width)
     if args.only in (None, "workers"):
-        print_workers(args.quick, device)
+        print_workers(args.quick, device, numbers(args.counts), args.replicas, args.width or 1000)
     if args.only in (None, "compile"):
         print_compile(args.quick, device)
     return 0

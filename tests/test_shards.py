@@ -188,7 +188,7 @@ def test_a_kill_at_a_spread_of_write_points_of_the_shards_and_the_merge_resumes_
         assert_bitwise(stores_of(folder), reference, f"killed at write {k} of {total}")
 
 
-SLOW_RUN = [*QUIET, "lattice.width=450", "lattice.crack_length=60", "load.strain=[0.17,0.2,0.25,0.3]",
+SLOW_RUN = [*QUIET, "lattice.width=400", "lattice.crack_length=60", "load.strain=[0.17,0.2,0.25,0.3]",
             "output.flush_seconds=0", "run.sync_steps=4"]
 
 

@@ -55,3 +55,22 @@ def test_unstable_step_is_detected_with_a_clear_error(device):
     sim = Simulation(model, Lattice(10, 60, 1.0, 20, 5), StaticLoading(np.array([0.2])), run_config(), device)
     with pytest.raises(NumericalInstabilityError, match="unstable"):
         sim.run()
+
+
+def test_the_run_log_joined_read_by_read_is_the_fully_sorted_log():
+    """A run's log is its host reads' logs joined by a stable sort on the replica alone
+    (state.joined_reads): a replica's events of a later read come later in time. That it equals
+    the sort by all five keys is checked on a pull that breaks many springs over many reads."""
+    from warpcrack.lattice import Lattice
+    from warpcrack.loading import DynamicLoading
+    from warpcrack.models import MultiRelaxationModel
+    from warpcrack.state import sorted_events
+
+    lattice = Lattice(10, 250, 1.0, 40, 5)
+    model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35)
+    sim = Simulation(model, lattice, DynamicLoading(np.array([0.01, 0.05, 0.2]), 0.32), run_config(sync_steps=7),
+                     "cpu")
+    out = sim.run()
+    assert out.iterations > 20 * 7 and out.events["time"].size > 300
+    again = sorted_events(out.events)
+    assert all(np.array_equal(again[k], out.events[k]) for k in out.events)

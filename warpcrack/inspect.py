@@ -27,6 +27,17 @@ from .store import StoreError, open_results, read_variables
 LISTED = ("strain", "speed", "velocity", "curve_velocity", "epsilon_min", "epsilon_max", "stop_reason")
 
 
+MANY = 8  # replicas beyond which a run's line gives ranges and counts, not every value
+
+
+def _listed(values, form: str) -> str:
+    """Every value, or for a sweep its range and count: a line per run stays a line."""
+    values = np.asarray(values)
+    if values.size <= MANY:
+        return ",".join(form.format(x) for x in values)
+    return f"{form.format(values.min())}..{form.format(values.max())} ({values.size} replicas)"
+
+
 def describe(attrs: dict, arrays: dict) -> dict:
     """One run's line: model, protocol, key parameters, status, V range, bounds. ``arrays``: name ->
     values of the store's :data:`LISTED` arrays that it holds."""
@@ -36,18 +47,21 @@ def describe(attrs: dict, arrays: dict) -> dict:
            "N": lat.get("height"), "W": lat.get("width"), "E": m.get("E"), "eta": m.get("eta"),
            "eps_c": m.get("strain_critical")}
     if "strain" in arrays:
-        row["replicas"] = "eps = " + ",".join(f"{x:g}" for x in arrays["strain"])
+        row["replicas"] = "eps = " + _listed(arrays["strain"], "{:g}")
     elif "speed" in arrays:
-        row["replicas"] = "U = " + ",".join(f"{x:g}" for x in arrays["speed"])
+        row["replicas"] = "U = " + _listed(arrays["speed"], "{:g}")
     if row["status"] == "complete":
         v = arrays["curve_velocity"] if "curve_velocity" in arrays else arrays["velocity"]
         v = v[np.isfinite(v)]
         row["V"] = f"{v.min():.4g}..{v.max():.4g}" if v.size else "-"
         if "epsilon_min" in arrays:
-            row["eps_min..eps_max"] = ", ".join(f"{a:.4f}..{b:.4f}" for a, b in
-                                                zip(arrays["epsilon_min"], arrays["epsilon_max"]))
+            pairs = [f"{a:.4f}..{b:.4f}" for a, b in zip(arrays["epsilon_min"], arrays["epsilon_max"])]
+            row["eps_min..eps_max"] = ", ".join(pairs) if len(pairs) <= MANY else \
+                f"{np.nanmin(arrays['epsilon_min']):.4f}..{np.nanmax(arrays['epsilon_max']):.4f} over {len(pairs)}"
         names = attrs.get("stop_reason_names", {})
-        row["stop"] = ",".join(names.get(str(int(s)), str(int(s))) for s in arrays["stop_reason"])
+        stops = [names.get(str(int(s)), str(int(s))) for s in arrays["stop_reason"]]
+        row["stop"] = ",".join(stops) if len(stops) <= MANY else \
+            ",".join(f"{name} x{stops.count(name)}" for name in dict.fromkeys(stops))
     else:
         row["V"] = {"running": "(partial)", "interrupted": "(interrupted: resumable)"}.get(
             row["status"], f"(failed: {attrs.get('error', '?')[:60]})")

@@ -28,7 +28,7 @@ from .lattice import Lattice
 from .loading import Drive
 from .progress import Bar, Progress
 from .state import EVENT_DTYPES, NumericalInstabilityError, ReplicaOutcome, SimState, Snapshot, StopReason, \
-    Writer, first_intact, sorted_events
+    Writer, first_intact, joined_reads, sorted_events
 from .timing import Phases
 
 log = logging.getLogger(__name__)
@@ -257,6 +257,7 @@ class Simulation:
             while True:
                 with self.phases.phase("stepping"):
                     self.advance()
+                    wp.synchronize_device(self.state.device)  # a GPU launch returns at once: wait for its kernels
                 self._loop["iterations"][0] += self.run_cfg.sync_steps
                 with self.phases.phase("host reads"):
                     snap = self._host_read()
@@ -272,7 +273,7 @@ class Simulation:
             self.progress.close()
         with self.phases.phase("host reads"):
             field_final, bonds_final = self.accepted_fields()
-        events = sorted_events({k: np.concatenate([e[k] for e in all_events]) for k in all_events[0]})
+        events = joined_reads(all_events)
         return ReplicaOutcome(
             stop_reason=status,
             final_time=self.state.time.numpy().copy(),

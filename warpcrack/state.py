@@ -140,6 +140,15 @@ class ReplicaOutcome:
 EVENT_DTYPES = {"replica": np.int32, "row": np.int32, "column": np.int32, "kind": np.int32, "time": np.float64}
 
 
+def joined_reads(reads: list[dict]) -> dict:
+    """The events of successive host reads (each :func:`sorted_events`) as one log in the same order, by
+    replica, then time, row, column and kind: a stable sort by replica is enough, since a replica's events
+    of a later read come later in time (O(n), where a sort by five keys costs seconds at R = 4096)."""
+    events = {k: np.concatenate([e[k] for e in reads]) for k in reads[0]}
+    order = np.argsort(events["replica"], kind="stable")
+    return {k: v[order] for k, v in events.items()}
+
+
 def sorted_events(events: dict) -> dict:
     """Events (dict of [n] arrays) in a deterministic order: replica, time, row, column, kind."""
     order = np.lexsort((events["kind"], events["column"], events["row"], events["time"], events["replica"]))

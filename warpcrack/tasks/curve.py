@@ -322,10 +322,15 @@ def _report_critical_speeds(model, lattice, speeds) -> None:
     u_c, u_cm = critical_speeds(model.E, model.eta, lattice.spacing, lattice.height)
     relevant, label = (u_cm, "U_c,m = U_c / N") if model.name == "multi" else (u_c, "U_c = E d / eta")
     print(f"U_c = E d / eta = {u_c:.4g}   U_c,m = U_c / N = {u_cm:.4g}   ({model.name} model: {label} applies)")
-    for u in speeds:
-        if u > 0.1 * relevant:
-            log.warning("U = %.4g is not well below %s = %.4g (U / U_crit = %.3g): the dynamic V(eps) will "
-                        "deviate from the static one", u, label.split(" =")[0], relevant, u / relevant)
+    fast = np.asarray(speeds)[np.asarray(speeds) > 0.1 * relevant]
+    name = label.split(" =")[0]
+    if fast.size == 1:
+        log.warning("U = %.4g is not well below %s = %.4g (U / U_crit = %.3g): the dynamic V(eps) will deviate "
+                    "from the static one", fast[0], name, relevant, fast[0] / relevant)
+    elif fast.size:  # one line for a sweep, not one per replica
+        log.warning("%d of the %d speeds (U = %.4g to %.4g) are not well below %s = %.4g (U / U_crit up to %.3g): "
+                    "their dynamic V(eps) will deviate from the static one", fast.size, np.size(speeds), fast.min(),
+                    fast.max(), name, relevant, fast.max() / relevant)
 
 
 SCREEN_ROWS = 40  # a table of more replicas is printed as its head, tail and extremes

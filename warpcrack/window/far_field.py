@@ -34,12 +34,11 @@ def fill_far_field(raw: np.ndarray, bonds: np.ndarray, time: np.ndarray, top_off
     bonds = np.array(bonds, copy=True)
     R, rows, cols = bonds.shape
     ghost = np.minimum(np.asarray(window_tip, dtype=np.int64) + ahead + 1, cols - 1)  # [R]
-    beyond = np.arange(cols)[None, :] > ghost[:, None]  # [R, cols]: the columns the ghost stands for
+    beyond = (np.arange(cols)[None, :] > ghost[:, None])[:, None, :]  # [R, 1, cols]: what the ghost stands for
     replica = np.arange(R)
-    ghost_u = out[replica, :, ghost]  # [R, rows]
-    ghost_up = bonds[replica, :, ghost] & np.uint8(BOND_UP)
-    out = np.where(beyond[:, None, :], ghost_u[:, :, None], out)
-    bonds = np.where(beyond[:, None, :], (bonds & ~np.uint8(BOND_UP)) | ghost_up[:, :, None], bonds)
+    np.copyto(out, out[replica, :, ghost][:, :, None], where=beyond)  # in place: a field is hundreds of MB
+    up = np.uint8(BOND_UP)
+    np.copyto(bonds, (bonds & ~up) | (bonds[replica, :, ghost] & up)[:, :, None], where=beyond)
     r, c = np.nonzero(np.isfinite(parked_time))  # every parked chain, replica by replica
     if r.size:
         chains = bonds[r, :, c].T.copy()  # [rows, K]
