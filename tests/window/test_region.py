@@ -291,19 +291,25 @@ def test_window_path_runs_on_every_device(device, integrator):
 
 def test_the_far_field_of_a_batch_is_bitwise_that_of_each_replica_alone():
     """The far field is filled for every replica at once (and by each shard for its own): a replica's
-    chains get the same bits whatever shares the pass, down to one replica alone."""
-    from warpcrack.window.far_field import fill_far_field
+    chains get the same bits whatever shares the pass, down to one replica alone; and the device's
+    closed form is the numpy reference's (advance_isolated_chains) to float32 rounding."""
+    from warpcrack.window.far_field import advance_isolated_chains, fill_far_field
 
     lat = Lattice(10, 300, 1.0, 60, 5)
     model = MultiRelaxationModel(100.0, 80.0, 0.32, 0.35)
     sim = Simulation(model, lat, DynamicLoading(np.array([0.004, 0.01, 0.03, 0.06]), 0.32), run_settings(), "cpu")
     sim.advance(150)
     st, s = sim.stepper, sim.state
-    args = (s.accepted_buffer(), s.bonds.numpy(), s.time.numpy(), s.top_offset.numpy(), s.top_speed.numpy())
+    raw = s.displacement.numpy()[0]
+    args = (s.bonds.numpy(), s.time.numpy(), s.top_offset.numpy(), s.top_speed.numpy())
     more = (st.window_tip.numpy(), st.parked_time.numpy(), st.parked_break_time.numpy(), st.parked_break_row.numpy())
     assert np.isfinite(more[1]).sum(axis=1).min() > 0  # every replica has parked columns
-    together = fill_far_field(*args, model.relax_rate, *more, st.extent.ahead, st.min_step)
+    together = fill_far_field(wp.array(raw), *args, model.relax_rate, *more, st.extent.ahead, st.min_step)
     for r in range(4):
-        alone = fill_far_field(*(a[r:r + 1] for a in args), model.relax_rate, *(a[r:r + 1] for a in more),
-                               st.extent.ahead, st.min_step)
+        alone = fill_far_field(wp.array(raw[r:r + 1]), *(a[r:r + 1] for a in args), model.relax_rate,
+                               *(a[r:r + 1] for a in more), st.extent.ahead, st.min_step)
         assert together[0][r].tobytes() == alone[0][0].tobytes() and together[1][r].tobytes() == alone[1][0].tobytes()
+        parked = np.flatnonzero(np.isfinite(more[1][r]) & (more[3][r] < 0))  # no torn flap: the chains as stored
+        reference = advance_isolated_chains(raw[r][:, parked].astype(np.float64), args[0][r][:, parked],
+                                            more[1][r, parked], args[1][r], args[2][r], args[3][r], model.relax_rate)
+        np.testing.assert_allclose(together[0][r][:, parked], reference, rtol=0, atol=2e-6 * max(1.0, args[2][r]))

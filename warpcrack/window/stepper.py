@@ -7,7 +7,7 @@ import warp as wp
 
 from ..kernels import FIRST_STEP_FRACTION
 from . import chebyshev
-from .far_field import fill_far_field
+from .far_field import advance_parked_chains, fill_far_field
 from .extent import WindowExtent
 from .layout import VOTES, Layout, WindowBuffers, window_lanes
 from .rk4 import WINDOW_ITERATIONS
@@ -98,7 +98,8 @@ class WindowStepper:
 
     def kernel_modules(self) -> list:
         """(Warp module, block_dim) of every kernel it launches, to load before the run."""
-        return [(self.kernel.module, self.lanes)] + ([(examine_initial_wake.module, None)] if self.pulled else [])
+        return [(self.kernel.module, self.lanes), (advance_parked_chains.module, None)] + \
+            ([(examine_initial_wake.module, None)] if self.pulled else [])
 
     def first_step(self) -> float:
         """The first step (time): the Chebyshev window's longest; an RK4 step capped between tip
@@ -201,7 +202,7 @@ class WindowStepper:
         """The whole lattice's accepted field and bonds, the far field filled in exactly
         (:func:`warpcrack.window.far_field.fill_far_field`)."""
         s = self.state
-        return fill_far_field(s.accepted_buffer(), s.bonds.numpy(), s.time.numpy(), s.top_offset.numpy(),
+        return fill_far_field(s.displacement[0], s.bonds.numpy(), s.time.numpy(), s.top_offset.numpy(),
                               s.top_speed.numpy(), self.model.relax_rate, self.window_tip.numpy(),
                               self.parked_time.numpy(), self.parked_break_time.numpy(),
                               self.parked_break_row.numpy(), self.extent.ahead, self.min_step)
