@@ -74,3 +74,18 @@ def test_the_run_log_joined_read_by_read_is_the_fully_sorted_log():
     assert out.iterations > 20 * 7 and out.events["time"].size > 300
     again = sorted_events(out.events)
     assert all(np.array_equal(again[k], out.events[k]) for k in out.events)
+
+
+def test_the_event_order_is_the_five_key_lexicographic_order():
+    """sorted_events folds (row, column, kind) into one key and sorts in stable passes: the order of
+    numpy.lexsort over the five keys, ties (springs breaking at one instant) included."""
+    from warpcrack.state import sorted_events
+
+    rng = np.random.default_rng(5)
+    n = 20000
+    events = {"replica": rng.integers(0, 30, n).astype(np.int32), "row": rng.integers(0, 11, n).astype(np.int32),
+              "column": rng.integers(0, 300, n).astype(np.int32), "kind": rng.integers(0, 2, n).astype(np.int32),
+              "time": np.round(rng.uniform(0, 5, n), 1)}  # many equal times
+    order = np.lexsort((events["kind"], events["column"], events["row"], events["time"], events["replica"]))
+    ours = sorted_events(events)
+    assert all(np.array_equal(ours[k], events[k][order]) for k in events)
