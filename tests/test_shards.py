@@ -292,10 +292,15 @@ def test_shards_as_submitit_jobs_merge_into_the_store_of_one_process(one_process
     assert again.returncode == 2 and "merged" in again.stderr and "Traceback" not in again.stderr
 
 
-def test_a_merge_with_a_missing_or_partial_shard_says_which_in_one_line(tmp_path, monkeypatch):
+def test_a_merge_with_a_missing_or_partial_shard_says_which_in_one_line(tmp_path, capsys):
     for k in (0, 2):
         run(config("multi_static", 3, f"run.shard={k}"), tmp_path / str(k))
+    from warpcrack.inspect import main as inspect_main
     from warpcrack.merge import main
 
     assert main([str(tmp_path)]) == 2
+    assert "every shard 0..2 once is needed" in capsys.readouterr().err
     assert not (tmp_path / "merged" / "results.zarr").exists()
+    assert inspect_main([str(tmp_path)]) == 0  # the shards are listed, each with its status
+    out = capsys.readouterr().out
+    assert "shard 0 of 3: 2" in out and "shard 2 of 3: 2" in out and out.count("status=complete") == 2

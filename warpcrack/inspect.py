@@ -69,8 +69,29 @@ def describe(attrs: dict, arrays: dict) -> dict:
 
 
 def list_runs(path: Path) -> list[tuple[str, dict]]:
+    """A line per run under ``path``, and one per shard of a sharded run not merged yet (its status)."""
+    from .shards import shard_stores
+
     out = []
-    for store in find_stores(path):
+    try:
+        stores = find_stores(path)
+    except StoreError:
+        stores = []
+    shards = shard_stores(path) if Path(path).is_dir() else []
+    if not stores and not shards:
+        find_stores(path)  # says what is missing
+    for store in shards:
+        try:
+            attrs, _ = read_variables(store, ())
+            cfg, shard = attrs.get("config", {}), attrs.get("shard", {})
+            out.append((str(store.relative_to(path)), {
+                "model": attrs.get("model"), "protocol": attrs.get("protocol"),
+                "N": cfg.get("lattice", {}).get("height"), "W": cfg.get("lattice", {}).get("width"),
+                "replicas": f"shard {shard.get('index')} of {shard.get('count')}: {len(shard.get('replicas', []))}",
+                "status": attrs.get("status"), "V": "(a shard: merged into results.zarr once all are complete)"}))
+        except StoreError as exc:
+            out.append((str(store), {"status": f"unreadable: {exc}"}))
+    for store in stores:
         name = run_name(store, path)
         try:
             attrs, variables = read_variables(store, LISTED)

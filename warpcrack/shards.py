@@ -199,20 +199,20 @@ def run_shard(resolved: dict, index: int, plan: Plan, store: Path, progress=None
 
 # -- every shard: worker processes, supervised ------------------------------------------------------------
 
-def _die_with_parent() -> None:
-    """Ask the kernel to kill this worker when its parent dies (Linux), so that a killed run leaves no
-    orphan holding a shard's lock; a parent already gone ends it now."""
+def _die_with_parent(parent: int) -> None:
+    """Ask the kernel to kill this worker when its parent (pid ``parent``) dies (Linux), so that a killed
+    run leaves no orphan holding a shard's lock; a parent already gone ends it now."""
     try:
         import ctypes
 
         ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL)  # PR_SET_PDEATHSIG
     except (OSError, AttributeError):
         pass
-    if os.getppid() == 1:
+    if os.getppid() != parent:  # it died before the request: this worker was adopted
         os._exit(1)
 
 
-def _worker(resolved: dict, index: int, plan_json: str, store: str, report, control) -> None:
+def _worker(resolved: dict, index: int, plan_json: str, store: str, report, control, parent: int) -> None:
     """A worker process's life: shard ``index``, its progress and its end sent through the pipe ``report``;
     a stop the parent asks through the pipe ``control`` (the signal's number) is honoured as that signal.
     A pipe each way per worker, no lock shared with the others: a worker killed mid-message leaves the
@@ -220,7 +220,7 @@ def _worker(resolved: dict, index: int, plan_json: str, store: str, report, cont
     from . import interrupt
     from .progress import Reporter
 
-    _die_with_parent()
+    _die_with_parent(parent)
     code = 0
     with interrupt.stop_signals():
         def relay():
@@ -273,7 +273,7 @@ def run_all(resolved: dict, plan: Plan, folder: Path, bars) -> dict:
         report_in, report_out = ctx.Pipe(duplex=False)
         control_in, control_out = ctx.Pipe(duplex=False)
         w = ctx.Process(target=_worker, name=f"warpcrack-shard-{k}", daemon=False,
-                        args=(resolved, k, plan.to_json(), str(stores[k]), report_out, control_in))
+                        args=(resolved, k, plan.to_json(), str(stores[k]), report_out, control_in, os.getpid()))
         w.start()
         report_out.close()  # the worker holds its ends; EOF here once it is gone
         control_in.close()
