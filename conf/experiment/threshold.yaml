@@ -14,3 +14,5 @@ threshold:
   high: null               # null: 1.15 eps_c/K
   points: 6
   tolerance: 0.005
+  steady_heights: 8.0      # propagates: ran 8 heights past a0, the last 4 at a steady V (null: to the edge)
+  steady_tolerance: 0.05
