@@ -723,42 +723,57 @@ def print_sweep(quick: bool, device: str, protocols=("static", "dynamic"), sizes
             print()
 
 
-def print_workers(quick: bool, device: str, counts=None, replicas: int = 1024, width: int = 1000) -> None:
-    """The stepping phase and the whole command with 1, 2, ... workers (R = 1024, W = 1000 by default), each
-    store bitwise compared with one worker's."""
+def print_workers(quick: bool, device: str, counts=None, replicas: int = 1024, width: int = 1000,
+                  rounds: int = 3) -> None:
+    """The stepping phase and the whole command with 1, 2, ... workers (R = 1024, W = 1000 by default), in
+    ``rounds`` alternating rounds (a VM's speed drifts between minutes: each count is timed beside the
+    others), best and median; each store bitwise compared with one worker's."""
+    import statistics
     import subprocess
     import tempfile
 
     import zarr
 
     if quick:
-        replicas, width = 8, 300
+        replicas, width, rounds = 8, 300, 1
     counts = counts or sorted({1, 2, *([] if quick else [n for n in (4, 8, 16) if n <= os.cpu_count()])})
     grid = f"${{wc.linspace:0.16,0.31,{replicas}}}"
-    rows, reference = [], None
+    timed = {n: [] for n in counts}
+    same = {n: True for n in counts}
+    reference = None
     with tempfile.TemporaryDirectory() as folder:
-        for n in counts:
-            out = Path(folder) / f"w{n}"
-            start = time.perf_counter()
-            p = subprocess.run([sys.executable, "-m", "warpcrack", f"run.device={device}", f"run.workers={n}",
-                                "output.plots=false", "run.progress=false", f"lattice.width={width}",
-                                f"load.strain={grid}", f"hydra.run.dir={out}"], capture_output=True, text=True)
-            wall = time.perf_counter() - start
-            if p.returncode != 0:
-                raise RuntimeError(p.stderr[-2000:])
-            line = [ln for ln in p.stdout.splitlines() if ln.startswith("wall time:")][-1]
-            stepping = _phase_of(line, "shard stepping" if n > 1 else "stepping")
-            group = zarr.open_group(str(out / "results.zarr"), mode="r")
-            arrays = {name: a[...].tobytes() for name, a in group.arrays()}
-            reference = reference or arrays
-            rows.append((n, stepping, wall, arrays == reference))
-    print(f"## workers: R = {replicas}, W = {width}, whole command-line runs ({os.cpu_count()} cores)")
+        for k in range(rounds):
+            for n in counts:
+                out = Path(folder) / f"w{n}_{k}"
+                start = time.perf_counter()
+                p = subprocess.run([sys.executable, "-m", "warpcrack", f"run.device={device}", f"run.workers={n}",
+                                    "output.plots=false", "run.progress=false", f"lattice.width={width}",
+                                    f"load.strain={grid}", f"hydra.run.dir={out}"], capture_output=True, text=True)
+                wall = time.perf_counter() - start
+                if p.returncode != 0:
+                    raise RuntimeError(p.stderr[-2000:])
+                line = [ln for ln in p.stdout.splitlines() if ln.startswith("wall time:")][-1]
+                timed[n].append((_phase_of(line, "shard stepping" if n > 1 else "stepping"), wall))
+                group = zarr.open_group(str(out / "results.zarr"), mode="r")
+                arrays = {name: a[...].tobytes() for name, a in group.arrays()}
+                reference = reference or arrays
+                same[n] &= arrays == reference
+    best = {n: (min(s for s, _ in runs), min(w for _, w in runs)) for n, runs in timed.items()}
+    median = {n: (statistics.median(s for s, _ in runs), statistics.median(w for _, w in runs))
+              for n, runs in timed.items()}
+    first = counts[0]
+    ratio = lambda a, b: f"{a / b:.2f}" if b > 0 else "-"  # noqa: E731 - a quick run's stepping prints as 0.0 s
+    print(f"## workers: R = {replicas}, W = {width}, whole command-line runs ({os.cpu_count()} cores), "
+          f"best (median) of {rounds} alternating rounds")
     print()
-    print("| workers | stepping s | speed-up | whole command s | speed-up | store bitwise equal to 1 worker |")
+    print(f"| workers | stepping s | speed-up | whole command s | speed-up | store bitwise equal to {first} "
+          f"worker{'s' if first > 1 else ''} |")
     print("|---|---|---|---|---|---|")
-    for n, stepping, wall, same in rows:
-        print(f"| {n} | {stepping:.2f} | {rows[0][1] / stepping:.2f} | {wall:.2f} | {rows[0][2] / wall:.2f} | "
-              f"{'yes' if same else 'NO'} |")
+    for n in counts:
+        (s, w), (ms, mw) = best[n], median[n]
+        print(f"| {n} | {s:.2f} ({ms:.2f}) | {ratio(best[first][0], s)} ({ratio(median[first][0], ms)}) | "
+              f"{w:.2f} ({mw:.2f}) | {ratio(best[first][1], w)} ({ratio(median[first][1], mw)}) | "
+              f"{'yes' if same[n] else 'NO'} |")
     print()
 
 
@@ -820,6 +835,7 @@ def main(argv=None) -> int:
     parser.add_argument("--width", type=int, help="sweep and workers: the lattice width W")
     parser.add_argument("--replicas", type=int, default=1024, help="workers: the replicas (default 1024)")
     parser.add_argument("--counts", help="workers: worker counts, comma-separated (default 1, 2 and up to the cores)")
+    parser.add_argument("--rounds", type=int, default=3, help="workers: alternating rounds (default 3)")
     parser.add_argument("--window-integrator", choices=("auto", "chebyshev", "rk4"),
                         help="warpcrack's multi-model window integrator in the time-to-V table (default: the schema's)")
     args = parser.parse_args(argv)
@@ -848,7 +864,7 @@ def main(argv=None) -> int:
     if args.only in (None, "sweep"):
         print_sweep(args.quick, device, tuple(args.protocols.split(",")), numbers(args.sizes), args.width)
     if args.only in (None, "workers"):
-        print_workers(args.quick, device, numbers(args.counts), args.replicas, args.width or 1000)
+        print_workers(args.quick, device, numbers(args.counts), args.replicas, args.width or 1000, args.rounds)
     if args.only in (None, "compile"):
         print_compile(args.quick, device)
     return 0
