@@ -15,6 +15,7 @@ The default suite runs a seeded sample of two tasks; ``-m slow`` runs every valu
 
 from __future__ import annotations
 
+import os
 import random
 import signal
 from contextlib import contextmanager
@@ -213,11 +214,15 @@ def run_cases(task, cases, tmp_path, tmp_path_factory, capsys, record_property):
     for k, case in enumerate(cases):
         folder = tmp_path / f"case{k}"
         folder.mkdir()  # as Hydra makes it
+        here = os.getcwd()
+        os.chdir(folder)  # a relative path among the values (run.kernel_cache=abc) lands here, not in the checkout
         try:
             status = check(task, case, folder, tmp_path_factory, capsys)
         except Exception as exc:  # an assertion, a Hung, or anything from inside
             failures.append(f"{case}: {exc.__class__.__name__}: {str(exc)[:300]}")
             continue
+        finally:
+            os.chdir(here)
         tally["ran" if status == "ok" else "refused at run time"] += 1
     record_property("tally", tally)
     print(f"{task}: {len(cases)} valid values, {tally}, {len(failures)} failed")
