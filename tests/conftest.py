@@ -1,6 +1,10 @@
-"""Shared fixtures: a device list (CPU always, CUDA when present) and small-lattice builders."""
+"""Shared fixtures: a device list (CPU always, CUDA when present), small-lattice builders, and a guard
+that the suite leaves nothing in the checkout."""
 
 from __future__ import annotations
+
+import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -20,6 +24,22 @@ DEVICES = ["cpu"] + [str(d) for d in wp.get_cuda_devices()]
 @pytest.fixture(params=DEVICES)
 def device(request):
     return select_device(request.param)
+
+
+CHECKOUT = Path(__file__).resolve().parent.parent
+# what a run of the suite may add at the checkout's top level (all git-ignored): pytest's and Hypothesis's
+# caches, a wheel build's folder, the default run's outputs
+MAY_ADD = {".pytest_cache", ".hypothesis", "build", "outputs", "multirun", "__pycache__"}
+
+
+@pytest.fixture(scope="session", autouse=True)
+def the_checkout_stays_clean():
+    """Nothing new at the checkout's top level once the session ends: a test that ran a relative path in
+    the checkout (run.kernel_cache=abc) once left two kernel caches there, and they were committed."""
+    before = set(os.listdir(CHECKOUT))
+    yield
+    made = sorted(set(os.listdir(CHECKOUT)) - before - MAY_ADD)
+    assert not made, f"the tests left {made} in the checkout {CHECKOUT}"
 
 
 run_config = run_settings
