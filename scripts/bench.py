@@ -788,8 +788,8 @@ def print_compile(quick: bool, device: str, rounds: int = 3) -> None:
     rounds = 1 if quick else rounds
     results = {"cold cache": [], "warm cache": []}
     with tempfile.TemporaryDirectory() as folder:
-        warm = Path(folder) / "warm_cache"
-        for k in range(rounds + 1):
+        warm = Path(folder) / "cold_0"  # the first cold run fills it
+        for k in range(rounds):
             for label in results:
                 cache = Path(folder) / f"cold_{k}" if label == "cold cache" else warm
                 env = {**os.environ, "WARP_CACHE_PATH": str(cache)}
@@ -801,8 +801,7 @@ def print_compile(quick: bool, device: str, rounds: int = 3) -> None:
                 if p.returncode != 0:
                     raise RuntimeError(p.stderr[-2000:])
                 line = [ln for ln in p.stdout.splitlines() if ln.startswith("wall time:")][-1]
-                if k > 0 or label == "cold cache":  # the warm cache's first run fills it
-                    results[label].append((wall, _phase_of(line, "compile")))
+                results[label].append((wall, _phase_of(line, "compile")))
     print(f"## compile: the default run from a cold and a warm kernel cache ({device})")
     print()
     print("| kernel cache | runs | best s | median s | compile phase, median s |")
