@@ -166,10 +166,12 @@ def test_one_bar_covers_every_shard():
 
 # -- crash safety -------------------------------------------------------------------------------------------
 
-def test_a_kill_at_a_spread_of_write_points_of_the_shards_and_the_merge_resumes_bitwise(tmp_path, monkeypatch):
+@pytest.mark.parametrize("kills", [3, pytest.param(9, marks=pytest.mark.slow)])
+def test_a_kill_at_a_spread_of_write_points_of_the_shards_and_the_merge_resumes_bitwise(kills, tmp_path, monkeypatch):
     """The shards run in this process, so that the kill can fall on any file write of any shard's store,
     of the layout or of the merge (tests/test_crash_safety.py's simulated death); the relaunch ends
-    bitwise equal to one process's run."""
+    bitwise equal to one process's run. The default tier kills at the first write, the middle one and the
+    merge's last; the slow tier at 9."""
     monkeypatch.setattr(shards, "EXECUTOR", "serial")
     more = ("output.flush_seconds=0", "run.sync_steps=25")
     run(config("multi_static", 1, *more), tmp_path / "one")
@@ -180,7 +182,7 @@ def test_a_kill_at_a_spread_of_write_points_of_the_shards_and_the_merge_resumes_
         run(cfg, tmp_path / "count")
     total = counter["n"]
     assert total > 60
-    for k in kill_points(total, 9):
+    for k in kill_points(total, kills):
         folder = tmp_path / f"k{k}"
         with pytest.raises(Killed), writes_fail_from(k, {"n": 0}):
             run(cfg, folder)
