@@ -115,12 +115,24 @@ def test_every_experiment_composes_and_validates(name, model):
     ("load.strain=[0.3199999999]", "load.strain[0]"),
     ("model=single load.strain=[0.3199999999]", "load.strain[0]"),
     ("+experiment=threshold lattice.crack_length=0", "threshold.high"),  # K = 1: the derived bracket reaches eps_c
+    ("load=dynamic analysis.local_window=1000000000000", "analysis.local_window"),  # was an empty V(eps), exit 0
 ])
 def test_out_of_range_values_name_their_key(override, key):
     with pytest.raises(ConfigError) as err:
         validate(composed(*override.split()))
     msg = str(err.value)
     assert msg.startswith(f"{key} = ") and "allowed" in msg and "\n" not in msg
+
+
+def test_the_local_window_bound_is_the_advances_the_lattice_holds():
+    """The largest local_window passes, one more is refused: 2 w + 1 tip advances between a0 and the stop column."""
+    cfg = composed("load=dynamic")
+    stop = cfg.lattice.width - cfg.run.edge_margin
+    largest = (stop - cfg.lattice.crack_length - 1) // 2
+    validate(composed("load=dynamic", f"analysis.local_window={largest}"))
+    with pytest.raises(ConfigError, match=rf"^analysis.local_window = {largest + 1} is out of range: allowed 1 <= "
+                                          rf"window <= {largest} "):
+        validate(composed("load=dynamic", f"analysis.local_window={largest + 1}"))
 
 
 @pytest.mark.parametrize("override, key", [("model.name=???", "model.name"), ("load.protocol=???", "load.protocol")])

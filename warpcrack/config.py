@@ -668,6 +668,10 @@ def _check_analysis(ana, load, lat, run) -> None:
               f"> {narrowest:g} (a0 + (skip_start + skip_end) N + edge_margin + min_points: the static reference's "
               "stationary window)")
     stop = lat.width - run.edge_margin
+    if load.protocol == "dynamic":  # V(eps) is a slope over 2 local_window + 1 tip advances, each a column at least
+        _need(2 * ana.local_window + 1 <= stop - lat.crack_length, "analysis.local_window", ana.local_window,
+              f"1 <= window <= {(stop - lat.crack_length - 1) // 2} (2 window + 1 tip advances between a0 = "
+              f"{lat.crack_length} and the stop column {stop})")
     start, end = lat.crack_length + ana.skip_start * lat.height, stop - ana.skip_end * lat.height
     _need(end - start >= ana.min_points, "analysis.skip_start + analysis.skip_end",
           ana.skip_start + ana.skip_end,
