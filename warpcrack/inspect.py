@@ -74,12 +74,12 @@ def list_runs(path: Path) -> list[tuple[str, dict]]:
 
     out = []
     try:
-        stores = find_stores(path)
-    except StoreError:
-        stores = []
+        stores, missing = find_stores(path), None
+    except StoreError as exc:  # no run store: perhaps a sharded run's folder
+        stores, missing = [], exc
     shards = shard_stores(path) if Path(path).is_dir() else []
-    if not stores and not shards:
-        find_stores(path)  # says what is missing
+    if missing is not None and not shards:
+        raise missing  # says what is missing
     for store in shards:
         try:
             attrs, _ = read_variables(store, ())
