@@ -392,6 +392,60 @@ def physical_memory() -> int:
         return 2**40
 
 
+# Size guards: every key that sets how much a task allocates is checked, before compute, against int32 indices
+# and this machine's memory (or a stated cap), so that it is refused in one line and not by a MemoryError.
+BYTES_PER_BEAD = 64  # a run's memory per bead: the every-column state, stage buffers, bonds, scratch
+
+
+def _gib(n_bytes: float) -> str:
+    return f"{n_bytes / 2**30:.3g} GiB"
+
+
+def _is_count(value: Any) -> bool:
+    """An int and not a bool (True would pass as the count 1)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _largest_within(cost, limit: float, upto: int) -> int:
+    """The largest n <= upto with cost(n) <= limit, for a cost that grows with n (0 if none): the bound that a
+    size key's refusal names."""
+    lo, hi = 0, upto
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        lo, hi = (mid, hi) if cost(mid) <= limit else (lo, mid - 1)
+    return lo
+
+
+def _fits_memory(key: str, value: int, bytes_of, what: str) -> None:
+    """Refuse ``key = value`` in one line, naming the largest value that fits, where ``bytes_of(value)`` (the bytes
+    that ``what`` allocates, growing with the value) exceeds this machine's memory."""
+    have, need = physical_memory(), bytes_of(value)
+    if need > have:
+        _need(False, key, value, f"<= {_largest_within(bytes_of, have, value)} ({what}, within this machine's "
+              f"{_gib(have)}; this needs about {_gib(need)})")
+
+
+def _fits_lattices(key: str, value: int, beads_of, what: str) -> None:
+    """A size key that sets a run's beads, ``beads_of(value)`` = replicas x (N + 1) x (W + 1): int32 bead
+    indices, then about BYTES_PER_BEAD each within this machine's memory (the main run's rule, :func:`_check_run`)."""
+    beads = beads_of(value)
+    if beads > INDEX_LIMIT:
+        _need(False, key, value, f"<= {_largest_within(beads_of, INDEX_LIMIT, value)} ({what}: replicas x (N + 1) "
+              f"x (W + 1) <= {INDEX_LIMIT} beads, int32 indices; now {beads})")
+    _fits_memory(key, value, lambda n: BYTES_PER_BEAD * beads_of(n), f"{what}, at about {BYTES_PER_BEAD} B a bead")
+
+
+def _lattice_width_range(key: str, width: Any, height: int) -> None:
+    _need(_is_count(width) and 2 <= width < INDEX_LIMIT // (height + 1), key, width,
+          f"2 <= W < {INDEX_LIMIT // (height + 1)} (int32 bead indices)")
+
+
+def _check_lattice_width(key: str, width: Any, height: int, replicas: int, what: str) -> None:
+    """A lattice width that ``key`` gives a run of ``replicas`` lattices of height N: a width, then its beads."""
+    _lattice_width_range(key, width, height)
+    _fits_lattices(key, width, lambda w: replicas * (height + 1) * (w + 1), what)
+
+
 def _resolved(cfg: Any) -> None:
     """Every interpolation resolves, and every value has a plain type (one line otherwise)."""
     from omegaconf import OmegaConf
@@ -520,6 +574,7 @@ def validate(cfg: Any) -> None:
     _check_analysis(cfg.analysis, cfg.load, cfg.lattice, cfg.run)
     _check_vitrification(cfg.vitrification, cfg.model, cfg.lattice, cfg.task)
     _need(cfg.task in TASKS, "task", cfg.task, " | ".join(TASKS))
+    _check_task_widths(cfg)
     _need(cfg.run.shard is None or cfg.task == "curve", "run.shard", cfg.run.shard,
           f"null with task = {cfg.task} (a shard is a part of one curve run)")
     _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
@@ -580,8 +635,7 @@ def _check_model(m) -> None:
 
 def _check_lattice(lat) -> None:
     _need(2 <= lat.height <= MAX_HEIGHT, "lattice.height", lat.height, f"2 <= N <= {MAX_HEIGHT} (N springs in series)")
-    _need(2 <= lat.width < INDEX_LIMIT // (lat.height + 1), "lattice.width", lat.width,
-          f"2 <= W < {INDEX_LIMIT // (lat.height + 1)} (int32 bead indices)")
+    _lattice_width_range("lattice.width", lat.width, lat.height)
     _need(_finite(lat.spacing) and 1e-6 <= lat.spacing <= 1e6, "lattice.spacing", lat.spacing, "1e-6 <= d <= 1e6")
     _need(0 <= lat.crack_length < lat.width, "lattice.crack_length", lat.crack_length,
           f"0 <= a0 < lattice.width = {lat.width}")
@@ -636,12 +690,8 @@ def _check_run(run, load, lat, m) -> None:
     _need(_finite(run.max_time) and 0 < run.max_time <= MAX_TIME_IN_TAU * tau, "run.max_time", run.max_time,
           f"0 < max_time <= {MAX_TIME_IN_TAU:g} tau = {MAX_TIME_IN_TAU * tau:g}")
     replicas = len(list(load.strain if load.protocol == "static" else load.U))
-    beads = replicas * (lat.height + 1) * (lat.width + 1)
-    _need(beads <= INDEX_LIMIT, "lattice.width", lat.width, f"replicas x (N + 1) x (W + 1) <= {INDEX_LIMIT} (int32); "
-          f"now {beads}")
-    need, have = 64 * beads, physical_memory()  # bytes: the every-column state, stage buffers, bonds, scratch
-    _need(need <= have, "lattice.width", lat.width, f"a run that fits this machine's memory "
-          f"({have / 2**30:.0f} GiB; this one needs about {need / 2**30:.0f} GiB)")
+    _fits_lattices("lattice.width", lat.width, lambda w: replicas * (lat.height + 1) * (w + 1),
+                   f"the run, {replicas} replicas of N = {lat.height}")
     _need(0 <= run.edge_margin < lat.width - lat.crack_length, "run.edge_margin", run.edge_margin,
           f"0 <= margin < width - crack_length = {lat.width - lat.crack_length}")
     if run.arrest_quiet_time is not None:
@@ -661,12 +711,18 @@ def _check_analysis(ana, load, lat, run) -> None:
     _need(_finite(ana.skip_end) and ana.skip_end >= 0, "analysis.skip_end", ana.skip_end, ">= 0")
     _need(ana.min_points >= 2, "analysis.min_points", ana.min_points, ">= 2")
     _need(ana.local_window >= 1, "analysis.local_window", ana.local_window, ">= 1")
-    _need(ana.static_points >= 2, "analysis.static_points", ana.static_points, ">= 2")
+    _need(_is_count(ana.static_points) and ana.static_points >= 2, "analysis.static_points", ana.static_points,
+          ">= 2")
     if load.protocol == "dynamic" and ana.compare_static:  # only a dynamic test that compares has a static reference
         narrowest = lat.crack_length + (ana.skip_start + ana.skip_end) * lat.height + run.edge_margin + ana.min_points
         _need(ana.static_width > narrowest, "analysis.static_width", ana.static_width,
               f"> {narrowest:g} (a0 + (skip_start + skip_end) N + edge_margin + min_points: the static reference's "
               "stationary window)")
+        _lattice_width_range("analysis.static_width", ana.static_width, lat.height)
+        # after the whole dynamic run, the reference runs its strains as replicas of this lattice (tasks/curve.py)
+        width = min(lat.width, ana.static_width)
+        _fits_lattices("analysis.static_points", ana.static_points, lambda p: p * (lat.height + 1) * (width + 1),
+                       f"the static reference, that many replicas of N = {lat.height} x W = {width}")
     stop = lat.width - run.edge_margin
     if load.protocol == "dynamic":  # V(eps) is a slope over 2 local_window + 1 tip advances, each a column at least
         _need(2 * ana.local_window + 1 <= stop - lat.crack_length, "analysis.local_window", ana.local_window,
@@ -694,3 +750,34 @@ def _check_vitrification(vit, m, lat, task: str) -> None:
         if task != "jump" and m.name == "single":
             _need(m.integrator == "general", "model.integrator", m.integrator,
                   "general with vitrification.enabled (the exact propagator needs uniform moduli)")
+
+
+def _check_task_widths(cfg) -> None:
+    """The lattice widths that task = jump (and paper, which runs it), zener_jump and advise give their runs, named
+    by their own keys (those runs' checks would name lattice.width) and bounded by the largest run each makes, so
+    that no later run of the task is refused. A malformed key they read is left to the task's validate."""
+    N = cfg.lattice.height
+    if cfg.task in ("jump", "paper"):
+        jc = cfg.jump
+        models = [name for name in jc.models if name in ("single", "multi")]
+        for name in models:
+            _check_lattice_width(f"jump.{name}.width", jc[name].width, N, 1, f"the {name} model's pull, N = {N}")
+        if models:  # a static test: a model's strains, eps_J and its left limit (tasks/jump.py, sub_configs)
+            replicas = max(len(jc[name].static_strains) for name in models) + 2
+            _check_lattice_width("jump.static_width", jc.static_width, N, replicas,
+                                 f"the static tests, {replicas} replicas of N = {N}")
+    elif cfg.task == "zener_jump":
+        zc = cfg.zener_jump
+        _check_lattice_width("zener_jump.dynamic_width", zc.dynamic_width, N, 1, f"the pull, N = {N}")
+        # the static runs: the strains; a bisection round (at most 64 strains: zener_jump.validate); the vitrified
+        # tip's grid, at most the strains with eps_J and its left limit
+        bisection = min(zc.bisection_points, 64) if _is_count(zc.bisection_points) else 0
+        replicas = max(len(zc.static_strains) + 2, bisection)
+        _check_lattice_width("zener_jump.static_width", zc.static_width, N, replicas,
+                             f"the static runs, {replicas} replicas of N = {N}")
+    elif cfg.task == "advise" and cfg.advise.confirm:
+        ad = cfg.advise  # the confirming pull: one replica of N = L / d (tasks/advise.py, confirm)
+        if _finite(ad.height) and _finite(ad.spacing) and ad.spacing > 0 and 1 <= ad.height / ad.spacing <= MAX_HEIGHT:
+            height = int(round(ad.height / ad.spacing))
+            _check_lattice_width("advise.confirm_width", ad.confirm_width, height, 1,
+                                 f"the confirming pull, N = L / d = {height}")

@@ -11,7 +11,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .. import config
-from ..config import _finite, _need
+from ..config import _finite, _fits_memory, _is_count, _need
 from ..device import first_device, select_device
 from ..rheology import Rheology, ZenerRheology, fit_power_law, lattice_spectrum, saturation_time, \
     separable_spectrum, simulate_creep, simulate_zener_pull
@@ -42,13 +42,48 @@ def validate(cfg) -> None:
     # t_S = t* (1 / (E D*))^(1/slope): a slope near 0 or 1 over- or underflows it
     _need(_finite(rc.tangent_slope) and 0.05 <= rc.tangent_slope <= 0.95, "rheology.tangent_slope",
           rc.tangent_slope, "0.05 <= slope <= 0.95")
-    _need(rc.frequencies >= 10, "rheology.frequencies", rc.frequencies, ">= 10")
-    _need(rc.times >= 10, "rheology.times", rc.times, ">= 10")
-    _need(rc.lattice_check.N >= 1 and rc.lattice_check.W >= 1, "rheology.lattice_check", dict(rc.lattice_check),
-          "N >= 1 and W >= 1")
     ratios = list(rc.zener_ratios)
     _need(all(_finite(x) and 1.0 + 1e-6 <= x <= 1e8 for x in ratios), "rheology.zener_ratios", ratios,
           "a list of 1 + 1e-6 <= E_inf / E0 <= 1e8 (as model.modulus_ratio), or [] (no Zener lattice)")
+    longest, curves = max(int(n) for n in rc.plot_N), len(rc.plot_N) + len(ratios)
+    for key, bytes_each in (("frequencies", frequency_bytes(longest, curves)), ("times", time_bytes(longest, curves))):
+        points = rc[key]
+        _need(_is_count(points) and 10 <= points <= MAX_GRID_POINTS, f"rheology.{key}", points,
+              f"10 <= points <= {MAX_GRID_POINTS} (a finer log grid draws no finer curve)")
+        _fits_memory(f"rheology.{key}", points, lambda n, b=bytes_each: n * b,
+                     f"its arrays, about {bytes_each} B a point with max(plot_N) = {longest}")
+    check = rc.lattice_check
+    _need(_is_count(check.W) and 1 <= check.W <= LATTICE_CHECK_MAX_WIDTH, "rheology.lattice_check.W", check.W,
+          f"1 <= W <= {LATTICE_CHECK_MAX_WIDTH} (the eigensolver slows as W grows: 35 s at 3000, 3 min at 10^4)")
+    beads_per_row = check.W + 1
+    _need(_is_count(check.N) and 1 <= check.N <= LATTICE_CHECK_MAX_BEADS // beads_per_row, "rheology.lattice_check.N",
+          check.N, f"1 <= N <= {LATTICE_CHECK_MAX_BEADS // beads_per_row} (N (W + 1) <= {LATTICE_CHECK_MAX_BEADS} "
+          "free beads: the sparse LU's fill grows with the narrower side)")
+    _fits_memory("rheology.lattice_check.N", check.N, lambda n: LATTICE_CHECK_BYTES_PER_BEAD * n * beads_per_row,
+                 f"the cross-check's eigenproblem, about {LATTICE_CHECK_BYTES_PER_BEAD} B a free bead")
+
+
+# Size guards (docs/ROBUSTNESS.md, "Inputs"). A log grid of 10^6 points over 8 decades is 2e-5 apart in ln w, far
+# finer than a plot's pixels and the loss peak's read-off: more only costs memory.
+MAX_GRID_POINTS = 10**6
+# The 2-D spectrum cross-check (rheology.lattice_spectrum) is shift-invert ARPACK on the free beads' sparse
+# Laplacian (dense only up to 400 beads). It slows with W, where the horizontal modes crowd as (pi m / W)^2, and
+# its LU's fill grows with the narrower side; within these caps it took at most 6 s and 1.4 KB a bead (2 cores).
+LATTICE_CHECK_MAX_WIDTH = 1000
+LATTICE_CHECK_MAX_BEADS = 10**5
+LATTICE_CHECK_BYTES_PER_BEAD = 2048  # 1.4 KB measured, with margin
+
+
+def frequency_bytes(longest: int, curves: int) -> int:
+    """Bytes a point of the w grid costs (tracemalloc, within 20%): E*(w) of the longest plotted chain holds two
+    complex [points, N] temporaries; each curve (plot_N, zener_ratios) keeps E' and E'' and their complex source."""
+    return 32 * longest + 32 * curves + 64
+
+
+def time_bytes(longest: int, curves: int) -> int:
+    """Bytes a point of the t grid costs: D(t) of the longest chain holds two real [points, N] temporaries; each
+    curve keeps D(t) (and the Zener lattice's E(t))."""
+    return 16 * longest + 24 * curves + 32
 
 
 def report(result: dict) -> None:

@@ -28,7 +28,7 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .. import config
-from ..config import ConfigError, _finite, _need, _static_strain_ceiling
+from ..config import ConfigError, _finite, _fits_lattices, _is_count, _need, _static_strain_ceiling
 from ..equilibrium import static_threshold, stress_concentration
 from ..lattice import Lattice
 from ..state import StopReason
@@ -70,6 +70,10 @@ def validate(cfg) -> None:
     m, lat, th = cfg.model, cfg.lattice, cfg.threshold
     _need(cfg.load.protocol == "static", "load.protocol", cfg.load.protocol,
           "static with task = threshold (the threshold is a fixed-grip property)")
+    _need(_is_count(th.points) and th.points >= 2, "threshold.points", th.points, ">= 2")
+    # each round batches its points as the replicas of one run of the configured lattice
+    _fits_lattices("threshold.points", th.points, lambda p: p * (lat.height + 1) * (lat.width + 1),
+                   f"a round, that many replicas of N = {lat.height} x W = {lat.width}")
     for key in ("low", "high"):
         if th[key] is not None:
             _need(_finite(th[key]) and 0 < th[key] < m.strain_critical, f"threshold.{key}", th[key],
@@ -86,7 +90,6 @@ def validate(cfg) -> None:
     _need(high < ceiling, "threshold.high", high,
           f"< model.strain_critical - 2 x the float32 break band = {ceiling:.9g}")
     _need(high > low, "threshold.high", high, f"> threshold.low = {low:g}")
-    _need(th.points >= 2, "threshold.points", th.points, ">= 2")
     if th.steady_heights is not None:
         room = (lat.width - cfg.run.edge_margin - lat.crack_length) / lat.height
         _need(_finite(th.steady_heights) and 2 <= th.steady_heights < room, "threshold.steady_heights",
