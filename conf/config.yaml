@@ -37,6 +37,9 @@ output:                 # warpcrack/store.py, warpcrack/plots.py
   flush_seconds: 2.0
 
 hydra:
+  callbacks:
+    writable_output:    # warpcrack/cli.py: an unwritable run folder is one line, not Hydra's traceback
+      _target_: warpcrack.cli.WritableOutput
   job:
     name: warpcrack
     chdir: false

@@ -124,7 +124,7 @@ def set_attr(path, **values):
 
 @pytest.mark.parametrize("damage, message", [
     ("delete an event chunk", "chunk 0 of event_time is missing"),
-    ("flip a byte of a result", "velocity cannot be read"),
+    ("flip a byte of a result", "chunk 0 of velocity does not match the manifest"),  # the CRC: partial stores
     ("a negative committed count", "committed_events = -5 is not a count"),
     ("a count beyond the data", "committed_events = 1000000 exceeds event(_[a-z]+)?.s"),  # whichever is listed first
     ("an unknown status", "status 'done' is not one of"),
@@ -152,23 +152,38 @@ def test_a_damaged_store_is_an_error_not_data(tmp_path, complete_store, damage, 
     assert "\n" not in str(info.value)
 
 
-def test_a_damaged_checkpoint_is_refused_on_resume(tmp_path):
-    from warpcrack.store import check_resumable
+def test_a_damaged_checkpoint_is_never_resumed(tmp_path):
+    """The resume verifies the checkpoint against its digest: a count, a name or an array changed falls
+    back to the checkpoint before it, and with neither left, to a fresh start; a reader refuses a record
+    that does not fit the store at all."""
+    from warpcrack.store import NoUsableCheckpoint, ZarrWriter, check_resumable
 
-    w = make_writer(tmp_path / "s.zarr")
-    w.on_sync(snapshot([1.0, 1.0], [5, 5], [True, True], 3), np.zeros(2))
-    w.write_checkpoint({"state_time": np.array([1.0, 1.0])})
-    group = zarr.open_group(str(tmp_path / "s.zarr"), mode="r")
-    config = dict(group.attrs)["config"]
+    def two_checkpoints(path):
+        w = make_writer(path)
+        for k in range(2):
+            w.on_sync(snapshot([k + 1.0, k + 1.0], [5 + k, 5 + k], [True, True], 3), np.zeros(2))
+            w.write_checkpoint({"state_time": np.array([k + 1.0, k + 1.0])})
+        attrs = dict(zarr.open_group(str(path), mode="r").attrs)
+        return attrs["config"], dict(attrs["checkpoint"]), dict(attrs["checkpoint_previous"])
+
+    config, mark, before = two_checkpoints(tmp_path / "s.zarr")
     assert check_resumable(tmp_path / "s.zarr", config) == "resume"
-    mark = dict(group.attrs["checkpoint"])
     set_attr(tmp_path / "s.zarr", checkpoint={**mark, "events": 10**6})
     with pytest.raises(StoreError, match="checkpoint record .* does not match"):
-        check_resumable(tmp_path / "s.zarr", config)
-    set_attr(tmp_path / "s.zarr", checkpoint=mark)
-    (tmp_path / "s.zarr" / mark["group"] / "state_time" / "c" / "0").unlink()
-    with pytest.raises(StoreError, match="chunk 0 of checkpoint_a/state_time is missing"):
-        check_resumable(tmp_path / "s.zarr", config)
+        open_results(tmp_path / "s.zarr")
+    for k, damage in enumerate(({**mark, "events": mark["events"] - 1}, {**mark, "names": []},
+                                {**mark, "group": before["group"]})):
+        path = tmp_path / f"d{k}.zarr"
+        two_checkpoints(path)
+        set_attr(path, checkpoint=damage)
+        resumed, ckpt, _ = ZarrWriter.resume(path, 2)
+        assert resumed.skipped_checkpoints and "digest" in resumed.skipped_checkpoints[0]
+        np.testing.assert_array_equal(ckpt["state_time"], [1.0, 1.0])  # the one before
+    path = tmp_path / "neither.zarr"
+    two_checkpoints(path)
+    set_attr(path, checkpoint={**mark, "events": 1}, checkpoint_previous={**before, "samples": 0})
+    with pytest.raises(NoUsableCheckpoint, match="no checkpoint verifies"):
+        ZarrWriter.resume(path, 2)
 
 
 def test_checkpoints_alternate_between_two_slots_and_never_write_the_current_one(tmp_path):

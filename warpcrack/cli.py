@@ -13,6 +13,7 @@ import os
 import sys
 
 import hydra
+from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
 from . import figure_process, interrupt
@@ -38,13 +39,15 @@ def hydra_entry(cfg: DictConfig) -> dict:
 
 
 def _entry(cfg: DictConfig, output_dir: str) -> dict:
-    """Validate, run and report ``cfg.task`` (:mod:`warpcrack.tasks`); a bad config, device or store
-    gets one line on stderr and exit code 2."""
+    """Validate, run and report ``cfg.task`` (:mod:`warpcrack.tasks`). Each way a run can end other than
+    complete is one line on stderr and its own exit code: a bad config, device or store 2; a failed shard
+    1; a stop signal 128 + the signal (a second signal too: the first names it); a write the file system
+    refused (full, read-only, not ours) 74, sysexits' EX_IOERR."""
     from .device import DeviceError
     from .shards import ShardError
     from .simulation import NumericalInstabilityError
     from .state import EventLogOverflowError
-    from .store import StoreError
+    from .store import StorageError, StoreError, describe_refusal, storage_cause
     from .tasks import task_module, validate
     from .timing import process_seconds
 
@@ -53,6 +56,9 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
         validate(cfg)  # every task: before any compute
         task = task_module(cfg.task)
         result = task.run(cfg, output_dir)
+    except StorageError as exc:
+        print(f"warpcrack: error: {exc}", file=sys.stderr)
+        sys.exit(exc.exit_code)
     except (ConfigError, DeviceError, StoreError, NumericalInstabilityError, EventLogOverflowError) as exc:
         print(f"warpcrack: error: {exc}", file=sys.stderr)
         sys.exit(2)
@@ -63,6 +69,17 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
         print(f"warpcrack: {exc}; the store is resumable: run the same command again (output folder {output_dir})",
               file=sys.stderr)
         sys.exit(exc.exit_code)
+    except interrupt.StoppedAtOnce as exc:
+        print(f"warpcrack: {exc}; the store resumes from its last checkpoint: run the same command again "
+              f"(output folder {output_dir})", file=sys.stderr)
+        sys.exit(exc.exit_code)
+    except OSError as exc:  # a refused write outside a store (a figure, a task's summary): one line too
+        if storage_cause(exc) is None:
+            raise
+        print(f"warpcrack: error: {getattr(exc, 'filename', None) or output_dir}: a write was refused "
+              f"({describe_refusal(exc)}); free the space or fix the permissions, then run the same command again",
+              file=sys.stderr)
+        sys.exit(StorageError.exit_code)
     except KeyboardInterrupt:
         print(f"warpcrack: stopped at once by a second signal; the store resumes from its last checkpoint: run the "
               f"same command again (output folder {output_dir})", file=sys.stderr)
@@ -70,6 +87,35 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
     task.report(result)
     print(wall_time_line(started, result.get("phases")), flush=True)
     return result
+
+
+class WritableOutput(Callback):
+    """A Hydra callback (``hydra.callbacks`` in conf/config.yaml): before Hydra creates the run's folder,
+    opens its log there and saves its config, the folder (``hydra.run.dir``, or ``hydra.sweep.dir`` of a
+    multirun) must be one this process can create and write; else one line and exit code 74 (a write the
+    file system refused: read-only, not ours, full) or 2 (a file in the way), instead of Hydra's traceback."""
+
+    def on_run_start(self, config, **kwargs) -> None:
+        _check_writable("hydra.run.dir", config.hydra.run.dir)
+
+    def on_multirun_start(self, config, **kwargs) -> None:
+        _check_writable("hydra.sweep.dir", config.hydra.sweep.dir)
+
+
+def _check_writable(key: str, folder: str) -> None:
+    import tempfile
+    from pathlib import Path
+
+    from .store import EXIT_STORAGE, describe_refusal, storage_cause
+
+    try:
+        Path(folder).mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryFile(dir=folder):
+            pass
+    except OSError as exc:
+        print(f"warpcrack: error: {key} = {folder}: the run cannot be written there ({describe_refusal(exc)}): "
+              "choose a folder this user can write", file=sys.stderr)
+        sys.exit(EXIT_STORAGE if storage_cause(exc) is not None else 2)
 
 
 def wall_time_line(started: float, phases: dict | None) -> str:
@@ -110,6 +156,9 @@ def run_and_exit() -> None:
 
 
 def _run(args: list[str]) -> int:
+    # a log line that a full or read-only disk refuses is dropped, not printed as a traceback: the run's own
+    # writes meet the same refusal and end it in one line (_entry)
+    logging.raiseExceptions = False
     if args in (["--help"], ["-h"]):  # the app's page; with overrides, Hydra's (the composed config)
         from .help import app_help
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from . import interrupt
 from .state import StopReason
-from .store import ZarrWriter, check_resumable
+from .store import NoUsableCheckpoint, StorageError, ZarrWriter, check_resumable, describe_refusal, storage_cause
 
 log = logging.getLogger("warpcrack")
 
@@ -48,15 +48,23 @@ def recording(store_path: Path, mode: str, sim, resolved: dict, device: str, flu
               attrs: dict | None = None, sample_events: bool = False):
     """The writer of ``sim``'s store at ``store_path`` (``mode`` "new", "resume" or "restart"), appended
     to the simulation's writers: a resumed store restores ``sim`` to its checkpoint first. If the block
-    raises, the store is marked ``interrupted`` (a stop signal: resumable) or ``failed``, never left
-    looking complete or running. ``attrs``: root attributes beyond :func:`run_attributes`;
-    ``sample_events``: record each host read's event count (a shard's store)."""
+    raises, the store is marked ``interrupted`` (a stop signal, or a write the file system refused:
+    resumable) or ``failed``, never left looking complete; a refused write raises StorageError (one
+    line). ``attrs``: root attributes beyond :func:`run_attributes`; ``sample_events``: record each host
+    read's event count (a shard's store)."""
     R = sim.replica_count
     if mode == "resume":  # a killed or interrupted run of this config: continue from its last checkpoint
-        writer, checkpoint, events = ZarrWriter.resume(store_path, R, flush_seconds=flush_seconds)
-        sim.restore(checkpoint, events)
-        log.info("resuming %s from its checkpoint at t = %s", store_path, np.round(checkpoint["state_time"], 4))
-    else:
+        try:
+            writer, checkpoint, events = ZarrWriter.resume(store_path, R, flush_seconds=flush_seconds)
+        except NoUsableCheckpoint as exc:  # never a wrong resume: the run starts over
+            log.warning("%s; starting the run afresh", exc)
+            mode = "restart"
+        else:
+            for skipped in writer.skipped_checkpoints:
+                log.warning("%s: %s; resuming from the checkpoint before it", store_path, skipped)
+            sim.restore(checkpoint, events)
+            log.info("resuming %s from its checkpoint at t = %s", store_path, np.round(checkpoint["state_time"], 4))
+    if mode != "resume":
         if mode == "restart":  # killed before its first checkpoint: nothing to keep
             shutil.rmtree(store_path)
         writer = ZarrWriter(store_path, R, (sim.lattice.row_count, sim.lattice.column_count),
@@ -66,8 +74,19 @@ def recording(store_path: Path, mode: str, sim, resolved: dict, device: str, flu
     try:
         yield writer
     except interrupt.RunInterrupted as exc:  # resumable: the driver left a checkpoint
-        writer.interrupt(exc.signal_name)
+        writer.interrupt({"signal": exc.signal_name})
+        raise
+    except interrupt.StoppedAtOnce as exc:  # a second signal: the last checkpoint stands, the label is the first's
+        writer.interrupt({"signal": exc.signal_name, "hurried": True})
         raise
     except BaseException as exc:  # never leave a store looking complete, or running, after an error
-        writer.fail(f"{exc.__class__.__name__}: {exc}")
-        raise
+        refused = storage_cause(exc)
+        if refused is None:
+            writer.fail(f"{exc.__class__.__name__}: {exc}")
+            raise
+        writer.interrupt({"error": describe_refusal(refused)})  # where the store can still be written
+        if isinstance(exc, StorageError):
+            raise
+        raise StorageError(f"{store_path}: a write was refused ({describe_refusal(refused)}): the run stopped; "
+                           "its store resumes from the last checkpoint once it can be written: free the space "
+                           "or fix the permissions, then run the same command again") from None

@@ -233,18 +233,18 @@ def _worker(resolved: dict, index: int, plan_json: str, store: str, report, cont
         try:
             phases = run_shard(resolved, index, Plan.from_json(plan_json), Path(store), Reporter(report, index))
             report.send(("done", index, phases))
-        except interrupt.RunInterrupted as exc:
+        except (interrupt.RunInterrupted, interrupt.StoppedAtOnce) as exc:
             code = exc.exit_code
         except KeyboardInterrupt:
             code = 130
         except BaseException as exc:  # noqa: BLE001 - a worker reports whatever ended it, in one line
             from .config import ConfigError
-            from .store import StoreError
+            from .store import EXIT_STORAGE, StoreError, storage_cause
 
             line = str(exc).splitlines()[0] if str(exc) else exc.__class__.__name__
             one_line = isinstance(exc, (ConfigError, StoreError))
             report.send(("error", index, line if one_line else f"{exc.__class__.__name__}: {line}"))
-            code = 2 if one_line else 1
+            code = EXIT_STORAGE if storage_cause(exc) is not None else 2 if one_line else 1
     report.close()
     sys.stdout.flush()
     sys.stderr.flush()
@@ -255,8 +255,10 @@ def run_all(resolved: dict, plan: Plan, folder: Path, bars) -> dict:
     """Run (or resume) every shard of ``plan`` into ``folder``/shards, one worker process each (or in this
     process, one after another, with EXECUTOR = "serial"); ``bars``: a :class:`~warpcrack.progress.ShardBars`.
     Returns the slowest shard's seconds per phase. A stop signal stops every worker at its next host read
-    (RunInterrupted); a worker that fails or dies stops the others, and ShardError says which."""
+    (RunInterrupted); a worker that fails or dies stops the others, and ShardError says which (StorageError
+    where a write was refused)."""
     from . import interrupt
+    from .store import EXIT_STORAGE, StorageError
 
     stores = [plan.store(Path(folder) / FOLDER, k) for k in range(plan.count)]
     if EXECUTOR == "serial":
@@ -321,6 +323,8 @@ def run_all(resolved: dict, plan: Plan, folder: Path, bars) -> dict:
     if failed:
         k, code = failed[0]
         why = errors.get(k) or (f"killed by {signal.Signals(-code).name}" if code < 0 else f"exit code {code}")
+        if code == EXIT_STORAGE:  # the disk, not the run: an outcome of its own
+            raise StorageError(f"shard {k} of {plan.count}: {why}")
         raise ShardError(f"shard {k} of {plan.count} failed: {why}; every shard keeps its checkpoint: run the same "
                          f"command again to resume")
     return _slowest(per_shard)

@@ -53,23 +53,29 @@ builds on that:
 
 from __future__ import annotations
 
+import errno
+import hashlib
 import json
 import os
 import shutil
 import socket
 import time as wallclock
+import warnings
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 import zarr
 
+from . import interrupt
 from .version import __version__
 from .metadata import UNIT_NAMES, annotate, attributes
 
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 # version 1: no checksums and no chunk manifest; version 2: no units, coordinates or consolidated
-# metadata (open_results adds the first two in memory). Both are read, never resumed.
-READABLE_SCHEMAS = (1, 2, 3)
+# metadata (open_results adds the first two in memory); version 3: no digests (the manifest of a
+# complete store, the checkpoint's). All are read, never resumed.
+READABLE_SCHEMAS = (1, 2, 3, 4)
 STATUSES = ("running", "complete", "failed", "interrupted")
 EVENT_CHUNK = 2**17  # events per chunk (1 MiB of times): a flush appends to one or two chunks
 CHUNK_BYTES = 4 * 2**20  # the field, checkpoint arrays and results: chunks of a few MiB, cut along the first axis
@@ -81,6 +87,42 @@ COMMITTED_DIMS = {"sample": "committed_samples", "event": "committed_events"}
 
 class StoreError(RuntimeError):
     """The store cannot be used as asked (message: one line)."""
+
+
+# The file system refused a write: full (ENOSPC, EDQUOT), read-only (EROFS) or not ours (EACCES,
+# EPERM). An outcome, not a bug: the run stops in one line with EXIT_STORAGE (sysexits' EX_IOERR).
+STORAGE_ERRNOS = frozenset({errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EACCES, errno.EPERM})
+EXIT_STORAGE = 74
+
+
+class UnsupportedSchema(StoreError):
+    """A store of a schema this warpcrack does not read (a newer one): not damaged, but not verifiable here."""
+
+
+class StorageError(StoreError):
+    """A write was refused by the file system (message: one line); the store keeps its last
+    checkpoint and resumes once it can be written again."""
+
+    exit_code = EXIT_STORAGE
+
+
+def storage_cause(exc: BaseException | None) -> BaseException | None:
+    """The refused write behind ``exc`` (an OSError with one of STORAGE_ERRNOS, or a StorageError),
+    looking through the exceptions it was raised from; else None."""
+    seen = set()
+    while exc is not None and id(exc) not in seen:
+        seen.add(id(exc))
+        if isinstance(exc, StorageError) or (isinstance(exc, OSError) and exc.errno in STORAGE_ERRNOS):
+            return exc
+        exc = exc.__cause__ or exc.__context__
+    return None
+
+
+def describe_refusal(exc: BaseException) -> str:
+    """``ENOSPC: No space left on device`` for an OSError, else the error's own line."""
+    if isinstance(exc, OSError) and exc.errno is not None:
+        return f"{errno.errorcode.get(exc.errno, exc.errno)}: {exc.strerror or os.strerror(exc.errno)}"
+    return str(exc).splitlines()[0] if str(exc) else exc.__class__.__name__
 
 
 # -- the writer lock --------------------------------------------------------------------------
@@ -144,7 +186,7 @@ class ZarrWriter:
         building = self.path.with_name(self.path.name + ".creating")
         shutil.rmtree(building, ignore_errors=True)  # a creation killed before its rename
         try:
-            with _writing():
+            with _writing(hurry_at_end=False):  # a second signal waits for the writer: it labels the store
                 root = zarr.open_group(str(building), mode="w-", zarr_format=3)
                 R = replica_count
                 rows, cols = grid_shape
@@ -174,69 +216,86 @@ class ZarrWriter:
                                         "replica_coordinates": list(replica_coords)})
                 os.rename(building, self.path)
         except OSError as exc:
-            raise StoreError(f"{self.path}: cannot create the store ({exc.strerror or exc})") from None
+            kind = StorageError if storage_cause(exc) is not None else StoreError
+            raise kind(f"{self.path}: cannot create the store ({describe_refusal(exc)})") from None
         self.root = _open(self.path, "r+")
         self.sample_events = sample_events
         self._samples: list[tuple[np.ndarray, np.ndarray]] = []
         self._events: list[dict] = []
         self._committed_samples = 0
         self._committed_events = 0
-        self._checkpoint_group: str | None = None
+        self._checkpoint_mark: dict | None = None  # the current checkpoint record
+        self._digests = RecordDigests()
         self._slot_arrays: dict = {}  # slot -> name -> array handle (created once per slot and shape)
         self._last_flush = wallclock.monotonic()
         self.checkpoint_due = False  # the driver writes a checkpoint after each flush
 
     @classmethod
     def resume(cls, path: str | Path, replica_count: int, flush_seconds: float = 2.0):
-        """Reopen a partial store at its last checkpoint: (writer, checkpoint arrays, events before it).
+        """Reopen a partial store at its last checkpoint that verifies: (writer, checkpoint arrays,
+        events before it).
 
-        The sample and event arrays are cut back to the checkpoint's counts, so the resumed
-        run appends exactly what the uninterrupted run would have."""
+        The current checkpoint is tried first, then the one before it (the other slot); each must
+        match its digest, which covers its arrays, its names and counts, and the record's series and
+        events up to those counts. None verifies: :class:`NoUsableCheckpoint` (the caller restarts
+        the run afresh). The sample and event arrays are then cut back to the checkpoint's counts,
+        so that the resumed run appends exactly what the uninterrupted run would have."""
         self = cls.__new__(cls)
         self.path = Path(path)
         self.replica_count = replica_count
         self.flush_seconds = flush_seconds
         self.root = _open(self.path, "r+")
-        attrs = verified_attributes(self.path, self.root)
+        attrs = verified_attributes(self.path, self.root, checkpoint=False)
         self.coordinates = " ".join(attrs.get("replica_coordinates", ()))
-        mark = attrs["checkpoint"]
+        failures = []
+        for key in ("checkpoint", "checkpoint_previous"):
+            mark = attrs.get(key)
+            if mark is None:
+                continue
+            try:
+                ckpt, events, digests = _verified_checkpoint(self.path, self.root, attrs, mark)
+                break
+            except StoreError as exc:
+                failures.append(f"{key}: {exc}")
+        else:
+            raise NoUsableCheckpoint(f"{self.path}: no checkpoint verifies ({'; '.join(failures) or 'none written'})")
+        self.skipped_checkpoints = failures  # the newer one that did not verify, if any (said by the caller)
         n_samples, n_events = int(mark["samples"]), int(mark["events"])
-        # commit the checkpoint's counts first: a kill below leaves a store that resumes again
-        kept = {k: v for k, v in attrs.items() if k not in ("error", "interruption")}
-        self.root.attrs.put({**kept, "status": "running", "committed_samples": n_samples,
-                             "committed_events": n_events, "resumed": int(attrs.get("resumed", 0)) + 1,
-                             "writer": _holder()})
-        for name in ("time", "crack_length"):
-            self.root[name].resize((replica_count, n_samples))
-        self.sample_events = "sample_events" in self.root
-        if self.sample_events:
-            self.root["sample_events"].resize((n_samples,))
-        events = {}
-        for key in ("time", "replica", "row", "column", "kind"):
-            arr = self.root[f"event_{key}"]
-            arr.resize((n_events,))
-            events[key] = _read(self.path, arr, f"event_{key}")
-        events["kind"] = events["kind"].astype(np.int32)
-        group = self.root[mark["group"]]
-        ckpt = {name: _read(self.path, group[name], f"{mark['group']}/{name}") for name in mark["names"]}
+        kept = {k: v for k, v in attrs.items() if k not in ("error", "interruption", "checkpoint_previous")}
+        with _writing(hurry_at_end=False):  # a second signal waits for the writer: it labels the store
+            _remove_orphans(self.path)
+            # commit the checkpoint's counts first: a kill below leaves a store that resumes again
+            self.root.attrs.put({**kept, "checkpoint": mark, "status": "running", "committed_samples": n_samples,
+                                 "committed_events": n_events, "resumed": int(attrs.get("resumed", 0)) + 1,
+                                 "writer": _holder()})
+            for name in SERIES_NAMES:
+                self.root[name].resize((replica_count, n_samples))
+            self.sample_events = "sample_events" in self.root
+            if self.sample_events:
+                self.root["sample_events"].resize((n_samples,))
+            for name in EVENT_NAMES:
+                self.root[name].resize((n_events,))
+        self._digests = digests
         self._samples, self._events = [], []
         self._slot_arrays = {}
         self._committed_samples, self._committed_events = n_samples, n_events
-        self._checkpoint_group = mark["group"]
+        self._checkpoint_mark = mark
         self._last_flush = wallclock.monotonic()
         self.checkpoint_due = False
         return self, ckpt, events
 
     def write_checkpoint(self, ckpt: dict) -> None:
         """Store the driver's checkpoint (name -> array) in the slot that is not current; the
-        ``checkpoint`` attribute, one write naming that slot with the counts flushed with it,
-        makes it current. The current slot is never written, so a kill leaves it whole."""
-        slot = CHECKPOINT_SLOTS[1] if self._checkpoint_group == CHECKPOINT_SLOTS[0] else CHECKPOINT_SLOTS[0]
+        ``checkpoint`` attribute, one write naming that slot with the counts flushed with it and
+        the digest of both, makes it current, and keeps the one before as ``checkpoint_previous``.
+        The current slot is never written, so a kill leaves it whole."""
+        current = self._checkpoint_mark["group"] if self._checkpoint_mark else None
+        slot = CHECKPOINT_SLOTS[1] if current == CHECKPOINT_SLOTS[0] else CHECKPOINT_SLOTS[0]
         arrays = self._slot_arrays.setdefault(slot, {})
+        values_of = {key: np.asarray(values) for key, values in ckpt.items()}
         with _writing():
             group = self.root.require_group(slot)
-            for key, values in ckpt.items():
-                values = np.asarray(values)
+            for key, values in values_of.items():
                 arr = arrays.get(key)
                 if arr is None or arr.shape != values.shape or arr.dtype != values.dtype:
                     arr = _create(group, key, values.shape, values.dtype, None, 0,
@@ -244,9 +303,11 @@ class ZarrWriter:
                     arrays[key] = arr
                 if values.size:
                     arr[...] = values
-        self.root.update_attributes({"checkpoint": {"group": slot, "samples": self._committed_samples,
-                                                    "events": self._committed_events, "names": sorted(ckpt)}})
-        self._checkpoint_group = slot
+            mark = {"group": slot, "samples": self._committed_samples, "events": self._committed_events,
+                    "names": sorted(ckpt)}
+            mark["digest"] = checkpoint_digest(mark, values_of, self._digests.hexdigests())
+            self.root.update_attributes({"checkpoint": mark, "checkpoint_previous": self._checkpoint_mark})
+        self._checkpoint_mark = mark
         self.checkpoint_due = False
 
     # -- observer hooks --------------------------------------------------------------------
@@ -274,26 +335,32 @@ class ZarrWriter:
 
     def _flush(self) -> None:
         if self._samples:
-            t = np.stack([s[0] for s in self._samples], axis=1)
-            a = np.stack([s[1] for s in self._samples], axis=1)
-            n0, n1 = self._committed_samples, self._committed_samples + t.shape[1]
-            for name, block in (("time", t), ("crack_length", a)):
-                arr = self.root[name]
-                arr.resize((self.replica_count, n1))
-                arr[:, n0:n1] = block
+            blocks = {"time": np.stack([s[0] for s in self._samples], axis=1),
+                      "crack_length": np.stack([s[1] for s in self._samples], axis=1)}
             if self.sample_events:
-                arr = self.root["sample_events"]
-                arr.resize((n1,))
-                arr[n0:n1] = np.array([s[2] for s in self._samples], dtype=np.int64)
+                blocks["sample_events"] = np.array([s[2] for s in self._samples], dtype=np.int64)
+            n0 = self._committed_samples
+            n1 = n0 + blocks["time"].shape[1]
+            for name, block in blocks.items():
+                arr = self.root[name]
+                if block.ndim == 2:
+                    arr.resize((self.replica_count, n1))
+                    arr[:, n0:n1] = block
+                else:
+                    arr.resize((n1,))
+                    arr[n0:n1] = block
+                self._digests.add(name, block)
             self._committed_samples = n1
             self._samples = []
         if self._events:
             ev = {k: np.concatenate([e[k] for e in self._events]) for k in self._events[0]}
             n0, n1 = self._committed_events, self._committed_events + ev["time"].size
-            for key in ("time", "replica", "row", "column", "kind"):
-                arr = self.root[f"event_{key}"]
+            for name in EVENT_NAMES:
+                arr = self.root[name]
                 arr.resize((n1,))
-                arr[n0:n1] = ev[key].astype(arr.dtype)
+                values = ev[name.removeprefix("event_")].astype(arr.dtype)
+                arr[n0:n1] = values
+                self._digests.add(name, values)
             self._committed_events = n1
             self._events = []
         # Commit only after the data are on disk.
@@ -304,13 +371,14 @@ class ZarrWriter:
 
     def finish(self, per_replica: dict, displacement: np.ndarray, bonds: np.ndarray, extra: dict | None = None,
                attrs: dict | None = None) -> None:
-        """Write the results and mark the store complete (the last write, with the summary attrs).
+        """Write the results and mark the store complete (the last write, with the summary attrs
+        and the manifest: every array's shape and a digest of each of its chunks).
 
         per_replica: name -> [R] array; extra: name -> (dimension names, array) for results
         on other axes (e.g. the dynamic test's V(eps) curve); attrs: summary attributes.
         """
         self.flush()
-        with _writing():
+        with _writing(hurry_at_end=False):  # once it starts, the finish is the quickest way out
             self._finish(per_replica, displacement, bonds, extra, attrs)
 
     def _finish(self, per_replica, displacement, bonds, extra, attrs) -> None:
@@ -334,25 +402,121 @@ class ZarrWriter:
                 arr[...] = values
         self.root["displacement"][:] = displacement
         self.root["bonds"][:] = bonds
+        _remove_orphans(self.path)
+        manifest = store_manifest(self.path, self.root)
         self.root = seal(self.path)
-        self.root.update_attributes({**(attrs or {}), "status": "complete"})
+        self.root.update_attributes({**(attrs or {}), "manifest": manifest, "status": "complete"})
 
     def fail(self, message: str) -> None:
-        try:
-            self.flush()
-        finally:
-            self.root.update_attributes({"status": "failed", "error": message or "(no message)"})
+        with _writing(hurry_at_end=False):
+            try:
+                self.flush()
+            finally:
+                self.root.update_attributes({"status": "failed", "error": message or "(no message)"})
 
-    def interrupt(self, signal_name: str) -> None:
-        """Mark the store ``interrupted`` (resumable from its last checkpoint) after a stop signal."""
-        self.root.update_attributes({"status": "interrupted",
-                                     "interruption": {"signal": signal_name, "checkpoint": self._checkpoint_group}})
+    def interrupt(self, cause: dict) -> None:
+        """Mark the store ``interrupted`` (resumable from its last checkpoint): after a stop signal
+        (``cause`` {"signal": name}, with "hurried" after a second one) or a refused write ({"error": ...}).
+        A store that cannot be written any more keeps the status it had (running: it resumes all the same)."""
+        with _writing(hurry_at_end=False):
+            try:
+                self.root.update_attributes({"status": "interrupted", "interruption": {
+                    **cause, "checkpoint": self._checkpoint_mark["group"] if self._checkpoint_mark else None}})
+            except OSError as exc:
+                if storage_cause(exc) is None:
+                    raise
 
 
-def _writing():
-    """Zarr's config for the writer's array handles: write every chunk, empty ones too (so that a
-    missing chunk is damage, :func:`_check_chunks`). Arrays take it when opened."""
-    return zarr.config.set({"array.write_empty_chunks": True})
+class NoUsableCheckpoint(StoreError):
+    """Neither checkpoint of a partial store verifies: the run is started afresh."""
+
+
+SERIES_NAMES = ("time", "crack_length")
+EVENT_NAMES = ("event_time", "event_replica", "event_row", "event_column", "event_kind")
+
+
+class RecordDigests:
+    """Running digests of the record a partial store holds up to its committed counts: each time
+    series sample after sample (its [R] column: a block's transpose), each event array and
+    ``sample_events`` entry after entry. Updated at each flush; a checkpoint's digest includes them,
+    so that its counts and the record under them are verified with it before a resume."""
+
+    def __init__(self):
+        self._hashes: dict[str, "hashlib._Hash"] = {}
+
+    def add(self, name: str, block: np.ndarray) -> None:
+        """``block``: the [R, k] samples of a series, or the [k] entries of a 1-D record array."""
+        h = self._hashes.setdefault(name, hashlib.blake2b(digest_size=16))
+        h.update(np.ascontiguousarray(block.T if block.ndim == 2 else block).tobytes())
+
+    def hexdigests(self) -> dict:
+        return {name: h.hexdigest() for name, h in sorted(self._hashes.items())}
+
+    @classmethod
+    def of_store(cls, path: Path, root, samples: int, events: int) -> "RecordDigests":
+        """The digests of the record in ``root`` up to ``samples`` and ``events`` (read back in blocks)."""
+        self = cls()
+        sizes = {"sample": samples, "event": events}
+        for name in (*SERIES_NAMES, "sample_events", *EVENT_NAMES):
+            if name not in root:
+                continue
+            arr = root[name]
+            n = sizes["event" if name.startswith("event_") else "sample"]
+            step = max(1, arr.chunks[-1])
+            for k0 in range(0, n, step):
+                cut = slice(k0, min(n, k0 + step))
+                index = (slice(None), cut) if arr.ndim == 2 else cut
+                self.add(name, _read(path, arr, name, index))
+            if n == 0:
+                self._hashes.setdefault(name, hashlib.blake2b(digest_size=16))
+        return self
+
+
+def checkpoint_digest(mark: dict, arrays: dict, record: dict) -> str:
+    """The digest of a checkpoint: its record fields (slot, counts, names), every array's dtype, shape and
+    bytes, and the record's running digests (:class:`RecordDigests`) at its counts."""
+    h = hashlib.blake2b(digest_size=16)
+    fields = {k: mark[k] for k in ("group", "samples", "events", "names")}
+    h.update(json.dumps({"fields": fields, "record": record}, sort_keys=True).encode())
+    for name in sorted(arrays):
+        values = np.ascontiguousarray(arrays[name])
+        h.update(f"{name}:{values.dtype.str}:{values.shape}".encode())
+        h.update(values.tobytes())
+    return h.hexdigest()
+
+
+def _verified_checkpoint(path: Path, root, attrs: dict, mark) -> tuple[dict, dict, RecordDigests]:
+    """(checkpoint arrays, events before it, record digests at its counts) of the checkpoint record
+    ``mark``, after checking it against its digest; StoreError (one line) when it does not match."""
+    committed = {d: attrs.get(k) for d, k in COMMITTED_DIMS.items()}
+    ok = isinstance(mark, dict) and isinstance(mark.get("group"), str) and mark["group"] in CHECKPOINT_SLOTS \
+        and mark["group"] in root and isinstance(mark.get("names"), list) and isinstance(mark.get("digest"), str) \
+        and all(isinstance(mark.get(k), int) and not isinstance(mark.get(k), bool) and 0 <= mark[k] <= committed[d]
+                for k, d in (("samples", "sample"), ("events", "event")))
+    if not ok:
+        raise StoreError(f"record {json.dumps(mark)[:100]} is not a checkpoint of this store")
+    group = root[mark["group"]]
+    missing = [n for n in mark["names"] if not isinstance(n, str) or n not in group]
+    if missing:
+        raise StoreError(f"{mark['group']} lacks {missing[0]!r}")
+    ckpt = {n: _read(path, group[n], f"{mark['group']}/{n}") for n in mark["names"]}
+    digests = RecordDigests.of_store(path, root, mark["samples"], mark["events"])
+    if checkpoint_digest(mark, ckpt, digests.hexdigests()) != mark["digest"]:
+        raise StoreError(f"{mark['group']} does not match its digest (its arrays, counts or the record under them "
+                         "changed)")
+    events = {name.removeprefix("event_"): _read(path, root[name], name, slice(0, mark["events"]))
+              for name in EVENT_NAMES}
+    events["kind"] = events["kind"].astype(np.int32)
+    return ckpt, events, digests
+
+
+@contextmanager
+def _writing(hurry_at_end: bool = True):
+    """A section of store writes: zarr writes every chunk, empty ones too (so that a missing chunk
+    is damage, :func:`_check_chunks`; arrays take it when opened), and a second stop signal waits
+    for the section's end (:func:`warpcrack.interrupt.shielded`), so that it never cuts a write."""
+    with interrupt.shielded(hurry_at_end), zarr.config.set({"array.write_empty_chunks": True}):
+        yield
 
 
 def chunks_along_first(shape: tuple, itemsize: int, target: int = CHUNK_BYTES) -> tuple:
@@ -399,6 +563,87 @@ def _open(path: Path, mode: str):
     return zarr.open_group(str(path), mode=mode, zarr_format=3, use_consolidated=False)
 
 
+ORPHAN_SUFFIX = ".partial"  # zarr's temporary files (``zarr.<uuid>.partial``): a write cut short by a kill
+
+
+def _damage_is_a_store_error(function):
+    """``function``, with what zarr raises for a metadata document it cannot parse (a truncated or emptied
+    ``zarr.json`` of an array or a group: JSONDecodeError, a validation error) turned into a StoreError."""
+    import functools
+
+    @functools.wraps(function)
+    def checked(path, *args, **kwargs):
+        try:
+            return function(path, *args, **kwargs)
+        except StoreError:
+            raise
+        except Exception as exc:  # zarr raises several types for a malformed document
+            line = str(exc).splitlines()[0][:80] if str(exc) else ""
+            raise StoreError(f"{path}: a zarr.json of the store cannot be read ({exc.__class__.__name__}"
+                             f"{': ' + line if line else ''}): the store is damaged") from None
+
+    return checked
+
+
+def _quiet_about_orphans(function):
+    """``function``, with zarr's warning about a temporary file of a write cut short by a kill (not
+    part of the store; removed under the writer's lock at resume and finish) kept quiet: a reader
+    lists the store as it is, orphans aside."""
+    import functools
+
+    @functools.wraps(function)
+    def quietly(*args, **kwargs):
+        with warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message=r"Object at .*\.partial is not recognized", category=UserWarning)
+            return function(*args, **kwargs)
+
+    return quietly
+
+
+def _remove_orphans(path: Path) -> list[Path]:
+    """Remove what writes cut short by a kill left in the store at ``path``: zarr's ``*.partial``
+    temporary files, and a ``.creating`` folder beside it. The caller holds the writer's lock."""
+    path = Path(path)
+    removed = [p for p in path.rglob(f"*{ORPHAN_SUFFIX}") if p.is_file()]
+    for orphan in removed:
+        orphan.unlink(missing_ok=True)
+    building = path.with_name(path.name + ".creating")
+    if building.exists():
+        shutil.rmtree(building)
+        removed.append(building)
+    return removed
+
+
+def _chunk_files(path: Path, name: str):
+    """(key, file) of every chunk file of the array ``name`` in the store at ``path``: the key is the
+    chunk's index as zarr names it ("0/1"; "c" for a 0-d array)."""
+    folder = Path(path) / name / "c"
+    if folder.is_file():
+        yield "c", folder
+        return
+    if not folder.is_dir():
+        return
+    for file in folder.rglob("*"):
+        if file.is_file() and not file.name.endswith(ORPHAN_SUFFIX):
+            yield file.relative_to(folder).as_posix(), file
+
+
+def _digest(file: Path) -> str:
+    return hashlib.blake2b(file.read_bytes(), digest_size=16).hexdigest()
+
+
+@_quiet_about_orphans
+def store_manifest(path: Path, group) -> dict:
+    """array name -> {"shape", "chunks": {chunk key: digest}} of every array of the store (its
+    checkpoint slots aside, which carry digests of their own): the final commit records it, so that
+    a chunk replaced by another, valid one, an array removed or reshaped, is found on read."""
+    manifest = {}
+    for name, arr in sorted(group.arrays(), key=lambda item: item[0]):
+        manifest[name] = {"shape": list(arr.shape),
+                          "chunks": {key: _digest(file) for key, file in sorted(_chunk_files(path, name))}}
+    return manifest
+
+
 def seal(path: Path):
     """Consolidate the metadata of the finished store at ``path`` into its root, and return the root
     opened through it, so that the final commit (status complete) keeps the consolidation: then
@@ -412,29 +657,102 @@ def seal(path: Path):
 
 
 # -- reading and verifying ----------------------------------------------------------------------
+@_quiet_about_orphans
 def _attributes(path: Path):
     """(group, attrs) of the store at ``path``, or StoreError when it is not a results store."""
     try:
         group = _open(path, "r")
         attrs = dict(group.attrs)
-    except Exception as exc:  # zarr raises several types for "not a store"
-        raise StoreError(f"{path}: not a warpcrack results store ({exc.__class__.__name__})") from None
+    except Exception as exc:  # zarr raises several types for "not a store" (a truncated zarr.json: JSONDecodeError)
+        raise StoreError(f"{path}: not a warpcrack results store, or its zarr.json is damaged "
+                         f"({exc.__class__.__name__})") from None
     version = attrs.get("schema_version")
+    if not isinstance(version, int) or isinstance(version, bool):
+        raise StoreError(f"{path}: schema_version {version!r} is not a version: not a warpcrack results store, or "
+                         "its zarr.json is damaged")
     if version not in READABLE_SCHEMAS:
-        raise StoreError(f"{path}: schema_version {version!r} is not supported by warpcrack {__version__} "
+        raise UnsupportedSchema(f"{path}: schema_version {version!r} is not supported by warpcrack {__version__} "
                          f"(supported: {', '.join(map(str, READABLE_SCHEMAS))})")
     return group, attrs
 
 
-def verified_attributes(path: Path, group) -> dict:
-    """The root attributes, after checking that the store is whole: its status, its committed
-    counts against the arrays, every chunk of the committed region present (schema 2), the
-    checkpoint group it names, and the results a complete store must hold. StoreError (one
+# The root attributes a reader relies on, with their types (schema 3 on; older stores lack some).
+ATTRIBUTE_TYPES = {"model": str, "protocol": str, "config": dict, "record_arrays": list, "units": dict}
+OPTIONAL_ATTRIBUTE_TYPES = {"error": str, "interruption": dict, "stop_reason_names": dict, "summary_names": dict,
+                            "replica_coordinates": list, "writer": dict, "resumed": int, "manifest": dict,
+                            "shard": dict}
+PROTOCOL_NAMES = ("static", "dynamic")
+# what every complete store holds, a shard's too (schema 4; the manifest names the rest)
+COMPLETE_ARRAYS = ("replica", "row", "column", "sample", "event", *SERIES_NAMES, *EVENT_NAMES, "displacement",
+                   "bonds", "stop_reason", "final_time", "final_crack_length")
+
+
+def _check_schema(path: Path, group, attrs: dict) -> None:
+    """The attributes a reader relies on, of the right types; StoreError naming the first that is not."""
+    def damaged(what: str) -> StoreError:
+        return StoreError(f"{path}: {what}: the store is damaged")
+
+    if attrs["schema_version"] >= 3:
+        for key, kind in ATTRIBUTE_TYPES.items():
+            if not isinstance(attrs.get(key), kind):
+                raise damaged(f"attribute {key} = {json.dumps(attrs.get(key))[:60]} is not a {kind.__name__}")
+    for key, kind in OPTIONAL_ATTRIBUTE_TYPES.items():
+        if key in attrs and not (isinstance(attrs[key], kind) and not isinstance(attrs[key], bool)):
+            raise damaged(f"attribute {key} = {json.dumps(attrs[key])[:60]} is not a {kind.__name__}")
+    if "protocol" in attrs and attrs["protocol"] not in PROTOCOL_NAMES:
+        raise damaged(f"protocol {attrs['protocol']!r} is not one of {', '.join(PROTOCOL_NAMES)}")
+    if attrs.get("status") == "failed" and not isinstance(attrs.get("error"), str):
+        raise damaged("status failed without its error")
+    record = attrs.get("record_arrays")
+    if isinstance(record, list) and attrs["schema_version"] >= 3:
+        for name in record:
+            if not isinstance(name, str) or name not in group:
+                raise damaged(f"the record's array {name!r} is missing")
+
+
+def _check_manifest(path: Path, group, attrs: dict, names=None) -> None:
+    """A complete store of schema 4 against its manifest: the same arrays with the same shapes, and
+    the chunks of ``names`` (None: of every array) each with its digest. StoreError on the first
+    difference."""
+    manifest = attrs.get("manifest")
+    if not isinstance(manifest, dict):
+        raise StoreError(f"{path}: status complete but no manifest: the store is damaged")
+    present = {name: arr for name, arr in group.arrays()}
+    for name in sorted(set(manifest) | set(present) | set(COMPLETE_ARRAYS)):
+        entry, arr = manifest.get(name), present.get(name)
+        if arr is None:
+            raise StoreError(f"{path}: array {name} is missing: the store is damaged")
+        if not isinstance(entry, dict) or not isinstance(entry.get("chunks"), dict):
+            raise StoreError(f"{path}: array {name} is not in the manifest: the store is damaged")
+        if list(arr.shape) != entry.get("shape"):
+            raise StoreError(f"{path}: array {name} has shape {list(arr.shape)}, the manifest {entry.get('shape')}: "
+                             "the store is damaged")
+        if names is not None and name not in names:
+            continue
+        folder = Path(path) / name / "c"
+        for key, digest in entry["chunks"].items():
+            file = folder if key == "c" else folder.joinpath(*key.split("/"))
+            if not file.is_file():
+                raise StoreError(f"{path}: chunk {key} of {name} is missing: the store is damaged")
+            if _digest(file) != digest:
+                raise StoreError(f"{path}: chunk {key} of {name} does not match the manifest (replaced or changed): "
+                                 "the store is damaged")
+
+
+@_quiet_about_orphans
+@_damage_is_a_store_error
+def verified_attributes(path: Path, group, checkpoint: bool = True, names=None) -> dict:
+    """The root attributes, after checking that the store is whole: its status and the attributes a
+    reader relies on, its committed counts against the arrays, every chunk of the committed region
+    present (schema 2), the checkpoint group it names (``checkpoint``: a resume verifies its own
+    checkpoints against their digests instead), the results a complete store must hold, and a complete
+    store's manifest (schema 4; the chunk digests of ``names``, None: of every array). StoreError (one
     line) on the first thing that is wrong."""
     attrs = dict(group.attrs)
     status = attrs.get("status")
-    if status not in STATUSES:
+    if not isinstance(status, str) or status not in STATUSES:
         raise StoreError(f"{path}: status {status!r} is not one of {', '.join(STATUSES)}: the store is damaged")
+    _check_schema(path, group, attrs)
     committed = {}
     for dim, key in COMMITTED_DIMS.items():
         value = attrs.get(key)
@@ -454,8 +772,11 @@ def verified_attributes(path: Path, group) -> dict:
         for name in ("stop_reason", "final_time", "final_crack_length"):
             if name not in group:
                 raise StoreError(f"{path}: status complete but no {name}: the store is damaged")
+        if attrs["schema_version"] >= 4:
+            _check_manifest(path, group, attrs, names)
     mark = attrs.get("checkpoint")
-    if mark is not None and attrs["schema_version"] >= 2:
+    # (a complete store's checkpoints are what the run left: never read again, so not part of its verification)
+    if checkpoint and status != "complete" and mark is not None and attrs["schema_version"] >= 2:
         ok = isinstance(mark, dict) and isinstance(mark.get("group"), str) and mark["group"] in group \
             and all(isinstance(mark.get(k), int) and 0 <= mark[k] <= committed[d]
                     for k, d in (("samples", "sample"), ("events", "event")))
@@ -499,6 +820,8 @@ def _read(path: Path, arr, name: str, index=Ellipsis) -> np.ndarray:
                          "is damaged") from None
 
 
+@_quiet_about_orphans
+@_damage_is_a_store_error
 def check_resumable(path: str | Path, config: dict) -> str:
     """What to do with an existing store at ``path`` for a run of ``config``, the caller holding
     its lock: "complete" (done with this config: reuse it), "resume" (partial, with a
@@ -511,7 +834,7 @@ def check_resumable(path: str | Path, config: dict) -> str:
     if attrs["schema_version"] != SCHEMA_VERSION:
         raise StoreError(f"{path}: schema_version {attrs['schema_version']} was written by an older warpcrack; "
                          f"this one resumes only schema {SCHEMA_VERSION}: give the run its own directory")
-    verified_attributes(Path(path), group)
+    verified_attributes(Path(path), group, checkpoint=False)  # a resume verifies its checkpoints itself
     if attrs["status"] == "complete":
         return "complete"
     return "resume" if "checkpoint" in attrs else "restart"
@@ -555,13 +878,16 @@ def _comparable(config: dict | None) -> dict | None:
     return config
 
 
-def read_variables(path: str | Path, names=None) -> tuple[dict, dict]:
+@_quiet_about_orphans
+@_damage_is_a_store_error
+def read_variables(path: str | Path, names=None, verify_all: bool = False) -> tuple[dict, dict]:
     """(root attributes, name -> (dims, values, attributes)) of the store at ``path``, each array
-    trimmed to the committed entries, after :func:`verified_attributes`; only ``names`` when given.
-    The plain reader under :func:`open_results` (no xarray: a listing stays quick)."""
+    trimmed to the committed entries, after :func:`verified_attributes`; only ``names`` when given
+    (whose chunks are checked against the manifest; every array's with ``verify_all``). The plain
+    reader under :func:`open_results` (no xarray: a listing stays quick)."""
     path = Path(path)
     group, _ = _attributes(path)
-    attrs = verified_attributes(path, group)
+    attrs = verified_attributes(path, group, names=None if verify_all else names)
     # Arrays are trimmed one by one: after a kill mid-append they can differ in length,
     # which xarray.open_zarr would refuse.
     committed = {d: int(attrs[k]) for d, k in COMMITTED_DIMS.items()}
@@ -588,6 +914,7 @@ def open_results(path: str | Path):
     import xarray as xr
 
     attrs, variables = read_variables(path)
+    attrs.pop("manifest", None)  # the store's bookkeeping, checked on read (its digests say nothing of the data)
     coordinates = set()
     for _, _, described in variables.values():
         coordinates.update(described.pop("coordinates", "").split())
@@ -605,6 +932,19 @@ def with_coordinates(ds, names):
         if ds[name].ndim == 1 and ds[name].dims[0] != name and name not in ds.xindexes:
             ds = ds.set_xindex(name)
     return annotate(ds)
+
+
+def end_task_store(group, exc: BaseException) -> None:
+    """Label a task's summary store after ``exc`` ended the task: ``interrupted`` after a stop signal or a
+    refused write (its runs resume), else ``failed``. A store that cannot be written keeps its label."""
+    resumable = isinstance(exc, (interrupt.RunInterrupted, interrupt.StoppedAtOnce)) or storage_cause(exc) is not None
+    with _writing(hurry_at_end=False):
+        try:
+            group.update_attributes({"status": "interrupted" if resumable else "failed",
+                                     "error": f"{exc.__class__.__name__}: {exc}"})
+        except OSError as refused:
+            if storage_cause(refused) is None:
+                raise
 
 
 def write_task_array(group, name: str, values, dims: tuple, dtype=None, long_name: str | None = None):

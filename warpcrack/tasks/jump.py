@@ -37,9 +37,8 @@ from .. import config
 from ..analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
 from ..config import CONFIG_DIR, MODEL_SCHEMAS, MODELS, ConfigError, with_model
 from ..equilibrium import static_threshold
-from ..interrupt import RunInterrupted
 from ..lattice import Lattice
-from ..store import StoreLock, complete_task_store, open_results, open_task_store, write_task_array
+from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
 from . import curve
 
 log = logging.getLogger(__name__)
@@ -195,8 +194,7 @@ def run(cfg, output_dir: str | Path) -> dict:
             for name in jc.models:  # each run resumes, or is reused once complete
                 results[name] = _run_model(cfg, name, output_dir / name)
         except BaseException as exc:
-            status = "interrupted" if isinstance(exc, RunInterrupted) else "failed"
-            summary_store.update_attributes({"status": status, "error": f"{exc.__class__.__name__}: {exc}"})
+            end_task_store(summary_store, exc)
             raise
         _write_summary(summary_store, output_dir / "jump.zarr", results, cfg)
     figure = None

@@ -15,7 +15,7 @@ from ..config import _finite, _fits_memory, _is_count, _need
 from ..device import first_device, select_device
 from ..rheology import Rheology, ZenerRheology, fit_power_law, lattice_spectrum, saturation_time, \
     separable_spectrum, simulate_creep, simulate_zener_pull
-from ..store import StoreLock, complete_task_store, open_task_store, write_task_array
+from ..store import StoreLock, complete_task_store, end_task_store, open_task_store, write_task_array
 
 NAME = "rheology"
 
@@ -112,7 +112,7 @@ def run(cfg, output_dir) -> dict:
             result = _rheology(cfg, E, eta, select_device(first_device(cfg.run.device), verbose=bool(cfg.run.verbose)))
             _write_rheology(group, output_dir / "rheology.zarr", result)
         except BaseException as exc:
-            group.update_attributes({"status": "failed", "error": f"{exc.__class__.__name__}: {exc}"})
+            end_task_store(group, exc)
             raise
     figures = []
     if cfg.output.plots:

@@ -43,9 +43,8 @@ from .. import config
 from ..analysis import critical_speeds
 from ..config import _finite, _need, with_model
 from ..equilibrium import stress_concentration
-from ..interrupt import RunInterrupted
 from ..lattice import Lattice
-from ..store import StoreLock, complete_task_store, open_results, open_task_store, write_task_array
+from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
 from . import curve
 from .jump import left_limit_velocity, model_config, store_tip_history
 
@@ -122,8 +121,7 @@ def run(cfg, output_dir: str | Path) -> dict:
                            output_dir / "kelvin_voigt")
             results = [_run_ratio(cfg, float(ratio), output_dir / f"ratio_{float(ratio):g}") for ratio in zc.ratios]
         except BaseException as exc:
-            status = "interrupted" if isinstance(exc, RunInterrupted) else "failed"
-            store.update_attributes({"status": status, "error": f"{exc.__class__.__name__}: {exc}"})
+            end_task_store(store, exc)
             raise
         summary = _summary(cfg, results, kv)
         _write_summary(store, output_dir / "zener_jump.zarr", summary, output_dir)
