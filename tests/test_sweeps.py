@@ -57,8 +57,8 @@ def test_a_store_of_an_unknown_schema_gives_a_clear_error(tmp_path, capsys):
     zarr.open_group(str(run / "results.zarr"), mode="r+").attrs["schema_version"] = 99
     with pytest.raises(Exception, match="schema_version 99 is not supported"):
         open_results(run / "results.zarr")
-    assert inspect_main([str(run)]) == 0
-    assert "unreadable" in capsys.readouterr().out
+    assert inspect_main([str(run)]) == 3  # listed, and not counted as a readable run
+    assert "unreadable: " in capsys.readouterr().out
     p = cli("load.strain=[0.2]", *SMALL, f"hydra.run.dir={run}", cwd=tmp_path)
     assert p.returncode == 2 and "schema_version 99" in p.stderr and "Traceback" not in p.stderr
 

@@ -11,10 +11,16 @@
   numbers, so ``ds.sel({"model.eta": 80})`` selects. The static-reference runs of dynamic tests
   are kept apart, along their own dimension ``reference`` (variables ``reference_velocity``, ...,
   coordinates ``reference_strain`` and ``reference_run``, the job they belong to).
+
+With ``concat=True`` only complete runs are combined: a run that is partial (running, interrupted,
+failed) or damaged is left out with one :class:`SkippedRunWarning` naming it and why. Runs that
+cannot share one dataset (static and dynamic tests together, as in a ``zener_jump`` folder) are
+refused in one line (StoreError): open a folder of one protocol, or without ``concat`` for a dict.
 """
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -25,8 +31,13 @@ STORE_NAME = "results.zarr"
 REFERENCE_FOLDER = "static_reference"  # where a dynamic test writes its static reference run
 # a store's own bookkeeping, which says nothing about a concatenation of stores
 STORE_ATTRS = ("status", "error", "interruption", "committed_samples", "committed_events", "record_arrays",
-               "checkpoint", "writer", "resumed", "summary_names", "config")
+               "checkpoint", "checkpoint_previous", "manifest", "writer", "resumed", "summary_names",
+               "config")
 REFERENCE_VARIABLES = ("strain", "energy_release_rate", "velocity", "velocity_stderr", "propagated", "stop_reason")
+
+
+class SkippedRunWarning(UserWarning):
+    """A run left out of ``warpcrack.open(PATH, concat=True)``: not complete, or damaged (the message says which)."""
 
 
 def find_stores(path: str | Path) -> list[Path]:
@@ -86,11 +97,40 @@ def open(path: str | Path, concat: bool = False):  # noqa: A001 - the package's 
     primary = primary_stores(stores)
     if len(primary) == 1 and not concat:  # one run (a dynamic test's own static reference aside)
         return open_results(primary[0])
-    datasets = {run_name(s, root): open_results(s) for s in stores}
     if not concat:
-        return datasets
-    swept = {run_name(s, root): overrides(s) for s in stores}
-    references = {run_name(s, root): run_name(s.parent, root) for s in stores if is_static_reference(s)}
+        return {run_name(s, root): open_results(s) for s in stores}
+    datasets = {}
+    for store in stores:
+        name = run_name(store, root)
+        try:
+            ds = open_results(store)
+        except StoreError as exc:
+            warnings.warn(f"{name}: left out of the concatenation: {exc}", SkippedRunWarning, stacklevel=2)
+            continue
+        if ds.attrs.get("status") != "complete":
+            warnings.warn(f"{name}: left out of the concatenation: status {ds.attrs.get('status')} (not complete)",
+                          SkippedRunWarning, stacklevel=2)
+            continue
+        datasets[name] = ds
+    listed = {run_name(s, root) for s in stores}
+    references = {}  # a static reference -> its dynamic test; one whose test was left out goes with it
+    for store in stores:
+        name, test = run_name(store, root), run_name(store.parent, root)
+        if is_static_reference(store) and name in datasets:
+            if test in datasets or test not in listed:
+                references[name] = test
+            else:
+                del datasets[name]
+    protocols = {}
+    for name, ds in datasets.items():
+        if name not in references:
+            protocols.setdefault(str(ds.attrs.get("protocol")), []).append(name)
+    if len(protocols) > 1:
+        kinds = "; ".join(f"{p}: {', '.join(names[:3])}{' ...' if len(names) > 3 else ''}"
+                          for p, names in sorted(protocols.items()))
+        raise StoreError(f"{root}: static and dynamic runs cannot share one dataset ({kinds}): open a folder of one "
+                         "protocol, or warpcrack.open(PATH) for a dict of every run")
+    swept = {name: overrides(store) for store in stores if (name := run_name(store, root)) in datasets}
     return concatenate(datasets, swept, references)
 
 
@@ -106,7 +146,7 @@ def concatenate(datasets: dict, swept: dict, references: dict | None = None):
     keys = sorted({k for o in swept.values() for k in o})
     runs = [name for name in datasets if name not in references]
     if not runs:
-        raise StoreError("no run to concatenate (only static references)")
+        raise StoreError("no complete run to concatenate (every run was left out, or only static references remain)")
     main = _along({n: datasets[n] for n in runs}, "replica",
                   {n: _swept_coords(datasets[n], swept[n], keys) for n in runs})
     if not references:

@@ -7,8 +7,10 @@
     python -m warpcrack.inspect measured.csv --compare PATH   # beside simulated runs (figure compare.png)
 
 A run whose store is not complete is listed with its status (running: killed or still
-going; interrupted: stopped by a signal, resumable; failed: with its error) and never
-plotted or summarised as a result; a damaged store is listed as unreadable, with why.
+going; interrupted: stopped by a signal or a refused write, resumable; failed: with its error)
+and never plotted or summarised as a result. A store that fails verification (its attributes,
+counts, chunks and manifest: docs/ROBUSTNESS.md) is listed as damaged, with why, and never read;
+then the exit code is 3 (2: bad arguments, a path with no store, a malformed measured file).
 """
 
 from __future__ import annotations
@@ -21,10 +23,18 @@ import numpy as np
 
 from .datasets import find_stores, overrides, primary_stores, run_name
 from .measured import MeasuredDataError, analyze, load_csv
-from .store import StoreError, open_results, read_variables
+from .store import StoreError, UnsupportedSchema, open_results, read_variables
 
 
 LISTED = ("strain", "speed", "velocity", "curve_velocity", "epsilon_min", "epsilon_max", "stop_reason")
+
+
+EXIT_DAMAGED = 3  # some store under the path failed verification, or has a schema not read here (listed)
+DAMAGED, UNREADABLE = "damaged: ", "unreadable: "  # the status of such a store in the listing
+
+
+def _not_verified(exc: StoreError) -> str:
+    return (UNREADABLE if isinstance(exc, UnsupportedSchema) else DAMAGED) + str(exc)
 
 
 MANY = 8  # replicas beyond which a run's line gives ranges and counts, not every value
@@ -90,14 +100,14 @@ def list_runs(path: Path) -> list[tuple[str, dict]]:
                 "replicas": f"shard {shard.get('index')} of {shard.get('count')}: {len(shard.get('replicas', []))}",
                 "status": attrs.get("status"), "V": "(a shard: merged into results.zarr once all are complete)"}))
         except StoreError as exc:
-            out.append((str(store), {"status": f"unreadable: {exc}"}))
+            out.append((str(store), {"status": _not_verified(exc)}))
     for store in stores:
         name = run_name(store, path)
         try:
-            attrs, variables = read_variables(store, LISTED)
+            attrs, variables = read_variables(store, LISTED, verify_all=True)
             out.append((name, describe(attrs, {k: values for k, (_, values, _) in variables.items()})))
         except StoreError as exc:
-            out.append((name, {"status": f"unreadable: {exc}"}))
+            out.append((name, {"status": _not_verified(exc)}))
     return out
 
 
@@ -110,14 +120,16 @@ def format_runs(runs) -> str:
     return "\n".join(lines)
 
 
-def readable_runs(stores: list[Path]) -> dict[Path, object]:
-    """store -> Dataset of each of ``stores`` that opens (an unreadable one is named by the listing)."""
+def readable_runs(stores: list[Path], root: Path | None = None) -> dict[Path, object]:
+    """store -> Dataset of each of ``stores`` that opens; a damaged one is left out, and said in one line
+    (run name relative to ``root``) when ``root`` is given."""
     runs = {}
     for store in stores:
         try:
             runs[store] = open_results(store)
-        except StoreError:
-            continue
+        except StoreError as exc:
+            if root is not None:
+                print(f"{run_name(store, root)}: not plotted ({_not_verified(exc)})")
     return runs
 
 
@@ -126,7 +138,7 @@ def plot_runs(path: Path) -> list[Path]:
     or more runs the sweep overlay (:func:`plot_sweep`), from the same Datasets."""
     from .plots import standard_figures
 
-    runs = readable_runs(find_stores(path))
+    runs = readable_runs(find_stores(path), path)
     figures = []
     for store, ds in runs.items():
         if ds.attrs.get("status") != "complete":
@@ -205,10 +217,17 @@ def main(argv=None) -> int:
             if args.compare:
                 print(f"figure:  {compare(args.path, args.compare, args.out)}")
             return 0
-        print(format_runs(list_runs(args.path)))
+        runs = list_runs(args.path)
+        print(format_runs(runs))
+        damaged = [name for name, row in runs if str(row.get("status", "")).startswith((DAMAGED, UNREADABLE))]
         if args.plot:
             for f in plot_runs(args.path):
                 print(f"figure:  {f}")
+        if damaged:
+            print(f"warpcrack.inspect: {len(damaged)} of {len(runs)} stores damaged or unreadable: "
+                  f"{', '.join(damaged[:5])}"
+                  f"{' ...' if len(damaged) > 5 else ''}", file=sys.stderr)
+            return EXIT_DAMAGED
         return 0
     except (StoreError, MeasuredDataError) as exc:
         print(f"warpcrack.inspect: error: {exc}", file=sys.stderr)
