@@ -776,17 +776,33 @@ def test_concat_leaves_out_each_partial_interrupted_and_failed_run_with_one_warn
     record_property("cases", 3)
 
 
-def test_concat_refuses_static_and_dynamic_runs_together_in_one_line(sources, tmp_path):
-    link_copy(sources("static").store, tmp_path / "static_run" / STORE)
-    link_copy(sources("dynamic").store, tmp_path / "dynamic_run" / STORE)
+# a sweep of both protocols, and the folder task = zener_jump leaves (its runs per ratio: static, bisection
+# rounds, dynamic; the Kelvin-Voigt comparison; its own summary store, zener_jump.zarr)
+MIXED_LAYOUTS = {
+    "a sweep": {"static_run": "static", "dynamic_run": "dynamic"},
+    "a zener_jump folder": {"ratio_10/static": "static", "ratio_10/bisect/round_0": "static",
+                            "ratio_10/dynamic": "dynamic", "kelvin_voigt/static": "static",
+                            "kelvin_voigt/dynamic": "dynamic"},
+}
+
+
+@pytest.mark.parametrize("layout", list(MIXED_LAYOUTS))
+def test_concat_refuses_static_and_dynamic_runs_together_in_one_line(layout, sources, tmp_path):
+    runs = MIXED_LAYOUTS[layout]
+    for folder, kind in runs.items():
+        link_copy(sources(kind).store, tmp_path / folder / STORE)
+    if layout == "a zener_jump folder":
+        zarr.open_group(str(tmp_path / "zener_jump.zarr"), mode="w").update_attributes({"status": "complete"})
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         with pytest.raises(StoreError, match="static and dynamic runs cannot share one dataset") as info:
             warpcrack.open(tmp_path, concat=True)
     message = str(info.value)
-    assert one_line(info.value) and "dynamic: dynamic_run" in message and "static: static_run" in message
-    assert not [w for w in caught if issubclass(w.category, SkippedRunWarning)]  # both are complete: none left out
-    assert set(warpcrack.open(tmp_path)) == {"static_run", "dynamic_run"}  # without concat: a dict of both
+    assert one_line(info.value)
+    for kind in ("static", "dynamic"):  # each protocol named with a run of its own
+        assert any(f"{kind}: {folder}" in message for folder, k in runs.items() if k == kind), (kind, message)
+    assert not [w for w in caught if issubclass(w.category, SkippedRunWarning)]  # all complete: none left out
+    assert set(warpcrack.open(tmp_path)) == set(runs)  # without concat: a dict of every run
 
 
 def test_concat_of_only_partial_runs_is_refused_in_one_line(tmp_path):

@@ -57,9 +57,25 @@ def derive(cfg, model: str, updates: dict, dotted: dict | None = None):
 
 
 def validate(cfg) -> None:
-    """Its jump part: every run it will make (ConfigError, one line); its other runs derive
-    from the standard set, checked as they start."""
+    """Its jump, threshold and rheology parts, with the keys a user may set for them (ConfigError, one
+    line, before any compute); its curve runs derive from the standard set, checked as they start."""
     jump.validate(OmegaConf.merge(cfg, {"task": "jump", "vitrification": {"enabled": True}}))
+    threshold_cfg = _threshold_config(cfg)
+    config.validate(threshold_cfg)
+    threshold.validate(threshold_cfg)
+    rheology.validate(_rheology_config(cfg))
+
+
+def _threshold_config(cfg):
+    """c1's run: the static threshold bracketed on the multi model, W = 400."""
+    return derive(cfg, "multi", {"task": "threshold", "load": {"protocol": "static"}, "lattice": {"width": 400},
+                                 "threshold": {"tolerance": 0.005 if cfg.paper.quick else 0.0005},
+                                 "output": {"plots": False}})
+
+
+def _rheology_config(cfg):
+    # the paper's two models only: the Zener lattice's rheology is beyond it (and its figure no panel of the paper)
+    return OmegaConf.merge(cfg, {"rheology": {"zener_ratios": []}})
 
 
 def report(result: dict) -> None:
@@ -113,9 +129,7 @@ def run(cfg, output_dir) -> dict:
     claims += _claims_fig3(fig3, cfg)
 
     # c1 from the bracketed threshold
-    th_cfg = derive(cfg, "multi", {"task": "threshold", "load": {"protocol": "static"}, "lattice": {"width": 400},
-                                   "threshold": {"tolerance": 0.005 if quick else 0.0005}, "output": {"plots": False}})
-    bracketed = timed("threshold", lambda: threshold.find_threshold(th_cfg, output_dir / "threshold"))
+    bracketed = timed("threshold", lambda: threshold.find_threshold(_threshold_config(cfg), output_dir / "threshold"))
     claims.append({"claim": "c1 = N (eps_0/eps_c)^2 (G_min = c1 G_c d/L)", "paper": "~2.3 (all Fig. 2 data)",
                    "reproduced": f"{bracketed['c1']:.3f} (eps_0 = {bracketed['epsilon_0']:.4f} +- "
                                  f"{bracketed['half_width']:.4f}, multi, N = 10)",
@@ -137,9 +151,7 @@ def run(cfg, output_dir) -> dict:
                        "value": g[1], "agrees": all(abs(x / expected - 1) < 0.02 for x in g) and res["agree"]})
 
     # Figs. A1-A3
-    # the paper's two models only: the Zener lattice's rheology is beyond it (and its figure no panel of the paper)
-    rheo = timed("rheology", lambda: rheology.run(OmegaConf.merge(cfg, {"rheology": {"zener_ratios": []}}),
-                                                  output_dir / "rheology"))
+    rheo = timed("rheology", lambda: rheology.run(_rheology_config(cfg), output_dir / "rheology"))
     figures["Figs. A1-A3"] = [Path(f) for f in rheo["figures"]]
     claims += _claims_rheology(rheo)
 
