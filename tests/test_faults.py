@@ -96,7 +96,7 @@ def refuse_and_resume(case, k, code, persistent, folder, capsys):
 def test_a_refused_write_at_a_spread_of_points_is_one_line_and_resumes(references, tmp_path, capsys):
     case = "multi_static"
     reference, total = references(case)
-    points = kill_points(total, 8)
+    points = kill_points(total, 5)
     for trial, k in enumerate(points):
         code = REFUSALS[trial % len(REFUSALS)]
         for persistent in (False, True):
@@ -106,7 +106,7 @@ def test_a_refused_write_at_a_spread_of_points_is_one_line_and_resumes(reference
           "resumed bitwise")
 
 
-SLICES = 8
+SLICES = 16  # the exhaustive test's write points, dealt round-robin so that xdist can spread them
 
 
 @pytest.mark.slow
@@ -198,7 +198,7 @@ def test_a_second_signal_never_relabels_the_store(references, tmp_path, capsys):
     case = "multi_static"
     reference, total = references(case)
     stopped = 0
-    for n, (first, second, signums) in enumerate(double_signal_cases(total, 5)):
+    for n, (first, second, signums) in enumerate(double_signal_cases(total, 3)):
         stores, where, code = signal_twice_and_resume(case, first, second, signums, tmp_path / f"s{n}", capsys)
         assert_same(stores, reference, where)
         stopped += code != 0

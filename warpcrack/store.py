@@ -435,22 +435,31 @@ SERIES_NAMES = ("time", "crack_length")
 EVENT_NAMES = ("event_time", "event_replica", "event_row", "event_column", "event_kind")
 
 
+def _crc32c(values: np.ndarray, crc: int = 0) -> int:
+    """The CRC-32C of ``values``' bytes in C order, continuing ``crc`` (hardware-accelerated: checkpoints of
+    thousands of replicas are hundreds of MB, and BLAKE2b over them would cost as much as writing them)."""
+    import google_crc32c
+
+    return google_crc32c.extend(crc, memoryview(np.ascontiguousarray(values).reshape(-1).view(np.uint8)))
+
+
 class RecordDigests:
-    """Running digests of the record a partial store holds up to its committed counts: each time
+    """Running checksums of the record a partial store holds up to its committed counts: each time
     series sample after sample (its [R] column: a block's transpose), each event array and
-    ``sample_events`` entry after entry. Updated at each flush; a checkpoint's digest includes them,
-    so that its counts and the record under them are verified with it before a resume."""
+    ``sample_events`` entry after entry, with their byte counts. Updated at each flush; a checkpoint's
+    digest includes them, so that its counts and the record under them are verified with it before a resume."""
 
     def __init__(self):
-        self._hashes: dict[str, "hashlib._Hash"] = {}
+        self._sums: dict[str, tuple[int, int]] = {}  # name -> (CRC-32C, bytes)
 
     def add(self, name: str, block: np.ndarray) -> None:
         """``block``: the [R, k] samples of a series, or the [k] entries of a 1-D record array."""
-        h = self._hashes.setdefault(name, hashlib.blake2b(digest_size=16))
-        h.update(np.ascontiguousarray(block.T if block.ndim == 2 else block).tobytes())
+        crc, size = self._sums.get(name, (0, 0))
+        ordered = block.T if block.ndim == 2 else block
+        self._sums[name] = (_crc32c(ordered, crc), size + ordered.nbytes)
 
     def hexdigests(self) -> dict:
-        return {name: h.hexdigest() for name, h in sorted(self._hashes.items())}
+        return {name: f"{crc:08x}:{size}" for name, (crc, size) in sorted(self._sums.items())}
 
     @classmethod
     def of_store(cls, path: Path, root, samples: int, events: int) -> "RecordDigests":
@@ -468,21 +477,18 @@ class RecordDigests:
                 index = (slice(None), cut) if arr.ndim == 2 else cut
                 self.add(name, _read(path, arr, name, index))
             if n == 0:
-                self._hashes.setdefault(name, hashlib.blake2b(digest_size=16))
+                self._sums.setdefault(name, (0, 0))
         return self
 
 
 def checkpoint_digest(mark: dict, arrays: dict, record: dict) -> str:
-    """The digest of a checkpoint: its record fields (slot, counts, names), every array's dtype, shape and
-    bytes, and the record's running digests (:class:`RecordDigests`) at its counts."""
-    h = hashlib.blake2b(digest_size=16)
+    """The digest (BLAKE2b) of a checkpoint: its record fields (slot, counts, names), every array's dtype,
+    shape and CRC-32C of its bytes, and the record's running checksums (:class:`RecordDigests`) at its counts."""
+    arrays = {name: f"{np.asarray(v).dtype.str}:{np.shape(v)}:{_crc32c(np.asarray(v)):08x}"
+              for name, v in sorted(arrays.items())}
     fields = {k: mark[k] for k in ("group", "samples", "events", "names")}
-    h.update(json.dumps({"fields": fields, "record": record}, sort_keys=True).encode())
-    for name in sorted(arrays):
-        values = np.ascontiguousarray(arrays[name])
-        h.update(f"{name}:{values.dtype.str}:{values.shape}".encode())
-        h.update(values.tobytes())
-    return h.hexdigest()
+    document = json.dumps({"fields": fields, "arrays": arrays, "record": record}, sort_keys=True)
+    return hashlib.blake2b(document.encode(), digest_size=16).hexdigest()
 
 
 def _verified_checkpoint(path: Path, root, attrs: dict, mark) -> tuple[dict, dict, RecordDigests]:
@@ -629,6 +635,8 @@ def _chunk_files(path: Path, name: str):
 
 
 def _digest(file: Path) -> str:
+    # BLAKE2b, not CRC-32C: a chunk file ends with the CRC-32C of what precedes it, so a CRC-32C of the whole
+    # file is one constant (the CRC's residue) for every chunk, and would tell no chunk from another
     return hashlib.blake2b(file.read_bytes(), digest_size=16).hexdigest()
 
 
