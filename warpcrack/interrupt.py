@@ -26,32 +26,33 @@ _shield_depth = 0  # > 0 while a store write runs: a second signal waits for its
 _hurry = False  # a second signal arrived inside a shielded section
 
 
-class RunInterrupted(Exception):
+class StopSignal(BaseException):
+    """What ended a run on a stop signal: ``signum`` (the first signal, the one that names the stop) and
+    the exit code it gives, 128 + ``signum``."""
+
+    def __init__(self, signum: int, message: str):
+        self.signum = signum
+        self.signal_name = signal.Signals(signum).name
+        super().__init__(message.replace("{name}", self.signal_name))
+
+    @property
+    def exit_code(self) -> int:
+        return 128 + self.signum
+
+
+class RunInterrupted(StopSignal, Exception):
     """A stop signal was honoured at a safe point; the store holds a checkpoint to resume from."""
 
     def __init__(self, signum: int, at: str = ""):
-        self.signum = signum
-        self.signal_name = signal.Signals(signum).name
-        super().__init__(f"stopped by {self.signal_name}{at}")
-
-    @property
-    def exit_code(self) -> int:
-        return 128 + self.signum
+        super().__init__(signum, "stopped by {name}" + at)
 
 
-class StoppedAtOnce(BaseException):
+class StoppedAtOnce(StopSignal):
     """A second stop signal ended the shutdown early (a BaseException, as KeyboardInterrupt is, so that
-    no ``except Exception`` on the way swallows it). ``signum``: the first signal, the one that
-    names the stop."""
+    no ``except Exception`` on the way swallows it)."""
 
     def __init__(self, signum: int):
-        self.signum = signum
-        self.signal_name = signal.Signals(signum).name
-        super().__init__(f"stopped at once by a second signal (the first: {self.signal_name})")
-
-    @property
-    def exit_code(self) -> int:
-        return 128 + self.signum
+        super().__init__(signum, "stopped at once by a second signal (the first: {name})")
 
 
 def pending() -> int | None:

@@ -233,7 +233,7 @@ def _worker(resolved: dict, index: int, plan_json: str, store: str, report, cont
         try:
             phases = run_shard(resolved, index, Plan.from_json(plan_json), Path(store), Reporter(report, index))
             report.send(("done", index, phases))
-        except (interrupt.RunInterrupted, interrupt.StoppedAtOnce) as exc:
+        except interrupt.StopSignal as exc:
             code = exc.exit_code
         except KeyboardInterrupt:
             code = 130

@@ -418,13 +418,19 @@ class ZarrWriter:
         """Mark the store ``interrupted`` (resumable from its last checkpoint): after a stop signal
         (``cause`` {"signal": name}, with "hurried" after a second one) or a refused write ({"error": ...}).
         A store that cannot be written any more keeps the status it had (running: it resumes all the same)."""
-        with _writing(hurry_at_end=False):
-            try:
-                self.root.update_attributes({"status": "interrupted", "interruption": {
-                    **cause, "checkpoint": self._checkpoint_mark["group"] if self._checkpoint_mark else None}})
-            except OSError as exc:
-                if storage_cause(exc) is None:
-                    raise
+        _label(self.root, {"status": "interrupted", "interruption": {
+            **cause, "checkpoint": self._checkpoint_mark["group"] if self._checkpoint_mark else None}})
+
+
+def _label(group, attrs: dict) -> None:
+    """Commit ``attrs`` (a store's end label) on the way out of a run; a second signal does not cut it, and a
+    store the file system no longer lets us write keeps the label it had (the refusal is reported by the caller)."""
+    with _writing(hurry_at_end=False):
+        try:
+            group.update_attributes(attrs)
+        except OSError as exc:
+            if storage_cause(exc) is None:
+                raise
 
 
 class NoUsableCheckpoint(StoreError):
@@ -945,14 +951,8 @@ def with_coordinates(ds, names):
 def end_task_store(group, exc: BaseException) -> None:
     """Label a task's summary store after ``exc`` ended the task: ``interrupted`` after a stop signal or a
     refused write (its runs resume), else ``failed``. A store that cannot be written keeps its label."""
-    resumable = isinstance(exc, (interrupt.RunInterrupted, interrupt.StoppedAtOnce)) or storage_cause(exc) is not None
-    with _writing(hurry_at_end=False):
-        try:
-            group.update_attributes({"status": "interrupted" if resumable else "failed",
-                                     "error": f"{exc.__class__.__name__}: {exc}"})
-        except OSError as refused:
-            if storage_cause(refused) is None:
-                raise
+    resumable = isinstance(exc, interrupt.StopSignal) or storage_cause(exc) is not None
+    _label(group, {"status": "interrupted" if resumable else "failed", "error": f"{exc.__class__.__name__}: {exc}"})
 
 
 def write_task_array(group, name: str, values, dims: tuple, dtype=None, long_name: str | None = None):
