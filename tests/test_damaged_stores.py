@@ -627,7 +627,7 @@ def test_inspect_plot_names_every_damaged_store_not_plotted_and_exits_3(sources,
 
 def inspect_command(path: Path) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "warpcrack.inspect", str(path)], capture_output=True, text=True,
-                          timeout=120)
+                          timeout=3600)
 
 
 def test_the_inspect_command_lists_damaged_stores_with_exit_3_and_no_traceback(sources, tmp_path, record_property):

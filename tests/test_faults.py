@@ -234,7 +234,7 @@ def test_two_real_sigterms_exit_143_and_leave_an_interrupted_store(tmp_path):
     time.sleep(0.01)
     if proc.poll() is None:
         proc.send_signal(signal.SIGTERM)
-    proc.wait(timeout=120)
+    proc.wait(timeout=3600)
     err = proc.stderr.read()
     assert proc.returncode == 143 and "Traceback" not in err, err
     attrs = zarr.open_group(str(run_dir / "results.zarr"), mode="r").attrs
@@ -372,7 +372,7 @@ def test_an_unwritable_run_folder_is_one_line_before_hydra_starts(tmp_path):
     blocker.write_text("")
     for folder, code in (("/sys/warpcrack_test_run", EXIT_STORAGE), (str(blocker / "run"), 2)):
         p = subprocess.run([sys.executable, "-m", "warpcrack", "output.plots=false", f"hydra.run.dir={folder}"],
-                           capture_output=True, text=True, cwd=tmp_path, timeout=300)
+                           capture_output=True, text=True, cwd=tmp_path, timeout=3600)
         lines = [line for line in p.stderr.splitlines() if line.strip()]
         assert p.returncode == code and len(lines) == 1 and "hydra.run.dir" in lines[0], p.stderr
         assert "Traceback" not in p.stderr

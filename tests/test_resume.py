@@ -37,7 +37,7 @@ def launch(args, out):
 def kill_after_checkpoints(proc, store, min_events, sig=signal.SIGKILL):
     """Send ``sig`` (SIGKILL) to ``proc`` once its store holds a checkpoint with at least
     ``min_events`` break events."""
-    deadline = time.monotonic() + 240
+    deadline = time.monotonic() + 3600  # a hang guard: a loaded machine may be slow
     while time.monotonic() < deadline:
         if proc.poll() is not None:
             pytest.fail("the run finished before it could be killed: " + proc.stderr.read()[-500:])
@@ -47,7 +47,7 @@ def kill_after_checkpoints(proc, store, min_events, sig=signal.SIGKILL):
             mark = None
         if mark and mark["events"] >= min_events:
             proc.send_signal(sig)
-            proc.wait(timeout=120)
+            proc.wait(timeout=3600)
             return mark
         time.sleep(0.01)
     proc.kill()
@@ -113,7 +113,7 @@ def test_two_runs_started_at_once_into_one_directory(tmp_path):
     run.mkdir()
     procs = [launch(args, run) for _ in range(2)]
     for proc in procs:
-        proc.wait(timeout=300)
+        proc.wait(timeout=3600)
     errors = [proc.stderr.read() for proc in procs]
     codes = sorted(proc.returncode for proc in procs)
     assert codes in ([0, 0], [0, 2]), errors

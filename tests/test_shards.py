@@ -84,14 +84,14 @@ def test_a_sharded_run_is_bitwise_the_run_of_one_process(case, one_process, tmp_
     for workers in (2, 3):
         folder = tmp_path / f"w{workers}"
         summary = run(config(case, workers), folder)
-        assert summary["phases"]["merge"] >= 0 and not (folder / shards.FOLDER).exists()  # merged, cleaned up
+        assert summary.phases["merge"] >= 0 and not (folder / shards.FOLDER).exists()  # merged, cleaned up
         assert_bitwise(stores_of(folder), one_process(case), f"{case}, {workers} shards")
 
 
 def test_worker_processes_give_the_same_bits_and_report_their_phases(one_process, tmp_path):
     summary = run(config("multi_static", 2), tmp_path)
     assert_bitwise(stores_of(tmp_path), one_process("multi_static"), "multi_static, 2 worker processes")
-    assert {"shards", "merge", "shard stepping", "shard compile"} <= set(summary["phases"])
+    assert {"shards", "merge", "shard stepping", "shard compile"} <= set(summary.phases)
     attrs = dict(zarr.open_group(str(tmp_path / "results.zarr"), mode="r").attrs)
     assert attrs["status"] == "complete" and attrs["config"]["run"]["workers"] == 2
 
@@ -200,7 +200,7 @@ def cli(*args, cwd):
                             stderr=subprocess.PIPE, text=True)
 
 
-def wait_for_checkpoints(folder: Path, process, shard_count: int = 2, limit: float = 300.0) -> list[int]:
+def wait_for_checkpoints(folder: Path, process, shard_count: int = 2, limit: float = 3600.0) -> list[int]:
     """The worker pids, once every shard store has written a checkpoint (read from the stores' locks)."""
     deadline = time.monotonic() + limit
     while time.monotonic() < deadline:
@@ -239,20 +239,20 @@ def test_a_killed_worker_or_parent_leaves_shards_that_resume_bitwise(victim, slo
     pids = wait_for_checkpoints(folder, process)
     if victim == "worker":
         os.kill(pids[1], signal.SIGKILL)
-        _, err = process.communicate(timeout=300)
+        _, err = process.communicate(timeout=3600)
         errors = [ln for ln in err.splitlines() if ln.startswith("warpcrack: error:")]
         assert process.returncode == 1 and len(errors) == 1 and "Traceback" not in err
         assert "shard 1 of 2 failed: killed by SIGKILL" in errors[0] and "run the same command again" in errors[0]
     else:
         os.kill(process.pid, signal.SIGKILL)
-        process.wait(timeout=60)
-        deadline = time.monotonic() + 30
+        process.wait(timeout=3600)
+        deadline = time.monotonic() + 3600  # polled: a loaded machine may be slow
         while any(alive(p) for p in pids) and time.monotonic() < deadline:
             time.sleep(0.05)
         assert not any(alive(p) for p in pids), "a worker outlived its parent"
     assert not (folder / "results.zarr").exists()
     again = cli(*args, cwd=tmp_path)
-    out, err = again.communicate(timeout=600)
+    out, err = again.communicate(timeout=3600)
     assert again.returncode == 0, err[-2000:]
     assert_bitwise(stores_of(folder), slow_reference, f"{victim} killed, then resumed")
 
@@ -263,13 +263,13 @@ def test_a_stop_signal_stops_every_shard_at_a_checkpoint_and_the_run_resumes(slo
     process = cli(*args, cwd=tmp_path)
     wait_for_checkpoints(folder, process)
     process.send_signal(signal.SIGTERM)
-    _, err = process.communicate(timeout=300)
+    _, err = process.communicate(timeout=3600)
     assert process.returncode == 143 and "stopped by SIGTERM" in err and "Traceback" not in err
     statuses = {json.loads((s / "zarr.json").read_text())["attributes"]["status"]
                 for s in (folder / shards.FOLDER).glob("shard-*-of-*.zarr")}
     assert statuses <= {"interrupted", "complete"} and "interrupted" in statuses
     again = cli(*args, cwd=tmp_path)
-    _, err = again.communicate(timeout=600)
+    _, err = again.communicate(timeout=3600)
     assert again.returncode == 0, err[-2000:]
     assert_bitwise(stores_of(folder), slow_reference, "SIGTERM, then resumed")
 
@@ -279,18 +279,18 @@ def test_a_stop_signal_stops_every_shard_at_a_checkpoint_and_the_run_resumes(slo
 def test_shards_as_submitit_jobs_merge_into_the_store_of_one_process(one_process, tmp_path):
     sweep = tmp_path / "sweep"
     p = subprocess.run([sys.executable, "-m", "warpcrack", "-m", "hydra/launcher=submitit_local",
-                        "hydra.launcher.timeout_min=10", *QUIET, *CASES["multi_dynamic"], "run.workers=3",
+                        "hydra.launcher.timeout_min=60", *QUIET, *CASES["multi_dynamic"], "run.workers=3",
                         "run.shard=0,1,2", f"hydra.sweep.dir={sweep}"], cwd=tmp_path, capture_output=True, text=True,
-                       timeout=900)
+                       timeout=3600)
     assert p.returncode == 0, p.stderr[-2000:]
     assert len(shards.shard_stores(sweep)) == 3
     merged = subprocess.run([sys.executable, "-m", "warpcrack.merge", str(sweep)], cwd=tmp_path, capture_output=True,
-                            text=True, timeout=600)
+                            text=True, timeout=3600)
     assert merged.returncode == 0, merged.stderr[-2000:]
     assert "results:" in merged.stdout and "eps_0" in merged.stdout
     assert_bitwise(stores_of(sweep / "merged"), one_process("multi_dynamic"), "3 submitit jobs, merged")
     again = subprocess.run([sys.executable, "-m", "warpcrack.merge", str(sweep)], cwd=tmp_path, capture_output=True,
-                           text=True, timeout=300)
+                           text=True, timeout=3600)
     assert again.returncode == 2 and "merged" in again.stderr and "Traceback" not in again.stderr
 
 

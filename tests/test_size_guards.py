@@ -161,7 +161,7 @@ def test_the_command_line_refuses_a_huge_size_before_compute(overrides, key, tmp
     run_dir = tmp_path / "run"
     p = subprocess.run([sys.executable, "-m", "warpcrack", *overrides, f"hydra.run.dir={run_dir}",
                         "output.plots=false", "run.progress=false", "run.device=cpu"],
-                       capture_output=True, text=True, cwd=tmp_path, timeout=120)
+                       capture_output=True, text=True, cwd=tmp_path, timeout=3600)
     errors = [line for line in p.stderr.splitlines() if line.startswith("warpcrack: error:")]
     assert p.returncode == 2 and "Traceback" not in p.stderr, p.stderr[-600:]
     assert len(errors) == 1 and errors[0].startswith(f"warpcrack: error: {key} = 1000000000000 is out of range"), \

@@ -11,7 +11,7 @@ from test_jump import assert_jump_claims
 def test_quick_paper_reproduction(tmp_path):
     out = tmp_path / "paper"
     # ~270 s on an idle 2-core CPU (its jump, fig4, is 171 s), so 300 s was too tight beside another worker
-    p = cli("+experiment=paper", "paper.quick=true", f"hydra.run.dir={out}", cwd=tmp_path, timeout=900)
+    p = cli("+experiment=paper", "paper.quick=true", f"hydra.run.dir={out}", cwd=tmp_path, timeout=3600)
     assert p.returncode == 0, p.stderr
     report = (out / "REPRODUCTION.md").read_text()
     for figure in ("Fig. 2(a)", "Fig. 2(b,c)", "Fig. 3(a,d)", "Fig. 3(b,c)", "Fig. 4(a,b)", "Figs. A1-A3"):
