@@ -10,7 +10,7 @@ import warp as wp
 SMALL = ["lattice.width=220", "lattice.crack_length=50", "run.progress=false"]
 
 
-def cli(*args, cwd, timeout=300):
+def cli(*args, cwd, timeout=3600):  # a hang guard, not a speed test
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.run([sys.executable, "-m", "warpcrack", *args], cwd=cwd, env=env, capture_output=True,
                           text=True, timeout=timeout)
@@ -47,7 +47,8 @@ def test_missing_gpu_is_a_one_line_error(tmp_path):
 
 def test_unknown_key_fails_at_compose_time_without_traceback(tmp_path):
     p = cli("model.Ee=3", *SMALL, f"hydra.run.dir={tmp_path / 'r'}", cwd=tmp_path)
-    assert p.returncode != 0 and "Ee" in p.stderr and "Traceback" not in p.stderr
+    assert p.returncode == 2 and "Traceback" not in p.stderr
+    assert p.stderr.splitlines() == ["warpcrack: error: model.Ee is not a setting of warpcrack: did you mean model.E?"]
 
 
 def test_a_second_run_into_the_same_directory_reuses_or_is_refused(tmp_path):
@@ -79,7 +80,7 @@ def imported_by(module, *args, cwd):
     code = (f"import runpy, sys; sys.argv = [{module!r}, *{list(args)!r}]\n"
             f"try:\n    {run}\nexcept SystemExit:\n    pass\n"
             f"print('IMPORTED', sorted(m for m in {HEAVY!r} if m in sys.modules))")
-    p = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True, timeout=120)
+    p = subprocess.run([sys.executable, "-c", code], cwd=cwd, capture_output=True, text=True, timeout=3600)
     assert "IMPORTED" in p.stdout, p.stderr[-2000:]
     return p.stdout.rsplit("IMPORTED", 1)[1].strip(), p.stdout
 

@@ -31,6 +31,7 @@ KEYS = [  # (keys, meaning): the ones a first run changes
     ("run.device", "auto | cpu | cuda | cuda:N"),
     ("run.max_time  run.progress  run.verbose", "time limit; progress bar; Warp's start-up messages"),
     ("output.plots  output.flush_seconds", "figures beside the store; seconds between flushes and checkpoints"),
+    ("output.figure_format", "png | pdf | svg: the file format of every figure"),
     ("hydra.run.dir=FOLDER", "the output folder; the same folder resumes a killed run"),
 ]
 HEADER = ("warpcrack: crack propagation in viscoelastic solids on 2-D spring-bead lattices, under static\n"
