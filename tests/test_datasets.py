@@ -1,8 +1,9 @@
 """The stores are xarray-native, one convention for all: ``xarray.open_zarr`` opens a complete
 store as it is (consolidated, no warning) and reads what ``open_results`` reads; replicas are
 selected by their strain or speed, beads by row and column; every variable says its units; and
-``warpcrack.open(SWEEP, concat=True)`` gives numeric swept keys, keeps the units, and keeps the
-static references of dynamic tests apart."""
+``warpcrack.open(SWEEP)`` gives the grid of a multirun with numeric swept keys, keeps the units, and
+(``concat=True`` on a folder of jobs) keeps the static references of dynamic tests apart.
+The CF conventions themselves (pint, cf_xarray, netCDF): tests/test_conventions.py."""
 
 import json
 import re
@@ -18,7 +19,7 @@ import yaml
 import warpcrack
 from warpcrack.tasks.curve import run
 from warpcrack.metadata import UNIT_NAMES, attributes
-from warpcrack.store import open_results
+from warpcrack.store import open_results, stored_config
 
 from test_cli import cli
 from test_config import composed
@@ -49,9 +50,16 @@ def opened_by_xarray(store):
         warnings.simplefilter("error")
         ds = xr.open_zarr(store)
     for name in ds.variables:
-        assert ds[name].attrs.get("units") and ds[name].attrs.get("long_name"), (store, name)
-    assert ds.attrs["units"] == UNIT_NAMES and ds.attrs["config"]
+        attrs = ds[name].attrs
+        assert attrs.get("long_name") and (attrs.get("units") == "1" or "flag_meanings" in attrs
+                                           or ds[name].dtype.kind in "OUST"), (store, name)  # T: numpy 2 text
+    assert ds.attrs["units"] == UNIT_NAMES and ds.attrs["config"]  # the store's own root, nested
     return ds
+
+
+def same_attributes(a: dict, b: dict) -> bool:
+    """Attribute dicts equal, flag arrays (numpy) compared by value."""
+    return set(a) == set(b) and all(np.array_equal(np.asarray(a[k]), np.asarray(b[k])) for k in a)
 
 
 def test_xarray_opens_a_complete_store_as_it_is_and_reads_what_warpcrack_reads(static_store, dynamic_store):
@@ -61,10 +69,11 @@ def test_xarray_opens_a_complete_store_as_it_is_and_reads_what_warpcrack_reads(s
         assert set(plain.coords) == set(ours.coords)
         for name in ours.variables:
             np.testing.assert_array_equal(plain[name].values, ours[name].values, err_msg=name)
-            assert plain[name].attrs["units"] == ours[name].attrs["units"] == attributes(name)["units"], name
+            for key in ("units", "model_units"):
+                assert plain[name].attrs.get(key) == ours[name].attrs.get(key) == attributes(name).get(key), name
             assert plain[name].attrs["long_name"], name
-        assert plain.attrs["config"] == ours.attrs["config"]  # the resolved config, at the root
-        assert plain.attrs["config"]["lattice"]["width"] == 300
+        assert stored_config(plain) == stored_config(ours)  # the resolved config, at the root (JSON in ours)
+        assert stored_config(plain)["lattice"]["width"] == 300
 
 
 def test_replicas_are_selected_by_strain_and_by_speed_beads_by_row_and_column(static_store, dynamic_store):
@@ -87,11 +96,13 @@ def test_replicas_are_selected_by_strain_and_by_speed_beads_by_row_and_column(st
 def test_every_unit_is_named_at_the_root(static_store, dynamic_store):
     for store in (static_store, dynamic_store):
         ds = open_results(store)
-        assert ds.attrs["units"] == UNIT_NAMES
+        assert all(f"{symbol} = {meaning}" in ds.attrs["unit_system"] for symbol, meaning in UNIT_NAMES.items())
         for name in ds.variables:
-            tokens = set(ds[name].attrs["units"].replace("*", "/").split("/")) - {"1"}
-            assert tokens <= set(UNIT_NAMES), (name, tokens)
-    assert open_results(static_store)["velocity"].attrs["units"] == "d/time"  # columns per time unit
+            if "model_units" in ds[name].attrs:
+                tokens = set(ds[name].attrs["model_units"].replace("*", "/").split("/")) - {"1"}
+                assert tokens <= set(UNIT_NAMES) and ds[name].attrs["units"] == "1", (name, tokens)
+    velocity = open_results(static_store)["velocity"].attrs
+    assert (velocity["units"], velocity["model_units"]) == ("1", "d/time")  # columns per time unit
 
 
 def test_an_older_store_gets_its_coordinates_and_units_when_read(tmp_path, static_store):
@@ -114,7 +125,7 @@ def test_an_older_store_gets_its_coordinates_and_units_when_read(tmp_path, stati
     assert ds.attrs["schema_version"] == 2
     assert ds.sel(strain=0.25)["velocity"].item() == new.sel(strain=0.25)["velocity"].item()
     for name in new.variables:
-        assert ds[name].attrs == new[name].attrs, name
+        assert same_attributes(ds[name].attrs, new[name].attrs), name
         np.testing.assert_array_equal(ds[name].values, new[name].values, err_msg=name)
 
 
@@ -123,16 +134,17 @@ def test_a_sweep_is_one_dataset_with_numeric_swept_keys(tmp_path):
     p = cli("-m", "model.eta=40,80", f"load.strain={STRAINS[::2]}", *SMALL, f"hydra.sweep.dir={sweep}",
             cwd=tmp_path)
     assert p.returncode == 0, p.stderr[-2000:]
-    sw = warpcrack.open(sweep, concat=True)
-    assert sw["model.eta"].dtype == np.float64 and sw.sizes["replica"] == 4
-    assert sw["velocity"].attrs["units"] == "d/time" and sw["strain"].attrs["long_name"]
-    slow, fast = (sw.sel({"model.eta": eta}) for eta in (80.0, 40.0))
-    assert slow.sizes["replica"] == 2 and set(slow["run"].values) == {"1"}
+    sw = warpcrack.open(sweep)  # a multirun folder: the grid of its sweep
+    assert sw["eta"].dtype == np.float64 and dict(sw.sizes) == {"eta": 2, "strain": 2}
+    assert sw["eta"].attrs["long_name"] == "model.eta" and sw["strain"].attrs["long_name"]
+    assert sw["velocity"].attrs["model_units"] == "d/time"
+    slow, fast = (sw.sel(eta=eta) for eta in (80.0, 40.0))
+    assert set(slow["run"].values) == {"1"}
     # V counts columns per time unit: halving eta halves the time unit eta/E and doubles V
     for strain in STRAINS[::2]:
         np.testing.assert_allclose(fast.sel(strain=strain)["velocity"].item(),
                                    2.0 * slow.sel(strain=strain)["velocity"].item(), rtol=1e-4)
-    per_run = warpcrack.open(sweep)
+    per_run = warpcrack.open(sweep, concat=False)
     np.testing.assert_array_equal(slow["velocity"].values, per_run["1"]["velocity"].values)
 
 
@@ -147,8 +159,7 @@ def test_a_dynamic_sweep_keeps_its_static_references_apart(tmp_path):
         (folder / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
     sw = warpcrack.open(sweep, concat=True)
     assert sw.sizes["replica"] == 4 and sorted(sw["model"].values) == ["multi", "multi", "single", "single"]
-    assert sw["load.U"].dtype == np.float64
-    np.testing.assert_array_equal(sw["load.U"].values, sw["speed"].values)  # a list of one value per replica
+    assert "load.U" not in sw and "U" not in sw  # the swept list of one value per replica is the input, speed
     for job in ("0", "1"):
         mine = open_results(sweep / job / "results.zarr")
         refs = sw.where(sw["reference_run"] == job, drop=True)
@@ -162,7 +173,14 @@ def test_a_dynamic_sweep_keeps_its_static_references_apart(tmp_path):
 def test_every_stored_name_is_described():
     with pytest.raises(KeyError, match="no entry"):
         attributes("velocityy")
-    assert attributes("simulated_time_N4")["units"] == "time"
+    assert attributes("simulated_time_N4")["model_units"] == "time"
+
+
+def page_units(name: str) -> str:
+    """What docs/DATA.md's units column says of ``name``: its model units, ``flags`` for a coded variable,
+    ``-`` for text."""
+    described = attributes(name)
+    return described.get("model_units") or ("flags" if "flag_meanings" in described else "-")
 
 
 def schema_page_rows():
@@ -180,7 +198,7 @@ def schema_page_rows():
 def test_the_schema_page_lists_every_stored_variable_with_its_units(static_store, dynamic_store):
     rows = schema_page_rows()
     for name, units in rows.items():
-        assert units == attributes(name)["units"], name
+        assert units == page_units(name), name
     for store in (static_store, dynamic_store):
         missing = set(open_results(store).variables) - set(rows)
         assert not missing, f"docs/DATA.md does not describe {sorted(missing)}"

@@ -130,7 +130,7 @@ def test_rheology_and_advise_from_the_command_line(tmp_path):
     for name in ("rheology.zarr", "fig_A1_spectrum.png", "fig_A2_creep.png", "fig_A3_modulus.png"):
         assert (out / name).exists(), name
     ds = opened_by_xarray(out / "rheology.zarr")
-    assert ds["storage_modulus"].attrs["units"] == "modulus" and ds.sel(N=4)["tau_max"].item() > 0
+    assert ds["storage_modulus"].attrs["model_units"] == "modulus" and ds.sel(N=4)["tau_max"].item() > 0
     p = cli("+experiment=advise", "advise.eta_over_E=0.8", f"hydra.run.dir={tmp_path / 'adv'}", cwd=tmp_path)
     assert p.returncode == 0, p.stderr
     assert "U_max = 0.001403" in p.stdout and (tmp_path / "adv" / "advice.yaml").exists()

@@ -9,7 +9,7 @@ import zarr
 
 from warpcrack.tasks.curve import run
 from warpcrack.simulation import Snapshot
-from warpcrack.store import StoreError, ZarrWriter, open_results
+from warpcrack.store import StoreError, ZarrWriter, open_results, stored_config
 
 from test_config import composed
 
@@ -21,11 +21,11 @@ def test_round_trip_through_xarray(tmp_path):
     summary = run(composed(*SMALL), tmp_path)
     ds = open_results(tmp_path / "results.zarr")
     assert ds.attrs["status"] == "complete" and ds.attrs["model"] == "multi" and ds.attrs["protocol"] == "static"
-    assert ds.attrs["config"]["lattice"]["width"] == 220
+    assert stored_config(ds)["lattice"]["width"] == 220 and isinstance(ds.attrs["config"], str)  # JSON: netCDF-safe
     assert ds["crack_length"].dims == ("replica", "sample") and ds["event_time"].dims == ("event",)
     assert ds["displacement"].dims == ("replica", "row", "column") and ds["displacement"].shape == (2, 11, 221)
     np.testing.assert_array_equal(ds["strain"].values, [0.2, 0.3])
-    np.testing.assert_array_equal(ds["velocity"].values, summary["velocity"])
+    np.testing.assert_array_equal(ds["velocity"].values, summary.static.velocity)
     assert ds["propagated"].values.all() and np.isfinite(ds["velocity"].values).all()
     assert ds.sizes["sample"] == ds.attrs["committed_samples"] > 0
     assert ds.sizes["event"] == ds.attrs["committed_events"] >= 2 * 150

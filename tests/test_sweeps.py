@@ -20,16 +20,29 @@ SMALL = ["lattice.width=300", "lattice.crack_length=50", "run.progress=false", "
 @pytest.mark.parametrize("launcher", ["local", "submitit_local"])
 def test_multirun_over_both_models_with_a_launcher(tmp_path, launcher, capsys):
     sweep = tmp_path / "sweep"
-    extra = ["hydra.launcher.timeout_min=10"] if launcher == "submitit_local" else []
+    extra = ["hydra.launcher.timeout_min=60"] if launcher == "submitit_local" else []
+    quiet = [o for o in SMALL if o != "run.progress=false"]  # progress on: each job's own lines, never a bar
     p = cli("-m", f"hydra/launcher={launcher}", *extra, "+experiment=dynamic", "model=single,multi",
-            "load.U=[0.01,0.03]", *SMALL, f"hydra.sweep.dir={sweep}", cwd=tmp_path)
+            "load.U=[0.01,0.03]", *quiet, f"hydra.sweep.dir={sweep}", cwd=tmp_path)
     assert p.returncode == 0, p.stderr[-2000:]
-    ds = warpcrack.open(sweep, concat=True)
-    assert ds.sizes["replica"] == 4  # 2 jobs x their own 2-speed replica batch
-    assert sorted(set(ds["model"].values)) == ["multi", "single"]
-    assert set(ds["status"].values) == {"complete"}
-    np.testing.assert_array_equal(np.sort(ds["speed"].values), [0.01, 0.01, 0.03, 0.03])
-    runs = warpcrack.open(sweep)
+    assert "\r" not in p.stderr and "col/s" not in p.stderr  # no bar redrawn over another job's lines
+    if launcher == "local":  # joblib's workers write to this console: each line says whose it is
+        assert "[job 0] single/dynamic: started" in p.stderr and "[job 1] multi/dynamic: ended" in p.stderr
+    # each job's whole table in its own folder, and the parent's one summary, a line per job, at the end
+    for job, model in (("0", "single"), ("1", "multi")):
+        table = (sweep / job / "table.txt").read_text()
+        assert table.split()[:2] == ["U", "U/U_c,m" if model == "multi" else "U/U_c"]
+    summary = p.stdout[p.stdout.index("sweep summary of"):].splitlines()
+    assert summary[1].startswith("#0 model=single: complete; dynamic, single model, U = 0.01, 0.03")
+    assert summary[2].startswith("#1 model=multi: complete; dynamic, multi model, U = 0.01, 0.03")
+    assert "against U/U_c" in summary[1] and "against U/U_c,m" in summary[2]
+    assert (sweep / "sweep_summary.txt").read_text().splitlines() == summary[:3]
+    ds = warpcrack.open(sweep)  # a multirun folder: the grid of its sweep
+    assert dict(ds.sizes) == {"model": 2, "speed": 2}  # 2 jobs x their own 2-speed replica batch
+    assert sorted(ds["model"].values) == ["multi", "single"]
+    assert set(ds["status"].values.ravel()) == {"complete"}
+    np.testing.assert_array_equal(ds["speed"].values, [0.01, 0.03])
+    runs = warpcrack.open(sweep, concat=False)
     assert len(runs) == 2 and all(r.attrs["status"] == "complete" for r in runs.values())
     assert inspect_main([str(sweep)]) == 0
     out = capsys.readouterr().out

@@ -1,21 +1,31 @@
 """One sweep, one dataset: find the run stores under a path and open them as xarray Datasets.
 
-``warpcrack.open(PATH)`` takes a results store, a run folder, or a multirun folder:
+``warpcrack.open(PATH, concat=None)`` takes a results store, a run folder, or a multirun folder:
 
 * one run: its Dataset (``store.open_results``: trimmed to the committed entries, with status,
-  coordinates and units), also for a dynamic test's folder, which holds its static reference too;
-* several: a dict run-name -> Dataset, or with ``concat=True`` one Dataset of the per-replica
-  results of every job along ``replica``. Each replica carries its job's ``run`` name and
-  ``status``, its input (``strain`` or ``speed``), and every swept key (Hydra's overrides of that
-  job: ``model``, ``model.eta``, ...) as indexed coordinates, numbers where the config holds
-  numbers, so ``ds.sel({"model.eta": 80})`` selects. The static-reference runs of dynamic tests
-  are kept apart, along their own dimension ``reference`` (variables ``reference_velocity``, ...,
-  coordinates ``reference_strain`` and ``reference_run``, the job they belong to).
+  coordinates and CF attributes), also for a dynamic test's folder, which holds its static reference too;
+* a Hydra multirun folder (it holds ``multirun.yaml``): by default one Dataset, the **grid** of the sweep.
+  Its dimensions are the keys the sweep swept (``model.eta=40,80`` gives ``eta``), each of them with more
+  than one value, and the replica input (``strain`` or ``speed``), when every combination is there once
+  (a full product, as Hydra's sweeper makes); else the flat ``replica`` dimension below. ``concat=False``
+  gives a dict run-name -> Dataset instead;
+* any other folder of several runs: a dict run-name -> Dataset, or with ``concat=True`` one Dataset of the
+  per-replica results of every job along ``replica``, labelled with every key its jobs overrode.
 
-With ``concat=True`` only complete runs are combined: a run that is partial (running, interrupted,
-failed) or damaged is left out with one :class:`SkippedRunWarning` naming it and why. Runs that
-cannot share one dataset (static and dynamic tests together, as in a ``zener_jump`` folder) are
-refused in one line (StoreError): open a folder of one protocol, or without ``concat`` for a dict.
+In one Dataset each replica (each grid point) carries its job's ``run`` name and ``status``, its input
+(``strain`` or ``speed``), and each swept key as a coordinate, numbers where the config holds numbers. A
+coordinate's name is the key's last part, an identifier (``model.eta`` -> ``eta``, its ``long_name`` the
+key), so ``ds.sel(eta=80)`` selects; where two keys share a last part, or the last part names a variable
+already there, it is the whole key with ``_`` for its dots (``model_eta``). A swept list of one value per
+replica that is the replica input (``load.strain``, ``load.U``) is that input, not a coordinate of its own.
+The static-reference runs of dynamic tests are kept apart, along their own dimension ``reference``
+(variables ``reference_velocity``, ..., coordinates ``reference_strain`` and ``reference_run``, the job they
+belong to).
+
+In one Dataset only complete runs are combined: a run that is partial (running, interrupted, failed) or
+damaged is left out with one :class:`SkippedRunWarning` naming it and why. Runs that cannot share one
+dataset (static and dynamic tests together, as in a ``zener_jump`` folder) are refused in one line
+(StoreError): open a folder of one protocol, or with ``concat=False`` for a dict.
 """
 
 from __future__ import annotations
@@ -25,7 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .store import StoreError, open_results, with_coordinates
+from .store import StoreError, attribute, netcdf_attributes, open_results, stored_config, with_coordinates
 
 STORE_NAME = "results.zarr"
 REFERENCE_FOLDER = "static_reference"  # where a dynamic test writes its static reference run
@@ -91,10 +101,38 @@ def overrides(store: Path) -> dict:
     return {}
 
 
-def open(path: str | Path, concat: bool = False):  # noqa: A001 - the package's public name
+MULTIRUN_RECORD = "multirun.yaml"  # what Hydra writes at the top of a multirun folder
+
+
+def swept_keys(folder: Path) -> list[str] | None:
+    """The config keys a Hydra multirun swept (``model.eta=40,80``, ``model=single,multi``), in the order given,
+    from its ``multirun.yaml`` (Hydra's own parser); None when ``folder`` is not a multirun folder."""
+    import yaml
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    record = Path(folder) / MULTIRUN_RECORD
+    if not record.is_file():
+        return None
+    try:
+        task = (yaml.safe_load(record.read_text()) or {}).get("hydra", {}).get("overrides", {}).get("task") or []
+        parsed = OverridesParser.create().parse_overrides([str(t) for t in task])
+    except Exception as exc:  # a malformed record: Hydra's or YAML's error, in one line
+        raise StoreError(f"{record}: not a readable Hydra multirun record ({exc.__class__.__name__}: "
+                         f"{str(exc).splitlines()[0][:80] if str(exc) else ''})") from None
+    return [o.key_or_group for o in parsed if o.is_sweep_override()]
+
+
+def open(path: str | Path, concat: bool | None = None):  # noqa: A001 - the package's public name
+    """The runs at or under ``path`` as xarray Datasets: one run's Dataset, a dict run-name -> Dataset, or one
+    Dataset of them all (the module's docstring says which, for each kind of folder). ``concat``: None (the
+    default) combines a multirun folder's runs into one Dataset and gives a dict for any other folder of several
+    runs; True combines any folder's; False never combines."""
     stores = find_stores(path)
     root = Path(path)
     primary = primary_stores(stores)
+    sweep = swept_keys(root) if root.is_dir() else None
+    if concat is None:
+        concat = sweep is not None
     if len(primary) == 1 and not concat:  # one run (a dynamic test's own static reference aside)
         return open_results(primary[0])
     if not concat:
@@ -129,26 +167,38 @@ def open(path: str | Path, concat: bool = False):  # noqa: A001 - the package's 
         kinds = "; ".join(f"{p}: {', '.join(names[:3])}{' ...' if len(names) > 3 else ''}"
                           for p, names in sorted(protocols.items()))
         raise StoreError(f"{root}: static and dynamic runs cannot share one dataset ({kinds}): open a folder of one "
-                         "protocol, or warpcrack.open(PATH) for a dict of every run")
+                         "protocol, or warpcrack.open(PATH, concat=False) for a dict of every run")
     swept = {name: overrides(store) for store in stores if (name := run_name(store, root)) in datasets}
-    return concatenate(datasets, swept, references)
+    return concatenate(datasets, swept, references, sweep)
 
 
-def concatenate(datasets: dict, swept: dict, references: dict | None = None):
-    """Per-replica variables of every run along ``replica``, with run-level coordinates.
+RUN_LABELS = ("run", "status", "run_replica")  # what labels each replica of a concatenation
+
+
+def concatenate(datasets: dict, swept: dict, references: dict | None = None, grid_keys: list | None = None):
+    """Per-replica variables of every run along ``replica``, with run-level coordinates; a grid over
+    ``grid_keys`` and the replica input where the runs make a full product of them.
 
     datasets: run name -> Dataset; swept: run name -> {key: override string}; references: run
     name of a static reference -> the run name of the dynamic test it serves (kept apart, along
-    ``reference``)."""
+    ``reference``); grid_keys: the keys a multirun swept (:func:`swept_keys`; None: no multirun, so
+    flat, each replica labelled with every key its job overrode)."""
     import xarray as xr
 
     references = references or {}
-    keys = sorted({k for o in swept.values() for k in o})
     runs = [name for name in datasets if name not in references]
     if not runs:
         raise StoreError("no complete run to concatenate (every run was left out, or only static references remain)")
+    keys = sorted({k for n in runs for k in swept[n]}) if grid_keys is None else list(dict.fromkeys(grid_keys))
+    labels = {n: {k: v for k, v in _swept_coords(datasets[n], swept[n], keys).items()
+                  if not _is_replica_input(datasets[n], v)} for n in runs}
+    keys = [k for k in keys if any(k in labels[n] for n in runs)]
+    taken = {str(v) for n in runs for v in datasets[n].variables} | {*RUN_LABELS, "reference"}
+    names = coordinate_names(keys, taken)
     main = _along({n: datasets[n] for n in runs}, "replica",
-                  {n: _swept_coords(datasets[n], swept[n], keys) for n in runs})
+                  {n: {names[k]: v for k, v in labels[n].items()} for n in runs}, {names[k]: k for k in keys})
+    if grid_keys is not None:
+        main = as_grid(main, [names[k] for k in keys], _replica_inputs(datasets[runs[0]]))
     if not references:
         return main
     refs = {n: datasets[n][[v for v in REFERENCE_VARIABLES if v in datasets[n]]] for n in references}
@@ -165,9 +215,66 @@ def concatenate(datasets: dict, swept: dict, references: dict | None = None):
     return xr.merge([main, ref], combine_attrs="override", join="outer")
 
 
-def _along(datasets: dict, dim: str, coords: dict):
+def coordinate_names(keys: list[str], taken: set) -> dict[str, str]:
+    """key -> the name of its coordinate: the key's last part (``model.eta`` -> ``eta``, ``+experiment`` ->
+    ``experiment``), an identifier; the whole key, ``_`` for each character an identifier cannot hold
+    (``model_eta``), where another key has the same last part or ``taken`` (the variables there) holds it."""
+    import re
+
+    def identifier(text: str) -> str:
+        text = re.sub(r"\W", "_", text.lstrip("+~"))
+        return text if text and not text[0].isdigit() else f"_{text}"
+
+    last = {k: identifier(re.split(r"[./]", k.lstrip("+~"))[-1]) for k in keys}
+    names = {}
+    for key in keys:
+        short = last[key]
+        clash = short in taken or sum(v == short for v in last.values()) > 1
+        names[key] = identifier(key) if clash else short
+    return names
+
+
+def as_grid(flat, keys: list[str], inputs: list[str]):
+    """``flat`` (along ``replica``) as a grid over the coordinates ``keys`` (the swept ones with more than one
+    value) and ``inputs`` (the replica input), when each combination of them is there exactly once and every
+    combination is there (a full product); else ``flat`` as it is. A key of one value becomes a scalar
+    coordinate; the run labels become variables of the grid's dimensions."""
+    import math
+
+    constant = [k for k in keys if k in flat.coords and len(set(flat[k].values.tolist())) == 1]
+    dims = [k for k in keys if k in flat.coords and k not in constant] + [i for i in inputs if i in flat.coords]
+    columns = [flat[d].values.tolist() for d in dims]
+    combos = list(zip(*columns))
+    full = bool(dims) and all(v == v for col in columns for v in col)  # NaN is no grid point
+    if not full or len(set(combos)) != len(combos) or math.prod(len(set(c)) for c in columns) != len(combos):
+        return flat
+    attrs = {d: dict(flat[d].attrs) for d in (*dims, *constant)}
+    flat = flat.drop_indexes(list(flat.xindexes)).drop_vars("replica")
+    flat = flat.assign_coords({k: flat[k].values[0] for k in constant})
+    grid = flat.set_index(replica=dims).unstack("replica")
+    for d in (*dims, *constant):
+        grid[d].attrs = attrs[d]
+    return with_coordinates(grid, [*constant, *RUN_LABELS])
+
+
+def _replica_inputs(ds) -> list[str]:
+    """The per-replica inputs of a run's Dataset (``strain`` or ``speed``)."""
+    return [n for n in attribute(ds, "replica_coordinates", None) or ("strain", "speed") if n in ds.coords]
+
+
+def _is_replica_input(ds, value) -> bool:
+    """Whether ``value`` (a swept key's values in one run) is that run's replica input: one value per replica,
+    equal to it."""
+    values = np.asarray(value)
+    return values.ndim == 1 and values.dtype.kind in "iuf" and any(
+        values.shape == ds[n].shape and np.array_equal(values.astype(float), ds[n].values.astype(float))
+        for n in _replica_inputs(ds))
+
+
+def _along(datasets: dict, dim: str, coords: dict, long_names: dict | None = None):
     """The per-replica variables of ``datasets`` (run -> Dataset) concatenated along ``dim``, each
-    replica labelled with its ``run``, ``status``, index in its run (``run_replica``) and ``coords``."""
+    replica labelled with its ``run``, ``status``, index in its run (``run_replica``) and ``coords``
+    (run -> name -> value), each of those with its ``long_names`` entry (name -> the config key)."""
     import xarray as xr
 
     parts = []
@@ -181,16 +288,20 @@ def _along(datasets: dict, dim: str, coords: dict):
         part = part.assign_coords({k: ("replica", np.broadcast_to(np.asarray(v), (R,))) for k, v in labels.items()})
         parts.append(part)
     out = xr.concat(parts, dim="replica", join="outer", combine_attrs="drop_conflicts", coords="all")
-    out.attrs = {k: v for k, v in out.attrs.items() if k not in STORE_ATTRS}
-    for key in (k for k in out.coords if k not in ("run", "status", "run_replica")):
+    out.attrs = netcdf_attributes({k: v for k, v in out.attrs.items() if k not in STORE_ATTRS})
+    for key in (k for k in out.coords if k not in RUN_LABELS):
         out[key] = out[key].copy(data=_typed(out[key].values))
     out = out.assign_coords(replica=np.arange(out.sizes["replica"]))
     if dim != "replica":
         out = out.rename({"replica": dim})
     names = [k for k in out.coords if k != dim and out[k].dims == (dim,)]
     out = with_coordinates(out, names)
-    for k in names:
-        out[k].attrs.setdefault("long_name", f"swept config key {k}")
+    for k, key in (long_names or {}).items():
+        if k in out.coords:
+            out[k].attrs["long_name"] = key
+    out["run"].attrs["long_name"] = "the run's folder in the sweep"
+    out["status"].attrs["long_name"] = "the run's status (only complete runs are combined)"
+    out["run_replica"].attrs["long_name"] = "the replica's index in its run's store"
     return out
 
 
@@ -201,8 +312,8 @@ def _swept_coords(ds, overridden: dict, keys: list) -> dict:
     R = ds.sizes["replica"]
     out = {}
     for key in keys:
-        value = ds.attrs.get("config", {})
-        for part in key.split("."):
+        value = stored_config(ds)
+        for part in key.lstrip("+~").split("."):
             value = value.get(part) if isinstance(value, dict) else None
         if isinstance(value, list) and len(value) == R and all(np.isscalar(v) for v in value):
             out[key] = np.asarray(value)

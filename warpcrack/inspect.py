@@ -156,7 +156,7 @@ def sweep_runs(path: Path, runs: dict | None = None) -> tuple[list, str]:
     Static references of dynamic tests are left out (the dynamic store holds that curve), and
     so are stores that are not complete or not readable. A label names what differs between
     runs: Hydra's overrides of each job where those tell the runs apart, else the config."""
-    from .plots import differing_settings, flat_config
+    from .plots import differing_settings, flat_config, run_config
 
     stores = primary_stores(find_stores(path))
     if runs is None:
@@ -165,20 +165,21 @@ def sweep_runs(path: Path, runs: dict | None = None) -> tuple[list, str]:
             if store in runs and runs[store].attrs.get("status") == "complete"}
     labels, shared = differing_settings({name: overrides(store) for name, (store, _) in runs.items()})
     if any(label == name for name, label in labels.items()):  # a run no override tells apart (no .hydra)
-        labels, _ = differing_settings({name: flat_config(ds.attrs["config"]) for name, (_, ds) in runs.items()})
+        labels, shared = differing_settings({name: flat_config(run_config(ds)) for name, (_, ds) in runs.items()},
+                                            complete=True)
     return [(labels[name], ds) for name, (_, ds) in runs.items()], shared
 
 
 def plot_sweep(path: Path, runs: dict | None = None) -> Path | None:
-    """``sweep.png`` in the folder ``path``: every complete run's V/V_c against G/G_c, and the
-    dynamic runs' strain bounds against U. None when fewer than two runs are complete."""
-    from .plots import sweep_figure
+    """``sweep.png`` (.pdf, .svg: the runs' output.figure_format) in the folder ``path``: every complete run's
+    V/V_c against G/G_c, and the dynamic runs' strain bounds against U. None when fewer than two runs are complete."""
+    from .plots import common_figure_format, sweep_figure
 
     path = Path(path)
-    runs, shared = sweep_runs(path, runs)
+    runs, title = sweep_runs(path, runs)  # the title: the swept values, then the shared settings
     if len(runs) < 2 or not path.is_dir():
         return None
-    return sweep_figure(runs, path / "sweep.png", title=f"{path.name}: {shared}" if shared else path.name)
+    return sweep_figure(runs, path / f"sweep.{common_figure_format(ds for _, ds in runs)}", title=title)
 
 
 def compare(measured_csv: Path, sim_path: Path, out: Path) -> Path:
@@ -203,8 +204,15 @@ def main(argv=None) -> int:
     parser.add_argument("--plot", action="store_true", help="render the standard figures from the stored data")
     parser.add_argument("--compare", type=Path, help="simulated runs to set a measured test beside")
     parser.add_argument("--window", type=int, default=5, help="measured V: +- this many samples (default 5)")
-    parser.add_argument("--out", type=Path, default=Path("compare.png"), help="figure of --compare")
+    parser.add_argument("--out", type=Path, default=Path("compare.png"),
+                        help="figure of --compare: a .png, .pdf or .svg file")
     args = parser.parse_args(argv)
+    from .config import FIGURE_FORMATS
+
+    if args.compare and args.out.suffix.lower().lstrip(".") not in FIGURE_FORMATS:  # refused before any work
+        print(f"warpcrack.inspect: error: --out = {str(args.out)!r} is out of range: allowed a file name ending in "
+              f"{' | '.join('.' + f for f in FIGURE_FORMATS)}", file=sys.stderr)
+        return 2
     try:
         if args.path.suffix.lower() == ".csv":
             test = load_csv(args.path)

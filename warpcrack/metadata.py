@@ -1,19 +1,32 @@
-"""What every stored variable is: CF-style ``units`` and ``long_name``, one table for every store.
+"""What every stored variable is: CF ``units``, ``long_name`` and flags, one table for every store.
 
 The writers attach these attributes to each array they create (``results.zarr``, ``jump.zarr``,
 ``rheology.zarr``), and :func:`annotate` fills them in when an older store is read, so a Dataset
-from any store says what its numbers are. Units are those of the run's config, named in the
-root attribute ``units`` (:data:`UNIT_NAMES`):
+from any store says what its numbers are in the same words.
 
-* ``d``: the lattice spacing (``lattice.spacing``); bead rows and columns are counted in it,
-  and the crack velocity V in columns per time unit;
-* ``length``, ``time``, ``modulus``: the config's own units (``model.eta / model.E`` is a time);
-* ``1``: a pure number (CF's spelling of dimensionless).
+The unit system. The model has no SI anchor: it works in the units of its config, and a number is
+a number of these units:
+
+* ``d``: the lattice spacing (``lattice.spacing``); bead rows, columns and crack lengths are counted
+  in it, and the crack velocity V in columns per time unit;
+* ``length``: the config's unit of length, in which ``lattice.spacing`` is given;
+* ``time``: the config's unit of time, the one in which ``model.eta / model.E`` is a time;
+* ``modulus``: the config's unit of modulus, that of ``model.E``.
+
+None of these is a UDUNITS unit (``d`` would parse as a day), and naming an SI unit the config never
+chose would mislabel the data. So every quantity carries CF's ``units = "1"`` (a pure number: its
+value in the model's units, which UDUNITS-2, cf_units and pint all parse) and its dimension in
+``model_units`` (``d/time``, ``modulus*length``, ``1/modulus``, ... in the symbols above, or ``1`` for a
+pure number); the root attribute ``unit_system`` (:data:`UNIT_SYSTEM`) says so. Integer codes and
+booleans are CF flag variables (``flag_values`` or ``flag_masks``, with ``flag_meanings``) and text has
+no units: neither is a quantity.
 """
 
 from __future__ import annotations
 
 import re
+
+import numpy as np
 
 UNIT_NAMES = {
     "d": "lattice spacing (lattice.spacing, in the length unit)",
@@ -21,9 +34,31 @@ UNIT_NAMES = {
     "time": "the config's unit of time (model.eta / model.E is a time)",
     "modulus": "the config's unit of modulus (model.E is given in it)",
 }
+UNIT_SYSTEM = ("model units: every number is in the run config's own units, so every units attribute is CF's '1' "
+               "and model_units gives the dimension in these symbols: "
+               + "; ".join(f"{symbol} = {meaning}" for symbol, meaning in UNIT_NAMES.items()))
+CONVENTIONS = "CF-1.10"
 
-# name -> (units, long_name)
-VARIABLES: dict[str, tuple[str, str]] = {
+# The coded variables: name -> CF flag attributes (the values of the variable's own type; bools as 0 and 1).
+# stop_reason's codes are warpcrack.state.StopReason's (tests/test_conventions.py holds them equal); a store's
+# own root attribute stop_reason_names, where it has one, names them for that store.
+STOP_REASONS = {0: "running", 1: "reached_edge", 2: "arrested", 3: "time_limit", 4: "bulk_failure", 5: "steady"}
+FLAGS: dict[str, dict] = {
+    "stop_reason": {"flag_values": list(STOP_REASONS), "flag_meanings": " ".join(STOP_REASONS.values())},
+    "event_kind": {"flag_values": [0, 1], "flag_meanings": "vertical shear"},
+    "bonds": {"flag_masks": [1, 2], "flag_meanings": "up_spring_intact right_spring_intact"},
+    "propagated": {"flag_values": [0, 1], "flag_meanings": "not_propagated propagated"},
+    "epsilon_max_observed": {"flag_values": [0, 1], "flag_meanings": "not_observed observed"},
+    "agree": {"flag_values": [0, 1], "flag_meanings": "disagree agree"},
+    # warpcrack.analysis: a fitted V's category, and why a dynamic V(eps) curve has the points it has
+    "velocity_status": {"flag_values": [0, 1, 2, 3],
+                        "flag_meanings": "measured too_few_advances bursts glassy_cascade"},
+    "curve_status": {"flag_values": [0, 1, 2, 3, 4], "flag_meanings": "measured no_tip_advance window_not_reached "
+                                                                      "too_few_advances simultaneous_advances"},
+}
+
+# name -> (model units, long_name); model units None: not a quantity (text, a flag)
+VARIABLES: dict[str, tuple[str | None, str]] = {
     # dimension coordinates
     "replica": ("1", "replica index (one lattice per applied strain or speed)"),
     "row": ("d", "bead row i (y = i d from the bottom grip)"),
@@ -39,8 +74,9 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "velocity_stderr": ("d/time", "standard error of V"),
     "velocity_points": ("1", "tip advances in the stationary window"),
     "velocity_steadiness": ("1", "|V(first half) - V(second half)| / V in the stationary window"),
-    "propagated": ("1", "the crack propagated (reached the stop column, or ran steadily to the time limit)"),
-    "stop_reason": ("1", "why the replica stopped (codes in the root attribute stop_reason_names)"),
+    "velocity_status": (None, "category of V: measured, not measurable (NaN), or a glassy cascade (V = inf)"),
+    "propagated": (None, "the crack propagated (reached the stop column, or ran steadily to the time limit)"),
+    "stop_reason": (None, "why the replica stopped"),
     "final_time": ("time", "time at which the replica stopped"),
     "final_crack_length": ("d", "crack length when the replica stopped"),
     # per replica: the dynamic test
@@ -48,10 +84,15 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "U_over_Ucm": ("1", "U / U_c,m, U_c,m = U_c / N"),
     "epsilon_min": ("1", "eps_min: strain at the first tip advance"),
     "epsilon_max": ("1", "eps_max: strain at bulk failure (eps_c when not observed)"),
-    "epsilon_max_observed": ("1", "eps_max was observed (bulk failure before the tip reached the edge)"),
+    "epsilon_max_observed": (None, "eps_max was observed (bulk failure before the tip reached the edge)"),
     "delta_min": ("1", "Delta_min = (eps_min - eps_0) / eps_0"),
     "delta_max": ("1", "Delta_max = (eps_c - eps_max) / eps_c"),
     "bulk_failure_strain": ("1", "strain at which a bulk spring broke (NaN: none)"),
+    "curve_points": ("1", "points of the replica's local V(eps) curve"),
+    "curve_first_strain": ("1", "applied strain at the replica's first V(eps) point (NaN: no point)"),
+    "curve_last_strain": ("1", "applied strain at the replica's last V(eps) point (NaN: no point)"),
+    "crack_length_reached": ("d", "longest crack before bulk failure (a0: the tip never moved)"),
+    "curve_status": (None, "why the replica's V(eps) curve has the points it has"),
     # a shard's store (run.workers): what the merge needs beyond the results store's record
     "bulk_failure_time": ("time", "time at which a bulk spring broke (NaN: none)"),
     "sample_events": ("1", "break events logged at this host sample (they follow those of the samples before)"),
@@ -62,7 +103,7 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "event_replica": ("1", "replica of the broken spring"),
     "event_row": ("d", "row i of the broken spring's lower-left bead"),
     "event_column": ("d", "column j of the broken spring's lower-left bead"),
-    "event_kind": ("1", "kind of the broken spring: 0 vertical, 1 shear"),
+    "event_kind": (None, "kind of the broken spring: 0 vertical, 1 shear"),
     # the dynamic test's local V(eps) curve and its static reference
     "curve_point": ("1", "point of the local V(eps) curve"),
     "curve_replica": ("1", "replica of the curve point"),
@@ -77,16 +118,16 @@ VARIABLES: dict[str, tuple[str, str]] = {
     "static_velocity": ("d/time", "V of the static reference run"),
     # final fields
     "displacement": ("length", "vertical displacement u of each bead at the end of the run"),
-    "bonds": ("1", "intact springs of each bead (bits: 1 to (i, j+1), 2 to (i+1, j))"),
+    "bonds": (None, "intact springs of each bead (bits: 1 to the bead above, 2 to the bead on the right)"),
     # jump.zarr
-    "model": ("1", "lattice model"),
-    "test": ("1", "loading of the test (static or dynamic)"),
+    "model": (None, "lattice model"),
+    "test": (None, "loading of the test (static or dynamic)"),
     "G_J_over_Gc": ("1", "G_J / G_c at the velocity jump"),
     "strain_J": ("1", "strain at the velocity jump"),
     "V_b": ("d/time", "crack velocity just below the jump"),
     "V_a": ("d/time", "crack velocity just above the jump"),
     "V_a_over_V_b": ("1", "V_a / V_b across the jump"),
-    "agree": ("1", "the static and dynamic tests agree within jump.agreement"),
+    "agree": (None, "the static and dynamic tests agree within jump.agreement"),
     # rheology.zarr
     "N": ("1", "beads per column N (chain length)"),
     "mode": ("1", "relaxation mode, slowest first"),
@@ -135,28 +176,81 @@ PATTERNS = [  # names with a number in them
     (re.compile(r"zener_pull_sample_(\d+)"), ("1", "sample of the Warp constant-rate pull of zener_ratio[{}]")),
 ]
 
-
 def attributes(name: str) -> dict:
-    """``{"units", "long_name"}`` of the stored variable ``name``; KeyError for a name the table lacks
-    (a writer that stores a new variable must describe it here)."""
+    """The CF attributes of the stored variable ``name``: ``units`` ("1") and ``model_units`` of a quantity,
+    ``long_name``, and the flags of a coded one (:data:`FLAGS`); KeyError for a name the table lacks (a writer
+    that stores a new variable must describe it here)."""
     if name in VARIABLES:
-        units, long_name = VARIABLES[name]
-        return {"units": units, "long_name": long_name}
-    for pattern, (units, template) in PATTERNS:
-        match = pattern.fullmatch(name)
-        if match:
-            return {"units": units, "long_name": template.format(match.group(1))}
-    raise KeyError(f"{name!r} has no entry in warpcrack.metadata.VARIABLES")
+        model_units, long_name = VARIABLES[name]
+    else:
+        for pattern, (model_units, template) in PATTERNS:
+            match = pattern.fullmatch(name)
+            if match:
+                long_name = template.format(match.group(1))
+                break
+        else:
+            raise KeyError(f"{name!r} has no entry in warpcrack.metadata.VARIABLES")
+    described = {"long_name": long_name}
+    if name in FLAGS:
+        return {**described, **FLAGS[name]}
+    if model_units is not None:
+        described = {"units": "1", "model_units": model_units, **described}
+    return described
 
 
-def annotate(ds):
-    """``ds`` with ``units`` and ``long_name`` on every variable that lacks them (stores written
-    before the attributes were); a name the table lacks is left as it is."""
+def flags_of(names: dict) -> dict:
+    """``flag_values`` and ``flag_meanings`` of codes named ``names`` (code -> name, the codes perhaps as text:
+    a store's root attribute ``stop_reason_names``)."""
+    codes = sorted((int(code), str(name)) for code, name in names.items())
+    return {"flag_values": [code for code, _ in codes], "flag_meanings": " ".join(name for _, name in codes)}
+
+
+def flag_names(variable) -> dict[int, str]:
+    """code -> meaning of a CF flag variable (a DataArray, or its attributes): its ``flag_values`` (or
+    ``flag_masks``) paired with the words of its ``flag_meanings``."""
+    attrs = getattr(variable, "attrs", variable)
+    values = attrs.get("flag_values", attrs.get("flag_masks"))
+    if values is None or "flag_meanings" not in attrs:
+        raise KeyError("not a CF flag variable: it has no flag_values (or flag_masks) and flag_meanings")
+    return {int(code): word for code, word in zip(np.atleast_1d(values), str(attrs["flag_meanings"]).split())}
+
+
+def annotate(ds, root: dict | None = None):
+    """``ds`` in this module's conventions, whatever schema its store was written in: every variable the table
+    describes with its ``long_name``, its ``units`` "1" and ``model_units`` (a store of schema 4 or older wrote
+    the model units, ``d/time``, as ``units``: moved to ``model_units``) or its flags, the flag values as arrays
+    of the variable's type (bools: int8); a variable the table lacks keeps what it has, old-style units moved
+    the same way. The root gets ``Conventions`` and ``unit_system``; its ``units`` table and
+    ``stop_reason_names`` (from ``root``, the store's root attributes, by default ``ds.attrs``) become the
+    ``unit_system`` text and stop_reason's flags, and leave the root."""
+    root = dict(ds.attrs if root is None else root)
+    stop_names = root.get("stop_reason_names")
     for name in ds.variables:
+        attrs = ds[name].attrs
         try:
             described = attributes(str(name))
         except KeyError:
-            continue
-        for key, value in described.items():
-            ds[name].attrs.setdefault(key, value)
+            described = {}
+        if name == "stop_reason" and isinstance(stop_names, dict):
+            described = {**described, **flags_of(stop_names)}  # the codes this store was written with
+        if "model_units" not in attrs and "flag_meanings" not in attrs and "long_name" in described:
+            attrs["long_name"] = described["long_name"]  # an older store's words (e.g. of a root attribute now gone)
+        if "model_units" not in attrs and attrs.get("units", "1") != "1":
+            attrs["model_units"] = attrs["units"]  # an older store's model units
+        if "flag_meanings" in described or ds[name].dtype.kind in "OUSb":
+            attrs.pop("units", None)  # a code or text: not a quantity
+            attrs.pop("model_units", None)
+        for key in ("units", "model_units", "long_name", "flag_values", "flag_masks", "flag_meanings"):
+            if key in described and (key not in attrs or key in ("units", "model_units")):
+                attrs[key] = described[key]
+        if "model_units" in attrs and "flag_meanings" not in attrs:
+            attrs["units"] = "1"
+        for key in ("flag_values", "flag_masks"):
+            if key in attrs:
+                kind = np.int8 if ds[name].dtype == bool else ds[name].dtype
+                attrs[key] = np.asarray(attrs[key], dtype=kind)
+    ds.attrs.pop("units", None)
+    ds.attrs.pop("stop_reason_names", None)
+    ds.attrs.setdefault("Conventions", CONVENTIONS)
+    ds.attrs["unit_system"] = UNIT_SYSTEM
     return ds

@@ -1,21 +1,25 @@
 """Zarr v3 results store: an observing writer, and a verifying reader that returns xarray Datasets.
 
-Schema version 3 (docs/DATA.md). Every array carries ``dimension_names`` and CF-style ``units``
-and ``long_name`` attributes (:mod:`warpcrack.metadata`); the per-replica inputs (``strain`` or
-``speed``) are coordinates of the arrays along ``replica`` (their ``coordinates`` attribute), and
-``replica``, ``row``, ``column`` (and, once complete, ``sample``, ``event`` and the dimensions of the
-results) are index arrays. A complete store's metadata is consolidated, so ``xarray.open_zarr(path)``
-opens it as it is.
+Schema version 5 (docs/DATA.md). Every array carries ``dimension_names`` and CF attributes
+(:mod:`warpcrack.metadata`): ``long_name``; a quantity ``units`` "1" (a number of the model's units) and
+its dimension in ``model_units``; a coded one ``flag_values`` or ``flag_masks`` and ``flag_meanings``. The
+per-replica inputs (``strain`` or ``speed``) are coordinates of the arrays along ``replica`` (their
+``coordinates`` attribute), and ``replica``, ``row``, ``column`` (and, once complete, ``sample``,
+``event`` and the dimensions of the results) are index arrays. A complete store's metadata is
+consolidated, so ``xarray.open_zarr(path)`` opens it as it is. :func:`open_results` returns a Dataset
+whose attributes are netCDF types only (``ds.to_netcdf`` writes it): the nested root attributes become
+JSON text, named in ``json_attributes``, and :func:`attribute` and :func:`stored_config` read them back.
 
 root attributes
-    schema_version, warpcrack_version, model, protocol, device, config (resolved), units,
+    schema_version, warpcrack_version, model, protocol, device, config (resolved), units (the model
+    units' symbols), unit_system (the same as text),
     replica_coordinates (the names of the per-replica inputs),
     status ("running" | "complete" | "failed" | "interrupted"), error (when failed),
     interruption (when interrupted: the signal), committed_samples, committed_events
     (trust only these many entries on read), checkpoint (the current slot, see below),
     record_arrays (what a partial store holds; the rest are results, read once complete),
     summary_names (dynamic: the per-replica arrays and attributes of the printed summary),
-    writer (pid, host), resumed (count), stop_reason_names, units.
+    writer (pid, host), resumed (count), stop_reason_names (the codes of stop_reason, also its flags).
 per replica ``(replica)``
     strain, energy_release_rate, velocity, velocity_stderr, velocity_points,
     velocity_steadiness, propagated, stop_reason, final_time, final_crack_length.
@@ -69,13 +73,14 @@ import zarr
 
 from . import interrupt
 from .version import __version__
-from .metadata import UNIT_NAMES, annotate, attributes
+from .metadata import UNIT_NAMES, UNIT_SYSTEM, annotate, attributes
 
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 # version 1: no checksums and no chunk manifest; version 2: no units, coordinates or consolidated
 # metadata (open_results adds the first two in memory); version 3: no digests (the manifest of a
-# complete store, the checkpoint's). All are read, never resumed.
-READABLE_SCHEMAS = (1, 2, 3, 4)
+# complete store, the checkpoint's); version 4: the model units as ``units`` (``d/time``), no flags and no
+# unit_system (open_results reads each in this schema's terms). All are read, never resumed.
+READABLE_SCHEMAS = (1, 2, 3, 4, 5)
 STATUSES = ("running", "complete", "failed", "interrupted")
 EVENT_CHUNK = 2**17  # events per chunk (1 MiB of times): a flush appends to one or two chunks
 CHUNK_BYTES = 4 * 2**20  # the field, checkpoint arrays and results: chunks of a few MiB, cut along the first axis
@@ -130,7 +135,7 @@ class StoreLock:
     """An exclusive, non-blocking ``flock`` on ``<store>.lock``, held while a run writes ``store``.
 
     The lock file stays behind (it is only a name); the lock is the kernel's, released when the
-    holder exits or dies. The file records the holder (pid, host) for the error message."""
+    holder exits or dies. While held, the file records the holder (pid, host) for the error message."""
 
     def __init__(self, store: str | Path):
         self.store = Path(store)
@@ -159,6 +164,10 @@ class StoreLock:
 
     def release(self) -> None:
         if self._fd is not None:
+            try:  # the holder is named only while it holds: a relaunch refused under the lock leaves the file as found
+                os.ftruncate(self._fd, 0)
+            except OSError:
+                pass  # a file system gone read-only: the stale name is harmless, the flock is the lock
             os.close(self._fd)  # closing the only descriptor drops the flock
             self._fd = None
 
@@ -213,7 +222,7 @@ class ZarrWriter:
                 root.update_attributes({**attrs, "schema_version": SCHEMA_VERSION, "warpcrack_version": __version__,
                                         "status": "running", "committed_samples": 0, "committed_events": 0,
                                         "record_arrays": record, "writer": _holder(), "units": UNIT_NAMES,
-                                        "replica_coordinates": list(replica_coords)})
+                                        "unit_system": UNIT_SYSTEM, "replica_coordinates": list(replica_coords)})
                 os.rename(building, self.path)
         except OSError as exc:
             kind = StorageError if storage_cause(exc) is not None else StoreError
@@ -694,7 +703,7 @@ def _attributes(path: Path):
 ATTRIBUTE_TYPES = {"model": str, "protocol": str, "config": dict, "record_arrays": list, "units": dict}
 OPTIONAL_ATTRIBUTE_TYPES = {"error": str, "interruption": dict, "stop_reason_names": dict, "summary_names": dict,
                             "replica_coordinates": list, "writer": dict, "resumed": int, "manifest": dict,
-                            "shard": dict}
+                            "shard": dict, "unit_system": str}
 PROTOCOL_NAMES = ("static", "dynamic")
 # what every complete store holds, a shard's too (schema 4; the manifest names the rest)
 COMPLETE_ARRAYS = ("replica", "row", "column", "sample", "event", *SERIES_NAMES, *EVENT_NAMES, "displacement",
@@ -870,14 +879,14 @@ def open_task_store(path: str | Path, config: dict):
         shutil.rmtree(path)
     group = zarr.open_group(str(path), mode="w-", zarr_format=3)
     group.update_attributes({"status": "running", "warpcrack_version": __version__, "config": config,
-                             "units": UNIT_NAMES})
+                             "units": UNIT_NAMES, "unit_system": UNIT_SYSTEM})
     return group
 
 
-# keys that change no result: the progress bar, Warp's messages, the flush cadence, plots, where kernels are
-# cached, and how many processes share the replicas (a sharded run is bitwise the same: tests/test_shards.py)
+# keys that change no result: the progress bar, Warp's messages, the flush cadence, plots and their format, where
+# kernels are cached, and how many processes share the replicas (a sharded run is bitwise the same: test_shards.py)
 VOLATILE_KEYS = (("run", "progress"), ("run", "verbose"), ("output", "flush_seconds"), ("output", "plots"),
-                 ("run", "kernel_cache"), ("run", "workers"))
+                 ("output", "figure_format"), ("run", "kernel_cache"), ("run", "workers"))
 
 
 def _comparable(config: dict | None) -> dict | None:
@@ -921,9 +930,11 @@ def open_results(path: str | Path):
 
     Every dimension has an index coordinate; the per-replica inputs (``strain`` or ``speed``) and
     the static reference's ``static_strain`` are indexed coordinates, so ``ds.sel(strain=0.3)``
-    selects a replica; every variable has ``units`` and ``long_name`` (also for stores written
-    before them). The dataset's ``attrs`` carry the store's status; a store whose status is not
-    ``complete`` is partial (running, killed, interrupted or failed) and says so.
+    selects a replica; every variable is described in :mod:`warpcrack.metadata`'s CF terms (also for
+    stores written before them: :func:`~warpcrack.metadata.annotate`). The attributes are netCDF types
+    only (:func:`netcdf_attributes`), so ``ds.to_netcdf(path)`` writes the Dataset as it is. They carry
+    the store's status; a store whose status is not ``complete`` is partial (running, killed,
+    interrupted or failed) and says so.
     """
     import xarray as xr
 
@@ -934,7 +945,57 @@ def open_results(path: str | Path):
         coordinates.update(described.pop("coordinates", "").split())
     ds = xr.Dataset(variables, attrs=attrs)
     inputs = attrs.get("replica_coordinates") or [n for n in ("strain", "speed") if n in ds]  # schema <= 2
-    return with_coordinates(ds, [*coordinates, *inputs, *(["static_strain"] if "static_velocity" in ds else [])])
+    ds = with_coordinates(ds, [*coordinates, *inputs, *(["static_strain"] if "static_velocity" in ds else [])])
+    ds.attrs = netcdf_attributes(ds.attrs)
+    return ds
+
+
+JSON_ATTRIBUTES = "json_attributes"  # the root attribute naming those that hold JSON text
+
+
+def _is_number(value) -> bool:
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+
+
+def netcdf_attributes(attrs: dict) -> dict:
+    """``attrs`` in netCDF types only: text and numbers as they are, a list of numbers as it is (an array
+    once written); anything else (a dict, a list of text, a bool, None) as its JSON text, its name listed
+    in ``json_attributes`` (:func:`attribute` decodes it). Idempotent."""
+    encoded = str(attrs.get(JSON_ATTRIBUTES, "")).split()
+    out = {}
+    for key, value in attrs.items():
+        if key == JSON_ATTRIBUTES:
+            continue
+        if isinstance(value, str) or _is_number(value) or (isinstance(value, np.ndarray) and value.ndim == 1
+                                                           and value.dtype.kind in "iuf"):
+            out[key] = value
+        elif isinstance(value, (list, tuple)) and value and all(_is_number(v) for v in value):
+            out[key] = list(value)
+        else:
+            out[key] = json.dumps(value.tolist() if isinstance(value, np.ndarray) else value)
+            encoded.append(key)
+    encoded = [key for key in dict.fromkeys(encoded) if key in out]
+    if encoded:
+        out[JSON_ATTRIBUTES] = " ".join(encoded)
+    return out
+
+
+def attribute(source, key: str, default=None):
+    """The root attribute ``key`` of ``source`` (a Dataset from :func:`open_results`, or a store's own
+    attributes, a dict) as the store holds it: JSON text named in ``json_attributes`` decoded (a dict, a
+    list, ...); ``default`` when absent."""
+    attrs = getattr(source, "attrs", source)
+    if key not in attrs:
+        return default
+    value = attrs[key]
+    if isinstance(value, str) and key in str(attrs.get(JSON_ATTRIBUTES, "")).split():
+        return json.loads(value)
+    return value
+
+
+def stored_config(source) -> dict:
+    """The resolved config a run was made with (:func:`attribute` ``config``; empty when the store has none)."""
+    return attribute(source, "config", {})
 
 
 def with_coordinates(ds, names):
