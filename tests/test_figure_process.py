@@ -14,14 +14,16 @@ SMALL = ["lattice.width=220", "lattice.crack_length=50", "run.progress=false", "
 
 @pytest.fixture(scope="module")
 def stores(tmp_path_factory):
-    """A complete static store and a dynamic one (with its static reference), figures not drawn."""
+    """A complete static store, one that asks for vector figures, and a dynamic one (with its static
+    reference), figures not drawn."""
     root = tmp_path_factory.mktemp("stores")
     run(composed(*SMALL, "load.strain=[0.2,0.3]"), root / "static")
+    run(composed(*SMALL, "load.strain=[0.2,0.3]", "output.figure_format=pdf"), root / "static_pdf")
     run(composed(*SMALL, "+experiment=dynamic", "load.U=[0.05]", "analysis.static_points=3"), root / "dynamic")
-    return {name: root / name / "results.zarr" for name in ("static", "dynamic")}
+    return {name: root / name / "results.zarr" for name in ("static", "static_pdf", "dynamic")}
 
 
-@pytest.mark.parametrize("protocol", ["static", "dynamic"])
+@pytest.mark.parametrize("protocol", ["static", "static_pdf", "dynamic"])
 def test_the_child_draws_the_same_files_as_this_process(stores, protocol, tmp_path):
     store = stores[protocol]
     child = figure_process.FigureProcess()
@@ -33,6 +35,7 @@ def test_the_child_draws_the_same_files_as_this_process(stores, protocol, tmp_pa
     (tmp_path / "here").mkdir()
     here = plots.standard_figures(open_results(store), tmp_path / "here")
     assert [p.name for p in drawn] == [p.name for p in here] and len(here) >= 2
+    assert {p.suffix for p in drawn} == {".pdf" if protocol == "static_pdf" else ".png"}  # output.figure_format
     for a, b in zip(drawn, here):
         assert a.read_bytes() == b.read_bytes(), a.name
 

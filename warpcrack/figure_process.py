@@ -149,9 +149,9 @@ def _warm_up(plots) -> None:
     before a run's figures are asked for (and before the workers fork, which inherit them)."""
     import io
 
-    fig, ax = plots.plt.subplots(figsize=(2, 2))
-    ax.semilogy([1, 2], [1, 10], "o-", label="ε")
-    ax.set_xlabel("x")
+    fig, ax = plots._subplots(panel=(2, 2))  # the shared style, and its mathtext fonts
+    ax.semilogy([1, 2], [1, 10], "o-", label=r"$\varepsilon_0$")
+    ax.set_xlabel("$V/V_c$")
     ax.legend()
     fig.tight_layout()
     fig.savefig(io.BytesIO(), format="png", dpi=30)
