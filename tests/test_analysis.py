@@ -164,3 +164,128 @@ def test_the_vectorised_analysis_equals_the_reference_on_a_real_run():
         assert_close([fits.velocity[r]], [v], rtol=1e-12)
         # a steady crack's residuals and half-slope differences are near rounding: compared absolutely
         assert abs(fits.stderr[r] - err) < 1e-12 * v and abs(fits.steadiness[r] - steady) < 1e-12
+
+
+# -- what the analysis says it measured (issue 32, part 4) ----------------------------------------------------
+
+def steady_advances(replica: int, a0: int, stop: int, rate: float, t0: float = 0.0) -> dict:
+    """Crack-layer breaks of one replica: one column per 1/rate from a0 up to ``stop`` (exclusive)."""
+    columns = np.arange(a0, stop)
+    return {"replica": np.full(columns.size, replica), "time": t0 + (columns - a0 + 1) / rate, "column": columns}
+
+
+def joined(*parts) -> dict:
+    events = {k: np.concatenate([p[k] for p in parts]) for k in ("replica", "time", "column")}
+    events["row"] = np.full(events["time"].size, 5)
+    events["kind"] = np.zeros(events["time"].size, np.int64)
+    return events
+
+
+def test_every_empty_or_cut_curve_says_why_from_the_data():
+    """Five replicas, one per reason (analysis.CURVE_STATUS): a curve over the whole window, a tip that never
+    moved, one that stopped short of a0 + skip_start L, one with too few advances inside the window for a
+    stencil, and one whose advances all share one instant (a cascade)."""
+    from warpcrack.analysis import CURVE_STATUS
+
+    a0, L, stop = 20, 10, 200  # window [a0 + 2 L, stop - 2 L] = [40, 180]
+    cascade = steady_advances(4, a0, 150, 1.0)
+    cascade["time"] = np.where(cascade["column"] >= 35, 100.0, cascade["time"])  # all at one instant from 35 on
+    events = joined(steady_advances(0, a0, stop, 2.0), steady_advances(2, a0, 35, 1.0),
+                    steady_advances(3, a0, 44, 1.0), cascade)
+    bulk = np.array([np.nan, 50.0, 35.0, np.nan, np.nan])  # replica 2's bulk fails before its tip reaches 40
+    result = analyze_dynamic(events, np.full(5, 0.01), np.array([1, 4, 4, 3, 1]), bulk, height=L, spacing=1.0,
+                             crack_row=5, crack_length=a0, stop_column=stop, E=100.0, eta=80.0,
+                             strain_critical=0.32, epsilon_0=0.15, half_window=3, skip_start=2.0, skip_end=2.0,
+                             model="multi")
+    cover, attrs = result["per_replica"], result["attrs"]
+    assert [CURVE_STATUS[int(c)] for c in cover["curve_status"]] == [
+        "measured", "no_tip_advance", "window_not_reached", "too_few_advances", "simultaneous_advances"]
+    assert (attrs["curve_window_start"], attrs["curve_window_end"]) == (40.0, 180.0)
+    assert (attrs["curve_window_skip_start"], attrs["curve_window_skip_end"]) == (2.0, 2.0)
+    assert list(cover["crack_length_reached"]) == [stop, a0, 35, 44, 150]
+    here = result["curve"]["replica"] == 0
+    assert cover["curve_points"][0] == here.sum() > 0 and (cover["curve_points"][1:] == 0).all()
+    assert cover["curve_first_strain"][0] == result["curve"]["strain"][here].min()
+    assert np.isnan(cover["curve_first_strain"][1:]).all()
+    # the printed lines: one per replica, each with its reason and the numbers behind it
+    from warpcrack.tasks.curve import format_table
+
+    summary = {"protocol": "dynamic", "model": "multi", "speed": np.full(5, 0.01),
+               "stop_reason": ["reached_edge", "bulk_failure", "bulk_failure", "time_limit", "reached_edge"],
+               **cover, **attrs}
+    text = format_table(summary)
+    assert "over crack lengths [40, 180] d = [a0 + 2 L, stop column - 2 L]" in text
+    assert "U = 0.01: no V(eps) point: the tip never advanced before bulk failure at eps = 0.0500" in text
+    assert ("no V(eps) point: the crack did not advance past a0 + 2 L = 40 d (it reached 35 d) before bulk "
+            "failure at eps = 0.0350") in text
+    assert "too few tip advances inside the window [40, 180] d" in text and "share fewer than three" in text
+    assert f"V(eps) from eps = {cover['curve_first_strain'][0]:.4f}" in text and "closes at 180 d" in text
+    many = format_table({**summary, **{k: np.tile(v, 3) for k, v in cover.items()}, "speed": np.full(15, 0.01),
+                         "stop_reason": summary["stop_reason"] * 3, "relevant_speed_ratio": np.full(15, 0.08)})
+    assert "3 of 15 speeds (U = 0.01 to 0.01): no V(eps) point: the tip never advanced" in many  # a line per reason
+
+
+def test_each_model_fits_c2_against_its_own_speed_scale():
+    """The paper's Delta = c2 U / U_c,m is the multi model's (Eq. 8); the single model's scale is U_c = E d / eta
+    (Eq. 2), N times larger, so the same bounds give it a c2 N times larger; the store names the scale."""
+    a0, L = 20, 10
+    speed = np.array([0.001, 0.002, 0.004])
+    events = joined(*(steady_advances(r, a0, 30, 1.0, t0=(1 + 0.3 * u / 0.125) * 0.15 * L / u - 1.0)
+                      for r, u in enumerate(speed)))
+    common = dict(height=L, spacing=1.0, crack_row=5, crack_length=a0, stop_column=100, E=100.0, eta=80.0,
+                  strain_critical=0.32, epsilon_0=0.15, half_window=3, skip_start=1.0, skip_end=1.0)
+    args = (events, speed, np.full(3, 3), np.full(3, np.nan))
+    multi = analyze_dynamic(*args, model="multi", **common)["attrs"]
+    single = analyze_dynamic(*args, model="single", **common)["attrs"]
+    assert (multi["c2_against"], single["c2_against"]) == ("U_over_Ucm", "U_over_Uc")
+    np.testing.assert_allclose(multi["c2_min"], 0.3, rtol=1e-9)
+    np.testing.assert_allclose(single["c2_min"], 0.3 * L, rtol=1e-9)  # U/U_c = (U/U_c,m) / N
+    assert multi["c2_min_points"] == 3 and multi["c2_max_points"] == 0  # no bulk failure: eps_max not seen
+    np.testing.assert_allclose(single["relevant_speed_ratio"], speed / 1.25)
+
+
+def test_a_fit_from_fewer_than_three_points_has_no_error_and_prints_none():
+    from warpcrack.analysis import fit_through_origin
+    from warpcrack.tasks.curve import _fixed, format_table
+
+    c, err, n = fit_through_origin(np.array([1.0, 2.0]), np.array([1.1, 1.9]))
+    assert n == 2 and np.isfinite(c) and np.isnan(err)
+    assert all(np.isfinite(fit_through_origin(np.arange(1.0, 4.0), np.array([1.1, 1.9, 3.2]))[:2]))
+    summary = {"protocol": "dynamic", "model": "single", "speed": [0.02, 0.5], "relevant_speed_ratio": [0.016, 0.4],
+               "epsilon_min": [0.1511, 0.1511], "epsilon_max": [0.32, 0.32], "epsilon_max_observed": [False, True],
+               "delta_min": [-9.4e-9, -0.0], "delta_max": [0.0, 1.4e-5],
+               "stop_reason": ["reached_edge", "bulk_failure"],
+               "epsilon_0": 0.1511, "linear_regime": 0.3, "c2_against": "U_over_Uc",
+               **{f"c2_{b}{s}": v for b, (c_, e_, n_) in {"min": (-1.8e-7, np.nan, 2), "max": (3.5e-5, np.nan, 1),
+                                                           "min_linear": (-5.8e-7, np.nan, 1),
+                                                           "max_linear": (np.nan, np.nan, 0)}.items()
+                  for s, v in (("", c_), ("_stderr", e_), ("_points", n_))}}
+    text = format_table(summary)
+    assert "+-" not in text and "nan" not in text and "-0.0000" not in text and "-0.000 " not in text
+    assert "c2 U/U_c over all U" in text and "(2 speeds, no error bar)" in text and "none (no speed" in text
+    assert "-9.4e-09" in text and "1.4e-05" in text  # a value too small for four decimals keeps its digits
+    assert _fixed(-0.0, 9) == "   0.0000" and _fixed(-3e-5, 9).strip() == "-3.0e-05" and _fixed(0.5, 6) == "0.5000"
+
+
+def test_a_glassy_cascade_is_one_category_in_the_fit_the_table_and_the_flags():
+    from warpcrack.analysis import VELOCITY_STATUS
+    from warpcrack.metadata import attributes, flag_names
+    from warpcrack.tasks.curve import format_table
+
+    a = np.arange(100, 400)
+    fits = [fit_velocity(np.full(a.size, 3.5), a, (150, 380), 20), fit_velocity(a / 2.0, a, (150, 380), 20),
+            fit_velocity(a[:30] / 2.0, a[:30], (120, 380), 20), fit_velocity(np.where(a < 300, 1.0, 2.0), a,
+                                                                                (150, 380), 20)]
+    assert [VELOCITY_STATUS[f.status] for f in fits] == ["glassy_cascade", "measured", "too_few_advances", "bursts"]
+    assert flag_names(attributes("velocity_status")) == VELOCITY_STATUS  # the store's flags are the analysis'
+    summary = {"protocol": "static", "strain": [0.2, 0.3], "G_over_Gc": [0.39, 0.88], "velocity": [2.46, np.inf],
+               "V_over_Vc": [1.97, np.inf], "stop_reason": ["reached_edge", "reached_edge"],
+               "velocity_status": np.array([0, 3]), "velocity_window_start": 100.0, "velocity_window_end": 250.0,
+               "velocity_window_skip_start": 5.0, "velocity_window_skip_end": 3.0}
+    rows = format_table(summary).splitlines()
+    assert rows[0].endswith("V is") and rows[2].split()[2] == "inf" and rows[2].endswith("glassy_cascade")
+    assert any(r.startswith("glassy_cascade: the crack crossed the window at one instant") for r in rows)
+    assert "over crack lengths [100, 250] d = [a0 + 5 L, stop column - 3 L]" in rows[-1]
+    plain = format_table({**summary, "velocity": [2.46, 3.0], "V_over_Vc": [1.97, 2.4],
+                          "velocity_status": np.array([0, 0])})
+    assert "V is" not in plain  # every V measured: the table the README shows

@@ -64,8 +64,8 @@ def test_slow_pulling_reproduces_the_static_curve(tmp_path, model, U):
     dev = ds["curve_deviation"].values
     assert ds.sizes["curve_point"] > 100 and np.isfinite(dev).sum() > 100
     assert np.nanmax(np.abs(dev)) < 0.02, np.nanmax(np.abs(dev))
-    assert summary["stop_reason"] == ["reached_edge"]
-    assert -1e-6 < summary["delta_min"][0] < 0.02  # the crack starts close to the static threshold
+    assert summary.stop_reason == ("reached_edge",)
+    assert -1e-6 < summary.dynamic.delta_min[0] < 0.02  # the crack starts close to the static threshold
     # the analysis works on the store reopened from disk, with the same answer
     again = analyze_store(ds)
     np.testing.assert_array_equal(again["curve"]["velocity"], ds["curve_velocity"].values)

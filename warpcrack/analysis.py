@@ -7,7 +7,9 @@ the stationary window ``[a0 + skip_start L, stop - skip_end L]`` (in columns), w
 excludes the start transient and the approach to the right edge. Fewer than
 ``min_points`` tip advances inside the window gives ``V = NaN`` with ``velocity_ok = False``;
 a tip that crossed the whole window at one instant (the Zener lattice's glassy cascade, which no
-inertia slows) gives ``V = inf``.
+inertia slows) gives ``V = inf``. Each V's category is a code of :data:`VELOCITY_STATUS`, and each
+dynamic V(eps) curve's (empty, or why not) one of :data:`CURVE_STATUS`; both are stored with CF
+``flag_values`` and ``flag_meanings``, so that a glassy cascade is one category everywhere.
 
 Scales (paper Eqs. 9-10): ``V_c = E d / eta``, ``G = E eps^2 L / 2``, ``G_c = E eps_c^2 L / 2``.
 """
@@ -17,6 +19,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from .metadata import FLAGS, flag_names
 
 
 def velocity_scale(E: float, eta: float, spacing: float) -> float:
@@ -130,6 +134,16 @@ def tip_history(event_time: np.ndarray, event_column: np.ndarray, initial_length
     return tip_histories(np.zeros(event_time.size, np.int64), event_time, event_column, 1, initial_length).of(0)
 
 
+# the category of a fitted V (the stored ``velocity_status``): code -> CF flag meaning
+VELOCITY_STATUS = flag_names(FLAGS["velocity_status"])
+VELOCITY_STATUS_TEXT = {
+    "measured": "V measured",
+    "too_few_advances": "too few tip advances inside the window: V not measured (NaN)",
+    "bursts": "springs failing in bursts (a half of the window holds fewer than two instants): V not measured (NaN)",
+    "glassy_cascade": "the crack crossed the window at one instant (V = inf: no inertia slows it)",
+}
+
+
 @dataclass(frozen=True)
 class VelocityFit:
     velocity: float  # d / time; NaN when not measurable
@@ -137,6 +151,7 @@ class VelocityFit:
     points: int  # tip advances inside the window
     steadiness: float  # |V(first half) - V(second half)| / V, NaN when not measurable
     ok: bool
+    status: int  # a code of VELOCITY_STATUS
 
 
 @dataclass(frozen=True)
@@ -148,13 +163,14 @@ class VelocityFits:
     points: np.ndarray  # [R] int64
     steadiness: np.ndarray  # [R] float64
     ok: np.ndarray  # [R] bool
+    status: np.ndarray  # [R] int8: codes of VELOCITY_STATUS
 
     def __len__(self) -> int:
         return self.velocity.size
 
     def __getitem__(self, r: int) -> VelocityFit:
         return VelocityFit(float(self.velocity[r]), float(self.stderr[r]), int(self.points[r]),
-                           float(self.steadiness[r]), bool(self.ok[r]))
+                           float(self.steadiness[r]), bool(self.ok[r]), int(self.status[r]))
 
     def __iter__(self):
         return (self[r] for r in range(len(self)))
@@ -216,7 +232,8 @@ def fit_velocities(histories: TipHistories, window: tuple[float, float], min_poi
     stderr = np.where(nan, np.nan, np.where(instant, 0.0, stderr))
     steadiness = np.where(nan, np.nan, np.where(instant, 0.0, steadiness))
     ok = ~nan & (instant | (slope > 0))
-    return VelocityFits(velocity, stderr, n.astype(np.int64), steadiness, ok)
+    status = np.select([few, bursts, instant], [1, 2, 3], 0).astype(np.int8)  # VELOCITY_STATUS
+    return VelocityFits(velocity, stderr, n.astype(np.int64), steadiness, ok, status)
 
 
 def fit_velocity(times: np.ndarray, lengths: np.ndarray, window: tuple[float, float], min_points: int) -> VelocityFit:
@@ -234,9 +251,17 @@ def break_band(displacement_scale: float, spacing: float) -> float:
     return 8.0 * float(np.finfo(np.float32).eps) * displacement_scale / spacing
 
 
-def stationary_window(crack_length: int, stop_column: int, height: int, skip_start: float, skip_end: float) -> tuple[float, float]:
-    """Window of crack lengths (columns) used for V."""
+def stationary_window(crack_length: int, stop_column: int, height: int, skip_start: float,
+                      skip_end: float) -> tuple[float, float]:
+    """Window of crack lengths (columns) used for V: [a0 + skip_start L, stop - skip_end L]."""
     return crack_length + skip_start * height, stop_column - skip_end * height
+
+
+def window_attributes(prefix: str, window: tuple[float, float], skip_start: float, skip_end: float) -> dict:
+    """The window as netCDF-safe root attributes: ``PREFIX_start`` and ``PREFIX_end`` (crack lengths, d),
+    ``PREFIX_skip_start`` and ``PREFIX_skip_end`` (heights L past a0 and before the stop column)."""
+    return {f"{prefix}_start": float(window[0]), f"{prefix}_end": float(window[1]),
+            f"{prefix}_skip_start": float(skip_start), f"{prefix}_skip_end": float(skip_end)}
 
 
 def replica_velocities(events: dict, replica_count: int, crack_row: int, crack_length: int,
@@ -316,17 +341,18 @@ def dynamic_bounds(first_advance_strain, bulk_failure_strain, reached_edge, stra
     return np.asarray(first_advance_strain, dtype=np.float64), eps_max, observed
 
 
-def fit_through_origin(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
-    """Slope c and its standard error for y = c x (the paper's Delta = c2 U / U_c,m)."""
+def fit_through_origin(x: np.ndarray, y: np.ndarray) -> tuple[float, float, int]:
+    """Slope c, its standard error and the points it used, for y = c x (the paper's Delta = c2 U / U_c,m).
+    The error needs three points or more (NaN below: one or two residuals estimate no scatter)."""
     ok = np.isfinite(x) & np.isfinite(y)
     x, y = x[ok], y[ok]
     if x.size < 1:
-        return float("nan"), float("nan")
+        return float("nan"), float("nan"), 0
     c = float(x @ y / (x @ x))
-    if x.size < 2:
-        return c, float("nan")
+    if x.size < 3:
+        return c, float("nan"), int(x.size)
     resid = y - c * x
-    return c, float(np.sqrt(resid @ resid / (x.size - 1) / (x @ x)))
+    return c, float(np.sqrt(resid @ resid / (x.size - 1) / (x @ x))), int(x.size)
 
 
 def log_interpolate(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray:
@@ -343,7 +369,44 @@ def log_interpolate(x: np.ndarray, xp: np.ndarray, fp: np.ndarray) -> np.ndarray
     return np.where((x >= xp.min()) & (x <= xp.max()), y, np.nan)
 
 
-LINEAR_REGIME = 0.3  # U / U_c,m up to which the c2 "linear" fits take points
+LINEAR_REGIME = 0.3  # U / U_crit (the model's own speed scale) up to which the c2 "linear" fits take points
+
+# why a replica's dynamic V(eps) curve has the points it has (the stored ``curve_status``): code -> CF flag meaning
+CURVE_STATUS = flag_names(FLAGS["curve_status"])
+
+
+def speed_scale(model: str, E: float, eta: float, spacing: float, height: int) -> tuple[float, str]:
+    """(U_crit, the name of the per-replica U / U_crit variable): the speed scale the paper gives the model,
+    U_c = E d / eta for the single-relaxation (and the Zener) lattice, whose network stretches homogeneously
+    (paper Eq. 2), U_c,m = U_c / N for the multi model (Eq. 7, the scale of its Delta = c2 U / U_c,m, Eq. 8)."""
+    u_c, u_cm = critical_speeds(E, eta, spacing, height)
+    return (u_cm, "U_over_Ucm") if model == "multi" else (u_c, "U_over_Uc")
+
+
+def curve_coverage(histories: TipHistories, curve_replica: np.ndarray, curve_strain: np.ndarray,
+                   window: tuple[float, float], half_window: int, initial_length: int) -> dict:
+    """What each replica's V(eps) curve covers, and why it is empty where it is, from the tip advances
+    ``histories`` it was fitted from (those before bulk failure) and the curve (``curve_replica``,
+    ``curve_strain``: [n]). Returns name -> [R]: ``curve_points`` (int32), ``curve_first_strain`` and
+    ``curve_last_strain`` (f8, NaN for an empty curve), ``crack_length_reached`` (int32, d: the longest
+    crack it grew, a0 for a tip that never moved) and ``curve_status`` (int8, codes of :data:`CURVE_STATUS`)."""
+    R = histories.replica_count
+    points = np.bincount(curve_replica, minlength=R).astype(np.int32)
+    first = np.full(R, np.inf)
+    last = np.full(R, -np.inf)
+    np.minimum.at(first, curve_replica, curve_strain)
+    np.maximum.at(last, curve_replica, curve_strain)
+    reached = np.full(R, initial_length, dtype=np.int64)
+    np.maximum.at(reached, histories.replica, histories.length)
+    inside = (histories.length >= window[0]) & (histories.length <= window[1])
+    in_window = np.bincount(histories.replica[inside], minlength=R)
+    moved = np.diff(histories.offsets) > 0
+    status = np.select([points > 0, ~moved, reached < window[0], in_window < 2 * int(half_window) + 1],
+                       [0, 1, 2, 3], 4).astype(np.int8)
+    empty = points == 0
+    return {"curve_points": points, "curve_first_strain": np.where(empty, np.nan, first),
+            "curve_last_strain": np.where(empty, np.nan, last), "crack_length_reached": reached.astype(np.int32),
+            "curve_status": status}
 
 
 def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bulk_failure_time: np.ndarray, *,
@@ -354,12 +417,16 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
 
     Works on live results and on a store reopened from disk alike. ``epsilon_0`` is the
     static threshold; ``stop_reason`` uses the driver's codes (1 reached edge, 4 bulk failure).
+    The V(eps) curve is taken over the crack lengths [a0 + skip_start L, stop - skip_end L]
+    (:func:`stationary_window`, stored as ``curve_window_*``); c2 is fitted against U over the
+    model's own speed scale (:func:`speed_scale`, named by ``c2_against``).
     Returns {"per_replica": name -> [R], "curve": name -> [n] (flat over replicas), "attrs": {...}}.
     """
     L = height * spacing
     R = speed.size
     u_c, u_cm = critical_speeds(E, eta, spacing, height)
-    window = (crack_length + skip_start * height, stop_column - skip_end * height)
+    scale, against = speed_scale(model, E, eta, spacing, height)
+    window = stationary_window(crack_length, stop_column, height, skip_start, skip_end)
     histories = crack_tip_histories(events, R, crack_row, crack_length)
     moved = np.diff(histories.offsets) > 0
     first_time = np.full(R, np.nan)
@@ -372,34 +439,36 @@ def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bu
     replica, ct, ca, cv = local_velocity_curves(histories, half_window, window)
     curve = {"replica": replica.astype(np.int32), "time": ct, "strain": speed[replica] * ct / L,
              "crack_length": ca.astype(np.int32), "velocity": cv}
-    ratio = speed / (u_cm if model == "multi" else u_c)
+    coverage = curve_coverage(histories, replica, curve["strain"], window, half_window, crack_length)
+    x = speed / scale
     delta_min = (eps_min - epsilon_0) / epsilon_0
     delta_max = (strain_critical - eps_max) / strain_critical
-    x = speed / u_cm
     delta_max_seen = np.where(observed, delta_max, np.nan)
-    c2_min, c2_min_err = fit_through_origin(x, delta_min)
-    c2_max, c2_max_err = fit_through_origin(x, delta_max_seen)
-    # the paper's relation is linear for U well below U_c,m: fit that regime on its own too
+    fits = {"c2_min": fit_through_origin(x, delta_min), "c2_max": fit_through_origin(x, delta_max_seen)}
+    # the paper's relation is linear for U well below the speed scale: fit that regime on its own too
     linear = x <= LINEAR_REGIME
-    c2_min_lin, c2_min_lin_err = fit_through_origin(x[linear], delta_min[linear])
-    c2_max_lin, c2_max_lin_err = fit_through_origin(x[linear], delta_max_seen[linear])
+    fits["c2_min_linear"] = fit_through_origin(x[linear], delta_min[linear])
+    fits["c2_max_linear"] = fit_through_origin(x[linear], delta_max_seen[linear])
+    fit_attrs = {}
+    for name, (c, err, n) in fits.items():
+        fit_attrs.update({name: c, f"{name}_stderr": err, f"{name}_points": n})
     return {
         "per_replica": {"U_over_Uc": speed / u_c, "U_over_Ucm": speed / u_cm, "epsilon_min": eps_min,
                         "epsilon_max": eps_max, "epsilon_max_observed": observed,
                         "delta_min": delta_min, "delta_max": delta_max,
-                        "bulk_failure_strain": speed * bulk_failure_time / L},
+                        "bulk_failure_strain": speed * bulk_failure_time / L, **coverage},
         "curve": curve,
-        "attrs": {"U_c": u_c, "U_c_m": u_cm, "epsilon_0": epsilon_0, "c2_min": c2_min, "c2_min_stderr": c2_min_err,
-                  "c2_max": c2_max, "c2_max_stderr": c2_max_err, "c2_min_linear": c2_min_lin,
-                  "c2_min_linear_stderr": c2_min_lin_err, "c2_max_linear": c2_max_lin,
-                  "c2_max_linear_stderr": c2_max_lin_err, "linear_regime": LINEAR_REGIME,
-                  "relevant_speed_ratio": ratio.tolist()},
+        "attrs": {"U_c": u_c, "U_c_m": u_cm, "epsilon_0": epsilon_0, **fit_attrs, "c2_against": against,
+                  "c2_speed_scale": scale, "linear_regime": LINEAR_REGIME, "relevant_speed_ratio": x.tolist(),
+                  **window_attributes("curve_window", window, skip_start, skip_end)},
     }
 
 
 def analyze_store(ds, half_window: int | None = None) -> dict:
     """``analyze_dynamic`` of a dynamic-test store (an ``open_results`` Dataset), from its own config."""
-    cfg = ds.attrs["config"]
+    from .store import stored_config
+
+    cfg = stored_config(ds)
     m, lat, ana = cfg["model"], cfg["lattice"], cfg["analysis"]
     crack_row = lat["height"] // 2 if lat["crack_row"] is None else lat["crack_row"]
     speed = ds["speed"].values

@@ -5,11 +5,44 @@ other than stepping takes long (the first run's compile), then the columns done 
 host read. It observes and never changes the run. :class:`Bar` draws it in this process (tqdm,
 on stderr); :class:`Reporter` sends it from a shard's worker to the parent, whose
 :class:`ShardBars` draws one bar over all shards.
+
+A bar redraws its line in place, which only a terminal of its own shows: several jobs of a launcher
+(joblib's ``hydra/launcher=local``, submitit) sharing one terminal overwrite each other's bars and the
+tables printed between them, and a log file fills with carriage returns. So a job of such a launcher,
+or a run whose stderr is no terminal, writes whole lines instead, at most one a minute, each tagged
+with its job (:func:`launcher_job`).
 """
 
 from __future__ import annotations
 
+import sys
 import time
+
+
+def launcher_job() -> int | None:
+    """The job number of this process's multirun job when a launcher other than Hydra's basic one runs it
+    (joblib, submitit: jobs in parallel, sharing the console), else None."""
+    try:
+        from hydra.core.hydra_config import HydraConfig
+        from hydra.types import RunMode
+    except ImportError:
+        return None
+    if not HydraConfig.initialized():
+        return None
+    hydra_cfg = HydraConfig.get()
+    if hydra_cfg.mode != RunMode.MULTIRUN:
+        return None
+    launcher = str((hydra_cfg.get("launcher") or {}).get("_target_", ""))
+    if launcher.endswith("BasicLauncher"):  # jobs one after another in this process: a bar of its own
+        return None
+    return int(hydra_cfg.job.num)
+
+
+def _is_terminal(stream) -> bool:
+    try:
+        return bool(stream.isatty())
+    except (AttributeError, ValueError):  # no isatty, or closed
+        return False
 
 
 class Progress:
@@ -29,23 +62,32 @@ class Progress:
 
 
 class Bar(Progress):
-    """A tqdm bar on stderr."""
+    """A tqdm bar on stderr; in a launcher's job, or when stderr is no terminal, :class:`Lines` instead."""
 
-    def __init__(self):
+    def __init__(self, stream=None):
+        self._stream = stream
+        job = launcher_job()
+        self._lines = Lines(stream, job) if job is not None or not _is_terminal(stream or sys.stderr) else None
         self._bar = None
         self._label = ""
 
     def start(self, total: int, label: str) -> None:
+        if self._lines is not None:
+            return self._lines.start(total, label)
         from tqdm.auto import tqdm
 
         self._label = label
-        self._bar = tqdm(total=total, unit="col", desc=label, mininterval=1.0, leave=False)
+        self._bar = tqdm(total=total, unit="col", desc=label, mininterval=1.0, leave=False, file=self._stream)
 
     def note(self, text: str) -> None:
+        if self._lines is not None:
+            return self._lines.note(text)
         if self._bar is not None:
             self._bar.set_description_str(f"{self._label}: {text}", refresh=True)
 
     def update(self, done: int, running: int, earliest_time: float) -> None:
+        if self._lines is not None:
+            return self._lines.update(done, running, earliest_time)
         if self._bar is None:
             return
         if self._bar.desc != self._label:
@@ -55,9 +97,50 @@ class Bar(Progress):
         self._bar.update(done - self._bar.n)
 
     def close(self) -> None:
+        if self._lines is not None:
+            return self._lines.close()
         if self._bar is not None:
             self._bar.close()
             self._bar = None
+
+
+class Lines(Progress):
+    """Progress as whole lines on ``stream`` (stderr), each written at once and tagged with the launcher's
+    ``job`` number: the start, each note, the columns done at most every ``interval`` seconds, and the end."""
+
+    def __init__(self, stream=None, job: int | None = None, interval: float = 60.0):
+        self._stream, self.interval = stream, interval
+        self._tag = f"[job {job}] " if job is not None else ""
+        self._label, self._total, self._done, self._started, self._last = "", 0, 0, 0.0, 0.0
+        self._note = None
+
+    def _say(self, text: str) -> None:
+        stream = self._stream or sys.stderr
+        stream.write(f"{self._tag}{self._label}: {text}\n")
+        stream.flush()
+
+    def start(self, total: int, label: str) -> None:
+        self._label, self._total, self._done = label, max(int(total), 1), 0
+        self._started = self._last = time.monotonic()
+        self._say(f"started, {self._total} columns to advance over every replica")
+
+    def note(self, text: str) -> None:
+        if text != self._note:
+            self._note = text
+            self._say(text)
+
+    def update(self, done: int, running: int, earliest_time: float) -> None:
+        self._done = done
+        now = time.monotonic()
+        if now - self._last >= self.interval and running:
+            self._last = now
+            self._say(f"{100 * done / self._total:.0f}% ({done} of {self._total} columns), {running} replicas "
+                      f"running, the earliest at t = {earliest_time:.4g}")
+
+    def close(self) -> None:
+        if self._label:
+            self._say(f"ended, {self._done} of {self._total} columns in {time.monotonic() - self._started:.1f} s")
+            self._label = ""
 
 
 class Reporter(Progress):
