@@ -35,11 +35,17 @@ output:                 # warpcrack/store.py, warpcrack/plots.py
   store: results.zarr
   plots: true
   flush_seconds: 2.0
+  figure_format: png      # png | pdf | svg, for every figure
 
 hydra:
   callbacks:
     writable_output:    # warpcrack/cli.py: an unwritable run folder is one line, not Hydra's traceback
       _target_: warpcrack.cli.WritableOutput
+    sweep_summary:      # warpcrack/sweep_summary.py: a multirun's one summary, a line per job, once all have ended
+      _target_: warpcrack.sweep_summary.SweepSummary
+  # .hydra/ (config, hydra, overrides) is written by warpcrack/cli.py (JobRecord), not by Hydra before the task:
+  # a relaunch that the folder's store refuses then changes no file there
+  output_subdir: null
   job:
     name: warpcrack
     chdir: false

@@ -21,6 +21,7 @@ from hypothesis import HealthCheck, Phase, given, settings
 
 from warpcrack.crosscheck import check, command, compare, compose, run_both
 from warpcrack.simulation import StopReason
+from warpcrack.store import stored_config
 
 from crosscheck_cases import configurations
 
@@ -127,8 +128,8 @@ def test_the_bead_speed_of_a_stored_state_bounds_the_multi_model_rate(tmp_path):
     for vitrified in (False, True):
         extra = ["vitrification=tip_column", "vitrification.strain=0.2", "vitrification.modulus_ratio=20"] \
             if vitrified else []
-        ds = open_results(run(compose([*base, *extra]), tmp_path / str(vitrified))["store"])
-        m = ds.attrs["config"]["model"]
+        ds = open_results(run(compose([*base, *extra]), tmp_path / str(vitrified)).store)
+        m = stored_config(ds)["model"]
         for r in range(2):
             u = ds["displacement"].values[r].astype(np.float64)
             b = ds["bonds"].values[r]
@@ -155,7 +156,7 @@ def test_sync_cadence_changes_nothing(tmp_path):
     for integrator in ("chebyshev", "rk4"):
         for steps in (1, 200):
             cfg = compose([*base, f"model.window_integrator={integrator}", f"run.sync_steps={steps}"])
-            stores.append(open_results(run(cfg, tmp_path / f"{integrator}{steps}")["store"]))
+            stores.append(open_results(run(cfg, tmp_path / f"{integrator}{steps}").store))
     for a, b in (stores[:2], stores[2:]):
         for name in ("event_time", "event_row", "event_column", "event_kind", "bonds", "displacement"):
             np.testing.assert_array_equal(a[name].values, b[name].values, err_msg=name)

@@ -25,11 +25,12 @@ def overrides(units, *extra):
 def test_static_results_are_invariant_under_the_units(tmp_path, model):
     out = {u: run(composed(*overrides(u, f"model={model}", "load.strain=[0.2,0.3]")), tmp_path / u) for u in UNITS}
     a, b = out["standard"], out["changed"]
-    np.testing.assert_allclose(b["G_over_Gc"], a["G_over_Gc"], rtol=1e-12)
-    np.testing.assert_allclose(b["V_over_Vc"], a["V_over_Vc"], rtol=1e-4)
+    a, b = a.static, b.static
+    np.testing.assert_allclose(b.G_over_Gc, a.G_over_Gc, rtol=1e-12)
+    np.testing.assert_allclose(b.V_over_Vc, a.V_over_Vc, rtol=1e-4)
     # and V itself (columns per time) scales with the time unit eta / E alone
     tau = {u: UNITS[u][2] / UNITS[u][1] for u in UNITS}
-    np.testing.assert_allclose(b["velocity"] * tau["changed"], a["velocity"] * tau["standard"], rtol=1e-4)
+    np.testing.assert_allclose(b.velocity * tau["changed"], a.velocity * tau["standard"], rtol=1e-4)
 
 
 def test_dynamic_bounds_are_invariant_under_the_units(tmp_path):
@@ -41,4 +42,4 @@ def test_dynamic_bounds_are_invariant_under_the_units(tmp_path):
                                            "analysis.static_width=300")), tmp_path / u)
     a, b = out["standard"], out["changed"]
     for name in ("epsilon_min", "epsilon_max", "delta_min", "delta_max", "U_over_Ucm"):
-        np.testing.assert_allclose(b[name], a[name], rtol=1e-4, err_msg=name)
+        np.testing.assert_allclose(getattr(b.dynamic, name), getattr(a.dynamic, name), rtol=1e-4, err_msg=name)

@@ -15,6 +15,7 @@ The default suite runs a seeded sample of two tasks; ``-m slow`` runs every valu
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import random
 import signal
@@ -28,7 +29,7 @@ from omegaconf import OmegaConf
 from warpcrack.analysis import energy_release_rate
 from warpcrack.cli import _entry
 from warpcrack.simulation import StopReason
-from warpcrack.store import open_results
+from warpcrack.store import open_results, stored_config
 
 from test_input_fuzz import BAD, composed, leaves, outcome, with_override
 
@@ -59,7 +60,7 @@ def reads(key: str, settings) -> bool:
 
 
 NEUTRAL = ("run.sync_steps", "run.progress", "output.plots", "output.flush_seconds", "run.arrest_quiet_time")
-WALL_BUDGET_S = 240  # the slowest small task, the jump, takes ~40 s on the 2-core CPU
+WALL_BUDGET_S = 3600  # a hang guard (the slowest small task, the jump, takes ~40 s on 2 idle cores)
 
 
 class Hung(Exception):
@@ -146,7 +147,7 @@ def _undefined_by_design(path: str, result) -> bool:
     parts = path.split(".")
     if len(parts) < 4 or parts[1] != "models":
         return False
-    res = result["models"][parts[2]]
+    res = result.models[parts[2]]
     if parts[3] == "static_curve":
         return True
     if parts[3] == "deviation":
@@ -157,6 +158,8 @@ def _undefined_by_design(path: str, result) -> bool:
 def numbers(tree, path="result") -> dict:
     """Every number of a nested result by its path, but the wall times (of the run and of its phases):
     what must be finite where defined, and what a setting that changes no result must leave bitwise equal."""
+    if dataclasses.is_dataclass(tree) and not isinstance(tree, type):  # a typed result: its fields, not its config
+        tree = {f.name: getattr(tree, f.name) for f in dataclasses.fields(tree) if f.name not in ("config",)}
     if isinstance(tree, dict):
         return {p: v for k, sub in tree.items() if k not in ("wall_seconds", "phases")
                 for p, v in numbers(sub, f"{path}.{k}").items()}
@@ -187,7 +190,7 @@ def check(task, case, tmp_path, tmp_path_factory, capsys):
     for store in stores:
         ds = open_results(store)
         assert ds.attrs["status"] == "complete", store
-        run_cfg = OmegaConf.create(ds.attrs["config"])  # each run's own resolved config
+        run_cfg = OmegaConf.create(stored_config(ds))  # each run's own resolved config
         if "velocity" in ds and ds.attrs["protocol"] == "static":
             check_static_store(ds, run_cfg)
         if "epsilon_min" in ds:

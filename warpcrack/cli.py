@@ -11,6 +11,8 @@ from __future__ import annotations
 import logging
 import os
 import sys
+from contextlib import contextmanager
+from typing import TYPE_CHECKING
 
 import hydra
 from hydra.experimental.callback import Callback
@@ -21,6 +23,9 @@ from .config import CONFIG_DIR, ConfigError  # importing config registers its sc
 
 # Everything that imports Warp, scipy, zarr or matplotlib (the tasks) is imported where a run needs it, so
 # that --help and --cfg answer without loading them (tests/test_cli.py checks which modules they import).
+
+if TYPE_CHECKING:
+    from .api import JobRecord
 
 log = logging.getLogger("warpcrack")
 _single_run_in_this_process = False  # set by a run of Hydra's RUN mode: nothing else of ours is left to end
@@ -35,27 +40,31 @@ def hydra_entry(cfg: DictConfig) -> dict:
     hydra_cfg = HydraConfig.get()
     _single_run_in_this_process = hydra_cfg.mode == RunMode.RUN
     with interrupt.stop_signals():
-        return _entry(cfg, hydra_cfg.runtime.output_dir)
+        from .api import JobRecord
+
+        return _entry(cfg, hydra_cfg.runtime.output_dir, JobRecord.of_this_job(cfg))
 
 
-def _entry(cfg: DictConfig, output_dir: str) -> dict:
+def _entry(cfg: DictConfig, output_dir: str, record: JobRecord | None = None):
     """Validate, run and report ``cfg.task`` (:mod:`warpcrack.tasks`). Each way a run can end other than
     complete is one line on stderr and its own exit code: a bad config, device or store 2; a failed shard
     1; a stop signal 128 + the signal (a second signal too: the first names it); a write the file system
-    refused (full, read-only, not ours) 74, sysexits' EX_IOERR."""
+    refused (full, read-only, not ours) 74, sysexits' EX_IOERR.
+
+    The run is :func:`warpcrack.api.run_config`'s, the one path of every run; ``record``: Hydra's record of the
+    job (:class:`warpcrack.api.JobRecord`), which a refused relaunch leaves as it was."""
     from .device import DeviceError
     from .shards import ShardError
     from .simulation import NumericalInstabilityError
     from .state import EventLogOverflowError
     from .store import StorageError, StoreError, describe_refusal, storage_cause
-    from .tasks import task_module, validate
+    from .api import run_config
+    from .tasks import task_module
     from .timing import process_seconds
 
     started = process_seconds()  # Python's start, the imports and Hydra's compose
     try:
-        validate(cfg)  # every task: before any compute
-        task = task_module(cfg.task)
-        result = task.run(cfg, output_dir)
+        result = run_config(cfg, output_dir, record)  # every check before any compute
     except StorageError as exc:
         print(f"warpcrack: error: {exc}", file=sys.stderr)
         sys.exit(exc.exit_code)
@@ -84,8 +93,8 @@ def _entry(cfg: DictConfig, output_dir: str) -> dict:
         print(f"warpcrack: stopped at once by a second signal; the store resumes from its last checkpoint: run the "
               f"same command again (output folder {output_dir})", file=sys.stderr)
         sys.exit(130)
-    task.report(result)
-    print(wall_time_line(started, result.get("phases")), flush=True)
+    task_module(cfg.task).report(result)
+    print(wall_time_line(started, result.phases), flush=True)
     return result
 
 
@@ -170,10 +179,54 @@ def _run(args: list[str]) -> int:
     if _may_draw_figures(args):
         figure_process.prestart()  # its matplotlib imports overlap Hydra's compose and the run
     try:
-        hydra_entry()
+        with _hydra_raises_its_errors():
+            hydra_entry()
     except SystemExit as exc:
         return _exit_code(exc.code)
+    except Exception as exc:
+        return _report(exc, args)
     return 0
+
+
+@contextmanager
+def _hydra_raises_its_errors():
+    """Hydra prints a mistake it finds composing in several lines, advice to set HYDRA_FULL_ERROR included, and
+    exits 1 (``hydra._internal.utils.run_and_report``); with HYDRA_FULL_ERROR set it raises the exception
+    instead, which :func:`_report` makes one line. The variable is as the user had it once Hydra has returned."""
+    before = os.environ.get("HYDRA_FULL_ERROR")
+    os.environ["HYDRA_FULL_ERROR"] = "1"
+    try:
+        yield
+    finally:
+        if before is None:
+            os.environ.pop("HYDRA_FULL_ERROR", None)
+        else:
+            os.environ["HYDRA_FULL_ERROR"] = before
+
+
+def _report(exc: Exception, args: list[str]) -> int:
+    """A composition mistake: one line (:func:`warpcrack.composition.describe`), exit 2. Anything else (a bug
+    in a task): Hydra's own report of it, as without :func:`_hydra_raises_its_errors` (the traceback from the
+    task function on, exit 1; the whole one where the user set HYDRA_FULL_ERROR)."""
+    from .composition import describe
+
+    message = describe(exc, args)
+    if message is None:
+        from hydra._internal.utils import run_and_report
+
+        tb = exc.__traceback__  # from Hydra's run_job on, as run_and_report had it: it prints from the task on
+        while tb is not None and tb.tb_frame.f_code.co_name != "run_job":
+            tb = tb.tb_next
+
+        def raise_it():
+            raise exc.with_traceback(tb or exc.__traceback__)
+
+        try:
+            run_and_report(raise_it)
+        except SystemExit as stop:
+            return _exit_code(stop.code)
+    print(f"warpcrack: error: {message}", file=sys.stderr)
+    return 2
 
 
 def _may_draw_figures(args: list[str]) -> bool:

@@ -11,13 +11,14 @@ otherwise, moduli in units of ``E``'s unit, times in the unit of ``eta / E``'s u
 
 from __future__ import annotations
 
+import difflib
 import math
-from dataclasses import MISSING as MISSING_FACTORY, dataclass, field
+from dataclasses import MISSING as MISSING_FACTORY, dataclass, field, fields, is_dataclass
 from pathlib import Path, PurePath
 from typing import Any, List, Optional
 
 from hydra.core.config_store import ConfigStore
-from omegaconf import MISSING, ListConfig, OmegaConf
+from omegaconf import MISSING, DictConfig, ListConfig, OmegaConf
 
 from . import grids, overrides
 from .analysis import break_band, velocity_scale
@@ -125,7 +126,7 @@ class LoadConfig:
 
     protocol: str = MISSING  # "static": fixed grip at the applied strain; "dynamic": top pulled at speed U
     strain: List[float] = field(default_factory=lambda: [0.2])  # static: applied global strain per replica
-    U: List[float] = field(default_factory=lambda: [0.001])  # dynamic: pulling speed per replica (d E/eta units)
+    U: List[float] = field(default_factory=lambda: [0.001])  # dynamic: pulling speed per replica (length per time)
     strain_cap: float = 0.4  # dynamic: a replica stops once the global strain U t / L reaches this
 
 
@@ -268,6 +269,7 @@ class OutputConfig:
     store: str = "results.zarr"  # Zarr v3 store, relative to the run directory
     plots: bool = True
     flush_seconds: float = 2.0  # wall-clock interval between flushes to the store
+    figure_format: str = "png"  # every figure's file format: png | pdf | svg (FIGURE_FORMATS)
 
 
 @dataclass
@@ -310,6 +312,7 @@ PROTOCOLS = ("static", "dynamic")
 BREAK_SCOPES = ("all", "crack_layer")
 WINDOW_INTEGRATORS = ("auto", "chebyshev", "rk4")
 TASKS = ("curve", "threshold", "jump", "zener_jump", "rheology", "advise", "paper")
+FIGURE_FORMATS = ("png", "pdf", "svg")  # output.figure_format: raster, or vector for a paper
 TRIGGERS = ("global", "local")
 
 
@@ -553,14 +556,46 @@ def clip_static_strains(strains, lat, m):
     return np.minimum(strains, top), int(np.count_nonzero(strains > top))
 
 
+def unknown_key_message(where: Any, key: str) -> str:
+    """``key`` (dotted) is in no schema: one line, with the nearest key of its node if one is close, else the
+    node's keys. ``where``: the composed config (a DictConfig) or the schema (a dataclass) of ``key``'s parent
+    node."""
+    parent, _, leaf = key.rpartition(".")
+    known = _keys_of(where, parent)
+    prefix = f"{parent}." if parent else ""
+    if parent == "model":  # a key of another model's schema: say which model has it
+        owners = [name for name, schema in MODEL_SCHEMAS.items()
+                  if leaf in {f.name for f in fields(schema)} and leaf not in known]
+        if owners:
+            choose = " or ".join(f"model={name}" for name in owners)
+            return f"{key} is a setting of {choose} only, not of the model composed: add {choose}"
+    close = difflib.get_close_matches(leaf, known, n=1, cutoff=0.6)
+    if close:
+        return f"{key} is not a setting of warpcrack: did you mean {prefix}{close[0]}?"
+    node = f"{parent}'s" if parent else "the top-level"
+    return f"{key} is not a setting of warpcrack: allowed {node} keys {', '.join(known)}"
+
+
+def _keys_of(where: Any, parent: str) -> list[str]:
+    """The keys declared at ``parent`` (dotted; "" the root) of a composed config or a schema dataclass."""
+    if isinstance(where, DictConfig):
+        node = OmegaConf.select(where, parent) if parent else where
+        schema = OmegaConf.get_type(node) if isinstance(node, DictConfig) else None
+        if schema is not None and is_dataclass(schema):
+            return [f.name for f in fields(schema)]
+        return [str(k) for k in node.keys()] if isinstance(node, DictConfig) else []
+    if isinstance(where, type) and is_dataclass(where):
+        return [f.name for f in fields(where)]
+    return []
+
+
 def validate(cfg: Any) -> None:
     """Check every range of the groups that the schema types cannot express, before any compute
     (a task's own keys: :func:`warpcrack.tasks.validate`). Raises ConfigError, one line."""
     _resolved(cfg)
     unknown = _unknown_key(cfg)
     if unknown is not None:
-        raise ConfigError(f"{unknown} is not a setting of warpcrack (a typo, or added with '+'?): see conf/ for the "
-                          "keys of each group")
+        raise ConfigError(unknown_key_message(cfg, unknown))
     missing = sorted(OmegaConf.missing_keys(cfg))
     if missing:
         key = missing[0]
@@ -579,6 +614,8 @@ def validate(cfg: Any) -> None:
           f"null with task = {cfg.task} (a shard is a part of one curve run)")
     _need(_finite(cfg.output.flush_seconds) and 0 <= cfg.output.flush_seconds <= 86400, "output.flush_seconds",
           cfg.output.flush_seconds, "0 <= seconds <= 86400")
+    _need(cfg.output.figure_format in FIGURE_FORMATS, "output.figure_format", cfg.output.figure_format,
+          " | ".join(FIGURE_FORMATS))
     store = PurePath(str(cfg.output.store))
     _need(len(store.parts) == 1 and store.name.endswith(".zarr"),  # one name: not absolute, no folder, no '..'
           "output.store", str(cfg.output.store), "a name ending in .zarr, inside the run directory (no folders, "

@@ -13,7 +13,7 @@ every approximation switched off:
 * Zener lattice: the same key, which there also solves every glassy answer on the whole lattice and steps
   every column (no moving-column windows).
 
-Both run through :func:`warpcrack.tasks.curve.run` into stores of their own and are compared from the
+Both run through :func:`warpcrack.api.run_config` into stores of their own and are compared from the
 stores (:func:`compare`), so the writer and the reader are checked too:
 
 * each path's final bonds are the initial lattice less its logged breaks (every broken
@@ -62,6 +62,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .store import stored_config
+
 BREAK_TIME_RTOL = 1e-4  # relative agreement of break times (V's own error is ~1e-5 in the standard set)
 OBSERVABLE_RTOL = 1e-4  # V, eps_min and eps_max
 FIELD_EXACT = 1e-4  # final displacement over the top displacement, where both paths step every column
@@ -101,26 +103,21 @@ QUIET = ["output.plots=false", "run.progress=false", "analysis.compare_static=fa
 
 
 def compose(overrides: list[str]):
-    from hydra import compose as hydra_compose, initialize_config_dir
+    """The config of ``overrides``, as the command line composes it (:func:`warpcrack.api.compose`)."""
+    from .api import compose as compose_overrides
 
-    from .config import CONFIG_DIR
-
-    with initialize_config_dir(config_dir=CONFIG_DIR, version_base="1.3"):
-        return hydra_compose(config_name="config", overrides=list(overrides))
+    return compose_overrides(*overrides)
 
 
 def run_both(overrides: list[str], folder: Path, step_divisor: float = 4.0):
     """Run the fast and the exact path of ``overrides`` into ``folder``/fast and /exact; their stores."""
-    from .tasks.curve import run
+    from .api import run_config
     from .store import open_results
 
     fast_cfg = compose([*overrides, *QUIET])
     exact_cfg = compose([*overrides, *QUIET, *exact_overrides(fast_cfg, step_divisor)])
-    stores = []
-    for name, cfg in (("fast", fast_cfg), ("exact", exact_cfg)):
-        summary = run(cfg, folder / name)
-        stores.append(open_results(summary["store"]))
-    return stores
+    return [open_results(run_config(cfg, folder / name).store) for name, cfg in (("fast", fast_cfg),
+                                                                                ("exact", exact_cfg))]
 
 
 def break_band(ds) -> float:
@@ -128,7 +125,7 @@ def break_band(ds) -> float:
     accepts a break anywhere within the strain tolerance of eps_c, so its time is uncertain by
     about (tolerance) / (the strain rate there). The rate taken is a slow one: eps_c E / eta
     (relaxation), or U / L where the test pulls more slowly than that."""
-    cfg = ds.attrs["config"]
+    cfg = stored_config(ds)
     m, lat = cfg["model"], cfg["lattice"]
     tol = float(ds.attrs["strain_tolerance"])
     rate = m["E"] / m["eta"] * m["strain_critical"]
@@ -144,7 +141,7 @@ def _events(ds) -> dict:
 def _lattice(ds):
     from .lattice import Lattice
 
-    lat = ds.attrs["config"]["lattice"]
+    lat = stored_config(ds)["lattice"]
     return Lattice(lat["height"], lat["width"], lat["spacing"], lat["crack_length"],
                    lat["height"] // 2 if lat["crack_row"] is None else lat["crack_row"])
 
@@ -152,14 +149,14 @@ def _lattice(ds):
 def _strain_at(ds, r: int, row: int, column: int, kind: int) -> float:
     """The final strain of one spring of replica r (vertical: kind 0; shear: |strain|)."""
     u = ds["displacement"].values[r].astype(np.float64)
-    d = ds.attrs["config"]["lattice"]["spacing"]
+    d = stored_config(ds)["lattice"]["spacing"]
     if kind == 0:
         return (u[row + 1, column] - u[row, column]) / d
     return abs(u[row, column + 1] - u[row, column]) / d
 
 
 def _top_displacement(ds, r: int) -> float:
-    cfg = ds.attrs["config"]
+    cfg = stored_config(ds)
     L = cfg["lattice"]["height"] * cfg["lattice"]["spacing"]
     if cfg["load"]["protocol"] == "static":
         return abs(cfg["load"]["strain"][r]) * L
@@ -169,9 +166,9 @@ def _top_displacement(ds, r: int) -> float:
 def field_bound(ds) -> float:
     """The final displacement's allowed difference over the top displacement, for the fast
     path ``ds``: its ``far_field_tolerance`` when it steps an active region, else FIELD_EXACT."""
-    m = ds.attrs["config"]["model"]
+    m = stored_config(ds)["model"]
     window = m["name"] == "multi" and m.get("far_field_tolerance") is not None \
-        and not ds.attrs["config"]["vitrification"]["enabled"]
+        and not stored_config(ds)["vitrification"]["enabled"]
     return float(m["far_field_tolerance"]) if window else FIELD_EXACT
 
 
@@ -184,7 +181,7 @@ def bead_speed_bound(ds, r: int) -> float:
     the moving equilibrium, both within [0, top], at a rate of at most E_G / eta (E / eta
     unvitrified); a Zener-lattice bead at the rate 1 / tau_c, its glassy jumps being instants (both paths
     take them at the same breaks)."""
-    cfg = ds.attrs["config"]
+    cfg = stored_config(ds)
     m, lat, vit = cfg["model"], cfg["lattice"], cfg["vitrification"]
     ratio = float(vit["modulus_ratio"]) if vit["enabled"] else 1.0
     pull = float(cfg["load"]["U"][r]) if cfg["load"]["protocol"] == "dynamic" else 0.0
@@ -209,7 +206,7 @@ def bead_speed_multi(ds, r: int) -> np.ndarray | None:
     exact functions of time on both paths: 0."""
     from .lattice import BOND_RIGHT, BOND_UP
 
-    cfg = ds.attrs["config"]
+    cfg = stored_config(ds)
     m, vit = cfg["model"], cfg["vitrification"]
     if m["name"] != "multi" or cfg["load"]["protocol"] not in ("static", "dynamic"):
         return None
@@ -236,7 +233,7 @@ def _maybe_glassy(ds, r: int) -> np.ndarray:
     """[rows - 1, cols] bool: the vertical springs of replica r that can be glassy at its final
     instant: the zone's columns from the final tip (every column before it, too, when glassy
     columns do not revert), the crack-tip spring only when included."""
-    cfg = ds.attrs["config"]
+    cfg = stored_config(ds)
     vit, lat = cfg["vitrification"], _lattice(ds)
     tip = int(ds["final_crack_length"].values[r])
     cols = lat.column_count
@@ -264,7 +261,7 @@ def conditioning(ds, r: int) -> float:
     strain eps above the threshold eps_0 = eps_c / K (the equilibrium criterion), 1 otherwise."""
     from .equilibrium import static_threshold
 
-    cfg = ds.attrs["config"]
+    cfg = stored_config(ds)
     if cfg["load"]["protocol"] != "static":
         return 1.0
     eps = float(cfg["load"]["strain"][r])
@@ -286,7 +283,7 @@ def compare(fast, exact) -> Comparison:
     ef, ee = _events(fast), _events(exact)
     reasons_f, reasons_e = fast["stop_reason"].values, exact["stop_reason"].values
     final_f, final_e = fast["final_time"].values, exact["final_time"].values
-    d = fast.attrs["config"]["lattice"]["spacing"]
+    d = stored_config(fast)["lattice"]["spacing"]
     crack_row = _lattice(fast).crack_row
     for r in range(fast.sizes["replica"]):
         amplified = conditioning(exact, r)
@@ -307,7 +304,7 @@ def compare(fast, exact) -> Comparison:
                     and stop_f == stop_e != StopReason.ARRESTED
                 slack = field_bound(fast) * top / d + 4.0 * float(ds_other.attrs["strain_tolerance"])
                 strain = _strain_at(ds_other, r, *k)
-                if last and strain >= float(ds_other.attrs["config"]["model"]["strain_critical"]) - slack:
+                if last and strain >= float(stored_config(ds_other)["model"]["strain_critical"]) - slack:
                     out.note("last_instant_band_springs", out.measured.get("last_instant_band_springs", 0) + 1)
                     tied.add(k)
                     continue
@@ -385,7 +382,7 @@ def _compare_field(fast, exact, r: int, top: float, moved: float, out: Compariso
 
 def _compare_observables(fast, exact, r: int, band: float, amplified: float, out: Comparison) -> None:
     names = ("velocity",) if fast.attrs["protocol"] == "static" else ("epsilon_min", "epsilon_max")
-    cfg = fast.attrs["config"]
+    cfg = stored_config(fast)
     for name in names:
         x, y = float(fast[name].values[r]), float(exact[name].values[r])
         if np.isnan(x) and np.isnan(y):

@@ -1,10 +1,14 @@
 """The velocity jump (paper Sec. III.C, Fig. 4): the jump locators on known histories, and
 ``python -m warpcrack +experiment=jump`` end to end, as the paper states it."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import zarr
+from omegaconf import OmegaConf
 
+from warpcrack.results import JumpResult
 from warpcrack.tasks.jump import dynamic_jump, format_jump, locate_jump, static_jump
 
 from test_cli import cli
@@ -51,11 +55,16 @@ def test_a_jump_no_run_measured_is_reported_as_such_not_as_a_disagreement():
     res = {"tests": {"static": test, "dynamic": test}, "expected_G_J_over_Gc": 0.39, "agree": False,
            "deviation": {"V_b": nan, "V_a": nan, "G_J": nan}, "speed": 0.01,
            "unmeasured": {"static": ["time_limit"], "dynamic": ["time_limit"]}}
-    text = format_jump({"models": {"single": res}, "agreement": 0.05})
+    text = format_jump(jump_result({"single": res}))
     assert "no jump measured (static: runs stopped by time_limit; dynamic: runs stopped by time_limit)" in text
     assert "DISAGREE" not in text and "nan%" not in text
     res["unmeasured"] = {}
-    assert "DISAGREE" in format_jump({"models": {"single": res}, "agreement": 0.05})
+    assert "DISAGREE" in format_jump(jump_result({"single": res}))
+
+
+def jump_result(models: dict) -> JumpResult:
+    return JumpResult(config=OmegaConf.create({"task": "jump"}), output_dir=Path("."), models=models, agreement=0.05,
+                      store=Path("jump.zarr"))
 
 
 def assert_jump_claims(out):

@@ -14,6 +14,6 @@ def test_standard_set_threshold_and_c1(tmp_path, model):
     for both, close to the paper's ~2.3 at N = 10."""
     cfg = composed("+experiment=threshold", f"model={model}", "threshold.tolerance=0.001", "run.progress=false")
     result = find_threshold(cfg, tmp_path)
-    assert result["half_width"] <= 0.001
-    assert result["low"] < result["quasi_static_epsilon_0"] < result["high"]
-    assert 2.1 < result["c1"] < 2.4
+    assert result.half_width <= 0.001
+    assert result.low < result.quasi_static_epsilon_0 < result.high
+    assert 2.1 < result.c1 < 2.4

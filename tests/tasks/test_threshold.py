@@ -16,8 +16,8 @@ def test_bracket_contains_the_quasi_static_threshold(tmp_path):
                    "threshold.tolerance=0.007", "run.progress=false")
     validate(cfg)
     result = find_threshold(cfg, tmp_path)
-    assert result["half_width"] <= 0.007
-    assert result["low"] < result["quasi_static_epsilon_0"] < result["high"]
+    assert result.half_width <= 0.007
+    assert result.low < result.quasi_static_epsilon_0 < result.high
     assert (tmp_path / "round_0" / "results.zarr").exists()
 
 
@@ -40,8 +40,8 @@ def test_the_default_bracket_follows_the_lattice(tmp_path):
     assert 1.15 * estimate < 0.13
     result = find_threshold(cfg, tmp_path)
     # at eps_c/K itself the equilibrium tip spring reaches eps_c: the replica there runs
-    assert result["low"] < estimate <= result["high"] and result["half_width"] <= 0.004
-    assert result["c1"] == pytest.approx(2.3, rel=0.1)  # the paper's c1, independent of N
+    assert result.low < estimate <= result.high and result.half_width <= 0.004
+    assert result.c1 == pytest.approx(2.3, rel=0.1)  # the paper's c1, independent of N
 
 
 def test_a_static_run_needs_no_static_reference_width():
@@ -61,8 +61,8 @@ def test_the_zener_threshold_is_set_by_the_rubbery_modulus(tmp_path, ratio):
               "threshold.tolerance=0.002", "run.progress=false"]
     single = find_threshold(composed(*common, "model=single"), tmp_path / "single")
     zener = find_threshold(composed(*common, "model=zener", f"model.modulus_ratio={ratio}"), tmp_path / "zener")
-    assert (zener["low"], zener["high"]) == (single["low"], single["high"])
-    assert zener["c1"] == single["c1"] == pytest.approx(2.3, rel=0.1)
+    assert (zener.low, zener.high) == (single.low, single.high)
+    assert zener.c1 == single.c1 == pytest.approx(2.3, rel=0.1)
 
 
 def test_a_derived_bracket_end_in_the_break_band_is_clipped_not_refused():

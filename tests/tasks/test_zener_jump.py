@@ -21,7 +21,7 @@ def test_the_cascade_starts_where_the_glassy_answer_predicts(tmp_path):
     cfg = composed(*SMALL)
     validate(cfg)
     result = run(cfg, tmp_path)
-    row = result["rows"][0]
+    row = result.rows[0]
     ec = 0.32
     onset = np.sqrt(row["static"]["G_J_over_Gc"]) * ec
     predicted = np.sqrt(row["cascade_prediction_G_over_Gc"]) * ec
@@ -68,5 +68,5 @@ def test_a_taller_lattice_cascades_where_its_concentration_predicts(tmp_path):
     summary = run_curve(composed("model=zener", "model.modulus_ratio=10", "load.strain=[0.2435,0.2446]",
                                  "lattice.height=40", "lattice.width=1000", "lattice.crack_length=200",
                                  "run.progress=false", "output.plots=false"), tmp_path)
-    slow, fast = summary["velocity"]
+    slow, fast = summary.static.velocity
     assert np.isfinite(slow) and slow / 1.25 > 1000 and fast == np.inf

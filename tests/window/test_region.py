@@ -272,7 +272,8 @@ def test_the_default_run_gives_the_same_answer_on_the_cpu_and_on_cuda(tmp_path):
         keys = ("velocity",) if name == "static" else ("epsilon_min", "epsilon_max")
         for d in GPUS:
             for key in keys:
-                a, b = np.asarray(results["cpu"][key], float), np.asarray(results[d][key], float)
+                part = (lambda r: r.static) if name == "static" else (lambda r: r.dynamic)  # noqa: E731
+                a, b = (np.asarray(getattr(part(results[x]), key), float) for x in ("cpu", d))
                 np.testing.assert_allclose(b, a, rtol=2e-5, err_msg=f"{name} {key} on {d}")
 
 

@@ -5,13 +5,13 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
 from omegaconf import OmegaConf
 
 from .. import config
 from ..advisor import Advice, advise, format_advice
-from ..config import SCALE_RANGE, STRAIN_CRITICAL_RANGE, MultiModelConfig, _finite, _need, with_model
-from . import curve
+from ..api import derive, run_config
+from ..config import SCALE_RANGE, STRAIN_CRITICAL_RANGE, _finite, _need
+from ..results import AdviceResult
 
 NAME = "advise"
 
@@ -43,7 +43,7 @@ def validate(cfg) -> None:
     _need(ad.confirm_width >= 100, "advise.confirm_width", ad.confirm_width, ">= 100")
 
 
-def run(cfg, output_dir) -> dict:
+def run(cfg, output_dir) -> AdviceResult:
     """The advice (and, with ``advise.confirm``, its simulation), kept as ``advice.yaml``."""
     config.validate(cfg)
     validate(cfg)
@@ -53,32 +53,30 @@ def run(cfg, output_dir) -> dict:
                     strain_critical=ad.strain_critical, epsilon_0=ad.epsilon_0, tolerance=ad.tolerance,
                     c2_min=ad.c2_min, c2_max=ad.c2_max)
     confirmed = confirm(advice, cfg, Path(output_dir) / "confirm") if ad.confirm else None
-    result = {"advice": advice.as_dict(), "confirmed": confirmed}
     Path(output_dir).mkdir(parents=True, exist_ok=True)
-    (Path(output_dir) / "advice.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(result)))
-    return {**result, "text": format_advice(advice, confirmed), "file": str(Path(output_dir) / "advice.yaml")}
+    file = Path(output_dir) / "advice.yaml"
+    file.write_text(OmegaConf.to_yaml(OmegaConf.create({"advice": advice.as_dict(), "confirmed": confirmed})))
+    return AdviceResult(config=cfg, output_dir=Path(output_dir), advice=advice, confirmed=confirmed,
+                        text=format_advice(advice, confirmed), file=file)
 
 
-def report(result: dict) -> None:
-    print(result["text"])
-    print(f"results: {result['file']}")
+def report(result: AdviceResult) -> None:
+    print(result.text)
+    print(f"results: {result.file}")
 
 
 def confirm(advice: Advice, cfg, output_dir) -> dict:
     """Measure the dynamic window at U_max with the lattice model (multi, the advice's N and eta/E)."""
-    if cfg.model.name != "multi":  # the advice is the multi model's: confirm it with that model
-        cfg = with_model(cfg, OmegaConf.merge(OmegaConf.structured(MultiModelConfig), {"E": cfg.model.E}))
-    sub = OmegaConf.merge(cfg, {
-        "task": "curve",
-        "model": {"name": "multi", "eta": float(cfg.model.E) * advice.eta_over_E,
-                  "strain_critical": advice.strain_critical},
-        "lattice": {"height": advice.N, "spacing": 1.0, "width": int(cfg.advise.confirm_width),
-                    "crack_length": 10 * advice.N},
-        "load": {"protocol": "dynamic", "U": [advice.U_max / advice.spacing]},  # lattice units: d = 1
-        "analysis": {"compare_static": False},
-        "output": {"plots": False},
-    })
-    summary = curve.run(sub, output_dir)
-    return {"width": int(cfg.advise.confirm_width), "epsilon_min": float(np.asarray(summary["epsilon_min"])[0]),
-            "epsilon_max": float(np.asarray(summary["epsilon_max"])[0]),
-            "epsilon_max_observed": bool(np.asarray(summary["epsilon_max_observed"])[0]), "store": summary["store"]}
+    # the advice is the multi model's: confirm it with that model (the composed one, with its keys, if it is)
+    choice = {} if cfg.model.name == "multi" else {"model": "multi", "model.E": float(cfg.model.E)}
+    sub = derive(cfg, task="curve", **choice, **{
+        "model.eta": float(cfg.model.E) * advice.eta_over_E, "model.strain_critical": advice.strain_critical},
+        lattice={"height": advice.N, "spacing": 1.0, "width": int(cfg.advise.confirm_width),
+                 "crack_length": 10 * advice.N},
+        load={"protocol": "dynamic", "U": [advice.U_max / advice.spacing]},  # lattice units: d = 1
+        analysis={"compare_static": False}, output={"plots": False})
+    summary = run_config(sub, output_dir)
+    bounds = summary.dynamic
+    return {"width": int(cfg.advise.confirm_width), "epsilon_min": float(bounds.epsilon_min[0]),
+            "epsilon_max": float(bounds.epsilon_max[0]), "epsilon_max_observed": bool(bounds.epsilon_max_observed[0]),
+            "store": str(summary.store)}

@@ -19,17 +19,21 @@ import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from .. import config, shards
-from ..analysis import (analyze_dynamic, critical_speeds, crack_velocity_scale, energy_release_rate, log_interpolate,
-                        replica_velocities, stationary_window)
+from ..api import derive, run_config
+from ..analysis import (CURVE_STATUS, VELOCITY_STATUS, VELOCITY_STATUS_TEXT, analyze_dynamic, critical_speeds,
+                        crack_velocity_scale, energy_release_rate, log_interpolate, replica_velocities,
+                        stationary_window, window_attributes)
 from ..device import first_device, select_device
 from ..lattice import Lattice
 from ..loading import build_loading
 from ..models import build_model
 from ..progress import Bar, Progress, ShardBars
 from ..recording import recording, store_mode
+from ..results import CurveResult, DynamicBounds, ShardResult, StaticCurve
 from ..simulation import Simulation
 from ..state import StopReason
-from ..store import StoreError, StoreLock, ZarrWriter, open_results
+from ..metadata import flag_names
+from ..store import StoreError, StoreLock, ZarrWriter, attribute, open_results
 from ..timing import Phases
 
 NAME = "curve"
@@ -40,22 +44,53 @@ def validate(cfg) -> None:
     """Nothing beyond the groups' checks (:func:`warpcrack.config.validate`): a curve reads only them."""
 
 
-def report(summary: dict) -> None:
+def report(result) -> None:
+    """The console lines of a run: its table, what it measured over which window, and where its files are.
+    ``result``: a :class:`~warpcrack.results.CurveResult` or :class:`~warpcrack.results.ShardResult`, or the
+    summary dict of :func:`_finish_static` / :func:`_finish_dynamic`."""
+    import sys
+
+    from ..progress import launcher_job
+
+    summary = printed_summary(result)
+    job = launcher_job()  # jobs of a launcher share the console: each says whose its lines are
+    lines = [] if job is None else [f"[job {job}] {Path(summary['store']).parent}:"]
     if "shard" in summary:
         s = summary["shard"]
-        print(f"shard {s['index']} of {s['count']} complete: {summary['store']}")
-        print("when every shard is complete, make the run's one store: python -m warpcrack.merge SWEEP_DIR")
-        return
-    print(format_table(summary, SCREEN_ROWS, summary.get("table")))
-    print(f"results: {summary['store']}")
-    for f in summary["figures"]:
-        print(f"figure:  {f}")
-    if summary.get("reused"):
-        print("reused: the store was complete with this config (a new run needs its own directory)")
+        lines += [f"shard {s['index']} of {s['count']} complete: {summary['store']}",
+                  "when every shard is complete, make the run's one store: python -m warpcrack.merge SWEEP_DIR"]
+    else:
+        lines += [format_table(summary, SCREEN_ROWS, summary.get("table")), f"results: {summary['store']}",
+                  *(f"figure:  {f}" for f in summary["figures"])]
+        if summary.get("reused"):
+            lines.append("reused: the store was complete with this config (a new run needs its own directory)")
+    sys.stdout.write("\n".join(lines) + "\n")  # one write: another job's lines never land inside it
+    sys.stdout.flush()
 
 
-def run(cfg: DictConfig, output_dir: str | Path, phases: Phases | None = None) -> dict:
-    """Run one experiment into ``output_dir``; returns a summary with per-replica results.
+# the static window's root attributes (stored by _finish_static, carried by StaticCurve.attrs)
+STATIC_TABLE_ATTRS = ("velocity_window_start", "velocity_window_end", "velocity_window_skip_start",
+                      "velocity_window_skip_end", "velocity_min_points")
+
+
+def printed_summary(result) -> dict:
+    """The names the table is drawn from (:func:`table_parts`), of a typed result (its curve or bounds, their
+    attributes, and what it says of the run) or of a summary dict (:func:`_finish_static`, ...)."""
+    if isinstance(result, dict):
+        return result
+    if not hasattr(result, "protocol"):  # a shard's job
+        return {"shard": {"index": result.index, "count": result.count}, "store": str(result.store)}
+    summary = {"protocol": result.protocol, "model": result.model, "stop_reason": list(result.stop_reason),
+               "store": str(result.store), "figures": [str(f) for f in result.figures], "reused": result.reused,
+               "table": str(result.table) if result.table else None}
+    part = result.static if result.protocol == "static" else result.dynamic
+    summary.update({k: v for k, v in vars(part).items() if k != "attrs"})
+    summary.update(part.attrs)
+    return summary
+
+
+def run(cfg: DictConfig, output_dir: str | Path, phases: Phases | None = None) -> CurveResult | ShardResult:
+    """Run one experiment into ``output_dir``; returns its per-replica results (a shard's job: which shard).
 
     The store's lock is taken before the store is looked at. A complete store of the same
     config is the result (reused: a relaunched finished job, or a finished phase of a longer
@@ -85,7 +120,8 @@ def run(cfg: DictConfig, output_dir: str | Path, phases: Phases | None = None) -
         if mode == "complete":
             log.info("%s is complete with this config: its results are reused", store_path)
             shutil.rmtree(output_dir / shards.FOLDER, ignore_errors=True)  # a merge killed before its clean-up
-            return _with_table(_summary_from_store(store_path, model, lattice), output_dir)
+            return _curve_result(cfg, output_dir, _with_table(_summary_from_store(store_path, model, lattice),
+                                                              output_dir), phases)
         plan = None if mode == "resume" else _plan(cfg, loading, lattice, output_dir)  # a checkpoint: one process
         if plan is not None:
             if mode == "restart":  # a merge cut short: the shards hold the run
@@ -120,7 +156,35 @@ def finished_summary(cfg, summary: dict, outcome, model, loading, store_path: Pa
                     "model": model.name, "stop_reason": [StopReason(int(s)).name.lower() for s in outcome.stop_reason],
                     "wall_seconds": outcome.wall_seconds, "phases": phases.seconds})
     with phases.phase("report"):
-        return _with_table(summary, output_dir)
+        return _curve_result(cfg, output_dir, _with_table(summary, output_dir), phases)
+
+
+STATIC_FIELDS = ("strain", "G_over_Gc", "velocity", "V_over_Vc")
+DYNAMIC_FIELDS = tuple(k for k in DynamicBounds.__dataclass_fields__ if k != "attrs")
+
+
+def _curve_result(cfg, output_dir: Path, summary: dict, phases: Phases) -> CurveResult:
+    """The typed result of a summary (the analysis' names: :func:`_finish_static`, :func:`_finish_dynamic`)."""
+    static = dynamic = None
+    if summary["protocol"] == "static":
+        static = StaticCurve(**{k: np.asarray(summary[k], dtype=np.float64) for k in STATIC_FIELDS},
+                             velocity_status=np.asarray(summary["velocity_status"], dtype=np.int8),
+                             velocity_points=np.asarray(summary["velocity_points"], dtype=np.int32),
+                             attrs={k: summary[k] for k in STATIC_TABLE_ATTRS if k in summary})
+    else:
+        arrays = {k: np.asarray(summary[k]) for k in DYNAMIC_FIELDS}
+        skip = {*DYNAMIC_FIELDS, *CURVE_RUN_KEYS}
+        dynamic = DynamicBounds(**arrays, attrs={k: v for k, v in summary.items() if k not in skip})
+    table = summary.get("table")
+    return CurveResult(config=cfg, output_dir=Path(output_dir), phases=dict(phases.seconds),
+                       store=Path(summary["store"]), model=summary["model"], protocol=summary["protocol"],
+                       stop_reason=tuple(summary["stop_reason"]), static=static, dynamic=dynamic,
+                       figures=tuple(Path(f) for f in summary["figures"]), table=Path(table) if table else None,
+                       reused=bool(summary.get("reused", False)), wall_seconds=float(summary.get("wall_seconds", 0)))
+
+
+# what a summary says of the run, beside the analysis (the fields of CurveResult)
+CURVE_RUN_KEYS = ("store", "figures", "protocol", "model", "stop_reason", "wall_seconds", "phases", "table", "reused")
 
 
 def _finish(cfg, model, lattice, loading, stop_column: int, outcome, writer, output_dir, phases: Phases) -> dict:
@@ -195,32 +259,39 @@ def _run_one_shard(cfg, resolved, loading, lattice, output_dir: Path, phases: Ph
     store = plan.store(output_dir, int(cfg.run.shard))
     phases.merge(shards.run_shard(resolved, int(cfg.run.shard), plan, store,
                                   Bar() if cfg.run.progress else Progress()))
-    return {"shard": {"index": int(cfg.run.shard), "count": count}, "store": str(store), "phases": phases.seconds}
+    return ShardResult(config=cfg, output_dir=output_dir, phases=dict(phases.seconds), store=Path(store),
+                       index=int(cfg.run.shard), count=count)
 
 
 def _with_table(summary: dict, output_dir: Path) -> dict:
-    """The summary, with the whole table written to ``table.txt`` beside the store when it is longer
-    than a screen (the console shows its head, tail and extremes: :func:`format_table`)."""
-    if len(table_parts(summary)[1]) > SCREEN_ROWS:
-        path = Path(output_dir) / "table.txt"
-        path.write_text(format_table(summary) + "\n")
-        summary["table"] = str(path)
+    """The summary, with the whole table written to ``table.txt`` beside the store, whatever its length (the
+    console shows a long one's head, tail and extremes: :func:`format_table`; a sweep's summary reads them all:
+    :mod:`warpcrack.sweep_summary`)."""
+    path = Path(output_dir) / "table.txt"
+    path.write_text(format_table(summary) + "\n")
+    summary["table"] = str(path)
     return summary
 
 
 def _summary_from_store(store_path: Path, model, lattice) -> dict:
     """The summary :func:`run` returned when it wrote the complete store at ``store_path``."""
     ds = open_results(store_path)
-    names = ds.attrs.get("summary_names") or {"per_replica": [], "attrs": []}
+    names = attribute(ds, "summary_names") or {"per_replica": [], "attrs": []}
     if ds.attrs["protocol"] == "static":
         summary = _static_summary(model, lattice, ds["strain"].values, ds["energy_release_rate"].values,
                                   ds["velocity"].values)
+        velocity = ds["velocity"].values
+        # a store before schema 5 has no V categories: there +inf is the cascade and NaN a V not measured
+        status = ds["velocity_status"].values if "velocity_status" in ds else \
+            np.select([np.isnan(velocity), np.isinf(velocity)], [1, 3], 0).astype(np.int8)
+        summary.update({"velocity_status": status, "velocity_points": ds["velocity_points"].values,
+                        **{k: ds.attrs[k] for k in STATIC_TABLE_ATTRS if k in ds.attrs}})
     else:
         summary = {"speed": ds["speed"].values, **{k: ds[k].values for k in names["per_replica"]},
-                   **{k: ds.attrs[k] for k in names["attrs"]}}
-    stop_names = ds.attrs["stop_reason_names"]
+                   **{k: attribute(ds, k) for k in names["attrs"]}}
+    stop_names = flag_names(ds["stop_reason"])
     summary.update({"store": str(store_path), "figures": [], "protocol": ds.attrs["protocol"], "model": model.name,
-                    "stop_reason": [stop_names[str(int(s))] for s in ds["stop_reason"].values], "wall_seconds": 0.0,
+                    "stop_reason": [stop_names[int(s)] for s in ds["stop_reason"].values], "wall_seconds": 0.0,
                     "reused": True})
     return summary
 
@@ -244,13 +315,17 @@ def _finish_static(cfg, model, lattice, loading, stop_column: int, outcome, writ
         "velocity_stderr": fits.stderr,
         "velocity_points": fits.points.astype(np.int32),
         "velocity_steadiness": fits.steadiness,
+        "velocity_status": fits.status,  # measured, not measurable, or a glassy cascade (V = inf)
         # the crack ran: it reached the stop column, was stopped as steady, or ran steadily to the time limit
         "propagated": np.isin(outcome.stop_reason, (StopReason.REACHED_EDGE, StopReason.STEADY)) | fits.ok,
         **_common_per_replica(outcome),
     }
+    window_attrs = {**window_attributes("velocity_window", window, cfg.analysis.skip_start, cfg.analysis.skip_end),
+                    "velocity_min_points": int(cfg.analysis.min_points)}
     with phases.phase("store"):
-        writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds)
-    return _static_summary(model, lattice, strain, per_replica["energy_release_rate"], velocity)
+        writer.finish(per_replica, outcome.final_displacement, outcome.final_bonds, attrs=window_attrs)
+    return {**_static_summary(model, lattice, strain, per_replica["energy_release_rate"], velocity),
+            "velocity_status": fits.status, "velocity_points": per_replica["velocity_points"], **window_attrs}
 
 
 def _static_summary(model, lattice, strain, energy_release_rate_, velocity) -> dict:
@@ -306,16 +381,14 @@ def _static_reference(cfg, strains: np.ndarray, epsilon_0: float, folder: Path) 
                     "break band below eps_c; clipped to %.9g, the largest a static test resolves", clipped, hi,
                     grid.max())
     grid = np.unique(grid)  # clipped ends may coincide
-    ref_cfg = OmegaConf.merge(cfg, {"load": {"protocol": "static", "strain": grid.tolist()},
-                                    "lattice": {"width": min(cfg.lattice.width, cfg.analysis.static_width)},
-                                    "output": {"plots": False},
-                                    # a few replicas on a narrow lattice: as many workers as that pays for
-                                    "run": {"workers": "auto", "shard": None}})
+    ref_cfg = derive(cfg, task="curve", load={"protocol": "static", "strain": grid.tolist()},
+                     lattice={"width": min(cfg.lattice.width, cfg.analysis.static_width)}, output={"plots": False},
+                     # a few replicas on a narrow lattice: as many workers as that pays for
+                     run={"workers": "auto", "shard": None})
     log.info("static reference: %d strains in [%.4f, %.4f] on W = %d", grid.size, grid.min(), grid.max(),
              ref_cfg.lattice.width)
-    summary = run(ref_cfg, folder)
-    return {"strain": np.asarray(summary["strain"]), "velocity": np.asarray(summary["velocity"]),
-            "clipped": clipped}
+    reference = run_config(ref_cfg, folder).static
+    return {"strain": reference.strain, "velocity": reference.velocity, "clipped": clipped}
 
 
 def _report_critical_speeds(model, lattice, speeds) -> None:
@@ -336,11 +409,98 @@ def _report_critical_speeds(model, lattice, speeds) -> None:
 SCREEN_ROWS = 40  # a table of more replicas is printed as its head, tail and extremes
 
 
+def _fixed(x, width: int, decimals: int = 4) -> str:
+    """``x`` in fixed point; a nonzero value that would round to (minus) zero in two significant digits instead,
+    so that neither "-0.0000" nor a false 0.0000 prints; an exact zero as 0.0000."""
+    x = float(x)
+    if x != 0 and np.isfinite(x) and round(x, decimals) == 0:
+        return f"{x:{width}.1e}"
+    return f"{x + 0.0 if x == 0 else x:{width}.{decimals}f}"  # + 0.0 turns -0.0 into 0.0
+
+
+def _slope(summary: dict, name: str) -> str:
+    """A c2 fit as printed: its value, "+- error" only from three points or more, else how many it had."""
+    c, err, n = summary[name], summary.get(f"{name}_stderr", np.nan), summary.get(f"{name}_points")
+    if n == 0 or (n is None and not np.isfinite(c)):
+        return "none (no speed measured it)"
+    text = f"{c:.3f}" if c == 0 or abs(c) >= 5e-4 else f"{c:.2e}"
+    if n is not None and n < 3:
+        return f"{text} ({n} speed{'s' if n > 1 else ''}, no error bar)"
+    return f"{text} +- {err:.3f}" if np.isfinite(err) else text
+
+
+def _speed_label(summary: dict) -> str:
+    """U over the speed scale c2 was fitted against: the stored ``c2_against``, else the model's own
+    (a store written before it was named: U_c,m for every model)."""
+    against = summary.get("c2_against")
+    if against is None:
+        return "U/U_c,m" if summary["model"] == "multi" or "relevant_speed_ratio" not in summary else "U/U_c"
+    return {"U_over_Ucm": "U/U_c,m", "U_over_Uc": "U/U_c"}[against]
+
+
+def _window_line(summary: dict, prefix: str, what: str) -> list[str]:
+    if f"{prefix}_start" not in summary:
+        return []
+    return [f"{what} over crack lengths [{summary[f'{prefix}_start']:g}, {summary[f'{prefix}_end']:g}] d = "
+            f"[a0 + {summary[f'{prefix}_skip_start']:g} L, stop column - {summary[f'{prefix}_skip_end']:g} L] "
+            "(analysis.skip_start, analysis.skip_end)"]
+
+
+def _coverage_reason(summary: dict, r: int) -> str:
+    """Why replica r's V(eps) curve is empty, or where it starts and ends, from the stored coverage."""
+    status = CURVE_STATUS.get(int(summary["curve_status"][r]), "measured")
+    start, end = summary["curve_window_start"], summary["curve_window_end"]
+    reached = int(summary["crack_length_reached"][r])
+    bulk = float(summary["bulk_failure_strain"][r])
+    stopped = f"bulk failure at eps = {bulk:.4f}" if np.isfinite(bulk) else \
+        f"the run stopped ({summary['stop_reason'][r]})"
+    if status == "measured":
+        closes = f"closes at {end:g} d" if reached >= end else f"the crack stopped at {reached} d by {stopped}"
+        return (f"V(eps) from eps = {summary['curve_first_strain'][r]:.4f} to {summary['curve_last_strain'][r]:.4f}, "
+                f"{int(summary['curve_points'][r])} points: the window opens at crack length {start:g} d (first tip "
+                f"advance at eps_min = {summary['epsilon_min'][r]:.4f}), {closes}")
+    head = "no V(eps) point: "
+    if status == "no_tip_advance":
+        return head + f"the tip never advanced before {stopped}"
+    if status == "window_not_reached":
+        return head + (f"the crack did not advance past a0 + {summary['curve_window_skip_start']:g} L = {start:g} d "
+                       f"(it reached {reached} d) before {stopped}")
+    if status == "too_few_advances":
+        return head + (f"the crack reached {reached} d, too few tip advances inside the window [{start:g}, {end:g}] d "
+                       "for one stencil of analysis.local_window")
+    return head + "every stencil's tip advances share fewer than three instants (a cascade: no velocity)"
+
+
+def _coverage_lines(summary: dict, speeds, many: int = 8) -> list[str]:
+    """A line per replica on what its V(eps) curve covers; over ``many`` replicas, a line per category."""
+    if "curve_status" not in summary:
+        return []
+    R = len(speeds)
+    if R <= many:
+        return [f"U = {u:.4g}: {_coverage_reason(summary, r)}" for r, u in enumerate(speeds)]
+    lines = []
+    status = np.asarray(summary["curve_status"])
+    speeds = np.asarray(speeds, dtype=np.float64)
+    for code, name in CURVE_STATUS.items():
+        mine = np.flatnonzero(status == code)
+        if not mine.size:
+            continue
+        span = f"{mine.size} of {R} speeds (U = {speeds[mine].min():.4g} to {speeds[mine].max():.4g})"
+        if name == "measured":
+            first = np.asarray(summary["curve_first_strain"], dtype=np.float64)[mine]
+            lines.append(f"{span}: V(eps) from where the window opens at crack length "
+                         f"{summary['curve_window_start']:g} d, eps = {first.min():.4f} to {first.max():.4f}")
+        else:
+            r = int(mine[0])
+            lines.append(f"{span}: {_coverage_reason(summary, r)}" + (" (the first of them)" if mine.size > 1 else ""))
+    return lines
+
+
 def table_parts(summary: dict) -> tuple[str, list[str], list[str], np.ndarray]:
     """(header, a row per replica, the notes below, [R] float64 the value whose extremes are shown:
     V for a static test, eps_min for a dynamic one)."""
     if summary["protocol"] == "dynamic":
-        ratio = "U/U_c,m" if summary["model"] == "multi" else "U/U_c"
+        ratio = _speed_label(summary)
         header = f"{'U':>9} {ratio:>8} {'eps_min':>8} {'eps_max':>8} {'Delta_min':>9} {'Delta_max':>9}  stop"
         rows, marks = [], set()
         for k, u in enumerate(summary["speed"]):
@@ -348,9 +508,9 @@ def table_parts(summary: dict) -> tuple[str, list[str], list[str], np.ndarray]:
             if not summary["epsilon_max_observed"][k]:
                 mark = "*" if summary["stop_reason"][k] == "reached_edge" else "+"
             marks.add(mark)
-            rows.append(f"{u:9.4g} {summary['relevant_speed_ratio'][k]:8.4g} {summary['epsilon_min'][k]:8.4f} "
-                        f"{summary['epsilon_max'][k]:7.4f}{mark} {summary['delta_min'][k]:9.4f} "
-                        f"{summary['delta_max'][k]:9.4f}  {summary['stop_reason'][k]}")
+            rows.append(f"{u:9.4g} {summary['relevant_speed_ratio'][k]:8.4g} {_fixed(summary['epsilon_min'][k], 8)} "
+                        f"{_fixed(summary['epsilon_max'][k], 7)}{mark} {_fixed(summary['delta_min'][k], 9)} "
+                        f"{_fixed(summary['delta_max'][k], 9)}  {summary['stop_reason'][k]}")
         notes = []
         if "*" in marks:
             notes.append("* no bulk failure seen (the tip reached the edge first): eps_max = eps_c is the bound the "
@@ -358,18 +518,36 @@ def table_parts(summary: dict) -> tuple[str, list[str], list[str], np.ndarray]:
         if "+" in marks:
             notes.append("+ no bulk failure before the run stopped (time limit or arrest): eps_max = eps_c is implied, "
                          "not measured; raise run.max_time or load.strain_cap")
-        notes.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 U/U_c,m over all U:  "
-                     f"c2(min) = {summary['c2_min']:.3f} +- {summary['c2_min_stderr']:.3f},  "
-                     f"c2(max) = {summary['c2_max']:.3f} +- {summary['c2_max_stderr']:.3f}")
-        notes.append(f"  over U/U_c,m <= {summary['linear_regime']}:  "
-                     f"c2(min) = {summary['c2_min_linear']:.3f} +- {summary['c2_min_linear_stderr']:.3f},  "
-                     f"c2(max) = {summary['c2_max_linear']:.3f} +- {summary['c2_max_linear_stderr']:.3f}")
+        notes.append(f"eps_0 (static, eps_c/K) = {summary['epsilon_0']:.4f};  fits Delta = c2 {ratio} over all U:  "
+                     f"c2(min) = {_slope(summary, 'c2_min')},  c2(max) = {_slope(summary, 'c2_max')}")
+        notes.append(f"  over {ratio} <= {summary['linear_regime']}:  c2(min) = {_slope(summary, 'c2_min_linear')},  "
+                     f"c2(max) = {_slope(summary, 'c2_max_linear')}")
+        if ratio == "U/U_c":
+            notes.append("  (U_c = E d / eta: this model stretches homogeneously, paper Eq. 2; the paper's c2 = 0.9 "
+                         "is the multi model's, against U/U_c,m, Eq. 8)")
+        notes += _window_line(summary, "curve_window", "V(eps): the local slope of crack length against time")
+        notes += _coverage_lines(summary, summary["speed"])
         return header, rows, notes, np.asarray(summary["epsilon_min"], dtype=np.float64)
-    header = f"{'strain':>8} {'G/G_c':>8} {'V':>11} {'V/V_c':>11}  stop"
-    rows = [f"{e:8.4f} {g:8.4f} {v:11.6g} {vv:11.6g}  {s}" for e, g, v, vv, s in
-            zip(summary["strain"], summary["G_over_Gc"], summary["velocity"], summary["V_over_Vc"],
-                summary["stop_reason"])]
-    return header, rows, [], np.asarray(summary["velocity"], dtype=np.float64)
+    velocity = np.asarray(summary["velocity"], dtype=np.float64)
+    status = summary.get("velocity_status")
+    if status is None:  # a store written before V had a category: what its value says
+        status = np.where(velocity == np.inf, 3, np.where(np.isnan(velocity), -1, 0))
+    names = [VELOCITY_STATUS.get(int(c), "not_measured") for c in status]
+    categories = any(n != "measured" for n in names)
+    header = f"{'strain':>8} {'G/G_c':>8} {'V':>11} {'V/V_c':>11}  stop" + (f"{'':8}  V is" if categories else "")
+    rows = []
+    for e, g, v, vv, stop, name in zip(summary["strain"], summary["G_over_Gc"], velocity, summary["V_over_Vc"],
+                                       summary["stop_reason"], names):
+        rows.append(f"{e:8.4f} {g:8.4f} {v:11.6g} {vv:11.6g}  {stop}"
+                    + (f"{'':{max(12 - len(stop), 0)}}  {name}" if categories else ""))
+    notes = []
+    for name in dict.fromkeys(n for n in names if n != "measured"):
+        text = VELOCITY_STATUS_TEXT.get(name, "V not measured (NaN)")
+        if name == "too_few_advances" and "velocity_min_points" in summary:
+            text += f" (fewer than analysis.min_points = {summary['velocity_min_points']})"
+        notes.append(f"{name}: {text}")
+    notes += _window_line(summary, "velocity_window", "V: the least-squares slope of crack length against time")
+    return header, rows, notes, velocity
 
 
 def format_table(summary: dict, screen_rows: int | None = None, full_table: str | None = None) -> str:
@@ -386,6 +564,7 @@ def format_table(summary: dict, screen_rows: int | None = None, full_table: str 
         high, low = finite[np.argmax(key[finite])], finite[np.argmin(key[finite])]
         shown += [f"{label[1]} {label[0]}:", rows[high], f"{label[2]} {label[0]}:", rows[low]]
     measured = np.count_nonzero(np.isfinite(key))
-    shown.append(f"{len(rows)} replicas, {measured} with a finite {'V' if summary['protocol'] == 'static' else 'eps_min'}"
+    what = "V" if summary["protocol"] == "static" else "eps_min"
+    shown.append(f"{len(rows)} replicas, {measured} with a finite {what}"
                  + (f"; the whole table: {full_table}" if full_table else ""))
     return "\n".join([*shown, *notes])

@@ -22,7 +22,7 @@ The jump is then *measured*, not read back from the config:
 Static and dynamic agree when V_b, V_a and G_J differ by at most ``jump.agreement``. The
 four runs keep their own stores under ``<model>/<test>/``; the summary goes to
 ``jump.zarr`` (dims model x test; its ``stores`` attribute gives the run stores, relative to
-its folder) and the console, and the figure to ``fig4_jump.png``.
+its folder) and the console, and the figure to ``fig4_jump.png`` (output.figure_format).
 """
 
 from __future__ import annotations
@@ -35,9 +35,11 @@ from omegaconf import OmegaConf
 
 from .. import config
 from ..analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
-from ..config import CONFIG_DIR, MODEL_SCHEMAS, MODELS, ConfigError, with_model
+from ..api import derive, run_config
+from ..config import MODELS, ConfigError
 from ..equilibrium import static_threshold
 from ..lattice import Lattice
+from ..results import JumpResult
 from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
 from . import curve
 
@@ -48,14 +50,13 @@ TESTS = ("static", "dynamic")
 LEFT_LIMIT = 1e-9  # V_b is read at eps_J (1 - LEFT_LIMIT): the slow branch at the jump
 
 
-def model_config(cfg, name: str, vitrified: bool = True, **overrides):
-    """conf/model/<name>.yaml with the composed material (E, eta, eps_c, break scope) of ``cfg.model`` and the
-    keys of ``overrides``; a vitrified single model needs the heterogeneous-moduli integrator."""
-    file_cfg = OmegaConf.load(Path(CONFIG_DIR) / "model" / f"{name}.yaml")
-    file_cfg.pop("defaults", None)
+def model_choice(cfg, name: str, vitrified: bool = True, **keys) -> dict:
+    """The overrides (:func:`warpcrack.api.derive`) that run conf/model/<name>.yaml with the composed material
+    (E, eta, eps_c, break scope) of ``cfg.model`` and ``keys`` (model keys); a vitrified single model needs the
+    heterogeneous-moduli integrator."""
     material = {k: cfg.model[k] for k in ("E", "eta", "strain_critical", "break_scope")}
     extra = {"integrator": "general"} if name == "single" and vitrified else {}
-    return OmegaConf.merge(OmegaConf.structured(MODEL_SCHEMAS[name]), file_cfg, material, extra, overrides)
+    return {"model": name, **{f"model.{k}": v for k, v in {**material, **extra, **keys}.items()}}
 
 
 def locate_jump(times: np.ndarray, lengths: np.ndarray, window: int) -> int:
@@ -122,18 +123,14 @@ def sub_configs(cfg, name: str) -> tuple:
     """(static, dynamic) run configs of one model of task = jump."""
     mc = cfg.jump[name]
     eps_j = float(mc.strain)
-    model_cfg = model_config(cfg, name)
-    u_c, u_cm = critical_speeds(float(model_cfg.E), float(model_cfg.eta), cfg.lattice.spacing, cfg.lattice.height)
+    base = derive(cfg, **model_choice(cfg, name), task="curve", vitrification={"enabled": True, "strain": eps_j})
+    u_c, u_cm = critical_speeds(float(base.model.E), float(base.model.eta), cfg.lattice.spacing, cfg.lattice.height)
     speed = float(mc.speed_ratio) * (u_cm if name == "multi" else u_c)
-    base = OmegaConf.merge(with_model(cfg, model_cfg), {"task": "curve",
-                                                        "vitrification": {"enabled": True, "strain": eps_j}})
     strains = sorted(set(float(s) for s in mc.static_strains) | {eps_j * (1.0 - LEFT_LIMIT), eps_j})
-    static_cfg = OmegaConf.merge(base, {"load": {"protocol": "static", "strain": strains},
-                                        "lattice": {"width": int(cfg.jump.static_width)},
-                                        "output": {"plots": False}})
-    dynamic_cfg = OmegaConf.merge(base, {"load": {"protocol": "dynamic", "U": [speed]},
-                                         "lattice": {"width": int(mc.width)},
-                                         "analysis": {"compare_static": False}, "output": {"plots": False}})
+    static_cfg = derive(base, load={"protocol": "static", "strain": strains},
+                        lattice={"width": int(cfg.jump.static_width)}, output={"plots": False})
+    dynamic_cfg = derive(base, load={"protocol": "dynamic", "U": [speed]}, lattice={"width": int(mc.width)},
+                         analysis={"compare_static": False}, output={"plots": False})
     return static_cfg, dynamic_cfg
 
 
@@ -180,7 +177,7 @@ def validate(cfg) -> None:
                               "threshold)")
 
 
-def run(cfg, output_dir: str | Path) -> dict:
+def run(cfg, output_dir: str | Path) -> JumpResult:
     """All runs of task = jump, their measured jumps, the summary store and the figure."""
     config.validate(cfg)  # the task and every run it will make, before any compute
     validate(cfg)
@@ -201,9 +198,9 @@ def run(cfg, output_dir: str | Path) -> dict:
     if cfg.output.plots:
         from ..plots import jump_figure
 
-        figure = jump_figure(output_dir / "jump.zarr", output_dir / "fig4_jump.png")
-    return {"models": results, "agreement": float(jc.agreement), "store": str(output_dir / "jump.zarr"),
-            "figure": str(figure) if figure else None}
+        figure = jump_figure(output_dir / "jump.zarr", output_dir / f"fig4_jump.{cfg.output.figure_format}")
+    return JumpResult(config=cfg, output_dir=output_dir, models=results, agreement=float(jc.agreement),
+                      store=output_dir / "jump.zarr", figure=figure)
 
 
 def _run_model(cfg, name: str, folder: Path) -> dict:
@@ -215,13 +212,13 @@ def _run_model(cfg, name: str, folder: Path) -> dict:
     G_c = float(energy_release_rate(E, ec, L))
     speed = float(dynamic_cfg.load.U[0])
     log.info("jump, %s model: static test at eps = %s", name, np.round(list(static_cfg.load.strain), 5).tolist())
-    static = curve.run(static_cfg, folder / "static")
+    static = run_config(static_cfg, folder / "static")
     log.info("jump, %s model: dynamic test at U = %.4g (U/U_crit = %g)", name, speed, mc.speed_ratio)
-    dynamic = curve.run(dynamic_cfg, folder / "dynamic")
+    dynamic = run_config(dynamic_cfg, folder / "dynamic")
 
-    s_strain, s_velocity = np.asarray(static["strain"]), np.asarray(static["velocity"])
+    s_strain, s_velocity = static.static.strain, static.static.velocity
     static_result = static_jump(s_strain, s_velocity, E, L)
-    ds = open_results(dynamic["store"])
+    ds = open_results(dynamic.store)
     crack_row = cfg.lattice.height // 2 if cfg.lattice.crack_row is None else int(cfg.lattice.crack_row)
     times, lengths = store_tip_history(ds, crack_row, int(cfg.lattice.crack_length))
     stop = ds.attrs["stop_column"] - cfg.analysis.skip_end * cfg.lattice.height
@@ -235,7 +232,7 @@ def _run_model(cfg, name: str, folder: Path) -> dict:
         t["V_a_over_V_b"] = t["V_a"] / t["V_b"]
     deviation = {q: abs(dynamic_result[q] / static_result[q] - 1.0) for q in ("V_b", "V_a", "G_J")}
     # a test without its jump (NaN) is not a disagreement: say how its runs stopped
-    stops = {"static": static["stop_reason"], "dynamic": dynamic["stop_reason"]}
+    stops = {"static": static.stop_reason, "dynamic": dynamic.stop_reason}
     unmeasured = {t: sorted(set(stops[t])) for t, r in tests.items()
                   if not all(np.isfinite(r[q]) for q in ("V_b", "V_a", "G_J"))}
     return {
@@ -246,8 +243,7 @@ def _run_model(cfg, name: str, folder: Path) -> dict:
         "unmeasured": unmeasured,
         "static_curve": {"strain": s_strain, "velocity": s_velocity},
         "dynamic_curve": dynamic_curve,
-        "stores": {t: str(Path(r["store"]).relative_to(folder.parent)) for t, r in (("static", static),
-                                                                                ("dynamic", dynamic))},
+        "stores": {t: str(r.store.relative_to(folder.parent)) for t, r in (("static", static), ("dynamic", dynamic))},
     }
 
 
@@ -272,9 +268,9 @@ def _write_summary(group, path: Path, results: dict, cfg) -> None:
     })
 
 
-def format_jump(summary: dict) -> str:
+def format_jump(summary: JumpResult) -> str:
     lines = [f"{'model':>6} {'test':>8} {'G_J/G_c':>8} {'expected':>8} {'V_b':>10} {'V_a':>10} {'V_a/V_b':>9}"]
-    for name, res in summary["models"].items():
+    for name, res in summary.models.items():
         for test in TESTS:
             t = res["tests"][test]
             lines.append(f"{name:>6} {test:>8} {t['G_J_over_Gc']:8.4f} {res['expected_G_J_over_Gc']:8.4f} "
@@ -286,14 +282,14 @@ def format_jump(summary: dict) -> str:
             continue
         d = res["deviation"]
         verdict = "agree" if res["agree"] else "DISAGREE"
-        lines.append(f"{name:>6}: static and dynamic {verdict} within {100 * summary['agreement']:.0f}% "
+        lines.append(f"{name:>6}: static and dynamic {verdict} within {100 * summary.agreement:.0f}% "
                      f"(V_b {100 * d['V_b']:.2f}%, V_a {100 * d['V_a']:.2f}%, G_J {100 * d['G_J']:.2f}%); "
                      f"U = {res['speed']:.4g}")
     return "\n".join(lines)
 
 
-def report(result: dict) -> None:
+def report(result: JumpResult) -> None:
     print(format_jump(result))
-    print(f"results: {result['store']}")
-    if result["figure"]:
-        print(f"figure:  {result['figure']}")
+    print(f"results: {result.store}")
+    if result.figure:
+        print(f"figure:  {result.figure}")

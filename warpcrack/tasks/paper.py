@@ -26,15 +26,15 @@ import time as wallclock
 from pathlib import Path
 
 import numpy as np
-from omegaconf import OmegaConf
 
 from .. import config
 from ..analysis import crack_velocity_scale, critical_speeds, log_interpolate
-from ..config import with_model
+from ..api import derive, run_config
 from ..device import first_device, select_device
-from ..store import open_results
-from . import curve, jump, rheology, threshold
-from .jump import model_config
+from ..results import PaperResult
+from ..store import open_results, stored_config
+from . import jump, rheology, threshold
+from .jump import model_choice
 
 log = logging.getLogger(__name__)
 
@@ -48,18 +48,16 @@ SETS_FIG2 = [("standard", {}), ("E = 50", {"model.E": 50.0}), ("E = 200", {"mode
 SETS_FIG3 = SETS_FIG2[:5] + [("eps_c = 0.25", {"model.strain_critical": 0.25}), ("L = 20", {"lattice.height": 20})]
 
 
-def derive(cfg, model: str, updates: dict, dotted: dict | None = None):
-    """A run config: ``cfg`` with conf/model/<model>.yaml, nested ``updates`` and dotted-key overrides."""
-    sub = OmegaConf.merge(with_model(cfg, model_config(cfg, model, vitrified=False)), {"task": "curve"}, updates)
-    for key, value in (dotted or {}).items():
-        OmegaConf.update(sub, key, value, merge=True)
-    return sub
+def curve_config(cfg, model: str, updates: dict, dotted: dict | None = None):
+    """A curve run's config: ``cfg`` with conf/model/<model>.yaml (the standard material), nested ``updates`` and
+    dotted-key overrides, in that order (:func:`warpcrack.api.derive`)."""
+    return derive(cfg, **{**model_choice(cfg, model, vitrified=False), "task": "curve", **updates, **(dotted or {})})
 
 
 def validate(cfg) -> None:
     """Its jump, threshold and rheology parts, with the keys a user may set for them (ConfigError, one
     line, before any compute); its curve runs derive from the standard set, checked as they start."""
-    jump.validate(OmegaConf.merge(cfg, {"task": "jump", "vitrification": {"enabled": True}}))
+    jump.validate(_jump_config(cfg))
     threshold_cfg = _threshold_config(cfg)
     config.validate(threshold_cfg)
     threshold.validate(threshold_cfg)
@@ -68,26 +66,30 @@ def validate(cfg) -> None:
 
 def _threshold_config(cfg):
     """c1's run: the static threshold bracketed on the multi model, W = 400."""
-    return derive(cfg, "multi", {"task": "threshold", "load": {"protocol": "static"}, "lattice": {"width": 400},
+    return curve_config(cfg, "multi", {"task": "threshold", "load": {"protocol": "static"}, "lattice": {"width": 400},
                                  "threshold": {"tolerance": 0.005 if cfg.paper.quick else 0.0005},
                                  "output": {"plots": False}})
 
 
 def _rheology_config(cfg):
     # the paper's two models only: the Zener lattice's rheology is beyond it (and its figure no panel of the paper)
-    return OmegaConf.merge(cfg, {"rheology": {"zener_ratios": []}})
+    return derive(cfg, task="rheology", rheology={"zener_ratios": []})
 
 
-def report(result: dict) -> None:
+def _jump_config(cfg):
+    return derive(cfg, task="jump", vitrification={"enabled": True})
+
+
+def report(result: PaperResult) -> None:
     print(format_paper(result))
-    print(f"report: {result['report']}")
+    print(f"report: {result.report_file}")
 
 
-def run(cfg, output_dir) -> dict:
+def run(cfg, output_dir) -> PaperResult:
     """Every section, the claims table and REPRODUCTION.md (``paper.publish``: also into the repository)."""
     config.validate(cfg)
     validate(cfg)
-    run_curve = curve.run
+    run_curve = run_config
     output_dir = Path(output_dir)
     output_dir.mkdir(parents=True, exist_ok=True)
     quick = bool(cfg.paper.quick)
@@ -102,11 +104,12 @@ def run(cfg, output_dir) -> dict:
 
     # Fig. 2(a): single model, U around U_c
     u_list = [0.01, 1.25] if quick else [0.01, 0.25, 0.625, 1.25, 2.5]
-    fig2a = timed("fig2a", lambda: run_curve(derive(cfg, "single", {
+    fig2a = timed("fig2a", lambda: run_curve(curve_config(cfg, "single", {
         "load": {"protocol": "dynamic", "U": u_list, "strain_cap": 0.4},
         "lattice": {"width": 1500 if quick else 3000},
         "analysis": {"skip_start": 0.5, "local_window": 3}}), output_dir / "fig2a"))
-    figures["Fig. 2(a)"] = [output_dir / "fig2a" / "velocity_dynamic.png", output_dir / "fig2a" / "deviation.png"]
+    fmt = cfg.output.figure_format
+    figures["Fig. 2(a)"] = [output_dir / "fig2a" / f"velocity_dynamic.{fmt}", output_dir / "fig2a" / f"deviation.{fmt}"]
     claims += _claims_fig2a(fig2a, cfg)
 
     # Figs. 2(b,c) and 3(b,c): parameter sets at small U, and the collapse
@@ -122,27 +125,27 @@ def run(cfg, output_dir) -> dict:
 
     # Fig. 3(a,d): multi model, U = 0.001..0.1
     u3 = [0.01, 0.03] if quick else [0.001, 0.003, 0.01, 0.03, 0.1]
-    fig3 = timed("fig3", lambda: run_curve(derive(cfg, "multi", {
+    fig3 = timed("fig3", lambda: run_curve(curve_config(cfg, "multi", {
         "load": {"protocol": "dynamic", "U": u3, "strain_cap": 0.4},
         "lattice": {"width": 3000 if quick else 6000}}), output_dir / "fig3"))
-    figures["Fig. 3(a,d)"] = [output_dir / "fig3" / "velocity_dynamic.png", output_dir / "fig3" / "bound_shifts.png"]
+    figures["Fig. 3(a,d)"] = [output_dir / "fig3" / f"velocity_dynamic.{fmt}",
+                              output_dir / "fig3" / f"bound_shifts.{fmt}"]
     claims += _claims_fig3(fig3, cfg)
 
     # c1 from the bracketed threshold
     bracketed = timed("threshold", lambda: threshold.find_threshold(_threshold_config(cfg), output_dir / "threshold"))
     claims.append({"claim": "c1 = N (eps_0/eps_c)^2 (G_min = c1 G_c d/L)", "paper": "~2.3 (all Fig. 2 data)",
-                   "reproduced": f"{bracketed['c1']:.3f} (eps_0 = {bracketed['epsilon_0']:.4f} +- "
-                                 f"{bracketed['half_width']:.4f}, multi, N = 10)",
+                   "reproduced": f"{bracketed.c1:.3f} (eps_0 = {bracketed.epsilon_0:.4f} +- "
+                                 f"{bracketed.half_width:.4f}, multi, N = 10)",
                    "how": "bracket of arrested / reached-edge static runs; quasi-static eps_c/K = "
-                          f"{bracketed['quasi_static_epsilon_0']:.4f}",
-                   "value": bracketed["c1"], "agrees": abs(bracketed["c1"] / 2.3 - 1) < 0.05})
+                          f"{bracketed.quasi_static_epsilon_0:.4f}",
+                   "value": bracketed.c1, "agrees": abs(bracketed.c1 / 2.3 - 1) < 0.05})
 
     # Fig. 4: the velocity jump
-    jump_cfg = OmegaConf.merge(cfg, {"task": "jump", "vitrification": {"enabled": True}})
-    jumps = timed("fig4", lambda: jump.run(jump_cfg, output_dir / "fig4"))
-    figures["Fig. 4(a,b)"] = [Path(jumps["figure"])] if jumps["figure"] else []
+    jumps = timed("fig4", lambda: run_config(_jump_config(cfg), output_dir / "fig4"))
+    figures["Fig. 4(a,b)"] = [jumps.figure] if jumps.figure else []
     for name, expected in (("single", 0.39), ("multi", 0.47)):
-        res = jumps["models"][name]
+        res = jumps.models[name]
         g = [res["tests"][t]["G_J_over_Gc"] for t in ("static", "dynamic")]
         claims.append({"claim": f"jump at G_J/G_c, {name} model (eps_J = {res['strain_jump']})",
                        "paper": f"{expected}", "reproduced": f"static {g[0]:.4f}, dynamic {g[1]:.4f}; "
@@ -151,20 +154,21 @@ def run(cfg, output_dir) -> dict:
                        "value": g[1], "agrees": all(abs(x / expected - 1) < 0.02 for x in g) and res["agree"]})
 
     # Figs. A1-A3
-    rheo = timed("rheology", lambda: rheology.run(_rheology_config(cfg), output_dir / "rheology"))
-    figures["Figs. A1-A3"] = [Path(f) for f in rheo["figures"]]
-    claims += _claims_rheology(rheo)
+    rheo = timed("rheology", lambda: run_config(_rheology_config(cfg), output_dir / "rheology"))
+    figures["Figs. A1-A3"] = list(rheo.figures)
+    claims += _claims_rheology(rheo.data)
 
     report = write_report(output_dir, claims, figures, timings, quick, cfg)
     if cfg.paper.publish:
         publish(report, output_dir)
-    return {"claims": claims, "timings": timings, "report": str(report["markdown"]), "figures": figures}
+    return PaperResult(config=cfg, output_dir=output_dir, claims=tuple(claims), timings=timings,
+                       report_file=Path(report["markdown"]), figures=figures)
 
 
 # -- sections ------------------------------------------------------------------------------
 
 def _claims_fig2a(summary, cfg) -> list:
-    ds = open_results(summary["store"])
+    ds = open_results(summary.store)
     u_c = float(ds.attrs["U_c"])
     rows = [{"claim": "U_c = E d/eta (single model)", "paper": "~1.25", "reproduced": f"{u_c:.4g}",
              "how": "Eq. 1a for the standard set", "value": u_c, "agrees": abs(u_c / 1.25 - 1) < 1e-9}]
@@ -189,7 +193,7 @@ def _claims_fig2a(summary, cfg) -> list:
 
 
 def _claims_fig3(summary, cfg) -> list:
-    ds = open_results(summary["store"])
+    ds = open_results(summary.store)
     u_cm = float(ds.attrs["U_c_m"])
     c2 = float(ds.attrs["c2_max_linear"])
     c2_err = float(ds.attrs["c2_max_linear_stderr"])
@@ -213,19 +217,19 @@ def _parameter_sets(cfg, model: str, sets, folder: Path, run_curve, quick: bool)
 
     curves = []
     for label, dotted in sets:
-        sub = derive(cfg, model, {"load": {"protocol": "dynamic", "strain_cap": 0.4},
+        sub = curve_config(cfg, model, {"load": {"protocol": "dynamic", "strain_cap": 0.4},
                                   "lattice": {"width": 800 if quick else 1000},
                                   "analysis": {"compare_static": False, "skip_start": 1.0},
                                   "output": {"plots": False}}, dotted)
         u_c, u_cm = critical_speeds(sub.model.E, sub.model.eta, sub.lattice.spacing, sub.lattice.height)
         # small U: 1% of U_c (single), 0.001 as in the paper (multi: U/U_c,m <= 0.016 for these sets)
         speed = 0.01 * u_c if model == "single" else 0.001
-        OmegaConf.update(sub, "load.U", [speed], merge=False)
+        sub = derive(sub, load={"U": [speed]})
         slug = label.replace(" = ", "_").replace(" ", "_")
         summary = run_curve(sub, folder / slug)
-        curves.append({"label": label, "store": str(Path(summary["store"]).relative_to(folder)), "speed": speed})
+        curves.append({"label": label, "store": str(summary.store.relative_to(folder)), "speed": speed})
     result = collapse_measure(folder, curves)
-    result["figure"] = collapse_figure(folder, curves, folder / f"collapse_{model}.png",
+    result["figure"] = collapse_figure(folder, curves, folder / f"collapse_{model}.{cfg.output.figure_format}",
                                        title=f"{model} model, dynamic tests at small U")
     return result
 
@@ -239,7 +243,7 @@ def collapse_measure(folder: Path, curves: list, points: int = 24) -> dict:
     data = []
     for c in curves:
         ds = open_results(Path(folder) / c["store"])
-        m = ds.attrs["config"]["model"]
+        m = stored_config(ds)["model"]
         eps, v = ds["curve_strain"].values, ds["curve_velocity"].values
         ok = np.isfinite(v) & (v > 0)
         data.append({"label": c["label"], "eps": eps[ok], "V": v[ok], "x": (eps[ok] / m["strain_critical"]) ** 2,
@@ -318,6 +322,9 @@ def write_report(output_dir: Path, claims: list, figures: dict, timings: dict, q
             p = Path(p)
             if not p.exists():
                 continue
+            if p.suffix != ".png":  # a vector figure (output.figure_format): linked, no raster thumbnail
+                lines += [f"[{name}: {p.stem}]({p.relative_to(output_dir)})", ""]
+                continue
             thumb = thumbs / f"{name.replace(' ', '_').replace('.', '').replace('(', '').replace(')', '').replace(',', '')}"\
                 f"_{p.stem}.png"
             image = mpimg.imread(str(p))
@@ -356,10 +363,10 @@ def publish(report: dict, output_dir: Path) -> None:
     shutil.copy(report["markdown"], REPOSITORY / "REPRODUCTION.md")
 
 
-def format_paper(result: dict) -> str:
+def format_paper(result: PaperResult) -> str:
     lines = [f"{'claim':<70} {'paper':<28} agrees"]
-    for c in result["claims"]:
+    for c in result.claims:
         lines.append(f"{c['claim'][:70]:<70} {str(c['paper'])[:28]:<28} {'yes' if c['agrees'] else 'no'}")
         lines.append(f"    reproduced: {c['reproduced']}")
-    lines.append("times (s): " + ", ".join(f"{k} {v:.0f}" for k, v in result["timings"].items()))
+    lines.append("times (s): " + ", ".join(f"{k} {v:.0f}" for k, v in result.timings.items()))
     return "\n".join(lines)

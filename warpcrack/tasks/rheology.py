@@ -16,6 +16,7 @@ from ..device import first_device, select_device
 from ..rheology import Rheology, ZenerRheology, fit_power_law, lattice_spectrum, saturation_time, \
     separable_spectrum, simulate_creep, simulate_zener_pull
 from ..store import StoreLock, complete_task_store, end_task_store, open_task_store, write_task_array
+from ..results import RheologyResult
 
 NAME = "rheology"
 
@@ -86,10 +87,10 @@ def time_bytes(longest: int, curves: int) -> int:
     return 16 * longest + 24 * curves + 32
 
 
-def report(result: dict) -> None:
-    print(format_rheology(result))
-    print(f"results: {result['store']}")
-    for f in result["figures"]:
+def report(result: RheologyResult) -> None:
+    print(format_rheology(result.data))
+    print(f"results: {result.store}")
+    for f in result.figures:
         print(f"figure:  {f}")
 
 
@@ -99,7 +100,7 @@ PAPER_FITS = {  # paper Appendix B-C, for the comparison table
 }
 
 
-def run(cfg, output_dir) -> dict:
+def run(cfg, output_dir) -> RheologyResult:
     """Spectra, creep, complex moduli and their fits for N = 1..rheology.N_max; store, table, figures."""
     config.validate(cfg)
     validate(cfg)
@@ -119,8 +120,8 @@ def run(cfg, output_dir) -> dict:
         from ..plots import rheology_figures
 
         figures = rheology_figures(output_dir / "rheology.zarr", output_dir)
-    result.update({"store": str(output_dir / "rheology.zarr"), "figures": [str(f) for f in figures]})
-    return result
+    return RheologyResult(config=cfg, output_dir=output_dir, data=result, store=output_dir / "rheology.zarr",
+                          figures=tuple(Path(f) for f in figures))
 
 
 def _rheology(cfg, E: float, eta: float, device: str) -> dict:

@@ -28,11 +28,12 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .. import config
+from ..api import derive, run_config
 from ..config import ConfigError, _finite, _fits_lattices, _is_count, _need, _static_strain_ceiling
 from ..equilibrium import static_threshold, stress_concentration
 from ..lattice import Lattice
+from ..results import ThresholdResult
 from ..state import StopReason
-from . import curve
 
 log = logging.getLogger(__name__)
 
@@ -103,22 +104,24 @@ def validate(cfg) -> None:
           f"1e-5 eps_c = {1e-5 * m.strain_critical:g} <= tolerance < high - low = {high - low:g}")
 
 
-def run(cfg, output_dir: str | Path) -> dict:
+def run(cfg, output_dir: str | Path) -> ThresholdResult:
     """:func:`find_threshold`, its result kept as ``threshold.yaml`` in ``output_dir``."""
     config.validate(cfg)
     validate(cfg)
     result = find_threshold(cfg, output_dir)
-    (Path(output_dir) / "threshold.yaml").write_text(OmegaConf.to_yaml(OmegaConf.create(result)))
-    result["folder"] = str(output_dir)
+    fields = {k: getattr(result, k) for k in ("low", "high", "epsilon_0", "half_width", "c1", "quasi_static_epsilon_0",
+                                             "concentration_factor")}
+    (Path(output_dir) / "threshold.yaml").write_text(
+        OmegaConf.to_yaml(OmegaConf.create({**fields, "rounds": list(result.rounds)})))
     return result
 
 
-def report(result: dict) -> None:
+def report(result: ThresholdResult) -> None:
     print(format_threshold(result))
-    print(f"results: {result['folder']}")
+    print(f"results: {result.output_dir}")
 
 
-def find_threshold(cfg, output_dir: str | Path) -> dict:
+def find_threshold(cfg, output_dir: str | Path) -> ThresholdResult:
     """Bracket epsilon_0; each round is an ordinary run stored under ``output_dir/round_K``."""
     output_dir = Path(output_dir)
     th = cfg.threshold
@@ -128,18 +131,17 @@ def find_threshold(cfg, output_dir: str | Path) -> dict:
     low, high = bracket(cfg, ec / K)
     # the rounds carry the first bracket as numbers: their validation need not derive it again
     first = {"threshold": {"low": low, "high": high}}
-    rounds = []
+    rounds, round_results = [], []
     k = 0
     while True:
         grid = np.linspace(low, high, th.points) if k == 0 else np.linspace(low, high, th.points + 2)[1:-1]
-        round_cfg = OmegaConf.merge(cfg, {"load": {"strain": grid.tolist()}, "output": {"plots": False}, **first,
-                                          "run": {"steady_heights": th.steady_heights,
-                                                  "steady_tolerance": th.steady_tolerance,
-                                                  # a host read every half height: the steady rule looks that often
-                                                  "sync_steps": min(int(cfg.run.sync_steps),
-                                                                    max(1, lattice.height // 2))}})
-        summary = curve.run(round_cfg, output_dir / f"round_{k}")
-        reasons = summary["stop_reason"]
+        round_cfg = derive(cfg, task="curve", load={"strain": grid.tolist()}, output={"plots": False}, **first,
+                           run={"steady_heights": th.steady_heights, "steady_tolerance": th.steady_tolerance,
+                                # a host read every half height: the steady rule looks that often
+                                "sync_steps": min(int(cfg.run.sync_steps), max(1, lattice.height // 2))})
+        summary = run_config(round_cfg, output_dir / f"round_{k}")
+        round_results.append(summary)
+        reasons = summary.stop_reason
         arrested = [e for e, r in zip(grid, reasons) if r == StopReason.ARRESTED.name.lower()]
         propagated = [e for e, r in zip(grid, reasons) if r in PROPAGATED]
         undecided = [e for e, r in zip(grid, reasons) if r == StopReason.TIME_LIMIT.name.lower()]
@@ -157,22 +159,18 @@ def find_threshold(cfg, output_dir: str | Path) -> dict:
         if (high - low) / 2 <= th.tolerance or (not progress and k > 1):
             break
     eps0 = 0.5 * (low + high)
-    return {
-        "low": float(low),
-        "high": float(high),
-        "epsilon_0": float(eps0),
-        "half_width": float(0.5 * (high - low)),
-        "c1": float(lattice.height * (eps0 / ec) ** 2),
-        "quasi_static_epsilon_0": float(ec / K),
-        "concentration_factor": float(K),
-        "rounds": rounds,
-    }
+    return ThresholdResult(
+        config=cfg, output_dir=output_dir, low=float(low), high=float(high), epsilon_0=float(eps0),
+        half_width=float(0.5 * (high - low)), c1=float(lattice.height * (eps0 / ec) ** 2),
+        quasi_static_epsilon_0=float(ec / K), concentration_factor=float(K), rounds=tuple(rounds),
+        round_results=tuple(round_results))
 
 
-def format_threshold(result: dict) -> str:
+def format_threshold(result: ThresholdResult) -> str:
     return "\n".join([
-        f"epsilon_0 = {result['epsilon_0']:.4f} +- {result['half_width']:.4f}  "
-        f"(arrests at {result['low']:.4f}, propagates at {result['high']:.4f})",
-        f"c1 = N (epsilon_0/epsilon_c)^2 = {result['c1']:.3f}",
-        f"quasi-static prediction epsilon_c / K = {result['quasi_static_epsilon_0']:.4f}  (K = {result['concentration_factor']:.4f})",
+        f"epsilon_0 = {result.epsilon_0:.4f} +- {result.half_width:.4f}  "
+        f"(arrests at {result.low:.4f}, propagates at {result.high:.4f})",
+        f"c1 = N (epsilon_0/epsilon_c)^2 = {result.c1:.3f}",
+        f"quasi-static prediction epsilon_c / K = {result.quasi_static_epsilon_0:.4f}  "
+        f"(K = {result.concentration_factor:.4f})",
     ])

@@ -28,7 +28,7 @@ For each ``zener_jump.ratios`` (lambda = E_inf / E0) of ``model=zener``:
   strains above; below eps_J the ad hoc curve is the single model's, run exactly.
 
 Every run keeps its store under ``ratio_<lambda>/``; the summary goes to ``zener_jump.zarr`` (dims
-ratio x test) and the console, the figure to ``fig_zener_jump.png``.
+ratio x test) and the console, the figure to ``fig_zener_jump.png`` (output.figure_format).
 """
 
 from __future__ import annotations
@@ -41,12 +41,13 @@ from omegaconf import OmegaConf
 
 from .. import config
 from ..analysis import critical_speeds
-from ..config import _finite, _need, with_model
+from ..api import derive, run_config
+from ..config import _finite, _need
 from ..equilibrium import stress_concentration
 from ..lattice import Lattice
+from ..results import CurveResult, ZenerJumpResult
 from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
-from . import curve
-from .jump import left_limit_velocity, model_config, store_tip_history
+from .jump import left_limit_velocity, model_choice, store_tip_history
 
 log = logging.getLogger(__name__)
 
@@ -55,28 +56,24 @@ TESTS = ("static", "dynamic")
 LEFT_LIMIT = 1e-9  # the ad hoc switch's V_b is read at eps_J (1 - LEFT_LIMIT), as task = jump does
 
 
-def _static_config(cfg, model_cfg, strains, vitrified: tuple[float, float] | None = None):
-    """A static curve run of ``model_cfg`` at ``strains``; ``vitrified`` = (eps_J, E_G / E) turns the paper's
-    ad hoc tip column on."""
-    run = OmegaConf.merge(with_model(cfg, model_cfg), {
-        "task": "curve", "load": {"protocol": "static", "strain": [float(s) for s in strains]},
-        "lattice": {"width": int(cfg.zener_jump.static_width)}, "output": {"plots": False}})
-    if vitrified is not None:
-        run = OmegaConf.merge(run, {"vitrification": {"enabled": True, "strain": float(vitrified[0]),
-                                                      "modulus_ratio": float(vitrified[1])}})
-    return run
+def _static_config(cfg, model: dict, strains, vitrified: tuple[float, float] | None = None):
+    """A static curve run of the model ``model`` (overrides: :func:`warpcrack.tasks.jump.model_choice`) at
+    ``strains``; ``vitrified`` = (eps_J, E_G / E) turns the paper's ad hoc tip column on."""
+    tip = {} if vitrified is None else {"vitrification": {"enabled": True, "strain": float(vitrified[0]),
+                                                          "modulus_ratio": float(vitrified[1])}}
+    return derive(cfg, **model, task="curve", load={"protocol": "static", "strain": [float(s) for s in strains]},
+                  lattice={"width": int(cfg.zener_jump.static_width)}, output={"plots": False}, **tip)
 
 
 def sub_configs(cfg, ratio: float) -> tuple:
     """(static, dynamic) run configs of the Zener lattice of ``ratio``."""
     zc = cfg.zener_jump
-    model_cfg = model_config(cfg, "zener", modulus_ratio=float(ratio))
+    model = model_choice(cfg, "zener", modulus_ratio=float(ratio))
     u_c, _ = critical_speeds(float(cfg.model.E), float(cfg.model.eta), cfg.lattice.spacing, cfg.lattice.height)
-    static = _static_config(cfg, model_cfg, sorted(float(s) for s in zc.static_strains))
-    dynamic = OmegaConf.merge(with_model(cfg, model_cfg), {
-        "task": "curve", "load": {"protocol": "dynamic", "U": [float(zc.speed_ratio) * u_c]},
-        "lattice": {"width": int(zc.dynamic_width)}, "analysis": {"compare_static": False},
-        "output": {"plots": False}})
+    static = _static_config(cfg, model, sorted(float(s) for s in zc.static_strains))
+    dynamic = derive(cfg, **model, task="curve", load={"protocol": "dynamic", "U": [float(zc.speed_ratio) * u_c]},
+                     lattice={"width": int(zc.dynamic_width)}, analysis={"compare_static": False},
+                     output={"plots": False})
     return static, dynamic
 
 
@@ -104,10 +101,10 @@ def validate(cfg) -> None:
         _need(all(r <= 1e4 for r in ratios), "zener_jump.ratios", ratios, "<= 1e4 with compare_vitrified (the ad "
               "hoc switch's vitrification.modulus_ratio range); or zener_jump.compare_vitrified=false")
         for ratio in ratios:
-            config.validate(_static_config(cfg, model_config(cfg, "single"), strains, (cfg.jump.single.strain, ratio)))
+            config.validate(_static_config(cfg, model_choice(cfg, "single"), strains, (cfg.jump.single.strain, ratio)))
 
 
-def run(cfg, output_dir: str | Path) -> dict:
+def run(cfg, output_dir: str | Path) -> ZenerJumpResult:
     """Every run of task = zener_jump, the measured jumps, the summary store and the figure."""
     config.validate(cfg)
     validate(cfg)
@@ -117,8 +114,8 @@ def run(cfg, output_dir: str | Path) -> dict:
     with StoreLock(output_dir / "zener_jump.zarr"):
         store = open_task_store(output_dir / "zener_jump.zarr", OmegaConf.to_container(cfg, resolve=True))
         try:
-            kv = curve.run(_static_config(cfg, model_config(cfg, "single", vitrified=False), zc.static_strains),
-                           output_dir / "kelvin_voigt")
+            kv = run_config(_static_config(cfg, model_choice(cfg, "single", vitrified=False), zc.static_strains),
+                            output_dir / "kelvin_voigt")
             results = [_run_ratio(cfg, float(ratio), output_dir / f"ratio_{float(ratio):g}") for ratio in zc.ratios]
         except BaseException as exc:
             end_task_store(store, exc)
@@ -129,16 +126,19 @@ def run(cfg, output_dir: str | Path) -> dict:
     if cfg.output.plots:
         from ..plots import zener_jump_figure
 
-        figure = zener_jump_figure(output_dir / "zener_jump.zarr", output_dir / "fig_zener_jump.png")
-    summary.update({"store": str(output_dir / "zener_jump.zarr"), "figure": str(figure) if figure else None})
-    return summary
+        figure = zener_jump_figure(output_dir / "zener_jump.zarr",
+                                   output_dir / f"fig_zener_jump.{cfg.output.figure_format}")
+    return ZenerJumpResult(config=cfg, output_dir=output_dir, rows=tuple(summary["rows"]),
+                           results=tuple(summary["results"]), kelvin_voigt=summary["kelvin_voigt"],
+                           V_c=summary["V_c"], strain_critical=summary["strain_critical"],
+                           store=output_dir / "zener_jump.zarr", figure=figure)
 
 
-def _velocities(summary: dict) -> tuple[np.ndarray, np.ndarray]:
-    return np.asarray(summary["strain"], float), np.asarray(summary["velocity"], float)
+def _velocities(summary: CurveResult) -> tuple[np.ndarray, np.ndarray]:
+    return summary.static.strain.astype(float), summary.static.velocity.astype(float)
 
 
-def _bisect(cfg, model_cfg, slow: float, v_slow: float, fast: float, folder: Path) -> tuple:
+def _bisect(cfg, model: dict, slow: float, v_slow: float, fast: float, folder: Path) -> tuple:
     """(last slow strain, its V, first cascading strain, every finite (strain, V) seen), bisected from a finite
     ``slow`` (its V ``v_slow``) and a cascading ``fast`` until they are ``bisection_tolerance`` apart; each
     round one batched static run."""
@@ -147,7 +147,7 @@ def _bisect(cfg, model_cfg, slow: float, v_slow: float, fast: float, folder: Pat
     k = 0
     while fast - slow > float(zc.bisection_tolerance):
         grid = np.linspace(slow, fast, int(zc.bisection_points) + 2)[1:-1]
-        strain, velocity = _velocities(curve.run(_static_config(cfg, model_cfg, grid), folder / f"round_{k}"))
+        strain, velocity = _velocities(run_config(_static_config(cfg, model, grid), folder / f"round_{k}"))
         cascading = strain[velocity == np.inf]
         fast = min([fast] + cascading.tolist())
         below = np.isfinite(velocity) & (strain < fast)
@@ -204,15 +204,15 @@ def divergence_strain(strain: np.ndarray, velocity: np.ndarray) -> float:
 def _run_ratio(cfg, ratio: float, folder: Path) -> dict:
     zc = cfg.zener_jump
     static_cfg, dynamic_cfg = sub_configs(cfg, ratio)
-    model_cfg = static_cfg.model
+    model = model_choice(cfg, "zener", modulus_ratio=float(ratio))
     E, ec = float(cfg.model.E), float(cfg.model.strain_critical)
     L = cfg.lattice.height * cfg.lattice.spacing
     log.info("zener_jump, E_inf/E0 = %g: static test", ratio)
-    strain, velocity = _velocities(curve.run(static_cfg, folder / "static"))
+    strain, velocity = _velocities(run_config(static_cfg, folder / "static"))
     edge = static_jump(strain, velocity)
     static = {"strain_J": np.nan, "V_b": np.nan, "V_a": np.nan, "exponent": np.nan, "amplitude": np.nan}
     if edge is not None:
-        _, v_slow, fast, seen = _bisect(cfg, model_cfg, float(strain[edge[0]]), float(velocity[edge[0]]),
+        _, v_slow, fast, seen = _bisect(cfg, model, float(strain[edge[0]]), float(velocity[edge[0]]),
                                            float(strain[edge[1]]), folder / "bisect")
         finite = np.isfinite(velocity) & (strain < fast)
         points = np.concatenate([seen, np.stack([strain[finite], velocity[finite]], axis=1)])
@@ -220,8 +220,7 @@ def _run_ratio(cfg, ratio: float, folder: Path) -> dict:
         static = {"strain_J": fast, "V_b": v_slow, "V_a": float("inf"), "exponent": exponent, "amplitude": amplitude,
                   "approach": seen}
     log.info("zener_jump, E_inf/E0 = %g: dynamic test", ratio)
-    dynamic_summary = curve.run(dynamic_cfg, folder / "dynamic")
-    ds = open_results(dynamic_summary["store"])
+    ds = open_results(run_config(dynamic_cfg, folder / "dynamic").store)
     times, lengths = store_tip_history(ds, Lattice.from_config(cfg.lattice).crack_row, int(cfg.lattice.crack_length))
     speed = float(dynamic_cfg.load.U[0])
     dynamic = dynamic_jump(times, lengths, speed, L, int(zc.jump_window))
@@ -236,8 +235,8 @@ def _run_ratio(cfg, ratio: float, folder: Path) -> dict:
         eps_j = static["strain_J"] if np.isfinite(static["strain_J"]) else float(cfg.jump.single.strain)
         grid = sorted({eps_j * (1.0 - LEFT_LIMIT), eps_j} | {float(s) for s in strain if s > eps_j})
         log.info("zener_jump, E_inf/E0 = %g: the ad hoc vitrified tip at eps_J = %.5g", ratio, eps_j)
-        vs, vv = _velocities(curve.run(_static_config(cfg, model_config(cfg, "single"), grid, (eps_j, ratio)),
-                                       folder / "vitrified"))
+        vs, vv = _velocities(run_config(_static_config(cfg, model_choice(cfg, "single"), grid, (eps_j, ratio)),
+                                        folder / "vitrified"))
         vitrified = {"strain_J": eps_j, "strain": vs, "velocity": vv}
     K = stress_concentration(Lattice.from_config(static_cfg.lattice))
     tau_arm = float(cfg.model.eta) / (E * (ratio - 1.0))
@@ -272,8 +271,8 @@ def _summary(cfg, results: list, kv: dict) -> dict:
                                 "V_b_over_Vc": float(v["velocity"][before[0]] / V_c) if before.size else np.nan,
                                 "V_a_over_Vc": float(v["velocity"][at[0]] / V_c) if at.size else np.nan}
         rows.append(row)
-    return {"rows": rows, "results": results, "kelvin_voigt": {"strain": np.asarray(kv["strain"]),
-                                                               "velocity": np.asarray(kv["velocity"])},
+    return {"rows": rows, "results": results, "kelvin_voigt": {"strain": kv.static.strain,
+                                                               "velocity": kv.static.velocity},
             "V_c": V_c, "strain_critical": ec}
 
 
@@ -308,15 +307,27 @@ def _write_summary(group, path: Path, summary: dict, folder: Path) -> None:
     })
 
 
-def format_table(summary: dict) -> str:
+def jump_kind(V_a: float) -> str:
+    """The category of a measured jump from its fast branch V_a: ``glassy_cascade`` (V_a = inf: the crack crossed
+    the lattice at one instant, as a static V = inf is in a curve store's ``velocity_status``), ``finite_jump``
+    (a finite fast branch), ``none`` (no jump measured)."""
+    return "glassy_cascade" if V_a == np.inf else ("finite_jump" if np.isfinite(V_a) else "none")
+
+
+def format_table(summary: ZenerJumpResult) -> str:
+    """The printed table of task = zener_jump."""
     def num(x, fmt="{:.4g}"):
         return "inf" if x == np.inf else ("-" if not np.isfinite(x) else fmt.format(x))
 
+    rows = summary.rows
     lines = [f"{'E_inf/E0':>8} {'test':>8} {'G_J/G_c':>8} {'predicted':>9} {'dG':>6} {'V_b/V_c':>9} {'V_a/V_c':>8} "
-             f"{'p':>5}   {'ad hoc: G_J/G_c  V_b/V_c  V_a/V_c':>34}"]
-    for row in summary["rows"]:
+             f"{'jump':>14} {'p':>5}   {'ad hoc: G_J/G_c  V_b/V_c  V_a/V_c':>34}"]
+    kinds = set()
+    for row in rows:
         for test in TESTS:
             t = row[test]
+            kind = jump_kind(t["V_a_over_Vc"])
+            kinds.add(kind)
             extra = ""
             if test == "static":
                 vit = row.get("vitrified")
@@ -325,19 +336,24 @@ def format_table(summary: dict) -> str:
                 extra = f" {num(row['exponent'], '{:.3f}'):>5}   {adhoc:>34}"
             lines.append(f"{row['ratio']:8g} {test:>8} {num(t['G_J_over_Gc'], '{:.4f}'):>8} "
                          f"{row['cascade_prediction_G_over_Gc']:9.4f} {row['de_gennes_G_over_Gc']:6.3g} "
-                         f"{num(t['V_b_over_Vc']):>9} {num(t['V_a_over_Vc']):>8}{extra}")
+                         f"{num(t['V_b_over_Vc']):>9} {num(t['V_a_over_Vc']):>8} {kind:>14}{extra}")
         if not np.isfinite(row["static"]["G_J_over_Gc"]):
             lines.append(f"{'':>8} no cascade up to eps = {row['top_strain']:.4g}: V/V_c rises to "
                          f"{row['top_velocity_over_Vc']:.4g} there, its glassy zone V tau_1 = "
                          f"{row['glassy_zone_at_top']:.3g} d")
-    lines.append("G_J: where the crack starts to cross the lattice at one instant (V_a = inf: a glassy cascade; V_b: "
-                 "the last V below it, which diverges as (G_J - G)^-p); predicted: (1 + (K - 1)/lambda)^-2, the cascade "
-                 "of a crack entering relaxed material; dG: de Gennes' lambda G_0 / G_c")
+    lines.append("G_J: where the crack starts to cross the lattice at one instant; V_b: the last V below it, which "
+                 "diverges as (G_J - G)^-p; predicted: (1 + (K - 1)/lambda)^-2, the cascade of a crack entering "
+                 "relaxed material; dG: de Gennes' lambda G_0 / G_c")
+    if "glassy_cascade" in kinds:
+        lines.append("jump glassy_cascade: V_a = inf, the crack crossed the lattice at one instant (no inertia slows "
+                     "it): a cascade, not a finite fast branch (a curve store's velocity_status says the same)")
+    if "none" in kinds:
+        lines.append("jump none: no jump measured in that test (G_J, V_b and V_a: -)")
     return "\n".join(lines)
 
 
-def report(result: dict) -> None:
+def report(result: ZenerJumpResult) -> None:
     print(format_table(result))
-    print(f"results: {result['store']}")
-    if result["figure"]:
-        print(f"figure:  {result['figure']}")
+    print(f"results: {result.store}")
+    if result.figure:
+        print(f"figure:  {result.figure}")
