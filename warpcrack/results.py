@@ -140,13 +140,10 @@ class AdviceResult(Result):
 
 
 @dataclass(frozen=True, kw_only=True)
-class JumpResult(Result):
-    """task = jump: the velocity jump of each model, static and dynamic (paper Fig. 4)."""
+class TaskStoreResult(Result):
+    """A task that writes one summary store of its own (``jump.zarr``, ``zener_jump.zarr``, ``rheology.zarr``)."""
 
-    models: dict[str, dict]  # model -> {static: {G_J, V_b, V_a, ...}, dynamic: {...}, deviation, agree, ...}
-    agreement: float  # the relative difference within which static and dynamic agree
-    store: Path  # jump.zarr
-    figure: Path | None = None
+    store: Path
 
     @property
     def dataset(self):
@@ -156,7 +153,16 @@ class JumpResult(Result):
 
 
 @dataclass(frozen=True, kw_only=True)
-class ZenerJumpResult(Result):
+class JumpResult(TaskStoreResult):
+    """task = jump: the velocity jump of each model, static and dynamic (paper Fig. 4)."""
+
+    models: dict[str, dict]  # model -> {static: {G_J, V_b, V_a, ...}, dynamic: {...}, deviation, agree, ...}
+    agreement: float  # the relative difference within which static and dynamic agree
+    figure: Path | None = None
+
+
+@dataclass(frozen=True, kw_only=True)
+class ZenerJumpResult(TaskStoreResult):
     """task = zener_jump: V(G) of the Zener lattice for each lambda beside the Kelvin-Voigt curve."""
 
     rows: tuple[dict, ...]  # a row per modulus ratio lambda (the printed table)
@@ -164,22 +170,14 @@ class ZenerJumpResult(Result):
     kelvin_voigt: dict[str, np.ndarray]  # strain [n], velocity [n] (d per time unit)
     V_c: float  # E d / eta
     strain_critical: float
-    store: Path  # zener_jump.zarr
     figure: Path | None = None
-
-    @property
-    def dataset(self):
-        import xarray as xr
-
-        return xr.open_zarr(self.store, consolidated=False)
 
 
 @dataclass(frozen=True, kw_only=True)
-class RheologyResult(Result):
+class RheologyResult(TaskStoreResult):
     """task = rheology: spectra, creep and moduli against N (paper Appendix B-C), exact and simulated."""
 
     data: dict[str, Any]  # N, per_N, spectrum, fits, curves, simulated, zener (see tasks/rheology.py)
-    store: Path  # rheology.zarr
     figures: tuple[Path, ...] = ()
 
 
