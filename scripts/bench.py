@@ -262,7 +262,7 @@ def single_break_event(width: int, advance: int, mode: str, device: str) -> dict
     """The Kelvin-Voigt static test (eps = 0.2) with the local or the full equilibrium update."""
     sim = single_sim([0.2], width, advance, device, update=mode)
     run = warpcrack_run(sim)
-    return {"wall": run["wall"], "update": sim.model.update_seconds, "V": run["V"][0], "events": run["events"]}
+    return {"wall": run["wall"], "update": sim.state.model.update_seconds, "V": run["V"][0], "events": run["events"]}
 
 
 # -- throughput ------------------------------------------------------------------------------
@@ -285,7 +285,7 @@ def throughput(replicas: int, width: int, launches: int, device: str, path: str)
     t0 = sim.state.time.numpy().copy()
     window = sim.stepper if isinstance(sim.stepper, WindowStepper) else None
     chebyshev = window is not None and window.integrator == "chebyshev"
-    p0 = window.passes.numpy().sum() if chebyshev else 0.0
+    p0 = sim.state.window.passes.numpy().sum() if chebyshev else 0.0
     start = time.perf_counter()
     for _ in range(launches):
         sim.advance()
@@ -295,7 +295,7 @@ def throughput(replicas: int, width: int, launches: int, device: str, path: str)
     beads = (lattice.row_count - 2) * lattice.column_count
     stepped = beads if window is None else (lattice.row_count - 2) * window.extent.span
     # bead-passes: RK4 iterations (one per accepted nominal step) or Chebyshev stencil passes
-    passes = (window.passes.numpy().sum() - p0) if chebyshev else steps.sum()
+    passes = (sim.state.window.passes.numpy().sum() - p0) if chebyshev else steps.sum()
     return {"wall": wall, "lattice": float(beads * steps.sum() / wall), "stepped": float(stepped * passes / wall),
             "bytes_per_bead": device_bytes_per_bead(sim), "window": None if window is None else window.extent.span,
             "lanes": "-" if window is None else window.lanes}
@@ -332,7 +332,7 @@ def card_peaks(device: str):
 def device_bytes_per_bead(sim) -> float:
     """Device bytes of everything allocated per replica (state, bonds, scratch) over the beads."""
     s = sim.state
-    return (s.displacement.capacity + s.bonds.capacity + sim.stepper.device_bytes()) / s.bonds.size
+    return (s.displacement.capacity + s.bonds.capacity + s.device_bytes()) / s.bonds.size
 
 
 # -- report ----------------------------------------------------------------------------------
@@ -495,7 +495,7 @@ def scaling_run(model_name: str, height: int, advance: int, device: str, update:
     ev = out.events
     tip = (ev["row"] == lattice.crack_row) & (ev["kind"] == 0)
     return {"setup": setup, "wall": wall, "advances": int(tip.sum()), "events": int(ev["time"].size),
-            "update": getattr(model, "update_seconds", 0.0)}
+            "update": sim.state.model.update_seconds if model_name == "single" else 0.0}
 
 
 def print_scaling(quick: bool, device: str) -> None:

@@ -127,7 +127,7 @@ def test_the_vectorised_dynamic_analysis_equals_the_per_replica_reference():
     stop = np.where(np.isfinite(bulk), 4, 1)
     result = analyze_dynamic(events, speed, stop, bulk, height=L, spacing=1.0, crack_row=5, crack_length=a0,
                              stop_column=width - 20, E=100.0, eta=80.0, strain_critical=0.32, epsilon_0=0.15,
-                             half_window=4, skip_start=1.0, skip_end=1.0, model="multi")
+                             half_window=4, skip_start=1.0, skip_end=1.0, speed_scale="U_over_Ucm")
     window = (a0 + L, width - 20 - L)
     curve = result["curve"]
     for r in range(replicas):
@@ -196,7 +196,7 @@ def test_every_empty_or_cut_curve_says_why_from_the_data():
     result = analyze_dynamic(events, np.full(5, 0.01), np.array([1, 4, 4, 3, 1]), bulk, height=L, spacing=1.0,
                              crack_row=5, crack_length=a0, stop_column=stop, E=100.0, eta=80.0,
                              strain_critical=0.32, epsilon_0=0.15, half_window=3, skip_start=2.0, skip_end=2.0,
-                             model="multi")
+                             speed_scale="U_over_Ucm")
     cover, attrs = result["per_replica"], result["attrs"]
     assert [CURVE_STATUS[int(c)] for c in cover["curve_status"]] == [
         "measured", "no_tip_advance", "window_not_reached", "too_few_advances", "simultaneous_advances"]
@@ -235,8 +235,10 @@ def test_each_model_fits_c2_against_its_own_speed_scale():
     common = dict(height=L, spacing=1.0, crack_row=5, crack_length=a0, stop_column=100, E=100.0, eta=80.0,
                   strain_critical=0.32, epsilon_0=0.15, half_window=3, skip_start=1.0, skip_end=1.0)
     args = (events, speed, np.full(3, 3), np.full(3, np.nan))
-    multi = analyze_dynamic(*args, model="multi", **common)["attrs"]
-    single = analyze_dynamic(*args, model="single", **common)["attrs"]
+    from warpcrack.registry import MODELS
+
+    multi = analyze_dynamic(*args, speed_scale=MODELS["multi"].speed_scale.name, **common)["attrs"]
+    single = analyze_dynamic(*args, speed_scale=MODELS["single"].speed_scale.name, **common)["attrs"]
     assert (multi["c2_against"], single["c2_against"]) == ("U_over_Ucm", "U_over_Uc")
     np.testing.assert_allclose(multi["c2_min"], 0.3, rtol=1e-9)
     np.testing.assert_allclose(single["c2_min"], 0.3 * L, rtol=1e-9)  # U/U_c = (U/U_c,m) / N

@@ -12,7 +12,9 @@ import warp as wp
 
 from warp._src.context import runtime
 
-KERNEL_MODULES = ["warpcrack.kernels", "warpcrack.window.rk4", "warpcrack.window.wake", "chebyshev blocks of lanes"]
+KERNEL_MODULES = ["warpcrack.kernels", "warpcrack.models.multi_kernels", "warpcrack.models.single_kernels",
+                  "warpcrack.models.zener_kernels", "warpcrack.vitrification_kernels", "warpcrack.window.rk4",
+                  "warpcrack.window.wake", "chebyshev blocks of lanes"]
 
 
 def module_of(name):

@@ -11,6 +11,7 @@ import scipy.sparse as sp
 import warp as wp
 
 from warpcrack import kernels
+from warpcrack.models import multi_kernels
 from warpcrack.equilibrium import _bond_pairs
 from warpcrack.simulation import StopReason
 from warpcrack.lattice import BOND_RIGHT, BOND_UP
@@ -29,9 +30,8 @@ def stage0_force(sim, u):
     s.displacement.assign(np.stack([u, u]).astype(np.float32))
     acc = wp.zeros(u.shape, dtype=wp.float32, device=s.device)
     out = wp.zeros(u.shape, dtype=wp.float32, device=s.device)
-    wp.launch(kernels.multi_rk4_stage, dim=(u.shape[0], u.shape[2]), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.active, s.time, s.step, s.top_offset, s.top_speed,
-                      out, acc, out, wp.float32(sim.model.relax_rate), 0, 0, 0, s.top_load,
+    wp.launch(multi_kernels.multi_rk4_stage, dim=(u.shape[0], u.shape[2]), device=s.device,
+              inputs=[kernels.replica_arrays(s), out, acc, out, wp.float32(sim.model.relax_rate), 0, 0, 0,
                       wp.zeros(s.displacement.shape, dtype=wp.float32, device=s.device), 0])
     return acc.numpy()
 
@@ -166,8 +166,7 @@ def launch_break(sim, u, tol=1e-6):
     s.displacement.assign(np.stack([u, u]).astype(np.float32))
     s.accepted.assign(np.ones(sim.replica_count, np.int32))
     wp.launch(kernels.break_springs, dim=(sim.replica_count, sim.lattice.column_count), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
-                      replace(sim.rule, strain_tolerance=tol).on_device(), s.tip, s.stop_reason, s.events, 0])
+              inputs=[kernels.replica_arrays(s), replace(sim.rule, strain_tolerance=tol).on_device(), s.events, 0])
     return sim.drain_events()
 
 
@@ -210,8 +209,7 @@ def test_crack_layer_scope_breaks_only_the_crack_layer(device):
     s.displacement.assign(np.stack([u, u]))
     s.accepted.assign(np.ones(1, np.int32))
     wp.launch(kernels.break_springs, dim=(1, 11), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time,
-                      replace(sim.rule, strain_tolerance=1e-6, stop_column=9).on_device(), s.tip, s.stop_reason,
+              inputs=[kernels.replica_arrays(s), replace(sim.rule, strain_tolerance=1e-6, stop_column=9).on_device(),
                       s.events, 0])
     ev = sim.drain_events()
     assert list(zip(ev["row"], ev["column"], ev["kind"])) == [(1, 5, 0)]
@@ -257,14 +255,12 @@ def test_crossing_fraction_is_the_linear_interpolant(device):
     u[1, 0, 2, 1] = 0.5  # trial: upper spring strain 0.5 -> crossing at (ec - 0.1)/(0.5 - 0.1)
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.active, crossing_rule(sim), s.step, s.top_offset,
-                      s.top_speed, *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
+              inputs=[kernels.replica_arrays(s), crossing_rule(sim), *sim.model.crossing_inputs(s), 0])
     np.testing.assert_allclose(s.crossing.numpy()[0], (ec - 0.1) / (0.5 - 0.1), rtol=1e-6)
     u[1, 0, 1, 2] = np.nan
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.active, crossing_rule(sim), s.step, s.top_offset,
-                      s.top_speed, *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
+              inputs=[kernels.replica_arrays(s), crossing_rule(sim), *sim.model.crossing_inputs(s), 0])
     assert s.blowup.numpy()[0] == 1
 
 
@@ -281,6 +277,89 @@ def test_shear_crossing_uses_the_signed_strain(device):
     u[1, 0, 1, 2] = 0.5  # trial
     s.displacement.assign(u)
     wp.launch(kernels.locate_crossings, dim=(1, 4), device=s.device,
-              inputs=[s.displacement, s.parity, s.bonds, s.active, crossing_rule(sim), s.step, s.top_offset,
-                      s.top_speed, *sim.model.crossing_inputs(s), s.crossing, s.blowup, 0])
+              inputs=[kernels.replica_arrays(s), crossing_rule(sim), *sim.model.crossing_inputs(s), 0])
     np.testing.assert_allclose(s.crossing.numpy()[0], (ec + 0.1) / 0.6, rtol=1e-6)
+
+
+# -- the shared pieces: the RK4 stage, the replica arrays, the kernel modules a run preloads -------------
+
+@wp.kernel
+def _rk4_linear_steps(u0: wp.array(dtype=wp.float32), rate: wp.float32, h: wp.float32,
+                      out: wp.array(dtype=wp.float32)):
+    # one RK4 step of du/dt = rate u from u0[i], through the shared stage function
+    i = wp.tid()
+    acc = wp.float32(0.0)
+    u = u0[i]
+    for stage in range(4):
+        update = kernels.rk4_stage(stage, u0[i], acc, rate * u, h)
+        acc = update[0]
+        u = update[1]
+    out[i] = u0[i] + u  # stage 3 returns the increment
+
+
+def test_the_shared_rk4_stage_is_classical_rk4():
+    """Four stages of kernels.rk4_stage on du/dt = lambda u give the RK4 amplification factor
+    1 + z + z^2/2 + z^3/6 + z^4/24 (z = lambda h), and differ from exp(z) by O(z^5)."""
+    u0 = np.linspace(-2.0, 3.0, 7).astype(np.float32)
+    for z in (-0.1, -0.5, -1.0, -2.5):
+        out = wp.zeros(u0.size, dtype=wp.float32)
+        wp.launch(_rk4_linear_steps, dim=u0.size, inputs=[wp.array(u0), wp.float32(2.0), wp.float32(z / 2.0), out])
+        factor = 1.0 + z + z ** 2 / 2.0 + z ** 3 / 6.0 + z ** 4 / 24.0
+        np.testing.assert_allclose(out.numpy(), u0 * factor, rtol=2e-6, atol=1e-7, err_msg=f"z = {z}")
+    out = wp.zeros(u0.size, dtype=wp.float32)
+    wp.launch(_rk4_linear_steps, dim=u0.size, inputs=[wp.array(u0), wp.float32(-1.0), wp.float32(0.05), out])
+    assert np.max(np.abs(out.numpy() - u0 * np.exp(-0.05))) < 1e-6 * 3.0 + 0.05 ** 5 / 120.0 * 3.0
+
+
+def test_replica_arrays_are_the_states_arrays_and_an_unknown_field_is_refused():
+    sim = make_sim([0.2], height=4, width=12, crack_length=3)
+    s = sim.state
+    arrays = kernels.replica_arrays(s)
+    for name in kernels.REPLICA_FIELDS:
+        assert getattr(arrays, name).ptr == getattr(s, name).ptr, name
+    tip = wp.zeros_like(s.tip)
+    assert kernels.replica_arrays(s, tip=tip).tip.ptr == tip.ptr
+    with pytest.raises(ValueError, match="no field 'window_tip'; the fields are displacement, parity"):
+        kernels.replica_arrays(s, window_tip=tip)
+
+
+# every stepper, and every model hook that launches a kernel (the window examines its initial wake when pulled)
+PRELOAD_CASES = {
+    "multi every column": ["model.far_field_tolerance=null"],
+    "multi window chebyshev pulled": ["load=dynamic", "load.U=[0.05]"],
+    "multi window rk4": ["model.window_integrator=rk4"],
+    "multi vitrified local": ["load=dynamic", "load.U=[0.02]", "vitrification=tip_column",
+                              "vitrification.trigger=local", "vitrification.strain=0.25"],
+    "single": ["model=single"],
+    "single general vitrified": ["model=single", "model.integrator=general", "vitrification=tip_column"],
+    "zener": ["model=zener"],
+}
+
+
+@pytest.mark.parametrize("overrides", PRELOAD_CASES.values(), ids=list(PRELOAD_CASES))
+def test_every_kernel_a_run_launches_is_in_the_modules_it_preloads(overrides, monkeypatch):
+    """The driver compiles the stepper's kernel_modules() before the run (warpcrack.kernel_cache): a
+    module missing there compiles inside the first step, unannounced and timed as stepping."""
+    from warpcrack import api, breaking
+    from warpcrack.lattice import Lattice
+    from warpcrack.loading import build_loading
+    from warpcrack.models import build_model
+    from warpcrack.simulation import Simulation
+
+    launched = set()
+    launch = wp.launch
+
+    def recording(kernel, *args, **kwargs):
+        launched.add(kernel.module)
+        return launch(kernel, *args, **kwargs)
+
+    monkeypatch.setattr(wp, "launch", recording)
+    cfg = api.compose("lattice.height=6", "lattice.width=60", "lattice.crack_length=12", "run.progress=false",
+                      "run.device=cpu", *overrides)
+    sim = Simulation(build_model(cfg.model, cfg.vitrification), Lattice.from_config(cfg.lattice),
+                     build_loading(cfg.load), cfg.run, "cpu")
+    sim.advance(3)
+    sim.accepted_fields()
+    sim.crack_lengths()
+    preloaded = {module for module, _ in [(breaking.find_crack_tips.module, None), *sim.stepper.kernel_modules()]}
+    assert launched and launched <= preloaded, sorted(m.name for m in launched - preloaded)

@@ -50,8 +50,11 @@ def test_time_limit_stops_a_replica(device):
 
 def test_unstable_step_is_detected_with_a_clear_error(device):
     # Unbreakable springs, so no break shortens the steps: the checkerboard mode must grow.
-    model = MultiRelaxationModel(100.0, 80.0, 1e3, 1.0, far_field_tolerance=None)  # every column: RK4
-    model.nominal_step = lambda: 1.6 * model.stable_step()  # beyond RK4's limit (the config cannot ask for this)
+    class BeyondStability(MultiRelaxationModel):
+        def nominal_step(self) -> float:
+            return 1.6 * self.stable_step()  # beyond RK4's limit (the config cannot ask for this)
+
+    model = BeyondStability(100.0, 80.0, 1e3, 1.0, far_field_tolerance=None)  # every column: RK4
     sim = Simulation(model, Lattice(10, 60, 1.0, 20, 5), StaticLoading(np.array([0.2])), run_config(), device)
     with pytest.raises(NumericalInstabilityError, match="unstable"):
         sim.run()

@@ -8,6 +8,7 @@ import scipy.linalg as sl
 import warp as wp
 
 from warpcrack import kernels
+from warpcrack.models import multi_kernels
 from warpcrack.analysis import tip_history
 from warpcrack.lattice import BOND_UP, Lattice
 from warpcrack.loading import DynamicLoading, StaticLoading
@@ -60,11 +61,13 @@ def test_glassy_column_flow_is_the_exact_chain_flow(device, include_crack_spring
         glassy[0, 1] = 1
         rate, h = 3.0, 0.2
         scratch = wp.zeros((1, rows, cols), dtype=wp.float64, device=device)
-        wp.launch(kernels.glassy_column_flow, dim=(1, cols), device=device,
-                  inputs=[state, wp.zeros(state.shape, dtype=wp.float32, device=device),
-                          wp.zeros(1, dtype=wp.int32, device=device), wp.array(b, dtype=wp.uint8, device=device),
-                          wp.ones(1, dtype=wp.int32, device=device), wp.array(glassy, dtype=wp.uint8, device=device),
-                          wp.array([h], dtype=wp.float64, device=device), wp.float64(1.0), wp.float64(rate),
+        replicas = kernels.replica_arrays(
+            displacement=state, parity=wp.zeros(1, dtype=wp.int32, device=device),
+            bonds=wp.array(b, dtype=wp.uint8, device=device), active=wp.ones(1, dtype=wp.int32, device=device),
+            step=wp.array([h], dtype=wp.float64, device=device))
+        wp.launch(multi_kernels.glassy_column_flow, dim=(1, cols), device=device,
+                  inputs=[replicas, wp.zeros(state.shape, dtype=wp.float32, device=device),
+                          wp.array(glassy, dtype=wp.uint8, device=device), wp.float64(1.0), wp.float64(rate),
                           crack_row, include_crack_spring, 1, scratch, 0])
         got = state.numpy()[1, 0]
         up_glassy = (b[0, :-1, 1] & BOND_UP) != 0
@@ -81,17 +84,17 @@ def test_zone_follows_the_tip_and_reverts():
         vit = TipVitrification(0.2, 100.0, zone_width=width, revert=revert)
         sim = Simulation(MultiRelaxationModel(E, ETA, EC, 0.35, vitrification=vit), lat,
                          StaticLoading(np.array([0.25, 0.15])), run_config(), "cpu")
-        glassy = vit.glassy_columns()
+        glassy = sim.state.vitrification.glassy_columns()
         assert list(np.flatnonzero(glassy[0])) == list(range(20, 20 + width))
         assert not glassy[1].any()  # below eps_J: rubbery
         bonds = sim.state.bonds.numpy()
         bonds[:, 5, 20:23] &= ~np.uint8(BOND_UP)  # the crack advances by three columns
         sim.state.bonds.assign(bonds)
-        vit.update_launches()[0].launch()
-        glassy = vit.glassy_columns()
+        vit.update_launches(sim.state, sim.model.steps_per_advance)[0].launch()
+        glassy = sim.state.vitrification.glassy_columns()
         expected = set(range(23, 23 + width)) | (set() if revert else {20})
         assert set(np.flatnonzero(glassy[0])) == expected
-        assert int(vit.tip.numpy()[0]) == 23
+        assert int(sim.state.vitrification.tip.numpy()[0]) == 23
 
 
 def tip_times(out, crack_length, crack_row=5):
@@ -169,7 +172,7 @@ def test_global_trigger_under_pulling_lands_a_step_on_t_J():
     times = []
     while sim.state.time.numpy()[0] < t_j + 1.0 and sim.state.active.numpy()[0]:
         sim.advance(1)
-        times.append((float(sim.state.time.numpy()[0]), bool(vit.glassy_columns()[0].any())))
+        times.append((float(sim.state.time.numpy()[0]), bool(sim.state.vitrification.glassy_columns()[0].any())))
     before = [g for t, g in times if t < t_j * (1 - 1e-12)]
     after = [g for t, g in times if t >= t_j * (1 - 1e-12)]
     assert not any(before) and after and all(after)
@@ -185,9 +188,9 @@ def test_local_trigger_lands_on_the_tip_spring_crossing():
                      StaticLoading(np.array([0.17])), run_config(), "cpu")
     switched = []
     for _ in range(4000):
-        before = int(vit.latched_tip.numpy()[0])
+        before = int(sim.state.vitrification.latched_tip.numpy()[0])
         sim.advance(1)
-        latched = int(vit.latched_tip.numpy()[0])
+        latched = int(sim.state.vitrification.latched_tip.numpy()[0])
         if latched != before:
             s = sim.state
             u = s.displacement.numpy()[s.parity.numpy()[0], 0]

@@ -375,12 +375,36 @@ LINEAR_REGIME = 0.3  # U / U_crit (the model's own speed scale) up to which the 
 CURVE_STATUS = flag_names(FLAGS["curve_status"])
 
 
-def speed_scale(model: str, E: float, eta: float, spacing: float, height: int) -> tuple[float, str]:
-    """(U_crit, the name of the per-replica U / U_crit variable): the speed scale the paper gives the model,
-    U_c = E d / eta for the single-relaxation (and the Zener) lattice, whose network stretches homogeneously
-    (paper Eq. 2), U_c,m = U_c / N for the multi model (Eq. 7, the scale of its Delta = c2 U / U_c,m, Eq. 8)."""
-    u_c, u_cm = critical_speeds(E, eta, spacing, height)
-    return (u_cm, "U_over_Ucm") if model == "multi" else (u_c, "U_over_Uc")
+@dataclass(frozen=True)
+class SpeedScale:
+    """A speed scale U_crit of the paper, against which a dynamic test's U is measured (its Delta = c2 U / U_crit
+    fits). A model declares its own (:data:`warpcrack.registry.MODELS`, ``speed_scale``)."""
+
+    name: str  # the per-replica variable U / U_crit, stored as ``c2_against``: "U_over_Ucm" | "U_over_Uc"
+    symbol: str  # "U_c,m" | "U_c"
+    formula: str  # "U_c / N" | "E d / eta"
+    per_height: bool  # U_crit = U_c / N (the multi model's, paper Eq. 7), else U_c (Eq. 2)
+
+    @property
+    def label(self) -> str:
+        """"U_c,m = U_c / N": the scale and its definition."""
+        return f"{self.symbol} = {self.formula}"
+
+    @property
+    def ratio_label(self) -> str:
+        """"U/U_c,m": the column heading of U over this scale."""
+        return f"U/{self.symbol}"
+
+    def of(self, E: float, eta: float, spacing: float, height: int) -> float:
+        """U_crit (length / time) of a lattice of N = ``height`` rows of spacing d with the material (E, eta)."""
+        u_c, u_cm = critical_speeds(E, eta, spacing, height)
+        return u_cm if self.per_height else u_c
+
+
+# the multi model's U_c,m (Eq. 7, the scale of its Delta = c2 U / U_c,m, Eq. 8); U_c = E d / eta for a lattice whose
+# network stretches homogeneously (the single-relaxation and the Zener lattice, Eq. 2)
+SPEED_SCALES = {scale.name: scale for scale in (SpeedScale("U_over_Ucm", "U_c,m", "U_c / N", True),
+                                                SpeedScale("U_over_Uc", "U_c", "E d / eta", False))}
 
 
 def curve_coverage(histories: TipHistories, curve_replica: np.ndarray, curve_strain: np.ndarray,
@@ -412,20 +436,21 @@ def curve_coverage(histories: TipHistories, curve_replica: np.ndarray, curve_str
 def analyze_dynamic(events: dict, speed: np.ndarray, stop_reason: np.ndarray, bulk_failure_time: np.ndarray, *,
                     height: int, spacing: float, crack_row: int, crack_length: int, stop_column: int, E: float,
                     eta: float, strain_critical: float, epsilon_0: float, half_window: int,
-                    skip_start: float, skip_end: float, model: str) -> dict:
+                    skip_start: float, skip_end: float, speed_scale: str) -> dict:
     """Everything the dynamic test reports, from its event log and per-replica outcomes.
 
     Works on live results and on a store reopened from disk alike. ``epsilon_0`` is the
     static threshold; ``stop_reason`` uses the driver's codes (1 reached edge, 4 bulk failure).
     The V(eps) curve is taken over the crack lengths [a0 + skip_start L, stop - skip_end L]
     (:func:`stationary_window`, stored as ``curve_window_*``); c2 is fitted against U over the
-    model's own speed scale (:func:`speed_scale`, named by ``c2_against``).
+    model's own speed scale (``speed_scale``: a name of :data:`SPEED_SCALES`, stored as ``c2_against``).
     Returns {"per_replica": name -> [R], "curve": name -> [n] (flat over replicas), "attrs": {...}}.
     """
     L = height * spacing
     R = speed.size
     u_c, u_cm = critical_speeds(E, eta, spacing, height)
-    scale, against = speed_scale(model, E, eta, spacing, height)
+    against = speed_scale
+    scale = SPEED_SCALES[against].of(E, eta, spacing, height)
     window = stationary_window(crack_length, stop_column, height, skip_start, skip_end)
     histories = crack_tip_histories(events, R, crack_row, crack_length)
     moved = np.diff(histories.offsets) > 0
@@ -479,4 +504,5 @@ def analyze_store(ds, half_window: int | None = None) -> dict:
         height=lat["height"], spacing=lat["spacing"], crack_row=crack_row, crack_length=lat["crack_length"],
         stop_column=ds.attrs["stop_column"], E=m["E"], eta=m["eta"], strain_critical=m["strain_critical"],
         epsilon_0=ds.attrs["epsilon_0"], half_window=ana["local_window"] if half_window is None else half_window,
-        skip_start=ana["skip_start"], skip_end=ana["skip_end"], model=ds.attrs["model"])
+        skip_start=ana["skip_start"], skip_end=ana["skip_end"],
+        speed_scale=ds.attrs.get("c2_against", "U_over_Ucm"))  # a store before c2_against was named: U_c,m

@@ -1,5 +1,9 @@
 """Configuration schemas, one dataclass per ``conf/`` group, and their validation.
 
+The schemas of ``conf/model`` (one per model) and ``conf/load``, and each model's and protocol's own checks,
+are their registry entries' (:mod:`warpcrack.registry`, :data:`warpcrack.loading.LOADINGS`); this module
+registers them with Hydra, checks the keys every model has, and calls each entry's checks.
+
 Hydra composes YAML files against these schemas (registered in the ConfigStore), so a typo
 in a key or a wrong type fails at compose time. Ranges are checked by :func:`validate`,
 which runs before any compute and raises :class:`ConfigError` with a one-line message that
@@ -21,7 +25,11 @@ from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING, DictConfig, ListConfig, OmegaConf
 
 from . import grids, overrides
-from .analysis import break_band, velocity_scale
+from .loading import LOADINGS, LoadConfig, static_strain_ceiling as _static_strain_ceiling
+from .ranges import (MAX_TIME_IN_TAU, SCALE_RANGE, STRAIN_CRITICAL_RANGE, ConfigError, finite as _finite,  # noqa: F401
+                     need as _need, shown as _shown)
+from .registry import (BREAK_SCOPES, MODELS as MODEL_ENTRIES, WINDOW_INTEGRATORS, MaterialConfig,  # noqa: F401
+                       MultiModelConfig, SingleModelConfig, ZenerModelConfig)
 
 grids.register()  # ${wc.linspace:...} and ${wc.geomspace:...} in any config
 overrides.make_list_parsing_linear()  # a literal list of 4096 values parses in linear time
@@ -41,62 +49,9 @@ def _config_dir() -> str:
 CONFIG_DIR = _config_dir()
 
 
-class ConfigError(ValueError):
-    """A configuration value is out of its allowed range (message: one line, names the key)."""
-
-
-@dataclass
-class MaterialConfig:
-    """What every lattice model has (``conf/model``): its material and breaking rule."""
-
-    name: str = MISSING  # "multi": friction on every bead (paper Eq. 5); "single": Kelvin-Voigt springs (Eq. 4)
-    E: float = 100.0  # elastic modulus; spring constant k = E d
-    eta: float = 80.0  # viscosity; friction coefficient gamma = eta d
-    strain_critical: float = 0.32  # epsilon_c: a spring breaks when its strain reaches this
-    break_scope: str = "all"  # "all" springs may break, or only the "crack_layer" vertical ones
-
-
-@dataclass
-class MultiModelConfig(MaterialConfig):
-    """The multi-relaxation model (``conf/model/multi.yaml``) and its integrators."""
-
-    name: str = "multi"
-    dt_safety: float = 0.35  # RK4 step as a fraction of its stability limit 2.785 / (8 E / eta)
-    steps_per_advance: float = 8.0  # RK4: at least this many steps between two tip advances
-    # step only the columns where the tip's disturbance exceeds this fraction (warpcrack/window/);
-    # None steps every column (brute force)
-    far_field_tolerance: Optional[float] = 1e-2
-    # the window's integrator: "chebyshev" exponential steps between breaks (warpcrack/window/chebyshev.py),
-    # "rk4", or "auto": the faster on the device (warpcrack.window.window_integrator_for)
-    window_integrator: str = "auto"
-    series_tolerance: float = 1e-6  # chebyshev: the dropped tail of each step's series (relative)
-
-
-@dataclass
-class SingleModelConfig(MaterialConfig):
-    """The single-relaxation (Kelvin-Voigt) model (``conf/model/single.yaml``) and its integrators."""
-
-    name: str = "single"
-    dt_safety: float = 0.1  # integrator=general: RK4 step as a fraction of its stability limit
-    steps_per_advance: float = 8.0  # integrator=general: at least this many steps between two tip advances
-    search_step: float = 1.0  # exact step length in units of tau = eta / E (results do not depend on it)
-    equilibrium_tolerance: float = 1e-10  # local equilibrium re-solve, largest change left at the window edge
-    equilibrium_update: str = "low_rank"  # "low_rank" factored window | "local" window re-solve | "full" (baseline)
-    integrator: str = "exact"  # "exact" (uniform moduli), or "general" RK4 (heterogeneous moduli; uses dt_safety)
-
-
-@dataclass
-class ZenerModelConfig(MaterialConfig):
-    """The Zener (standard-linear-solid) lattice (``conf/model/zener.yaml``): ``E`` is the rubbery modulus E0."""
-
-    name: str = "zener"
-    modulus_ratio: float = 100.0  # lambda = E_inf / E0 > 1 (glassy over rubbery); E1 = (lambda - 1) E0
-    search_step: float = 1.0  # exact step length in units of tau_c (results do not depend on it)
-    equilibrium_tolerance: float = 1e-10  # local re-solves (phi and the glassy answer), change left at the edge
-    equilibrium_update: str = "low_rank"  # phi: "low_rank" factored window | "local" window re-solve | "full"
-
-
-MODEL_SCHEMAS = {"multi": MultiModelConfig, "single": SingleModelConfig, "zener": ZenerModelConfig}
+# the schemas of conf/model and conf/load, and each model's and protocol's checks: warpcrack/registry.py and
+# warpcrack/loading.py (one entry each); MODEL_SCHEMAS, MODELS and PROTOCOLS are their names, kept for their readers
+MODEL_SCHEMAS = {name: entry.schema for name, entry in MODEL_ENTRIES.items()}
 
 
 def with_model(cfg, model):
@@ -118,16 +73,6 @@ class LatticeConfig:
     spacing: float = 1.0  # d
     crack_length: int = 100  # a0 / d: vertical springs of the crack layer removed at columns < a0
     crack_row: Optional[int] = None  # crack layer between rows crack_row and crack_row+1 (None: N // 2)
-
-
-@dataclass
-class LoadConfig:
-    """Loading protocol (``conf/load``); one replica per entry of ``strain``."""
-
-    protocol: str = MISSING  # "static": fixed grip at the applied strain; "dynamic": top pulled at speed U
-    strain: List[float] = field(default_factory=lambda: [0.2])  # static: applied global strain per replica
-    U: List[float] = field(default_factory=lambda: [0.001])  # dynamic: pulling speed per replica (length per time)
-    strain_cap: float = 0.4  # dynamic: a replica stops once the global strain U t / L reaches this
 
 
 @dataclass
@@ -197,6 +142,9 @@ class JumpConfig:
     static_width: int = 400  # lattice width of the static tests (V does not depend on W)
     jump_window: int = 10  # tip advances each side of the jump for V_b and the jump locator
     agreement: float = 0.05  # static and dynamic "agree" when V_b, V_a and G_J differ by at most this (relative)
+
+
+JUMP_MODELS = tuple(f.name for f in fields(JumpConfig) if f.name in MODEL_ENTRIES)  # those with a jump.<name>
 
 
 @dataclass
@@ -307,10 +255,8 @@ class Config:
     experiment_name: str = "default"
 
 
-MODELS = ("multi", "single", "zener")
-PROTOCOLS = ("static", "dynamic")
-BREAK_SCOPES = ("all", "crack_layer")
-WINDOW_INTEGRATORS = ("auto", "chebyshev", "rk4")
+MODELS = tuple(MODEL_ENTRIES)
+PROTOCOLS = tuple(LOADINGS)
 TASKS = ("curve", "threshold", "jump", "zener_jump", "rheology", "advise", "paper")
 FIGURE_FORMATS = ("png", "pdf", "svg")  # output.figure_format: raster, or vector for a paper
 TRIGGERS = ("global", "local")
@@ -357,30 +303,10 @@ def register_configs() -> None:
 register_configs()  # at import, as Hydra's structured configs are: whoever composes conf/ has imported this
 
 
-def _need(ok: bool, key: str, value: Any, allowed: str) -> None:
-    if not ok:
-        raise ConfigError(f"{key} = {_shown(value)} is out of range: allowed {allowed}")
+CHOICES = {"model": MODEL_ENTRIES, "load": LOADINGS, "vitrification": ("none", "tip_column")}  # the files
 
 
-def _shown(value: Any, head: int = 3) -> str:
-    """``repr(value)``, a long list cut to its first and last entries and its length (one line)."""
-    if isinstance(value, (list, tuple)) and len(value) > 2 * head + 1:
-        items = [*map(repr, value[:head]), "...", *map(repr, value[-head:])]
-        return f"[{', '.join(items)}] ({len(value)} values)"
-    return repr(value)
-
-
-def _finite(x: Any) -> bool:
-    return isinstance(x, (int, float)) and math.isfinite(x)
-
-
-CHOICES = {"model": MODELS, "load": PROTOCOLS, "vitrification": ("none", "tip_column")}
-
-
-# Float32 and int32 limits, and the bounds tied to the model's scales (docs/ROBUSTNESS.md, "Inputs").
-SCALE_RANGE = (1e-20, 1e20)  # E, eta and E/eta: their float32 products (k, gamma, the relax rate) stay normal
-STRAIN_CRITICAL_RANGE = (1e-5, 10.0)  # eps_c: far above float32's strain resolution (~1e-7 of a strain)
-MAX_TIME_IN_TAU = 1e10  # run.max_time / (eta / E): float64 times keep 1e-6 of a step
+# int32 limits (the float32 ones, SCALE_RANGE, ...: warpcrack/ranges.py; docs/ROBUSTNESS.md, "Inputs")
 INDEX_LIMIT = 2**31 - 1  # int32: kernels index replicas x rows x columns
 MAX_HEIGHT = 4096
 
@@ -521,17 +447,6 @@ def _unknown_key(cfg: Any) -> str | None:
     return walk(cfg, Config, "")
 
 
-def _static_strain_ceiling(strain, lat, m):
-    """The largest static strain a run resolves: eps_c less twice the break band that a strain of
-    this size has (closer, every spring of the bulk is at its breaking strain in float32).
-    ``strain``: a number or an array of them (the ceiling of each)."""
-    import numpy as np
-
-    scale = np.maximum(np.asarray(strain, dtype=np.float64) * lat.height, m.strain_critical) * lat.spacing
-    ceiling = m.strain_critical - 2 * break_band(scale, lat.spacing)
-    return float(ceiling) if np.ndim(ceiling) == 0 else ceiling
-
-
 def largest_static_strain(lat, m) -> float:
     """The largest strain (float64) that :func:`validate` accepts for a static test: below its own
     :func:`_static_strain_ceiling`. Where a task derives strains, it clips them to this
@@ -623,7 +538,7 @@ def validate(cfg: Any) -> None:
 
 
 def _check_model(m) -> None:
-    _need(m.name in MODELS, "model.name", m.name, " | ".join(MODELS))
+    _need(m.name in MODEL_ENTRIES, "model.name", m.name, " | ".join(MODEL_ENTRIES))
     schema = OmegaConf.get_type(m)
     if schema in MODEL_SCHEMAS.values():
         _need(MODEL_SCHEMAS[m.name] is schema, "model.name", m.name, f"{schema().name}, the model composed "
@@ -637,37 +552,7 @@ def _check_model(m) -> None:
     _need(_finite(m.strain_critical) and ec_lo <= m.strain_critical <= ec_hi, "model.strain_critical",
           m.strain_critical, f"{ec_lo:g} <= eps_c <= {ec_hi:g} (float32 strain resolution)")
     _need(m.break_scope in BREAK_SCOPES, "model.break_scope", m.break_scope, " | ".join(BREAK_SCOPES))
-    if m.name != "zener":  # the Zener lattice is stepped exactly only: no RK4 step to set
-        # below 1e-3 a step is a thousandth of the stability limit: float32 rounds its updates away
-        # long before, and the run only grows (the convergence tests stop at 0.0025)
-        _need(_finite(m.dt_safety) and 1e-3 <= m.dt_safety <= 1, "model.dt_safety", m.dt_safety,
-              "1e-3 <= dt_safety <= 1")
-        _need(_finite(m.steps_per_advance) and 0 <= m.steps_per_advance <= 1e4, "model.steps_per_advance",
-              m.steps_per_advance, "0 <= steps <= 1e4 (0: the step is capped by stability only)")
-    if m.name in ("single", "zener"):  # the exact steppers' keys (the Zener lattice steps as the single model)
-        unit = "tau_c" if m.name == "zener" else "tau = eta/E"
-        _need(_finite(m.search_step) and 1e-3 <= m.search_step <= 10, "model.search_step", m.search_step,
-              f"1e-3 <= step <= 10 (units of {unit})")
-        if m.name == "single":
-            _need(m.integrator in ("exact", "general"), "model.integrator", m.integrator, "exact | general")
-        _need(m.equilibrium_update in ("low_rank", "local", "full"), "model.equilibrium_update", m.equilibrium_update,
-              "low_rank | local | full")
-        _need(_finite(m.equilibrium_tolerance) and 0 < m.equilibrium_tolerance < 1e-3, "model.equilibrium_tolerance",
-              m.equilibrium_tolerance, "0 < tolerance < 1e-3")
-    if m.name == "zener":
-        # above 1e8 the arm's time eta / E1 is below 1e-8 tau: the glassy answer (1 / lambda of a break's
-        # tension) falls under float32 resolution of u, and model=single is the same lattice
-        _need(_finite(m.modulus_ratio) and 1.0 + 1e-6 <= m.modulus_ratio <= 1e8, "model.modulus_ratio",
-              m.modulus_ratio, "1 + 1e-6 <= E_inf / E0 <= 1e8 (at 1 there is no arm; beyond 1e8 use model=single, "
-              "its Kelvin-Voigt limit)")
-    elif m.name != "single":
-        _need(m.window_integrator in WINDOW_INTEGRATORS, "model.window_integrator", m.window_integrator,
-              " | ".join(WINDOW_INTEGRATORS))
-        _need(_finite(m.series_tolerance) and 1e-12 <= m.series_tolerance <= 1e-3, "model.series_tolerance",
-              m.series_tolerance, "1e-12 <= tolerance <= 1e-3")
-        if m.far_field_tolerance is not None:
-            _need(_finite(m.far_field_tolerance) and 0 < m.far_field_tolerance <= 0.1, "model.far_field_tolerance",
-                  m.far_field_tolerance, "0 < tolerance <= 0.1, or null (step every column)")
+    MODEL_ENTRIES[m.name].check(m)  # the model's own keys
 
 
 def _check_lattice(lat) -> None:
@@ -682,30 +567,8 @@ def _check_lattice(lat) -> None:
 
 
 def _check_load(load, lat, m) -> None:
-    tau = m.eta / m.E
-    _need(load.protocol in PROTOCOLS, "load.protocol", load.protocol, " | ".join(PROTOCOLS))
-    if load.protocol == "static":
-        strains = list(load.strain)
-        _need(len(strains) >= 1, "load.strain", strains, "a non-empty list")
-        ok = [_finite(s) and 0 <= s for s in strains]
-        # at eps_c every spring of the bulk is at its breaking strain: no crack test, the sample fails at
-        # once; in float32 that holds within the break band of eps_c (twice it, for margin)
-        ceiling = _static_strain_ceiling([s if good else 0.0 for s, good in zip(strains, ok)], lat, m)
-        for k in (k for k, (s, good) in enumerate(zip(strains, ok)) if not (good and s < ceiling[k])):
-            _need(False, f"load.strain[{k}]", strains[k],
-                  f"0 <= eps < model.strain_critical - 2 x the float32 break band = {ceiling[k]:.9g}")
-    else:
-        speeds = list(load.U)
-        _need(len(speeds) >= 1, "load.U", speeds, "a non-empty list")
-        u_c = velocity_scale(m.E, m.eta, lat.spacing)
-        lo, hi = 1e-12 * u_c, 1e4 * u_c
-        for k in (k for k, u in enumerate(speeds) if not (_finite(u) and lo <= u <= hi)):
-            _need(False, f"load.U[{k}]", speeds[k], f"1e-12 U_c <= U <= 1e4 U_c (U_c = E d / eta = {u_c:g})")
-        _need(_finite(load.strain_cap) and 0 < load.strain_cap <= 10 * m.strain_critical, "load.strain_cap",
-              load.strain_cap, f"0 < cap <= 10 eps_c = {10 * m.strain_critical:g}")
-        pull_duration = load.strain_cap * lat.height * lat.spacing / min(speeds)  # strain_cap L / U
-        _need(pull_duration <= MAX_TIME_IN_TAU * tau, "load.U", speeds,
-              f"a test that ends within {MAX_TIME_IN_TAU:g} tau (strain_cap L / U)")
+    _need(load.protocol in LOADINGS, "load.protocol", load.protocol, " | ".join(LOADINGS))
+    LOADINGS[load.protocol].check(load, lat, m)  # the protocol's own keys
 
 
 def _check_run(run, load, lat, m) -> None:
@@ -726,7 +589,7 @@ def _check_run(run, load, lat, m) -> None:
         _need(0 <= run.shard < workers, "run.shard", run.shard, f"0 <= K < run.workers = {workers}, or null")
     _need(_finite(run.max_time) and 0 < run.max_time <= MAX_TIME_IN_TAU * tau, "run.max_time", run.max_time,
           f"0 < max_time <= {MAX_TIME_IN_TAU:g} tau = {MAX_TIME_IN_TAU * tau:g}")
-    replicas = len(list(load.strain if load.protocol == "static" else load.U))
+    replicas = len(list(load[LOADINGS[load.protocol].replicas_key]))
     _fits_lattices("lattice.width", lat.width, lambda w: replicas * (lat.height + 1) * (w + 1),
                    f"the run, {replicas} replicas of N = {lat.height}")
     _need(0 <= run.edge_margin < lat.width - lat.crack_length, "run.edge_margin", run.edge_margin,
@@ -750,7 +613,8 @@ def _check_analysis(ana, load, lat, run) -> None:
     _need(ana.local_window >= 1, "analysis.local_window", ana.local_window, ">= 1")
     _need(_is_count(ana.static_points) and ana.static_points >= 2, "analysis.static_points", ana.static_points,
           ">= 2")
-    if load.protocol == "dynamic" and ana.compare_static:  # only a dynamic test that compares has a static reference
+    pulled = LOADINGS[load.protocol].pulled
+    if pulled and ana.compare_static:  # only a dynamic test that compares has a static reference
         narrowest = lat.crack_length + (ana.skip_start + ana.skip_end) * lat.height + run.edge_margin + ana.min_points
         _need(ana.static_width > narrowest, "analysis.static_width", ana.static_width,
               f"> {narrowest:g} (a0 + (skip_start + skip_end) N + edge_margin + min_points: the static reference's "
@@ -761,7 +625,7 @@ def _check_analysis(ana, load, lat, run) -> None:
         _fits_lattices("analysis.static_points", ana.static_points, lambda p: p * (lat.height + 1) * (width + 1),
                        f"the static reference, that many replicas of N = {lat.height} x W = {width}")
     stop = lat.width - run.edge_margin
-    if load.protocol == "dynamic":  # V(eps) is a slope over 2 local_window + 1 tip advances, each a column at least
+    if pulled:  # V(eps) is a slope over 2 local_window + 1 tip advances, each a column at least
         _need(2 * ana.local_window + 1 <= stop - lat.crack_length, "analysis.local_window", ana.local_window,
               f"1 <= window <= {(stop - lat.crack_length - 1) // 2} (2 window + 1 tip advances between a0 = "
               f"{lat.crack_length} and the stop column {stop})")
@@ -781,12 +645,7 @@ def _check_vitrification(vit, m, lat, task: str) -> None:
         _need(vit.trigger in TRIGGERS, "vitrification.trigger", vit.trigger, " | ".join(TRIGGERS))
         _need(1 <= vit.zone_width <= lat.width, "vitrification.zone_width", vit.zone_width,
               f"1 <= zone_width <= lattice.width = {lat.width}")
-        _need(m.name != "zener", "vitrification", "tip_column", "none with model=zener (its tip vitrifies by "
-              "itself: the Maxwell arms freeze under a fast crack)")
-        # (task = jump runs each model with its own integrator: checked on those runs' configs)
-        if task != "jump" and m.name == "single":
-            _need(m.integrator == "general", "model.integrator", m.integrator,
-                  "general with vitrification.enabled (the exact propagator needs uniform moduli)")
+        MODEL_ENTRIES[m.name].check_tip(m, task)  # what the model asks of a vitrified tip
 
 
 def _check_task_widths(cfg) -> None:
@@ -796,7 +655,7 @@ def _check_task_widths(cfg) -> None:
     N = cfg.lattice.height
     if cfg.task in ("jump", "paper"):
         jc = cfg.jump
-        models = [name for name in jc.models if name in ("single", "multi")]
+        models = [name for name in jc.models if name in JUMP_MODELS]
         for name in models:
             _check_lattice_width(f"jump.{name}.width", jc[name].width, N, 1, f"the {name} model's pull, N = {N}")
         if models:  # a static test: a model's strains, eps_J and its left limit (tasks/jump.py, sub_configs)

@@ -62,6 +62,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .loading import LOADINGS
+from .registry import MODELS
 from .store import stored_config
 
 BREAK_TIME_RTOL = 1e-4  # relative agreement of break times (V's own error is ~1e-5 in the standard set)
@@ -89,14 +91,8 @@ class Comparison:
 def exact_overrides(cfg, step_divisor: float = 4.0) -> list[str]:
     """The overrides that turn ``cfg`` (a composed config) into its exact path, whose RK4 step
     is the default's over ``step_divisor``."""
-    m = cfg.model
     reads = ["run.sync_steps=200"]  # the host read cadence changes no result (tests/test_crosscheck.py)
-    if m.name == "zener":  # full: phi and every glassy answer solved on the whole lattice, every column stepped
-        return ["model.equilibrium_update=full", *reads]
-    step = [f"model.dt_safety={m.dt_safety / step_divisor!r}"]
-    if m.name == "multi":
-        return ["model.far_field_tolerance=null", *step, *reads]
-    return ["model.equilibrium_update=full", *(step if m.integrator == "general" else []), *reads]
+    return [*MODELS[cfg.model.name].exact_overrides(cfg.model, step_divisor), *reads]  # the model's exact path
 
 
 QUIET = ["output.plots=false", "run.progress=false", "analysis.compare_static=false"]
@@ -129,7 +125,7 @@ def break_band(ds) -> float:
     m, lat = cfg["model"], cfg["lattice"]
     tol = float(ds.attrs["strain_tolerance"])
     rate = m["E"] / m["eta"] * m["strain_critical"]
-    if cfg["load"]["protocol"] == "dynamic":
+    if LOADINGS[cfg["load"]["protocol"]].pulled:
         rate = min(rate, min(cfg["load"]["U"]) / (lat["height"] * lat["spacing"]))
     return 4.0 * tol / rate
 
@@ -158,17 +154,17 @@ def _strain_at(ds, r: int, row: int, column: int, kind: int) -> float:
 def _top_displacement(ds, r: int) -> float:
     cfg = stored_config(ds)
     L = cfg["lattice"]["height"] * cfg["lattice"]["spacing"]
-    if cfg["load"]["protocol"] == "static":
-        return abs(cfg["load"]["strain"][r]) * L
-    return cfg["load"]["U"][r] * float(ds["final_time"].values[r])
+    if LOADINGS[cfg["load"]["protocol"]].pulled:
+        return cfg["load"]["U"][r] * float(ds["final_time"].values[r])
+    return abs(cfg["load"]["strain"][r]) * L
 
 
 def field_bound(ds) -> float:
     """The final displacement's allowed difference over the top displacement, for the fast
     path ``ds``: its ``far_field_tolerance`` when it steps an active region, else FIELD_EXACT."""
     m = stored_config(ds)["model"]
-    window = m["name"] == "multi" and m.get("far_field_tolerance") is not None \
-        and not stored_config(ds)["vitrification"]["enabled"]
+    # only a model with a far-field window (the multi model's schema) has the key
+    window = m.get("far_field_tolerance") is not None and not stored_config(ds)["vitrification"]["enabled"]
     return float(m["far_field_tolerance"]) if window else FIELD_EXACT
 
 
@@ -184,17 +180,8 @@ def bead_speed_bound(ds, r: int) -> float:
     cfg = stored_config(ds)
     m, lat, vit = cfg["model"], cfg["lattice"], cfg["vitrification"]
     ratio = float(vit["modulus_ratio"]) if vit["enabled"] else 1.0
-    pull = float(cfg["load"]["U"][r]) if cfg["load"]["protocol"] == "dynamic" else 0.0
-    rate = m["E"] / m["eta"]
-    if m["name"] == "multi":
-        stretch = _top_displacement(ds, r)
-        if m["break_scope"] == "all":
-            stretch = min(stretch, m["strain_critical"] * lat["spacing"])
-        return max(pull, rate * (2.0 * ratio + 2.0) * stretch)
-    if m["name"] == "zener":
-        lam = float(m["modulus_ratio"])
-        rate = rate * (lam - 1.0) / lam  # 1 / tau_c
-    return pull + rate * ratio * _top_displacement(ds, r)
+    pull = float(cfg["load"]["U"][r]) if LOADINGS[cfg["load"]["protocol"]].pulled else 0.0
+    return MODELS[m["name"]].bead_speed_bound(m, lat["spacing"], ratio, pull, _top_displacement(ds, r))
 
 
 def bead_speed_multi(ds, r: int) -> np.ndarray | None:
@@ -208,7 +195,7 @@ def bead_speed_multi(ds, r: int) -> np.ndarray | None:
 
     cfg = stored_config(ds)
     m, vit = cfg["model"], cfg["vitrification"]
-    if m["name"] != "multi" or cfg["load"]["protocol"] not in ("static", "dynamic"):
+    if not MODELS[m["name"]].rate_of_state or cfg["load"]["protocol"] not in LOADINGS:
         return None
     u = ds["displacement"].values[r].astype(np.float64)
     b = ds["bonds"].values[r]
@@ -262,8 +249,8 @@ def conditioning(ds, r: int) -> float:
     from .equilibrium import static_threshold
 
     cfg = stored_config(ds)
-    if cfg["load"]["protocol"] != "static":
-        return 1.0
+    if cfg["load"]["protocol"] not in LOADINGS or LOADINGS[cfg["load"]["protocol"]].pulled:
+        return 1.0  # a strain that changes in time: no one threshold distance
     eps = float(cfg["load"]["strain"][r])
     eps0 = static_threshold(_lattice(ds), float(cfg["model"]["strain_critical"]))
     return 1.0 + eps / (eps - eps0) if eps > eps0 else np.inf
@@ -381,7 +368,8 @@ def _compare_field(fast, exact, r: int, top: float, moved: float, out: Compariso
 
 
 def _compare_observables(fast, exact, r: int, band: float, amplified: float, out: Comparison) -> None:
-    names = ("velocity",) if fast.attrs["protocol"] == "static" else ("epsilon_min", "epsilon_max")
+    pulled = LOADINGS[fast.attrs["protocol"]].pulled
+    names = ("epsilon_min", "epsilon_max") if pulled else ("velocity",)
     cfg = stored_config(fast)
     for name in names:
         x, y = float(fast[name].values[r]), float(exact[name].values[r])
@@ -393,7 +381,7 @@ def _compare_observables(fast, exact, r: int, band: float, amplified: float, out
         rel = abs(x - y) / max(abs(y), 1e-300)
         out.note(f"{name}_rel", rel)
         slack = OBSERVABLE_RTOL * amplified
-        if name != "velocity":  # a strain U t / L: the break band in time moves it too
+        if pulled:  # a strain U t / L: the break band in time moves it too
             L = cfg["lattice"]["height"] * cfg["lattice"]["spacing"]
             slack += cfg["load"]["U"][r] * band / L / max(abs(y), 1e-300)
         if rel > slack:

@@ -15,6 +15,7 @@ Conventions shared by every figure (:func:`apply_style` sets their look, :func:`
 from __future__ import annotations
 
 import functools
+from dataclasses import fields
 from pathlib import Path
 
 import matplotlib
@@ -30,6 +31,7 @@ from .analysis import crack_tip_histories, crack_velocity_scale, energy_release_
 from .config import FIGURE_FORMATS  # noqa: E402
 from .equilibrium import static_threshold  # noqa: E402
 from .lattice import Lattice  # noqa: E402
+from .loading import LOADINGS, LoadConfig  # noqa: E402
 
 # -- one style for every figure -----------------------------------------------------------------
 
@@ -124,7 +126,9 @@ SETTING_SYMBOLS = {
 UNLABELLED_PREFIXES = ("output.", "run.progress", "run.verbose", "run.kernel_cache", "run.workers", "run.device",
                        "hydra", "experiment_name")
 # a test's keys that the other test ignores: never a label of a run of that test
-IGNORED_BY = {"static": ("load.U", "load.strain_cap"), "dynamic": ("load.strain",)}
+# per protocol, the load keys it does not read (its entry's ``keys``: warpcrack.loading.LOADINGS)
+IGNORED_BY = {name: tuple(f"load.{f.name}" for f in fields(LoadConfig) if f.name not in ("protocol", *entry.keys))
+              for name, entry in LOADINGS.items()}
 
 
 def _setting_value(value) -> object:
@@ -280,14 +284,24 @@ def _spacing(ds) -> float:
 
 def replica_label(ds, r: int) -> str:
     """A replica's load: "$U$ = 0.01 ($d$ per time unit)" (dynamic test) or "$\\varepsilon$ = 0.2" (static)."""
-    if ds.attrs.get("protocol") == "dynamic":
+    if _pulled(ds, default=False):
         return with_unit(f"$U$ = {float(ds['speed'].values[r]) / _spacing(ds):.3g}", VELOCITY)
     return rf"$\varepsilon$ = {float(ds['strain'].values[r]):.3g}"
 
 
+def _pulled(ds, default: bool | None = None) -> bool:
+    """A store of a test that pulls its top row at a speed (the dynamic test; its protocol's entry in
+    warpcrack.loading.LOADINGS), not a fixed grip. ``default``: the answer for a store without a protocol
+    attribute (None: it has one)."""
+    if default is not None and ds.attrs.get("protocol") not in LOADINGS:
+        return default
+    return LOADINGS[ds.attrs["protocol"]].pulled
+
+
 def replica_colors(ds) -> list:
     """One colour per replica, ordered by its strain or speed (viridis: dark = small)."""
-    key = ds["speed"].values if ds.attrs.get("protocol") == "dynamic" else ds["strain"].values
+    protocol = ds.attrs.get("protocol")
+    key = ds[LOADINGS[protocol].coordinate if protocol in LOADINGS else "strain"].values
     rank = np.argsort(np.argsort(key, kind="stable"), kind="stable")
     return [plt.cm.viridis(0.85 * k / max(rank.size - 1, 1)) for k in rank]
 
@@ -385,7 +399,7 @@ def draw_crack_length(ax, ds) -> None:
     applied strain U t / L (dynamic test, so that slow and fast pulls share one axis)."""
     cfg = _config(ds)
     lat, ana = cfg["lattice"], cfg["analysis"]
-    dynamic = ds.attrs["protocol"] == "dynamic"
+    dynamic = _pulled(ds)
     L = lat["height"] * lat["spacing"]
     colors = replica_colors(ds)
     if not dynamic:
@@ -563,7 +577,7 @@ def standard_figure_plan(ds) -> list[tuple]:
     the run's ``output.figure_format``. Each is drawn from ``ds`` alone, so they can be drawn apart
     (:mod:`warpcrack.figure_process`)."""
     suffix = "." + figure_format(_config(ds))
-    if ds.attrs["protocol"] == "dynamic":
+    if _pulled(ds):
         plan = [(crack_length_vs_time, "crack_length")]
         if ds.sizes.get("curve_point", 0):
             plan.append((dynamic_velocity_curves, "velocity_dynamic"))
@@ -941,7 +955,7 @@ def draw_velocity_overlay(ax, runs: list) -> None:
     for k, ((label, ds), color) in enumerate(zip(runs, run_colors(len(runs)))):
         width = overlay_width(k, len(runs))
         m, L, Vc, Gc = _scales(ds)
-        if ds.attrs["protocol"] == "dynamic":
+        if _pulled(ds):
             G, V = [], []
             for r in range(ds.sizes["replica"]):
                 G += [energy_release_rate(m["E"], _curve_of(ds, r, "curve_strain"), L), [np.nan]]
@@ -985,7 +999,7 @@ def draw_sweep(axes, runs: list) -> None:
     ax = axes[1]
     thresholds = set()
     for k, ((label, ds), color) in enumerate(zip(runs, run_colors(len(runs)))):
-        if ds.attrs["protocol"] != "dynamic":
+        if not _pulled(ds):
             continue
         U = ds["speed"].values / _spacing(ds)
         order = np.argsort(U)
@@ -1010,7 +1024,7 @@ def draw_sweep(axes, runs: list) -> None:
 def sweep_figure(runs: list, path: Path, title: str = "") -> Path:
     """The sweep's runs overlaid (:func:`draw_sweep`); a second panel when any run is dynamic. ``title``: what
     was swept and what the runs share (:func:`differing_settings`), never a folder's name."""
-    panels = 2 if any(ds.attrs["protocol"] == "dynamic" for _, ds in runs) else 1
+    panels = 2 if any(_pulled(ds) for _, ds in runs) else 1
     fig, axes = _subplots(1, panels, panel=WIDE_PANEL, squeeze=False)
     draw_sweep(axes[0], runs)
     if title:

@@ -114,8 +114,9 @@ def simulate_zener_pull(ratio: float, *, E: float, eta: float, strain_rate: floa
     while float(sim.state.time.numpy()[0]) < duration:
         sim.advance(1)
         t = float(sim.state.time.numpy()[0])
-        u = model._phi[0] * speed * t + model._deviation.numpy()[0]
-        tension = (u[-1] - u[-2]) + model._arm_up.numpy()[0, -2]  # over k0 = E d: a length
+        fields = sim.state.model
+        u = fields.phi_host[0] * speed * t + fields.deviation.numpy()[0]
+        tension = (u[-1] - u[-2]) + fields.arm_up.numpy()[0, -2]  # over k0 = E d: a length
         times.append(t)
         stresses.append(float(np.mean(tension)) * E / lattice.spacing)
     return np.array(times), np.array(stresses)

@@ -27,13 +27,13 @@ from .breaking import BreakRule
 from .lattice import Lattice
 from .loading import Drive
 from .progress import Bar, Progress
-from .state import EVENT_DTYPES, NumericalInstabilityError, ReplicaOutcome, SimState, Snapshot, StopReason, \
-    Writer, first_intact, joined_reads, sorted_events
+from .state import EVENT_DTYPES, LoopCounters, NumericalInstabilityError, ReplicaOutcome, Snapshot, State, \
+    StopReason, Writer, first_intact, joined_reads, sorted_events
 from .timing import Phases
 
 log = logging.getLogger(__name__)
 
-__all__ = ["NumericalInstabilityError", "ReplicaOutcome", "SimState", "Simulation", "Snapshot", "StopReason"]
+__all__ = ["NumericalInstabilityError", "ReplicaOutcome", "Simulation", "Snapshot", "State", "StopReason"]
 
 
 def event_capacity(replicas: int, sync_steps: int, springs: int) -> int:
@@ -96,20 +96,13 @@ class Simulation:
         modules = [(breaking.find_crack_tips.module, None), *self.stepper.kernel_modules()]
         compile_seconds = kernel_cache.load(modules, device, announce=self.progress.note)
         self.state = self._allocate(device)
+        self.state.loop = LoopCounters.start(self.replica_count, self._first_steady_check())
         self.stepper.bind(self.state, self.rule, self.run_cfg.sync_steps)
         first = self.state.step.numpy()  # the first step, too, ends on a landing time and on the stop time
         for until in (self.state.landing_time.numpy(), self.stop_time):
             first = np.where((until > 0) & (until < first), until, first)
         self.state.step.assign(first)
         self._tip_read = wp.zeros(self.replica_count, dtype=wp.int32, device=device)
-        # the host's loop state, carried by checkpoints
-        self._loop = {"status": np.zeros(self.replica_count, np.int32),
-                      "last_break": np.zeros(self.replica_count),  # time of the last break per replica
-                      "last_arrest_check": np.full(self.replica_count, -np.inf),
-                      "bulk_failure_time": np.full(self.replica_count, np.nan),
-                      # the crack length at which the steady rule next looks at a replica (run.steady_heights)
-                      "next_steady_check": np.full(self.replica_count, self._first_steady_check()),
-                      "iterations": np.zeros(1, np.int64)}
         self._prior_events = {k: np.zeros(0, t) for k, t in EVENT_DTYPES.items()}  # logged before a restore
         self._crack_layer_events: list[dict] = []  # the steady rule's record: the crack layer's vertical breaks
         self.phases.add("compile", compile_seconds)
@@ -137,7 +130,7 @@ class Simulation:
     def displacement_bound(self) -> float:
         return self.rule.displacement_bound
 
-    def _allocate(self, device: str) -> SimState:
+    def _allocate(self, device: str) -> State:
         R, lat, drive = self.replica_count, self.lattice, self.drive
         u0 = self.loading.initial_displacement(lat)
         bonds = lat.cut_initial_crack(lat.intact_bonds(R))
@@ -145,7 +138,7 @@ class Simulation:
         z = lambda dtype, n=R: wp.zeros(n, dtype=dtype, device=device)  # noqa: E731
         # only the first event_count entries are ever read: no fill needed (hundreds of MB at R = 4096)
         log_slots = lambda dtype: wp.empty(capacity, dtype=dtype, device=device)  # noqa: E731
-        state = SimState(
+        state = State(
             device=device,
             displacement=wp.array(np.stack([u0] * self.stepper.displacement_buffers), dtype=wp.float32,
                                   device=device),
@@ -209,46 +202,33 @@ class Simulation:
         from .equilibrium import equilibrium_displacement, max_breakable_strain  # scipy: only runs that may arrest
 
         # a vitrified zone changes the equilibrium: the model gives its vertical moduli (relative to E)
-        u_eq = equilibrium_displacement(bonds, top, current=u, modulus_up=self.model.vertical_moduli(r))
+        u_eq = equilibrium_displacement(bonds, top, current=u, modulus_up=self.model.vertical_moduli(self.state, r))
         strain = max_breakable_strain(u_eq, bonds, self.lattice.spacing, self.breakable_row)
         log.debug("replica %d: equilibrium max breakable strain %.6f (critical %.6f)", r, strain,
                   self.model.strain_critical)
         return strain < self.model.strain_critical - self.strain_tolerance
 
     # -- checkpoint and resume ---------------------------------------------------------------
-    # A checkpoint is taken at a host read, after the stop rules: the accepted state, the
-    # driver's host-side loop state and the stepper's own state. Restored, the run repeats the
-    # uninterrupted run's iterations exactly (bitwise on the CPU): nothing else carries over.
-    DEVICE_FIELDS = ("parity", "bonds", "active", "time", "step", "tip", "stop_reason", "advance")
-
-    def checkpoint(self) -> dict:
-        """Host copies of everything the rest of the run depends on (name -> numpy array)."""
-        s = self.state
-        ckpt = {f"state_{k}": getattr(s, k).numpy().copy() for k in self.DEVICE_FIELDS}
-        ckpt["state_accepted_displacement"] = s.accepted_buffer()
-        ckpt.update({f"loop_{k}": np.asarray(v).copy() for k, v in self._loop.items()})
-        ckpt.update(self.stepper.checkpoint())  # its keys carry their own prefix (region_, model_)
-        return ckpt
+    # A checkpoint is taken at a host read, after the stop rules: the State's checkpointed fields
+    # (the accepted state, the loop counters, the model's, the window's and the vitrified zone's).
+    # Restored, the run repeats the uninterrupted run's iterations exactly (bitwise on the CPU).
+    def checkpoint(self, replicas: np.ndarray | None = None) -> dict:
+        """Host copies of everything the rest of the run depends on (name -> numpy array), of the
+        replicas ``replicas`` [k] only if given (:meth:`warpcrack.state.State.checkpoint`)."""
+        return self.state.checkpoint(replicas)
 
     def restore(self, ckpt: dict, events: dict) -> None:
         """Continue from ``checkpoint()`` output; ``events`` are the break events logged before it."""
-        s = self.state
-        for k in self.DEVICE_FIELDS:
-            getattr(s, k).assign(ckpt[f"state_{k}"])
-        disp = s.displacement.numpy()
-        for buffer in range(disp.shape[0]):  # both buffers (every column) or the single one (window)
-            disp[buffer] = ckpt["state_accepted_displacement"]
-        s.displacement.assign(disp)
-        self._loop = {k[5:]: np.array(v) for k, v in ckpt.items() if k.startswith("loop_")}
-        self.stepper.restore(s, ckpt)
+        self.state.restore(ckpt)
+        self.stepper.restored()
         if events:
             self._prior_events = events
             self._crack_layer_events = [self._crack_layer(events)]
 
     def run(self) -> ReplicaOutcome:
         """Advance every replica until each has stopped; a host read every ``run.sync_steps`` iterations."""
-        R, lat = self.replica_count, self.lattice
-        status = self._loop["status"]
+        lat = self.lattice
+        status = self.state.loop.status
         all_events = [self._prior_events]
         a0 = lat.crack_length
         span = self._span
@@ -258,7 +238,7 @@ class Simulation:
                 with self.phases.phase("stepping"):
                     self.advance()
                     wp.synchronize_device(self.state.device)  # a GPU launch returns at once: wait for its kernels
-                self._loop["iterations"][0] += self.run_cfg.sync_steps
+                self.state.loop.iterations[0] += self.run_cfg.sync_steps
                 with self.phases.phase("host reads"):
                     snap = self._host_read()
                 all_events.append(snap.events)
@@ -280,17 +260,17 @@ class Simulation:
             final_crack_length=first_intact(bonds_final, lat.crack_row),  # the far field's copies included
             final_displacement=field_final,
             final_bonds=bonds_final,
-            bulk_failure_time=self._loop["bulk_failure_time"],
+            bulk_failure_time=self.state.loop.bulk_failure_time,
             events=events,
             wall_seconds=wallclock.perf_counter() - start,
-            iterations=int(self._loop["iterations"][0]),
+            iterations=int(self.state.loop.iterations[0]),
         )
 
     def _host_read(self) -> Snapshot:
         """One host read: the per-replica arrays, the new events, and the stop rules (the device's,
         each taken at its instant, then arrest); the loop state updated."""
-        s, R, loop = self.state, self.replica_count, self._loop
-        status = loop["status"]
+        s, R, loop = self.state, self.replica_count, self.state.loop
+        status = loop.status
         running_before = status == StopReason.RUNNING
         t = s.time.numpy().copy()
         active = s.active.numpy().copy()
@@ -303,7 +283,7 @@ class Simulation:
                 f"replica {bad}: displacement became non-finite or exceeded {self.displacement_bound:.3g} "
                 f"at t = {t[bad]:.6g} (step {self.nominal_step:.4g}); the integrator is unstable for these "
                 "parameters - lower model.dt_safety")
-        np.maximum.at(loop["last_break"], events["replica"], events["time"])  # breaks come later than before
+        np.maximum.at(loop.last_break, events["replica"], events["time"])  # breaks come later than before
         # device-side stops, each at its instant: the stop column, bulk failure, the time limit
         codes = s.stop_reason.numpy()
         for r in np.flatnonzero(running_before & (active == 0) & (status == StopReason.RUNNING)):
@@ -311,7 +291,7 @@ class Simulation:
                 raise RuntimeError(f"replica {r} stopped at t = {t[r]:.6g} with no stop reason (a bug)")
             status[r] = codes[r]
             if status[r] == StopReason.BULK_FAILURE:
-                loop["bulk_failure_time"][r] = t[r]
+                loop.bulk_failure_time[r] = t[r]
         self._check_arrest(t, active, running_before)
         self._check_steady(t, tips, events)
         top_u = None
@@ -323,21 +303,21 @@ class Simulation:
     def _check_arrest(self, t: np.ndarray, active: np.ndarray, running_before: np.ndarray) -> None:
         """The host's stop rule, arrest, checked at most once per quiet period. Under a rising load
         a quiet crack is waiting, not arrested; under a force there is no fixed grip."""
-        loop = self._loop
+        loop = self.state.loop
         if self.drive.top_free or not np.any(self.drive.top_speed == 0.0):
             return
         quiet = self.arrest_quiet_time
-        due = running_before & (self.drive.top_speed == 0.0) & (active == 1) & (t - loop["last_break"] >= quiet) \
-            & (t - loop["last_arrest_check"] >= quiet)
+        due = running_before & (self.drive.top_speed == 0.0) & (active == 1) & (t - loop.last_break >= quiet) \
+            & (t - loop.last_arrest_check >= quiet)
         if not due.any():
             return
         field_now, bonds_host = self.accepted_fields()
         top = self.drive.top_displacement(t)
         stop = np.zeros(self.replica_count, np.int32)
         for r in np.flatnonzero(due):
-            loop["last_arrest_check"][r] = t[r]
+            loop.last_arrest_check[r] = t[r]
             if self._has_arrested(r, bonds_host[r], field_now[r], top[r]):
-                loop["status"][r] = StopReason.ARRESTED
+                loop.status[r] = StopReason.ARRESTED
                 stop[r] = 1
         if stop.any():
             self.state.active.assign(np.where(stop == 1, 0, active).astype(np.int32))
@@ -360,11 +340,11 @@ class Simulation:
         (by crack length) agree within ``run.steady_tolerance``. The first H/2 are the start's transient.
         A replica that is not steady yet is looked at again after another half height. The criterion is
         tested against running to the edge on generated cases (tests/test_steady.py)."""
-        loop = self._loop
-        if not np.isfinite(loop["next_steady_check"]).any():
+        loop = self.state.loop
+        if not np.isfinite(loop.next_steady_check).any():
             return
         self._crack_layer_events.append(self._crack_layer(events))
-        due = np.flatnonzero((loop["status"] == StopReason.RUNNING) & (tips >= loop["next_steady_check"]))
+        due = np.flatnonzero((loop.status == StopReason.RUNNING) & (tips >= loop.next_steady_check))
         if not due.size:
             return
         from .analysis import tip_histories
@@ -387,10 +367,10 @@ class Simulation:
             steady = all(np.isfinite(v) and v > 0 for v in speeds) and \
                 abs(speeds[1] - speeds[0]) <= float(self.run_cfg.steady_tolerance) * speeds[1]
             if steady:
-                loop["status"][r] = StopReason.STEADY
+                loop.status[r] = StopReason.STEADY
                 stop[r] = True
             else:
-                loop["next_steady_check"][r] = now + 0.5 * L
+                loop.next_steady_check[r] = now + 0.5 * L
         if stop.any():
             active = self.state.active.numpy()
             self.state.active.assign(np.where(stop, 0, active).astype(np.int32))
@@ -398,7 +378,7 @@ class Simulation:
     def _hand_to_writers(self, snap: Snapshot) -> None:
         """The snapshot to every writer, and a checkpoint where one is due. On a stop signal this
         host read is a safe point: the writers flush, a checkpoint is left, and the run stops."""
-        status = self._loop["status"]
+        status = self.state.loop.status
         for w in self.writers:
             w.on_sync(snap, status)
         running = status == StopReason.RUNNING

@@ -1,4 +1,11 @@
-"""The state of a batch of replicas: device arrays, what a writer sees at a host read, and outcomes.
+"""The State of a batch of replicas, what a writer sees at a host read, and outcomes.
+
+One :class:`State` owns every evolving array of a run: the lattice fields and the driver's
+per-replica arrays, and one :class:`Part` each for the model's internals (``state.model``), the
+window near the tip (``state.window``), the vitrified zone (``state.vitrification``) and the
+driver's loop counters (``state.loop``). Models and steppers are parameters and launches: they
+keep no array of their own, so a checkpoint is the State's checkpointed fields and nothing else
+(:meth:`State.checkpoint`), and any replicas of it can be taken out (``replicas=``).
 
 Shared by the driver (:mod:`warpcrack.simulation`), the models' steppers and the writers; it
 holds data and the helpers that read it, never a step.
@@ -6,9 +13,9 @@ holds data and the helpers that read it, never a step.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from enum import IntEnum
-from typing import Protocol
+from typing import ClassVar, Protocol
 
 import numpy as np
 import warp as wp
@@ -40,9 +47,87 @@ class EventLogOverflowError(RuntimeError):
     """More springs broke between two host reads than the event log holds (message: one line)."""
 
 
+
+
+class Part:
+    """The arrays one component keeps in a :class:`State` (a dataclass of device or host arrays).
+
+    ``CHECKPOINT`` names the fields a resume needs, each [R, ...] with the replica first;
+    ``BUFFERED`` those of them that are [B, R, ...] buffers selected by ``state.parity`` like the
+    displacement (the accepted buffer is checkpointed; a restore fills every buffer); the other
+    fields are scratch or derived, made anew by the owner. Checkpoint keys are
+    ``f"{PREFIX}_{name}"``. A part whose checkpoint is not its fields as they are (the single
+    model's factored windows) overrides :meth:`checkpoint` and :meth:`restore`."""
+
+    PREFIX: ClassVar[str] = ""
+    CHECKPOINT: ClassVar[tuple[str, ...]] = ()
+    BUFFERED: ClassVar[tuple[str, ...]] = ()
+    SHARED: ClassVar[tuple[str, ...]] = ()  # checkpointed fields that are not per replica (kept whole by a slice)
+
+    def checkpoint(self, state: "State") -> dict:
+        """name -> numpy copy of every checkpointed field, its replica axis first."""
+        out = {}
+        for name in self.CHECKPOINT:
+            value = getattr(self, name)
+            value = value.numpy() if isinstance(value, wp.array) else np.asarray(value)
+            if name in self.BUFFERED:
+                value = value[state.parity.numpy(), np.arange(state.replica_count)]
+            out[name] = value.copy()
+        return out
+
+    def restore(self, state: "State", arrays: dict) -> None:
+        """The checkpointed fields from :meth:`checkpoint` output (a buffered one into every buffer)."""
+        for name in self.CHECKPOINT:
+            value = np.asarray(arrays[name])
+            target = getattr(self, name)
+            if name in self.BUFFERED:
+                value = np.stack([value] * target.shape[0])
+            if isinstance(target, wp.array):
+                target.assign(value.astype(target.numpy().dtype, copy=False))
+            else:
+                setattr(self, name, np.array(value, dtype=np.asarray(target).dtype))
+
+    def replica_slice(self, arrays: dict, replicas: np.ndarray) -> dict:
+        """The checkpoint ``arrays`` of :meth:`checkpoint` for the replicas ``replicas`` [k] only."""
+        return {k: (v if k in self.SHARED else v[replicas]) for k, v in arrays.items()}
+
+    def device_bytes(self) -> int:
+        """Device bytes of its arrays (a diagnostic: scripts/bench.py)."""
+        seen, total = set(), 0
+        for f in fields(self):
+            value = getattr(self, f.name)
+            if isinstance(value, wp.array) and value.ptr not in seen:
+                seen.add(value.ptr)
+                total += value.capacity
+        return total
+
+
 @dataclass
-class SimState:
-    """Device arrays of all replicas. R replicas, rows = N + 1, cols = W + 1."""
+class LoopCounters(Part):
+    """The driver's host-side loop state, per replica [R] (and the iterations run, [1])."""
+
+    status: np.ndarray  # [R] int32, StopReason after the host's stop rules
+    last_break: np.ndarray  # [R] float64 (time), the last break per replica
+    last_arrest_check: np.ndarray  # [R] float64 (time), the last arrest check (-inf: none)
+    bulk_failure_time: np.ndarray  # [R] float64 (time), the first detached break (NaN: none)
+    next_steady_check: np.ndarray  # [R] float64 (columns), the crack length the steady rule next looks at
+    iterations: np.ndarray  # [1] int64, integrator iterations run so far
+
+    PREFIX = "loop"
+    CHECKPOINT = ("status", "last_break", "last_arrest_check", "bulk_failure_time", "next_steady_check",
+                  "iterations")
+    SHARED = ("iterations",)
+
+    @classmethod
+    def start(cls, replicas: int, first_steady_check: float) -> "LoopCounters":
+        return cls(np.zeros(replicas, np.int32), np.zeros(replicas), np.full(replicas, -np.inf),
+                   np.full(replicas, np.nan), np.full(replicas, first_steady_check), np.zeros(1, np.int64))
+
+
+@dataclass
+class State:
+    """Every evolving array of R replicas (rows = N + 1, cols = W + 1): the driver's device arrays
+    below, and the parts of the model, the window, the vitrified zone and the loop."""
 
     device: str
     # [B, R, rows, cols] float32, length: B = 2 buffers, accepted and trial selected by parity (every-column
@@ -74,6 +159,48 @@ class SimState:
     nominal_step: float = 0.0  # the step the model asked for (time)
     strain_tolerance: float = 0.0  # band of the break test, from float32 rounding (dimensionless)
     top_free: int = 0  # 1: the top row is free and loaded (creep test), not driven
+    loop: LoopCounters | None = None  # the driver's (warpcrack.simulation)
+    model: Part | None = None  # the model's internals (warpcrack.models), bound by its stepper
+    window: Part | None = None  # the window near the tip (warpcrack.window), when it steps the model
+    vitrification: Part | None = None  # the vitrified zone (warpcrack.vitrification)
+
+    # the driver's arrays a resume needs (state_{name}), besides the accepted displacement
+    CHECKPOINT: ClassVar[tuple[str, ...]] = ("parity", "bonds", "active", "time", "step", "tip", "stop_reason",
+                                             "advance")
+
+    def parts(self) -> list[Part]:
+        """The parts that are set, in restore order (the model's last: it may derive from the others)."""
+        return [p for p in (self.loop, self.vitrification, self.window, self.model) if p is not None]
+
+    def checkpoint(self, replicas: np.ndarray | None = None) -> dict:
+        """Host copies of every checkpointed field (name -> numpy array), of the replicas ``replicas``
+        [k] only if given: the driver's arrays (``state_``) and each part's (its ``PREFIX``)."""
+        out = {f"state_{k}": getattr(self, k).numpy().copy() for k in self.CHECKPOINT}
+        out["state_accepted_displacement"] = self.accepted_buffer()
+        if replicas is not None:
+            out = {k: v[replicas] for k, v in out.items()}
+        for part in self.parts():
+            arrays = part.checkpoint(self)
+            if replicas is not None:
+                arrays = part.replica_slice(arrays, np.asarray(replicas))
+            out.update({f"{part.PREFIX}_{k}": v for k, v in arrays.items()})
+        return out
+
+    def restore(self, ckpt: dict) -> None:
+        """Continue from :meth:`checkpoint` output (of all replicas of a State of the same shape)."""
+        for k in self.CHECKPOINT:
+            getattr(self, k).assign(ckpt[f"state_{k}"])
+        disp = self.displacement.numpy()
+        for buffer in range(disp.shape[0]):  # both buffers (every column) or the single one (window)
+            disp[buffer] = ckpt["state_accepted_displacement"]
+        self.displacement.assign(disp)
+        for part in self.parts():
+            prefix = f"{part.PREFIX}_"
+            part.restore(self, {k[len(prefix):]: v for k, v in ckpt.items() if k.startswith(prefix)})
+
+    def device_bytes(self) -> int:
+        """Device bytes of the parts' arrays (the driver's own are counted by the caller)."""
+        return sum(p.device_bytes() for p in self.parts())
 
     @property
     def replica_count(self) -> int:

@@ -18,6 +18,9 @@ from pathlib import Path
 import numpy as np
 from hydra.experimental.callback import Callback
 
+from .analysis import SPEED_SCALES
+from .loading import LOADINGS
+
 FILE = "sweep_summary.txt"
 
 
@@ -100,14 +103,14 @@ def store_line(path: Path) -> str:
         name = names.get(str(int(code)), str(int(code)))
         stop_counts[name] = stop_counts.get(name, 0) + 1
     stopped = ", ".join(f"{n} {name}" for name, n in stop_counts.items())
-    if protocol == "static":
+    if protocol in LOADINGS and not LOADINGS[protocol].pulled:  # a fixed grip: one V per strain
         strain, velocity = array("strain"), array("velocity")
         vc = attrs.get("config", {}).get("model", {})
         scale = float(vc.get("E", math.nan)) / float(vc.get("eta", math.nan))
         return f"complete; static, {model} model, {strain.size} strains ({stopped}): " + \
             _static_numbers(strain, velocity / scale, array("velocity_status"))
     speed = array("speed")
-    label = {"U_over_Ucm": "U/U_c,m", "U_over_Uc": "U/U_c"}.get(attrs.get("c2_against"), "U/U_c,m")
+    label = SPEED_SCALES.get(attrs.get("c2_against"), SPEED_SCALES["U_over_Ucm"]).ratio_label
     seen = array("epsilon_max_observed")
     eps_max = [f"{e:.4f}" + ("" if s else "*") for e, s in zip(array("epsilon_max"), seen)]
     return (f"complete; dynamic, {model} model, U = {_list(speed, '{:.4g}')} ({stopped}): "

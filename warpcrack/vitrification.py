@@ -21,10 +21,10 @@ each is a setting here (``conf/vitrification``):
 * ``revert``: whether a column returns to E once the tip has passed it (default yes: only
   the tip vicinity is glassy, as in the paper's discussion).
 
-This module owns the zone's device arrays and the launches that move it; the models use
-``glassy[r, c]`` to stiffen those columns. The multi model treats the stiff springs by
+This module owns the zone's arrays (a part of the run's State) and the launches that move it; the models
+use ``glassy[r, c]`` to stiffen those columns. The multi model treats the stiff springs by
 Strang splitting (their extra stiffness relaxes exactly, see
-:func:`warpcrack.kernels.glassy_column_flow`), so its step stays the soft one; the general
+:func:`warpcrack.models.multi_kernels.glassy_column_flow`), so its step stays the soft one; the general
 single model sets the moduli of its RK4 step from the same flags.
 """
 
@@ -35,14 +35,35 @@ from dataclasses import dataclass
 import numpy as np
 import warp as wp
 
-from . import kernels
+from . import kernels, vitrification_kernels
+from .lattice import Lattice
+from .state import Part
 
 TRIGGERS = ("global", "local")
 
 
 @dataclass
+class VitrifiedZone(Part):
+    """The zone's arrays in the State (``state.vitrification``), per replica."""
+
+    lattice: Lattice  # the geometry the zone lives on (not an array: never checkpointed)
+    vitrify_time: wp.array  # [R] float64 (time): the global trigger's onset t_J (inf: none; local trigger: inf)
+    tip: wp.array  # [R] int32: the crack tip the zone was placed for
+    latched_tip: wp.array  # [R] int32: the tip column whose spring reached eps_J (local trigger; -1: none)
+    zone_start: wp.array  # [R] int32: the zone's first column (-1: no zone)
+    glassy: wp.array  # [R, cols] uint8: 1 where a column is glassy
+
+    PREFIX = "model_vitrification"  # the name checkpoints carry: the model's vitrified tip
+    CHECKPOINT = ("tip", "latched_tip", "zone_start", "glassy")
+
+    def glassy_columns(self) -> np.ndarray:
+        """[R, cols] bool, the glassy columns now (a host copy)."""
+        return self.glassy.numpy().astype(bool)
+
+
+@dataclass(frozen=True)
 class TipVitrification:
-    """The settings, and (once bound to a driver's state) the zone's device arrays."""
+    """The settings; the zone itself is a part of the run's State (:class:`VitrifiedZone`)."""
 
     strain_jump: float  # eps_J
     modulus_ratio: float  # E_G / E
@@ -59,70 +80,59 @@ class TipVitrification:
                    int(cfg.zone_width), bool(cfg.revert))
 
     def bind(self, state, lattice, steps_per_advance: float = 0.0) -> None:
-        """Allocate the zone arrays on the state's device and place the zone for the start state.
+        """Set ``state.vitrification``, the zone placed for the start state.
 
         Sets ``state.landing_time`` to the onset t_J of a global trigger under pulling. A zone
         switching on restarts the model's RK4 step cap (``steps_per_advance``; 0: none).
         """
         R = state.time.shape[0]
         device = state.device
-        self._lattice = lattice
         offset, speed = state.top_offset.numpy(), state.top_speed.numpy()
         strain_now = offset / lattice.sample_height
         onset = np.full(R, np.inf)
         pulled = speed > 0
         onset[pulled] = (self.strain_jump * lattice.sample_height - offset[pulled]) / speed[pulled]
         onset = np.where(strain_now >= self.strain_jump, 0.0, onset)  # fixed grip at or above eps_J: from t = 0
-        self.vitrify_time = wp.array(onset if self.trigger == "global" else np.full(R, np.inf), dtype=wp.float64,
-                                     device=device)
         if self.trigger == "global":
             landing = state.landing_time.numpy()
             state.landing_time.assign(np.where(onset > 0, np.minimum(landing, onset), landing))
-        self.tip = wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device)
-        self.latched_tip = wp.array(np.full(R, -1, np.int32), dtype=wp.int32, device=device)
-        self.zone_start = wp.array(np.full(R, -1, np.int32), dtype=wp.int32, device=device)
-        self.glassy = wp.zeros((R, lattice.column_count), dtype=wp.uint8, device=device)  # [R, cols] 1 = glassy
-        self._update = wp.launch(
-            kernels.update_tip_zone, dim=R, device=device, record_cmd=True,
-            inputs=[state.displacement, state.parity, state.bonds, state.time, lattice.crack_row, self.vitrify_time,
-                    wp.float64(1e-9 * state.nominal_step), int(self.trigger == "local"),
-                    wp.float32(self.strain_jump), wp.float32(state.strain_tolerance),
-                    wp.float32(1.0 / lattice.spacing), self.zone_width, int(self.revert), self.tip, self.latched_tip,
-                    self.zone_start, self.glassy, state.advance, state.step, wp.float64(steps_per_advance),
+        state.vitrification = VitrifiedZone(
+            lattice=lattice,
+            vitrify_time=wp.array(onset if self.trigger == "global" else np.full(R, np.inf), dtype=wp.float64,
+                                  device=device),
+            tip=wp.array(np.full(R, lattice.crack_length, np.int32), dtype=wp.int32, device=device),
+            latched_tip=wp.array(np.full(R, -1, np.int32), dtype=wp.int32, device=device),
+            zone_start=wp.array(np.full(R, -1, np.int32), dtype=wp.int32, device=device),
+            glassy=wp.zeros((R, lattice.column_count), dtype=wp.uint8, device=device))
+        self._update_launch(state, steps_per_advance).launch()
+
+    def _update_launch(self, state, steps_per_advance: float):
+        """The recorded launch that moves the tip and the glassy zone after an iteration's breaks."""
+        return wp.launch(
+            vitrification_kernels.update_tip_zone, dim=state.replica_count, device=state.device, record_cmd=True,
+            inputs=[kernels.replica_arrays(state), vitrification_kernels.tip_zone(self, state),
+                    wp.float64(1e-9 * state.nominal_step), wp.float64(steps_per_advance),
                     wp.float64(state.nominal_step * kernels.FIRST_STEP_FRACTION)])
-        self._update.launch()
+
+    def kernel_modules(self) -> list:
+        """(Warp module, None) of the zone's kernels (:mod:`warpcrack.vitrification_kernels`)."""
+        return [(vitrification_kernels.update_tip_zone.module, None)]
 
     def locate_launches(self, state) -> list:
         """Launches folded into the crossing search (the local trigger's onset is an event)."""
         if self.trigger != "local":
             return []
-        lat = self._lattice
-        return [wp.launch(kernels.locate_tip_strain_crossing, dim=state.time.shape[0], device=state.device,
-                          record_cmd=True,
-                          inputs=[state.displacement, state.parity, state.active, lat.crack_row, self.tip,
-                                  self.latched_tip, wp.float32(self.strain_jump), wp.float32(state.strain_tolerance),
-                                  wp.float32(1.0 / lat.spacing), state.crossing])]
+        return [wp.launch(vitrification_kernels.locate_tip_strain_crossing, dim=state.time.shape[0],
+                          device=state.device, record_cmd=True,
+                          inputs=[kernels.replica_arrays(state), vitrification_kernels.tip_zone(self, state)])]
 
-    def update_launches(self) -> list:
+    def update_launches(self, state, steps_per_advance: float = 0.0) -> list:
         """Launches after the breaks of an iteration: move the tip and the glassy zone."""
-        return [self._update]
+        return [self._update_launch(state, steps_per_advance)]
 
-    ZONE_ARRAYS = ("tip", "latched_tip", "zone_start", "glassy")
-
-    def checkpoint(self) -> dict:
-        return {f"vitrification_{k}": getattr(self, k).numpy().copy() for k in self.ZONE_ARRAYS}
-
-    def restore(self, arrays: dict) -> None:
-        for k in self.ZONE_ARRAYS:
-            getattr(self, k).assign(arrays[f"vitrification_{k}"])
-
-    def glassy_columns(self) -> np.ndarray:
-        """[R, cols] bool, the glassy columns now (a host copy)."""
-        return self.glassy.numpy().astype(bool)
-
-    def glassy_springs(self, glassy_row: np.ndarray) -> np.ndarray:
+    def glassy_springs(self, lattice, glassy_row: np.ndarray) -> np.ndarray:
         """[rows, cols] bool: the vertical springs made glassy by one replica's glassy columns ``glassy_row`` [cols]."""
-        springs = np.broadcast_to(glassy_row, (self._lattice.row_count, glassy_row.size)).copy()
+        springs = np.broadcast_to(glassy_row, (lattice.row_count, glassy_row.size)).copy()
         if not self.include_crack_spring:
-            springs[self._lattice.crack_row] = False
+            springs[lattice.crack_row] = False
         return springs

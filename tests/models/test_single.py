@@ -72,7 +72,8 @@ def test_equilibrium_tracks_the_full_solve_after_a_run(device):
     sim = single_sim([0.25], device=device, width=200, crack_length=50)
     out = sim.run()
     assert out.stop_reason[0] == StopReason.REACHED_EDGE
-    np.testing.assert_allclose(sim.model._phi[0], equilibrium_displacement(out.final_bonds[0], 1.0), atol=1e-8)
+    phi = sim.state.model.phi_host[0]
+    np.testing.assert_allclose(phi, equilibrium_displacement(out.final_bonds[0], 1.0), atol=1e-8)
 
 
 def test_low_rank_local_and_full_equilibrium_updates_give_the_same_crack(device):
@@ -97,10 +98,10 @@ def test_low_rank_update_is_the_local_one_on_a_tall_lattice():
         lattice = Lattice(40, 4000, 1.0, 400, 20)
         model = SingleRelaxationModel(100.0, 80.0, 0.32, equilibrium_update=mode)
         sim = Simulation(model, lattice, StaticLoading(np.array([0.12])), run_config(edge_margin=3450), "cpu")
-        runs.append((sim.run(), model))
+        runs.append((sim.run(), sim.state.model))
     (a, low_rank), (b, _) = runs
     assert a.events["column"].size >= 150
     for key in ("replica", "row", "column", "kind"):
         np.testing.assert_array_equal(a.events[key], b.events[key])
     np.testing.assert_allclose(a.events["time"], b.events["time"], rtol=1e-9)
-    np.testing.assert_allclose(low_rank._phi[0], equilibrium_displacement(a.final_bonds[0], 1.0), atol=1e-8)
+    np.testing.assert_allclose(low_rank.phi_host[0], equilibrium_displacement(a.final_bonds[0], 1.0), atol=1e-8)

@@ -43,11 +43,11 @@ def test_pulled_uncut_lattice_carries_the_zener_stress(device):
         sim.advance(1)
     model, t = sim.model, float(sim.state.time.numpy()[0])
     assert t > 2 * model.tau_arm
-    arm = model._arm_up.numpy()[0, :-1]
+    arm = sim.state.model.arm_up.numpy()[0, :-1]
     expected = 0.8 * speed / 6 * (1 - np.exp(-t / model.tau_arm))
     np.testing.assert_allclose(arm, expected, rtol=1e-12)
-    np.testing.assert_allclose(model._arm_right.numpy()[0], 0.0, atol=1e-15)
-    np.testing.assert_allclose(model._deviation.numpy()[0], 0.0, atol=1e-15)
+    np.testing.assert_allclose(sim.state.model.arm_right.numpy()[0], 0.0, atol=1e-15)
+    np.testing.assert_allclose(sim.state.model.deviation.numpy()[0], 0.0, atol=1e-15)
     u = sim.state.accepted_buffer()[0]
     np.testing.assert_allclose(u, speed * t * np.arange(7)[:, None] / 6 * np.ones((1, 21)), rtol=1e-6)
 
@@ -58,15 +58,14 @@ def test_the_cut_is_answered_with_the_glassy_stiffness():
     (uniform moduli: both answers have the same shape), and the arms carry the rest of the tension."""
     ratio = 7.0
     sim = zener_sim(strains=[0.1], ratio=ratio, height=6, width=60, crack_length=20)
-    model = sim.model
     start = 0.1 * np.arange(7)[:, None] * np.ones((1, 61))
-    equilibrium = 0.6 * model._phi[0]
-    got = equilibrium + model._deviation.numpy()[0]
+    equilibrium = 0.6 * sim.state.model.phi_host[0]
+    got = equilibrium + sim.state.model.deviation.numpy()[0]
     np.testing.assert_allclose(got, start + (equilibrium - start) / ratio, atol=1e-12)
     assert np.abs(equilibrium - start).max() > 0.1  # the cut moved the equilibrium
     intact = (sim.state.bonds.numpy()[0, :-1] & 1) != 0
     arm = (ratio - 1) * (np.diff(got, axis=0) - np.diff(start, axis=0))
-    np.testing.assert_allclose(model._arm_up.numpy()[0, :-1], np.where(intact, arm, 0.0), atol=1e-12)
+    np.testing.assert_allclose(sim.state.model.arm_up.numpy()[0, :-1], np.where(intact, arm, 0.0), atol=1e-12)
 
 
 @pytest.mark.parametrize("ratio, scope, speed, search_step", [(10.0, "crack_layer", None, 1.0),

@@ -246,7 +246,7 @@ def test_a_step_spans_the_interval_between_breaks():
     while sim.state.active.numpy()[0]:
         sim.advance()
         iterations += 1
-        orders.append(int(sim.stepper.order.numpy()[0]))
+        orders.append(int(sim.state.window.order.numpy()[0]))
     breaks = int(sim.state.event_count.numpy()[0])
     assert iterations < 1.1 * breaks
     steady = np.array(orders[breaks // 2:])

@@ -303,7 +303,8 @@ def test_the_far_field_of_a_batch_is_bitwise_that_of_each_replica_alone():
     st, s = sim.stepper, sim.state
     raw = s.displacement.numpy()[0]
     args = (s.bonds.numpy(), s.time.numpy(), s.top_offset.numpy(), s.top_speed.numpy())
-    more = (st.window_tip.numpy(), st.parked_time.numpy(), st.parked_break_time.numpy(), st.parked_break_row.numpy())
+    w = s.window
+    more = (w.window_tip.numpy(), w.parked_time.numpy(), w.parked_break_time.numpy(), w.parked_break_row.numpy())
     assert np.isfinite(more[1]).sum(axis=1).min() > 0  # every replica has parked columns
     together = fill_far_field(wp.array(raw), *args, model.relax_rate, *more, st.extent.ahead, st.min_step)
     for r in range(4):

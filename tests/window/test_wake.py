@@ -12,6 +12,7 @@ import scipy.linalg
 import warp as wp
 from scipy.optimize import brentq
 
+from warpcrack.kernels import replica_arrays
 from warpcrack.lattice import BOND_UP, Lattice
 from warpcrack.loading import DynamicLoading
 from warpcrack.models import MultiRelaxationModel
@@ -100,11 +101,11 @@ def examine(u, bonds, top_speed, t0, span, device):
     wake.breakable_row = -1
     top = u[-1, 0]
     state = wp.array(u[None, None].astype(np.float32), dtype=wp.float32, device=device)
-    wp.launch(examine_initial_wake, dim=1, device=device,
-              inputs=[state, wp.array(bonds[None], dtype=wp.uint8, device=device), wake,
-                      wp.array([t0 + span], dtype=wp.float64, device=device),
-                      wp.array([top - top_speed * t0], dtype=wp.float64, device=device),
-                      wp.array([top_speed], dtype=wp.float64, device=device)])
+    replicas = replica_arrays(displacement=state, bonds=wp.array(bonds[None], dtype=wp.uint8, device=device),
+                              stop_time=wp.array([t0 + span], dtype=wp.float64, device=device),
+                              top_offset=wp.array([top - top_speed * t0], dtype=wp.float64, device=device),
+                              top_speed=wp.array([top_speed], dtype=wp.float64, device=device))
+    wp.launch(examine_initial_wake, dim=1, device=device, inputs=[replicas, wake])
     return wake.break_time.numpy()[0], wake.break_row.numpy()[0], wake.failure.numpy()[0]
 
 

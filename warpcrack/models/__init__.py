@@ -11,11 +11,14 @@
 The multi model (:mod:`.multi`), the single model with uniform moduli (:mod:`.single`, exact
 exponential steps) or heterogeneous ones (:mod:`.single_general`, RK4 with L-solves), and the Zener
 lattice (:mod:`.zener`: the single model's exact steps with tau_c, and a glassy answer at every break).
+Which models a config may choose, their schemas, checks and speed scales, and the class each builds:
+:data:`warpcrack.registry.MODELS`, one entry per model.
 """
 
 from .base import Model, Stepper
 from .every_column import EveryColumnStepper
 from .multi import MultiRelaxationModel
+from ..registry import model_entry
 from ..vitrification import TipVitrification
 
 # the single models solve equilibria with scipy (:mod:`warpcrack.equilibrium`): imported on first use, so that
@@ -33,27 +36,10 @@ def __getattr__(name: str):
 
 
 def build_model(cfg, vitrification_cfg=None):
-    """The model of ``cfg`` (conf/model), with the vitrified tip of ``vitrification_cfg`` if enabled."""
+    """The model of ``cfg`` (conf/model), with the vitrified tip of ``vitrification_cfg`` if enabled: its class
+    and how it is built are its entry's in :data:`warpcrack.registry.MODELS`."""
     vitrification = TipVitrification.from_config(vitrification_cfg) if vitrification_cfg is not None else None
-    if cfg.name == "multi":
-        return MultiRelaxationModel.from_config(cfg, vitrification)
-    if cfg.name == "single":
-        if cfg.integrator == "general":
-            from .single_general import GeneralSingleRelaxationModel
-
-            return GeneralSingleRelaxationModel.from_config(cfg, vitrification)
-        if vitrification is not None:  # config.validate says this in one line before any compute
-            raise ValueError("model.integrator = exact needs uniform moduli; vitrification needs integrator = general")
-        from .single import SingleRelaxationModel
-
-        return SingleRelaxationModel.from_config(cfg)
-    if cfg.name == "zener":
-        if vitrification is not None:  # config.validate says this in one line before any compute
-            raise ValueError("model=zener makes its own glassy tip; vitrification applies to multi and single")
-        from .zener import ZenerModel
-
-        return ZenerModel.from_config(cfg)
-    raise ValueError(f"unknown model.name {cfg.name!r}")
+    return model_entry(cfg.name).build(cfg, vitrification)
 
 
 __all__ = ["EveryColumnStepper", "GeneralSingleRelaxationModel", "Model", "MultiRelaxationModel",

@@ -43,9 +43,9 @@ class EveryColumnStepper:
         self._graphs = {}  # iterations -> captured CUDA graph
 
     def kernel_modules(self) -> list:
-        """(Warp module, block_dim) of every kernel it launches: the model's trial steps and the break
-        kernels all live in :mod:`warpcrack.kernels`."""
-        return [(kernels.locate_crossings.module, None)]
+        """(Warp module, block_dim) of every kernel it launches: the break kernels of :mod:`warpcrack.kernels`
+        and the model's own (its trial steps and hooks, :meth:`Model.kernel_modules`)."""
+        return [(kernels.locate_crossings.module, None), *self.model.kernel_modules()]
 
     def first_step(self) -> float:
         """An RK4 step capped between tip advances starts short on the freshly cut crack's
@@ -57,7 +57,7 @@ class EveryColumnStepper:
         self.state = state
         self.model.bind(state, self.lattice)
         self._launches = self._record(state, rule)
-        self._restrict_columns(self.model.active_columns(np.zeros(state.replica_count)))
+        self._restrict_columns(self.model.active_columns(state, np.zeros(state.replica_count)))
 
     def _record(self, s, rule) -> list:
         """The launches of one iteration, recorded once: arrays never move, so they replay."""
@@ -68,21 +68,18 @@ class EveryColumnStepper:
         device_rule = rule.on_device()
         trial = m.trial_step_launches(s)
         locate = wp.launch(kernels.locate_crossings, dim=grid, device=s.device, record_cmd=True,
-                           inputs=[s.displacement, s.parity, s.bonds, s.active, device_rule, s.step, s.top_offset,
-                                   s.top_speed, *m.crossing_inputs(s), s.crossing, s.blowup, 0])
+                           inputs=[kernels.replica_arrays(s), device_rule, *m.crossing_inputs(s), 0])
         resolve = wp.launch(kernels.resolve_steps, dim=R, device=s.device, record_cmd=True,
-                            inputs=[s.active, s.crossing, s.parity, s.time, s.step, s.accepted,
-                                    wp.float64(nominal), wp.float64(1e-9 * nominal),
-                                    s.stop_time, s.landing_time, s.stop_reason])
+                            inputs=[kernels.replica_arrays(s), wp.float64(nominal), wp.float64(1e-9 * nominal)])
         brk = wp.launch(kernels.break_springs, dim=grid, device=s.device, record_cmd=True,
-                        inputs=[s.displacement, s.parity, s.bonds, s.accepted, s.active, s.time, device_rule, s.tip,
-                                s.stop_reason, s.events, 0])
+                        inputs=[kernels.replica_arrays(s), device_rule, s.events, 0])
         tips = wp.launch(kernels.advance_crack_tips, dim=R, device=s.device, record_cmd=True,
-                         inputs=[s.bonds, rule.crack_row, s.accepted, s.time, s.tip, s.advance, s.step,
-                                 wp.float64(m.steps_per_advance),
+                         inputs=[kernels.replica_arrays(s), rule.crack_row, wp.float64(m.steps_per_advance),
                                  wp.float64(nominal * kernels.FIRST_STEP_FRACTION)])
-        self._column_launches = trial + [locate, brk]  # launched over (replica, column)
-        return trial + [locate, *m.event_launches(s), resolve, brk, tips, *m.after_step_launches(s)]
+        after = m.after_step_launches(s)
+        # launched over (replica, column): the trial step, the crossings, the breaks and the model's column kernels
+        self._column_launches = trial + [locate, brk] + [a for a in after if _over_columns(a)]
+        return trial + [locate, *m.event_launches(s), resolve, brk, tips, *after]
 
     def _restrict_columns(self, columns) -> None:
         """Launch the column kernels over columns (first, last) only (None: all columns)."""
@@ -111,7 +108,7 @@ class EveryColumnStepper:
                 if count > handed:
                     self.model.after_breaks(s, s.read_events(handed, count))
                     handed = count
-                    self._restrict_columns(self.model.active_columns(s.time.numpy()))
+                    self._restrict_columns(self.model.active_columns(s, s.time.numpy()))
             return
         if not wp.get_device(s.device).is_cuda:
             for _ in range(iterations):
@@ -127,13 +124,13 @@ class EveryColumnStepper:
     def accepted_fields(self) -> tuple[np.ndarray, np.ndarray]:
         return self.state.accepted_buffer(), self.state.bonds.numpy().copy()
 
-    def device_bytes(self) -> int:
-        """Device bytes the stepper and its model hold beyond the state."""
-        return self.model.device_bytes()
+    def restored(self) -> None:
+        """The model's part was restored with the State: its caches made again, launch over the columns it moves
+        now."""
+        self.model.restored(self.state)
+        self._restrict_columns(self.model.active_columns(self.state, self.state.time.numpy()))
 
-    def checkpoint(self) -> dict:
-        return {f"model_{k}": np.asarray(v) for k, v in self.model.checkpoint().items()}
 
-    def restore(self, state, arrays: dict) -> None:
-        self.model.restore(state, {k[6:]: v for k, v in arrays.items() if k.startswith("model_")})
-        self._restrict_columns(self.model.active_columns(state.time.numpy()))
+def _over_columns(launch) -> bool:
+    """Whether a recorded launch is of a kernel over (replica, column), offset by ``column_offset``."""
+    return any(arg.label == "column_offset" for arg in launch.kernel.adj.args)

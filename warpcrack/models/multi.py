@@ -28,13 +28,15 @@ order in the step (tested against plain RK4 with a step small enough for E_G).
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import warp as wp
 
 from .. import kernels
+from . import multi_kernels
 from ..config import MultiModelConfig
+from ..state import Part
 from ..vitrification import TipVitrification
 from ..window import WindowExtent, WindowStepper
 from .base import Model, Stepper
@@ -46,7 +48,7 @@ RK4_REAL_STABILITY = 2.785293563405282  # |z| where R(z) = 1 + z + z^2/2 + z^3/6
 _DEFAULT = MultiModelConfig  # one default per setting: the schema's
 
 
-@dataclass
+@dataclass(frozen=True)
 class MultiRelaxationModel(Model):
     E: float
     eta: float
@@ -58,7 +60,6 @@ class MultiRelaxationModel(Model):
     window_integrator: str = _DEFAULT.window_integrator  # the window's integrator: "chebyshev", "rk4" or "auto"
     series_tolerance: float = _DEFAULT.series_tolerance  # chebyshev: dropped tail of each step's series
     steps_per_advance: float = _DEFAULT.steps_per_advance  # RK4: at least this many steps between two tip advances
-    _rounding_carry: wp.array | None = field(default=None, init=False, repr=False)  # set by bind
 
     name = "multi"
     updates_after_breaks = False
@@ -106,38 +107,42 @@ class MultiRelaxationModel(Model):
         return lattice.crack_row if self.break_scope == "crack_layer" else -1
 
     def bind(self, state, lattice) -> None:
-        shape = state.displacement.shape[1:]
-        self._stage_a = wp.zeros(shape, dtype=wp.float32, device=state.device)
-        self._stage_b = wp.zeros(shape, dtype=wp.float32, device=state.device)
-        self._stage_acc = wp.zeros(shape, dtype=wp.float32, device=state.device)
-        self._no_equilibrium = wp.zeros((1, 1, 1), dtype=wp.float64, device=state.device)
-        self._crack_row = lattice.crack_row
-        self._state = state
-        # what float32 rounding dropped from each bead's last update (the compensated sum of
-        # kernels.multi_rk4_stage): [2, R, rows, cols], parity-buffered like the displacement
-        self._rounding_carry = wp.zeros(state.displacement.shape, dtype=wp.float32, device=state.device)
-        if self.vitrification is not None:
+        """``state.model``: the RK4 stages and the rounding carry (every-column stepping), and the vitrified zone."""
+        shape, device = state.displacement.shape[1:], state.device
+        vitrified = self.vitrification is not None
+        state.model = MultiFields(
+            crack_row=lattice.crack_row,
+            stage_a=wp.zeros(shape, dtype=wp.float32, device=device),
+            stage_b=wp.zeros(shape, dtype=wp.float32, device=device),
+            stage_accumulator=wp.zeros(shape, dtype=wp.float32, device=device),
+            rounding_carry=wp.zeros(state.displacement.shape, dtype=wp.float32, device=device),
+            no_equilibrium=wp.zeros((1, 1, 1), dtype=wp.float64, device=device),
+            mode_scratch=wp.zeros(shape if vitrified else (1, 1, 1), dtype=wp.float64, device=device))
+        if vitrified:
             self.vitrification.bind(state, lattice, self.steps_per_advance)
-            self._mode_scratch = wp.zeros(shape, dtype=wp.float64, device=state.device)
 
     def crossing_inputs(self, state) -> list:
         """No closed-form crossing: the driver interpolates (a dummy equilibrium, inv_tau = 0)."""
-        return [self._no_equilibrium, wp.float64(0.0)]
+        return [state.model.no_equilibrium, wp.float64(0.0)]
+
+    def kernel_modules(self) -> list:
+        """Its RK4 stages and the glassy flow (:mod:`warpcrack.models.multi_kernels`), and the vitrified zone's."""
+        vitrified = [] if self.vitrification is None else self.vitrification.kernel_modules()
+        return [(multi_kernels.multi_rk4_stage.module, None), *vitrified]
 
     def trial_step_launches(self, state) -> list:
         """Recorded launches that write the trial state (replayed by the driver each iteration)."""
         grid = (state.displacement.shape[1], state.displacement.shape[3])
         split = self.vitrification is not None
+        m = state.model
         # stage buffers: 0 reads the state -> a; 1 reads a -> b; 2 reads b -> a; 3 reads a -> trial
-        ins = (self._stage_a, self._stage_a, self._stage_b, self._stage_a)
-        outs = (self._stage_a, self._stage_b, self._stage_a, self._stage_b)
+        ins = (m.stage_a, m.stage_a, m.stage_b, m.stage_a)
+        outs = (m.stage_a, m.stage_b, m.stage_a, m.stage_b)
         rk4 = [
             wp.launch(
-                kernels.multi_rk4_stage, dim=grid, device=state.device, record_cmd=True,
-                inputs=[state.displacement, state.parity, state.bonds, state.active, state.time, state.step,
-                        state.top_offset, state.top_speed, ins[stage], self._stage_acc, outs[stage],
-                        wp.float32(self.relax_rate), stage, int(split), state.top_free, state.top_load,
-                        self._rounding_carry, 0])
+                multi_kernels.multi_rk4_stage, dim=grid, device=state.device, record_cmd=True,
+                inputs=[kernels.replica_arrays(state), ins[stage], m.stage_accumulator, outs[stage],
+                        wp.float32(self.relax_rate), stage, int(split), state.top_free, m.rounding_carry, 0])
             for stage in range(4)
         ]
         if not split:
@@ -146,11 +151,10 @@ class MultiRelaxationModel(Model):
         extra_rate = wp.float64((v.modulus_ratio - 1.0) * self.relax_rate)  # (E_G - E) / eta
         half = [
             wp.launch(
-                kernels.glassy_column_flow, dim=grid, device=state.device, record_cmd=True,
-                inputs=[state.displacement, self._rounding_carry, state.parity, state.bonds, state.active, v.glassy,
-                        state.step,
-                        wp.float64(0.5), extra_rate, self._crack_row, int(v.include_crack_spring), copy,
-                        self._mode_scratch, 0])
+                multi_kernels.glassy_column_flow, dim=grid, device=state.device, record_cmd=True,
+                inputs=[kernels.replica_arrays(state), m.rounding_carry, state.vitrification.glassy,
+                        wp.float64(0.5), extra_rate, m.crack_row, int(v.include_crack_spring), copy,
+                        m.mode_scratch, 0])
             for copy in (1, 0)
         ]
         return [half[0], *rk4, half[1]]
@@ -159,30 +163,31 @@ class MultiRelaxationModel(Model):
         return [] if self.vitrification is None else self.vitrification.locate_launches(state)
 
     def after_step_launches(self, state) -> list:
-        return [] if self.vitrification is None else self.vitrification.update_launches()
+        return [] if self.vitrification is None else self.vitrification.update_launches(state, self.steps_per_advance)
 
-    def device_bytes(self) -> int:
-        arrays = (self._stage_a, self._stage_b, self._stage_acc, self._rounding_carry)
-        return sum(a.capacity for a in arrays if a is not None)
-
-    def checkpoint(self) -> dict:
-        """The model's own state beyond the driver's arrays (for checkpoints): the accepted
-        rounding carry [R, rows, cols] float32 (every-column stepping) and the glassy zone."""
-        out = {} if self.vitrification is None else self.vitrification.checkpoint()
-        if self._rounding_carry is not None:  # bound: every-column stepping
-            carry, parity = self._rounding_carry.numpy(), self._state.parity.numpy()
-            out["rounding_carry"] = np.stack([carry[parity[r], r] for r in range(parity.size)])
-        return out
-
-    def restore(self, state, arrays: dict) -> None:
-        if self.vitrification is not None:
-            self.vitrification.restore(arrays)
-        if self._rounding_carry is not None:  # both buffers: the next trial reads either
-            self._rounding_carry.assign(np.stack([arrays["rounding_carry"]] * 2))
-
-    def vertical_moduli(self, r: int) -> np.ndarray | None:
+    def vertical_moduli(self, state, r: int) -> np.ndarray | None:
         """[rows, cols] vertical spring moduli of replica r relative to E (None: uniform)."""
         if self.vitrification is None:
             return None
-        glassy = self.vitrification.glassy_springs(self.vitrification.glassy_columns()[r])
+        zone = state.vitrification
+        glassy = self.vitrification.glassy_springs(zone.lattice, zone.glassy_columns()[r])
         return np.where(glassy, self.vitrification.modulus_ratio, 1.0)
+
+
+@dataclass
+class MultiFields(Part):
+    """The multi model's arrays in the State (``state.model``) when it steps every column."""
+
+    crack_row: int  # the lattice's crack row (the glassy flow leaves its spring soft unless told)
+    stage_a: wp.array  # [R, rows, cols] float32 (length): RK4 stage state, scratch
+    stage_b: wp.array  # [R, rows, cols] float32 (length): RK4 stage state, scratch
+    stage_accumulator: wp.array  # [R, rows, cols] float32 (length / time): the stages' weighted rates, scratch
+    # [2, R, rows, cols] float32 (length): what float32 rounding dropped from each bead's last update (the
+    # compensated sum of multi_kernels.multi_rk4_stage), parity-buffered like the displacement
+    rounding_carry: wp.array
+    no_equilibrium: wp.array  # [1, 1, 1] float64: the crossing search's dummy equilibrium (no closed form)
+    mode_scratch: wp.array  # [R, rows, cols] float64: the glassy columns' flow (vitrified tip; else [1, 1, 1])
+
+    PREFIX = "model"
+    CHECKPOINT = ("rounding_carry",)
+    BUFFERED = ("rounding_carry",)

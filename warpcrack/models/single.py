@@ -24,15 +24,18 @@ the scipy solves update and copy up after each update (a memcpy on the CPU).
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import warp as wp
 
 from .. import kernels
+from . import single_kernels
 from ..equilibrium import (FIRST_WINDOW_MARGIN, FactoredStrip, edge_change, equilibrium_displacement, one_blas_thread,
                            update_equilibrium_locally)
-from ..lattice import BOND_RIGHT, BOND_UP
+from ..lattice import BOND_RIGHT, BOND_UP, Lattice
+from ..registry import SingleModelConfig
+from ..state import Part
 from .base import Model
 
 
@@ -49,17 +52,21 @@ def unit_equilibria(bonds: np.ndarray) -> np.ndarray:
     return out
 
 
-@dataclass
+_DEFAULT = SingleModelConfig  # one default per setting: the schema's
+
+
+@dataclass(frozen=True)
 class SingleRelaxationModel(Model):
     E: float
     eta: float
     strain_critical: float
-    break_scope: str = "all"
-    search_step: float = 1.0  # step length in units of tau; the result does not depend on it
-    equilibrium_tolerance: float = 1e-10  # local re-solve: largest change allowed on the window edge (phi units)
+    break_scope: str = _DEFAULT.break_scope
+    search_step: float = _DEFAULT.search_step  # step length in units of tau; the result does not depend on it
+    # local re-solve: largest change allowed on the window edge (phi units)
+    equilibrium_tolerance: float = _DEFAULT.equilibrium_tolerance
     # "low_rank": a factored window updated per broken spring (FactoredStrip); "local": a window re-solved per
     # break; "full": the lattice re-solved (the baseline)
-    equilibrium_update: str = "low_rank"
+    equilibrium_update: str = _DEFAULT.equilibrium_update
 
     name = "single"
     updates_after_breaks = True
@@ -97,66 +104,42 @@ class SingleRelaxationModel(Model):
         return lattice.crack_row if self.break_scope == "crack_layer" else -1
 
     def bind(self, state, lattice) -> None:
-        self._lattice = lattice
-        self._bonds = state.bonds.numpy().copy()  # host mirror, kept in step with the break events
+        """``state.model``: phi of every replica's cut lattice, and the columns still moving."""
+        bonds = state.bonds.numpy().copy()  # host mirror, kept in step with the break events
         with one_blas_thread():
-            self._phi = unit_equilibria(self._bonds)  # [R, rows, cols] float64
-        self._phi_device = wp.array(self._phi, dtype=wp.float64, device=state.device)
-        self.solved_columns = 0  # columns re-solved so far (cost accounting)
-        self._strips: dict[int, FactoredStrip] = {}  # low_rank: each replica's factored window
+            phi = unit_equilibria(bonds)
+        state.model = self._fields(state, lattice, bonds, phi)
+
+    def _fields(self, state, lattice, bonds: np.ndarray, phi: np.ndarray) -> "SingleFields":
+        """The part of a start state ``state`` with the host bonds and phi given: the moving columns are those
+        where the start displacement differs from u* = u_top phi (none under a homogeneous start)."""
         # Columns where u may still differ from u*: (replica, time of the change, first, last).
         # Under a fixed grip nothing else moves, so the driver steps only their union.
-        self._fixed_grip = bool(np.all(state.top_speed.numpy() == 0.0))
         top = state.top_offset.numpy()
         u0 = state.displacement.numpy()[0]
-        self._windows = []
-        for r in range(self._phi.shape[0]):
-            deviation = np.abs(u0[r] - top[r] * self._phi[r]).max(axis=0)
+        windows = []
+        for r in range(phi.shape[0]):
+            deviation = np.abs(u0[r] - top[r] * phi[r]).max(axis=0)
             moving = np.flatnonzero(deviation > 1e-9 * max(abs(top[r]), 1.0))
             if moving.size:
-                self._windows.append((r, 0.0, int(moving[0]), int(moving[-1])))
-        self.update_seconds = 0.0  # wall time spent updating the equilibrium
-
-    def checkpoint(self) -> dict:
-        """phi, the moving-column windows and each factored window's first bonds and columns (phi is
-        not re-solved, and a factored window is made again from the same bonds: bitwise)."""
-        windows = np.array(self._windows, dtype=np.float64).reshape(-1, 4)
-        R = self._bonds.shape[0]
-        strip_bonds = np.zeros_like(self._bonds)
-        strip_columns = np.full((R, 2), -1, dtype=np.int64)
-        springs = [self._strips[r].springs if r in self._strips else np.zeros((0, 3), np.int64) for r in range(R)]
-        strip_springs = np.full((R, max([1] + [len(k) for k in springs]), 3), -1, dtype=np.int64)  # -1: padding
-        for r, strip in self._strips.items():
-            strip_bonds[r], strip_columns[r] = strip.base_bonds, (strip.lo, strip.hi)
-            strip_springs[r, :len(springs[r])] = springs[r]
-        return {"phi": self._phi.copy(), "windows": windows, "strip_bonds": strip_bonds,
-                "strip_columns": strip_columns, "strip_springs": strip_springs}
-
-    def restore(self, state, arrays: dict) -> None:
-        self._bonds = state.bonds.numpy().copy()
-        self._phi = np.array(arrays["phi"], dtype=np.float64)
-        self._phi_device.assign(self._phi)
-        self._windows = [(int(r), float(t), int(lo), int(hi)) for r, t, lo, hi in arrays["windows"]]
-        self._strips = {}
-        if "strip_columns" not in arrays:  # a checkpoint of the local or full update
-            return
-        with one_blas_thread():  # the same arithmetic as the run's (threads would sum in another order)
-            for r, (lo, hi) in enumerate(np.asarray(arrays["strip_columns"])):
-                if lo >= 0:
-                    springs = [key for key in np.asarray(arrays["strip_springs"][r]) if key[0] >= 0]
-                    self._strips[r] = FactoredStrip(self._phi[r], np.asarray(arrays["strip_bonds"][r]), int(lo),
-                                                    int(hi), springs)
+                windows.append((r, 0.0, int(moving[0]), int(moving[-1])))
+        return SingleFields(lattice=lattice, bonds=bonds, phi_host=phi,
+                            phi=wp.array(phi, dtype=wp.float64, device=state.device), windows=windows,
+                            fixed_grip=bool(np.all(state.top_speed.numpy() == 0.0)))
 
     def crossing_inputs(self, state) -> list:
         """The equilibrium and 1/tau: fixed-grip crossings are then located in closed form."""
-        return [self._phi_device, wp.float64(1.0 / self.tau)]
+        return [state.model.phi, wp.float64(1.0 / self.tau)]
+
+    def kernel_modules(self) -> list:
+        """Its exact step (:mod:`warpcrack.models.single_kernels`)."""
+        return [(single_kernels.exact_relaxation_step.module, None)]
 
     def trial_step_launches(self, state) -> list:
         return [wp.launch(
-            kernels.single_exact_step,
+            single_kernels.exact_relaxation_step,
             dim=(state.displacement.shape[1], state.displacement.shape[3]),
-            inputs=[state.displacement, state.parity, state.active, state.time, state.step, state.top_offset,
-                    state.top_speed, self._phi_device, wp.float64(1.0 / self.tau), 0],
+            inputs=[kernels.replica_arrays(state), state.model.phi, None, wp.float64(1.0 / self.tau), 0],
             device=state.device,
             record_cmd=True,
         )]
@@ -165,45 +148,46 @@ class SingleRelaxationModel(Model):
         """Update phi of every replica that lost springs (events: dict of [n] arrays)."""
         start = time.perf_counter()
         with one_blas_thread():
-            self._update_equilibria(events)
-        self.update_seconds += time.perf_counter() - start
+            self._update_equilibria(state.model, events)
+        state.model.update_seconds += time.perf_counter() - start
 
-    def _update_equilibria(self, events: dict) -> None:
+    def _update_equilibria(self, f: "SingleFields", events: dict) -> None:
+        """phi (host and device) and the bonds' mirror of part ``f`` after the breaks ``events``."""
         for r in np.unique(events["replica"]):
             sel = events["replica"] == r
             rows, cols, kinds = events["row"][sel], events["column"][sel], events["kind"][sel]
             up = kinds == 0
-            self._bonds[r, rows[up], cols[up]] &= ~np.uint8(BOND_UP)
-            self._bonds[r, rows[~up], cols[~up]] &= ~np.uint8(BOND_RIGHT)
+            f.bonds[r, rows[up], cols[up]] &= ~np.uint8(BOND_UP)
+            f.bonds[r, rows[~up], cols[~up]] &= ~np.uint8(BOND_RIGHT)
             if self.equilibrium_update == "full":
-                old = self._phi[r].copy()
-                self._phi[r] = equilibrium_displacement(self._bonds[r], 1.0, current=self._phi[r])
-                changed = np.flatnonzero(np.abs(self._phi[r] - old).max(axis=0) > self.equilibrium_tolerance)
+                old = f.phi_host[r].copy()
+                f.phi_host[r] = equilibrium_displacement(f.bonds[r], 1.0, current=f.phi_host[r])
+                changed = np.flatnonzero(np.abs(f.phi_host[r] - old).max(axis=0) > self.equilibrium_tolerance)
                 lo, hi = (int(changed[0]), int(changed[-1])) if changed.size else (int(cols.min()), int(cols.max()))
-                self.solved_columns += self._lattice.column_count
+                f.solved_columns += f.lattice.column_count
             elif self.equilibrium_update == "low_rank":
-                lo, hi = self._update_low_rank(int(r), int(cols.min()), int(cols.max()))
+                lo, hi = self._update_low_rank(f, int(r), int(cols.min()), int(cols.max()))
             else:
-                lo, hi = update_equilibrium_locally(self._phi[r], self._bonds[r], (int(cols.min()), int(cols.max())),
-                                                    self._lattice.height, self.equilibrium_tolerance)
-                self.solved_columns += hi - lo + 1
-            self._windows.append((int(r), float(events["time"][sel].max()), lo, hi))
-            self._phi_device[int(r)].assign(self._phi[r])
+                lo, hi = update_equilibrium_locally(f.phi_host[r], f.bonds[r], (int(cols.min()), int(cols.max())),
+                                                    f.lattice.height, self.equilibrium_tolerance)
+                f.solved_columns += hi - lo + 1
+            f.windows.append((int(r), float(events["time"][sel].max()), lo, hi))
+            f.phi[int(r)].assign(f.phi_host[r])
 
-    def _update_low_rank(self, r: int, first: int, last: int) -> tuple[int, int]:
+    def _update_low_rank(self, f: "SingleFields", r: int, first: int, last: int) -> tuple[int, int]:
         """phi of replica r after springs of columns first..last broke, by its factored window
         (made anew where the breaks near its edge, or its Green's columns fill STRIP_BYTES); where
         that does not apply, or the change reaches the window's edge, by the local re-solve.
         Returns the window re-solved (first, last column), as the local re-solve does."""
-        phi, bonds, cols = self._phi[r], self._bonds[r], self._lattice.column_count
-        margin = FIRST_WINDOW_MARGIN * self._lattice.height
-        strip = self._strips.get(r)
+        phi, bonds, cols = f.phi_host[r], f.bonds[r], f.lattice.column_count
+        margin = FIRST_WINDOW_MARGIN * f.lattice.height
+        strip = f.strips.get(r)
         x = None
         if (strip is not None and strip.covers(first, last, margin)
                 and (strip.spring_count + 1) * strip.free_beads * 8 <= self.STRIP_BYTES):
             x = strip.solve(phi, bonds)
         if x is None:
-            lo, hi = max(0, first - margin), min(cols - 1, last + margin + self.STRIP_AHEAD * self._lattice.height)
+            lo, hi = max(0, first - margin), min(cols - 1, last + margin + self.STRIP_AHEAD * f.lattice.height)
             try:
                 strip = FactoredStrip(phi, bonds, lo, hi)  # made with the present bonds: x0 is the answer
                 x = strip.field_at_making
@@ -212,29 +196,93 @@ class SingleRelaxationModel(Model):
         if strip is not None:
             old = phi[1:-1, strip.lo:strip.hi + 1]
             if edge_change(x, old, strip.lo, strip.hi, cols) <= self.equilibrium_tolerance:
-                self._strips[r] = strip
+                f.strips[r] = strip
                 phi[1:-1, strip.lo:strip.hi + 1] = x
-                self.solved_columns += strip.hi - strip.lo + 1
+                f.solved_columns += strip.hi - strip.lo + 1
                 return strip.lo, strip.hi
-        self._strips.pop(r, None)
-        lo, hi = update_equilibrium_locally(phi, bonds, (first, last), self._lattice.height, self.equilibrium_tolerance)
-        self.solved_columns += hi - lo + 1
+        f.strips.pop(r, None)
+        lo, hi = update_equilibrium_locally(phi, bonds, (first, last), f.lattice.height, self.equilibrium_tolerance)
+        f.solved_columns += hi - lo + 1
         return lo, hi
 
     # A deviation u - u* decays as exp(-t / tau): after this many tau it is below float32
     # resolution of u, and the columns it occupied no longer move.
     DEVIATION_LIFETIME = 25.0
 
-    def active_columns(self, time: np.ndarray) -> tuple[int, int] | None:
+    def active_columns(self, state, time: np.ndarray) -> tuple[int, int] | None:
         """Columns that can still change (first, last), or None for the whole lattice.
 
         Under a fixed grip only the columns of recent equilibrium changes move; a moving
         top moves every bead, so then the whole lattice is active.
         """
-        if not self._fixed_grip:
+        f = state.model
+        if not f.fixed_grip:
             return None
         horizon = self.DEVIATION_LIFETIME * self.tau
-        self._windows = [w for w in self._windows if time[w[0]] - w[1] < horizon]
-        if not self._windows:
+        f.windows = [w for w in f.windows if time[w[0]] - w[1] < horizon]
+        if not f.windows:
             return (0, 0)
-        return (min(w[2] for w in self._windows), max(w[3] for w in self._windows))
+        return (min(w[2] for w in f.windows), max(w[3] for w in f.windows))
+
+
+@dataclass
+class SingleFields(Part):
+    """The single model's arrays in the State (``state.model``): phi on the device and its host
+    mirror, the bonds' host mirror, the factored windows and the columns still moving."""
+
+    lattice: Lattice  # the geometry (not an array)
+    bonds: np.ndarray  # [R, rows, cols] uint8: host mirror of state.bonds, kept in step with the break events
+    phi_host: np.ndarray  # [R, rows, cols] float64 (length per unit top displacement): the unit equilibria
+    phi: wp.array  # [R, rows, cols] float64: the same on the device (sets break times through e* - eps_c)
+    # (replica, time of the change, first column, last column) where u may still differ from u*
+    windows: list = field(default_factory=list)
+    fixed_grip: bool = True  # every top still: only the columns of recent changes move
+    strips: dict = field(default_factory=dict)  # low_rank: replica -> its FactoredStrip (a factorization cache)
+    solved_columns: int = 0  # columns re-solved so far (cost accounting)
+    update_seconds: float = 0.0  # wall time spent updating the equilibrium
+
+    PREFIX = "model"
+    # what checkpoint() writes: phi as it is, and the windows and factored windows in arrays
+    CHECKPOINT = ("phi", "windows", "strip_bonds", "strip_columns", "strip_springs")
+
+    def checkpoint(self, state) -> dict:
+        """phi, the moving-column windows [n, 4] and each factored window's first bonds [R, rows, cols], columns
+        [R, 2] and springs [R, k, 3] (-1: none): phi is not re-solved, and a factored window is made again from the
+        same bonds (bitwise)."""
+        windows = np.array(self.windows, dtype=np.float64).reshape(-1, 4)
+        R = self.bonds.shape[0]
+        strip_bonds = np.zeros_like(self.bonds)
+        strip_columns = np.full((R, 2), -1, dtype=np.int64)
+        springs = [self.strips[r].springs if r in self.strips else np.zeros((0, 3), np.int64) for r in range(R)]
+        strip_springs = np.full((R, max([1] + [len(k) for k in springs]), 3), -1, dtype=np.int64)  # -1: padding
+        for r, strip in self.strips.items():
+            strip_bonds[r], strip_columns[r] = strip.base_bonds, (strip.lo, strip.hi)
+            strip_springs[r, :len(springs[r])] = springs[r]
+        return {"phi": self.phi_host.copy(), "windows": windows, "strip_bonds": strip_bonds,
+                "strip_columns": strip_columns, "strip_springs": strip_springs}
+
+    def restore(self, state, arrays: dict) -> None:
+        self.bonds = state.bonds.numpy().copy()
+        self.phi_host = np.array(arrays["phi"], dtype=np.float64)
+        self.phi.assign(self.phi_host)
+        self.windows = [(int(r), float(t), int(lo), int(hi)) for r, t, lo, hi in arrays["windows"]]
+        self.strips = {}
+        if "strip_columns" not in arrays:  # a checkpoint of the local or full update
+            return
+        with one_blas_thread():  # the same arithmetic as the run's (threads would sum in another order)
+            for r, (lo, hi) in enumerate(np.asarray(arrays["strip_columns"])):
+                if lo >= 0:
+                    springs = [key for key in np.asarray(arrays["strip_springs"][r]) if key[0] >= 0]
+                    self.strips[r] = FactoredStrip(self.phi_host[r], np.asarray(arrays["strip_bonds"][r]), int(lo),
+                                                   int(hi), springs)
+
+    def replica_slice(self, arrays: dict, replicas: np.ndarray) -> dict:
+        """As :meth:`Part.replica_slice`, the windows of the replicas kept renumbered among them."""
+        windows = arrays["windows"]
+        index = np.full(self.bonds.shape[0], -1)
+        index[replicas] = np.arange(len(replicas))
+        kept = windows[index[windows[:, 0].astype(np.int64)] >= 0].copy()
+        kept[:, 0] = index[kept[:, 0].astype(np.int64)]
+        out = {k: v if k in self.SHARED else v[replicas] for k, v in arrays.items() if k != "windows"}
+        out["windows"] = kept
+        return out

@@ -18,8 +18,8 @@ present lattice (phi at unit top displacement, as in the single model) and w = (
 
 exactly, whatever the top does: the field is the single model's with tau -> tau_c, stepped exactly, and
 its fixed-grip crossings are in the same closed form. Each arm's pull then follows in closed form too
-(:func:`warpcrack.kernels.maxwell_arm_after`). What differs is a break: the dashpots cannot move at once,
-so the lattice answers the lost spring's tension T = k0 (x + q) elastically, with the glassy stiffness
+(:func:`warpcrack.models.zener_kernels.maxwell_arm_after`). What differs is a break: the dashpots cannot
+move at once, so the lattice answers the lost spring's tension T = k0 (x + q) elastically, with the glassy stiffness
 lambda k0, on the new lattice:
 
     L delta = (x + q) / lambda (e_b - e_a),   u -> u + delta,   q -> q + (lambda - 1) (delta_b - delta_a)
@@ -38,24 +38,31 @@ arms' pulls q of the vertical and shear springs [R, rows, cols] (length), and th
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 import warp as wp
 
 from .. import kernels
+from . import single_kernels, zener_kernels
 from ..equilibrium import glassy_response, one_blas_thread
 from ..lattice import BOND_RIGHT, BOND_UP
-from .single import SingleRelaxationModel
+from ..registry import ZenerModelConfig
+from .single import SingleFields, SingleRelaxationModel
 
 
-@dataclass
+@dataclass(frozen=True)
 class ZenerModel(SingleRelaxationModel):
     """The Zener lattice: ``E`` is the rubbery modulus E0, ``modulus_ratio`` lambda = E_inf / E0 > 1.
     ``equilibrium_update`` as the single model's for phi; ``full`` also solves every glassy answer on the whole
     lattice and steps every column (no moving-column windows): the exact path of warpcrack.crosscheck."""
 
-    modulus_ratio: float = 100.0
+    # one default per setting: the schema's (the single model's fields, redeclared, keep their places)
+    break_scope: str = ZenerModelConfig.break_scope
+    search_step: float = ZenerModelConfig.search_step
+    equilibrium_tolerance: float = ZenerModelConfig.equilibrium_tolerance
+    equilibrium_update: str = ZenerModelConfig.equilibrium_update
+    modulus_ratio: float = ZenerModelConfig.modulus_ratio
 
     name = "zener"
 
@@ -90,47 +97,48 @@ class ZenerModel(SingleRelaxationModel):
     def bind(self, state, lattice) -> None:
         """The single model's binding after the initial cut's glassy answer: the sample, relaxed at
         its start displacement, loses the initial crack's springs at t = 0."""
-        self._state = state
         R = state.replica_count
         top = state.top_offset.numpy()
         heights = lattice.bead_heights() / lattice.sample_height
         before = top[:, None, None] * heights[None, :, None] * np.ones((1, 1, lattice.column_count))  # relaxed
         intact = lattice.intact_bonds(R)
         bonds = state.bonds.numpy()
-        self._lattice = lattice
-        self.jump_columns = 0  # columns of glassy answers solved so far (cost accounting)
+        jump_columns = 0  # columns of glassy answers solved so far (cost accounting)
         delta = np.zeros_like(before)
         with one_blas_thread():
             for r in range(R):
-                delta[r] = self._jump(bonds[r], self._lost_tensions(intact[r] & ~bonds[r], before[r],
-                                                                    np.zeros_like(before[r]), np.zeros_like(before[r])),
-                                      top[r])[0]
+                delta[r], lo, hi = self._jump(lattice, bonds[r], self._lost_tensions(
+                    intact[r] & ~bonds[r], before[r], np.zeros_like(before[r]), np.zeros_like(before[r])), top[r])
+                jump_columns += max(hi - lo + 1, 0)
         after = before + delta
         disp = state.displacement.numpy()
         disp[:] = after.astype(np.float32)[None]
         if wp.get_device(state.device).is_cuda:
             state.displacement.assign(disp)
         super().bind(state, lattice)  # phi, the moving windows (where after differs from top phi), the strips
-        device = state.device
-        self._deviation = wp.array(after - top[:, None, None] * self._phi, dtype=wp.float64, device=device)
+        single, device = state.model, state.device
         arm_up, arm_right = np.zeros_like(after), np.zeros_like(after)
         for r in range(R):
             self._add_arm_jump(arm_up[r], arm_right[r], delta[r], bonds[r])
-        self._arm_up = wp.array(arm_up, dtype=wp.float64, device=device)
-        self._arm_right = wp.array(arm_right, dtype=wp.float64, device=device)
-        self._arm_time = wp.zeros(R, dtype=wp.float64, device=device)
+        state.model = ZenerFields(
+            **{f.name: getattr(single, f.name) for f in fields(single)},
+            deviation=wp.array(after - top[:, None, None] * single.phi_host, dtype=wp.float64, device=device),
+            arm_up=wp.array(arm_up, dtype=wp.float64, device=device),
+            arm_right=wp.array(arm_right, dtype=wp.float64, device=device),
+            arm_time=wp.zeros(R, dtype=wp.float64, device=device), jump_columns=jump_columns)
         self._cascade(state, np.arange(R))
 
-    def device_bytes(self) -> int:
-        return sum(a.capacity for a in (self._phi_device, self._deviation, self._arm_up, self._arm_right))
-
     # -- the step --------------------------------------------------------------------------
+    def kernel_modules(self) -> list:
+        """The single model's exact step, and the arms' kernels (:mod:`warpcrack.models.zener_kernels`)."""
+        return [*super().kernel_modules(), (zener_kernels.zener_arm_update.module, None)]
+
     def trial_step_launches(self, state) -> list:
         return [wp.launch(
-            kernels.zener_exact_step,
+            single_kernels.exact_relaxation_step,
             dim=(state.displacement.shape[1], state.displacement.shape[3]),
-            inputs=[state.displacement, state.parity, state.active, state.time, state.step, state.top_offset,
-                    state.top_speed, self._phi_device, self._deviation, wp.float64(1.0 / self.tau), 0],
+            inputs=[kernels.replica_arrays(state), state.model.phi, state.model.deviation, wp.float64(1.0 / self.tau),
+                    0],
             device=state.device,
             record_cmd=True,
         )]
@@ -138,31 +146,22 @@ class ZenerModel(SingleRelaxationModel):
     def after_step_launches(self, state) -> list:
         """The arms and the deviation follow each accepted step, over the launched columns."""
         grid = (state.replica_count, state.displacement.shape[3])
-        arms = wp.launch(kernels.zener_arm_update, dim=grid, device=state.device, record_cmd=True,
-                         inputs=[state.accepted, state.time, self._arm_time, state.top_speed,
-                                 self._phi_device, self._deviation, self._arm_up, self._arm_right,
+        f = state.model
+        arms = wp.launch(zener_kernels.zener_arm_update, dim=grid, device=state.device, record_cmd=True,
+                         inputs=[kernels.replica_arrays(state), f.arm_time, f.phi, f.deviation, f.arm_up, f.arm_right,
                                  wp.float64(1.0 / self.tau_arm), wp.float64(1.0 / self.tau),
                                  wp.float64(self.tau_rubbery), 0])
-        decay = wp.launch(kernels.zener_deviation_decay, dim=grid, device=state.device, record_cmd=True,
-                          inputs=[state.accepted, state.time, self._arm_time, self._deviation,
-                                  wp.float64(1.0 / self.tau), 0])
-        stamp = wp.launch(kernels.zener_stamp_time, dim=state.replica_count, device=state.device, record_cmd=True,
-                          inputs=[state.accepted, state.time, self._arm_time])
-        self._column_launches = [arms, decay]
-        self._launched = (0, state.displacement.shape[3] - 1)
+        decay = wp.launch(zener_kernels.zener_deviation_decay, dim=grid, device=state.device, record_cmd=True,
+                          inputs=[kernels.replica_arrays(state), f.arm_time, f.deviation, wp.float64(1.0 / self.tau),
+                                  0])
+        stamp = wp.launch(zener_kernels.zener_stamp_time, dim=state.replica_count, device=state.device,
+                          record_cmd=True, inputs=[kernels.replica_arrays(state), f.arm_time])
         return [arms, decay, stamp]
 
-    def active_columns(self, time: np.ndarray) -> tuple[int, int] | None:
-        """The single model's moving columns; the arms and the deviation are stepped over the same ones
-        (elsewhere both have decayed below float32 resolution of u, as u - u* there)."""
-        columns = None if self.equilibrium_update == "full" else super().active_columns(time)  # full: every column
-        first, last = (0, self._lattice.column_count - 1) if columns is None else columns
-        if (first, last) != self._launched:
-            self._launched = (first, last)
-            for launch in self._column_launches:
-                launch.set_dim((self._state.replica_count, last - first + 1))
-                launch.set_param_by_name("column_offset", first)
-        return columns
+    def active_columns(self, state, time: np.ndarray) -> tuple[int, int] | None:
+        """The single model's moving columns; the arms and the deviation are stepped over the same ones by the
+        stepper (elsewhere both have decayed below float32 resolution of u, as u - u* there)."""
+        return None if self.equilibrium_update == "full" else super().active_columns(state, time)  # full: all
 
     # -- breaks ----------------------------------------------------------------------------
     def after_breaks(self, state, events: dict) -> None:
@@ -171,36 +170,38 @@ class ZenerModel(SingleRelaxationModel):
         start = time.perf_counter()
         replicas = np.unique(events["replica"])
         cuda = wp.get_device(state.device).is_cuda
-        w, arm_up, arm_right = self._deviation.numpy(), self._arm_up.numpy(), self._arm_right.numpy()
+        f = state.model
+        w, arm_up, arm_right = f.deviation.numpy(), f.arm_up.numpy(), f.arm_right.numpy()
         top = state.top_offset.numpy() + state.top_speed.numpy() * state.time.numpy()
-        phi_before = {int(r): self._phi[r].copy() for r in replicas}
+        phi_before = {int(r): f.phi_host[r].copy() for r in replicas}
         tensions = {}
         for r in replicas:
             r = int(r)
             sel = events["replica"] == r
-            lost = np.zeros_like(self._bonds[r])  # the mirror still holds the bonds before these breaks
+            lost = np.zeros_like(f.bonds[r])  # the mirror still holds the bonds before these breaks
             up = events["kind"][sel] == 0
             lost[events["row"][sel][up], events["column"][sel][up]] |= np.uint8(BOND_UP)
             lost[events["row"][sel][~up], events["column"][sel][~up]] |= np.uint8(BOND_RIGHT)
-            u = top[r] * self._phi[r] + w[r]
+            u = top[r] * f.phi_host[r] + w[r]
             tensions[r] = self._lost_tensions(lost, u, arm_up[r], arm_right[r])
         with one_blas_thread():
-            self._update_equilibria(events)  # phi and the bonds' mirror, as the single model
+            self._update_equilibria(f, events)  # phi and the bonds' mirror, as the single model
             disp, parity = state.displacement.numpy(), state.parity.numpy()
             for r in replicas:
                 r = int(r)
-                delta, lo, hi = self._jump(self._bonds[r], tensions[r], top[r])
+                delta, lo, hi = self._jump(f.lattice, f.bonds[r], tensions[r], top[r])
                 if hi >= lo:
-                    self._windows.append((r, float(state.time.numpy()[r]), lo, hi))
-                w[r] += delta - top[r] * (self._phi[r] - phi_before[r])
-                self._add_arm_jump(arm_up[r], arm_right[r], delta, self._bonds[r])
-                disp[parity[r], r] = (top[r] * self._phi[r] + w[r]).astype(np.float32)
+                    f.jump_columns += hi - lo + 1
+                    f.windows.append((r, float(state.time.numpy()[r]), lo, hi))
+                w[r] += delta - top[r] * (f.phi_host[r] - phi_before[r])
+                self._add_arm_jump(arm_up[r], arm_right[r], delta, f.bonds[r])
+                disp[parity[r], r] = (top[r] * f.phi_host[r] + w[r]).astype(np.float32)
         if cuda:
-            for device_array, host in ((self._deviation, w), (self._arm_up, arm_up), (self._arm_right, arm_right),
+            for device_array, host in ((f.deviation, w), (f.arm_up, arm_up), (f.arm_right, arm_right),
                                        (state.displacement, disp)):
                 device_array.assign(host)
         self._cascade(state, replicas)
-        self.update_seconds += time.perf_counter() - start
+        f.update_seconds += time.perf_counter() - start
 
     def _lost_tensions(self, lost: np.ndarray, u: np.ndarray, arm_up: np.ndarray, arm_right: np.ndarray) -> np.ndarray:
         """The loads [rows, cols] (length) that the loss of the springs flagged in ``lost`` puts on their beads:
@@ -217,19 +218,18 @@ class ZenerModel(SingleRelaxationModel):
         np.add.at(loads, (rows, cols), -tension)
         return loads
 
-    def _jump(self, bonds: np.ndarray, loads: np.ndarray, top: float) -> tuple[np.ndarray, int, int]:
+    def _jump(self, lattice, bonds: np.ndarray, loads: np.ndarray, top: float) -> tuple[np.ndarray, int, int]:
         """The glassy answer delta [rows, cols] (length) of the lattice ``bonds`` to ``loads`` (stiffness
-        lambda k0), and the window (first, last column) it was solved on."""
+        lambda k0), and the window (first, last column) it was solved on (last < first: none)."""
         delta = np.zeros_like(loads)
         nonzero = np.flatnonzero(np.abs(loads[1:-1]).max(axis=0) > 0.0)
         if nonzero.size == 0:
             return delta, 0, -1
-        tolerance = self.equilibrium_tolerance * max(abs(top), self.strain_critical * self._lattice.spacing)
+        tolerance = self.equilibrium_tolerance * max(abs(top), self.strain_critical * lattice.spacing)
         # equilibrium_update = full is the exact path (warpcrack.crosscheck): the whole lattice solved, no window
         columns = (0, bonds.shape[1] - 1) if self.equilibrium_update == "full" else (int(nonzero[0]), int(nonzero[-1]))
-        inner, lo, hi = glassy_response(bonds, loads / self.modulus_ratio, columns, self._lattice.height, tolerance)
+        inner, lo, hi = glassy_response(bonds, loads / self.modulus_ratio, columns, lattice.height, tolerance)
         delta[1:-1, lo:hi + 1] = inner
-        self.jump_columns += hi - lo + 1
         return delta, lo, hi
 
     def _add_arm_jump(self, arm_up: np.ndarray, arm_right: np.ndarray, delta: np.ndarray, bonds: np.ndarray) -> None:
@@ -244,8 +244,9 @@ class ZenerModel(SingleRelaxationModel):
         disp, parity = state.displacement.numpy(), state.parity.numpy()
         bonds, step = state.bonds.numpy(), state.step.numpy()
         threshold = np.float32(self.strain_critical) - np.float32(state.strain_tolerance)
-        inv_d = np.float32(1.0 / self._lattice.spacing)
-        row = self.breakable_row(self._lattice)
+        lattice = state.model.lattice
+        inv_d = np.float32(1.0 / lattice.spacing)
+        row = self.breakable_row(lattice)
         lifted = False
         for r in replicas:
             u = disp[parity[r], r]
@@ -263,15 +264,30 @@ class ZenerModel(SingleRelaxationModel):
         if lifted and wp.get_device(state.device).is_cuda:
             state.step.assign(step)
 
-    # -- checkpoint ------------------------------------------------------------------------
-    def checkpoint(self) -> dict:
+
+
+@dataclass
+class ZenerFields(SingleFields):
+    """The Zener lattice's arrays in the State (``state.model``): the single model's, and (float64, on the
+    device) the deviation w = u - u* [R, rows, cols] (length), the arms' pulls q of the vertical and shear
+    springs [R, rows, cols] (length, their force over k0), and the time [R] they stand at."""
+
+    deviation: wp.array = None
+    arm_up: wp.array = None
+    arm_right: wp.array = None
+    arm_time: wp.array = None
+    jump_columns: int = 0  # columns of glassy answers solved so far (cost accounting)
+
+    ARMS = ("deviation", "arm_up", "arm_right", "arm_time")
+    CHECKPOINT = SingleFields.CHECKPOINT + ARMS
+
+    def checkpoint(self, state) -> dict:
         """The single model's, and the deviation, the arms and their time (restored as they are: bitwise)."""
-        out = super().checkpoint()
-        out.update({"deviation": self._deviation.numpy().copy(), "arm_up": self._arm_up.numpy().copy(),
-                    "arm_right": self._arm_right.numpy().copy(), "arm_time": self._arm_time.numpy().copy()})
+        out = super().checkpoint(state)
+        out.update({name: getattr(self, name).numpy().copy() for name in self.ARMS})
         return out
 
     def restore(self, state, arrays: dict) -> None:
         super().restore(state, arrays)
-        for name in ("deviation", "arm_up", "arm_right", "arm_time"):
-            getattr(self, f"_{name}").assign(np.asarray(arrays[name], dtype=np.float64))
+        for name in self.ARMS:
+            getattr(self, name).assign(np.asarray(arrays[name], dtype=np.float64))

@@ -11,6 +11,7 @@ from .. import config
 from ..advisor import Advice, advise, format_advice
 from ..api import derive, run_config
 from ..config import SCALE_RANGE, STRAIN_CRITICAL_RANGE, _finite, _need
+from ..registry import MultiModelConfig
 from ..results import AdviceResult
 
 NAME = "advise"
@@ -68,7 +69,8 @@ def report(result: AdviceResult) -> None:
 def confirm(advice: Advice, cfg, output_dir) -> dict:
     """Measure the dynamic window at U_max with the lattice model (multi, the advice's N and eta/E)."""
     # the advice is the multi model's: confirm it with that model (the composed one, with its keys, if it is)
-    choice = {} if cfg.model.name == "multi" else {"model": "multi", "model.E": float(cfg.model.E)}
+    composed = OmegaConf.get_type(cfg.model) is MultiModelConfig
+    choice = {} if composed else {"model": "multi", "model.E": float(cfg.model.E)}
     sub = derive(cfg, task="curve", **choice, **{
         "model.eta": float(cfg.model.E) * advice.eta_over_E, "model.strain_critical": advice.strain_critical},
         lattice={"height": advice.N, "spacing": 1.0, "width": int(cfg.advise.confirm_width),

@@ -20,14 +20,15 @@ from omegaconf import DictConfig, OmegaConf
 
 from .. import config, shards
 from ..api import derive, run_config
-from ..analysis import (CURVE_STATUS, VELOCITY_STATUS, VELOCITY_STATUS_TEXT, analyze_dynamic, critical_speeds,
-                        crack_velocity_scale, energy_release_rate, log_interpolate, replica_velocities,
-                        stationary_window, window_attributes)
+from ..analysis import (CURVE_STATUS, SPEED_SCALES, VELOCITY_STATUS, VELOCITY_STATUS_TEXT, analyze_dynamic,
+                        critical_speeds, crack_velocity_scale, energy_release_rate, log_interpolate,
+                        replica_velocities, stationary_window, window_attributes)
 from ..device import first_device, select_device
 from ..lattice import Lattice
-from ..loading import build_loading
+from ..loading import LOADINGS, build_loading
 from ..models import build_model
 from ..progress import Bar, Progress, ShardBars
+from ..registry import MODELS
 from ..recording import recording, store_mode
 from ..results import CurveResult, DynamicBounds, ShardResult, StaticCurve
 from ..simulation import Simulation
@@ -83,7 +84,7 @@ def printed_summary(result) -> dict:
     summary = {"protocol": result.protocol, "model": result.model, "stop_reason": list(result.stop_reason),
                "store": str(result.store), "figures": [str(f) for f in result.figures], "reused": result.reused,
                "table": str(result.table) if result.table else None}
-    part = result.static if result.protocol == "static" else result.dynamic
+    part = result.dynamic if LOADINGS[result.protocol].pulled else result.static
     summary.update({k: v for k, v in vars(part).items() if k != "attrs"})
     summary.update(part.attrs)
     return summary
@@ -134,7 +135,7 @@ def run(cfg: DictConfig, output_dir: str | Path, phases: Phases | None = None) -
             sim = Simulation(model, lattice, loading, cfg.run, device, phases=phases)  # adds set-up and compile
             log.info("%s model, %s test, %d replicas on %s; step %.4g (stability limit %.4g)", model.name,
                      loading.name, loading.replica_count, device, sim.nominal_step, model.stable_step())
-            if loading.name == "dynamic":
+            if LOADINGS[loading.name].pulled:
                 _report_critical_speeds(model, lattice, loading.speed)
             with recording(store_path, mode, sim, resolved, device, float(cfg.output.flush_seconds)) as writer:
                 outcome = sim.run()
@@ -166,7 +167,7 @@ DYNAMIC_FIELDS = tuple(k for k in DynamicBounds.__dataclass_fields__ if k != "at
 def _curve_result(cfg, output_dir: Path, summary: dict, phases: Phases) -> CurveResult:
     """The typed result of a summary (the analysis' names: :func:`_finish_static`, :func:`_finish_dynamic`)."""
     static = dynamic = None
-    if summary["protocol"] == "static":
+    if not LOADINGS[summary["protocol"]].pulled:
         static = StaticCurve(**{k: np.asarray(summary[k], dtype=np.float64) for k in STATIC_FIELDS},
                              velocity_status=np.asarray(summary["velocity_status"], dtype=np.int8),
                              velocity_points=np.asarray(summary["velocity_points"], dtype=np.int32),
@@ -188,7 +189,7 @@ CURVE_RUN_KEYS = ("store", "figures", "protocol", "model", "stop_reason", "wall_
 
 
 def _finish(cfg, model, lattice, loading, stop_column: int, outcome, writer, output_dir, phases: Phases) -> dict:
-    if loading.name == "dynamic":
+    if LOADINGS[loading.name].pulled:
         return _finish_dynamic(cfg, model, lattice, loading, stop_column, outcome, writer, output_dir, phases)
     return _finish_static(cfg, model, lattice, loading, stop_column, outcome, writer, phases)
 
@@ -215,7 +216,7 @@ def _run_sharded(cfg, resolved, model, lattice, loading, plan, store_path: Path,
     span = max(lattice.column_count - 1 - int(cfg.run.edge_margin) - lattice.crack_length, 1)
     log.info("%s model, %s test, %d replicas in %d shards on %s", model.name, loading.name, loading.replica_count,
              plan.count, ", ".join(dict.fromkeys(plan.devices)))
-    if loading.name == "dynamic":
+    if LOADINGS[loading.name].pulled:
         _report_critical_speeds(model, lattice, loading.speed)
     bars = ShardBars(Bar() if cfg.run.progress else Progress(), plan.count, loading.replica_count * span,
                      f"{model.name}/{loading.name}")
@@ -277,7 +278,7 @@ def _summary_from_store(store_path: Path, model, lattice) -> dict:
     """The summary :func:`run` returned when it wrote the complete store at ``store_path``."""
     ds = open_results(store_path)
     names = attribute(ds, "summary_names") or {"per_replica": [], "attrs": []}
-    if ds.attrs["protocol"] == "static":
+    if not LOADINGS[ds.attrs["protocol"]].pulled:
         summary = _static_summary(model, lattice, ds["strain"].values, ds["energy_release_rate"].values,
                                   ds["velocity"].values)
         velocity = ds["velocity"].values
@@ -345,7 +346,7 @@ def _finish_dynamic(cfg, model, lattice, loading, stop_column: int, outcome, wri
             spacing=lattice.spacing, crack_row=lattice.crack_row, crack_length=lattice.crack_length,
             stop_column=stop_column, E=model.E, eta=model.eta, strain_critical=model.strain_critical,
             epsilon_0=epsilon_0, half_window=cfg.analysis.local_window, skip_start=cfg.analysis.skip_start,
-            skip_end=cfg.analysis.skip_end, model=model.name)
+            skip_end=cfg.analysis.skip_end, speed_scale=model.speed_scale.name)
     curve = result["curve"]
     extra = {f"curve_{k}": (("curve_point",), v) for k, v in curve.items()}
     if cfg.analysis.compare_static and curve["strain"].size:
@@ -393,10 +394,11 @@ def _static_reference(cfg, strains: np.ndarray, epsilon_0: float, folder: Path) 
 
 def _report_critical_speeds(model, lattice, speeds) -> None:
     u_c, u_cm = critical_speeds(model.E, model.eta, lattice.spacing, lattice.height)
-    relevant, label = (u_cm, "U_c,m = U_c / N") if model.name == "multi" else (u_c, "U_c = E d / eta")
+    scale = model.speed_scale  # the model's own: U_c,m or U_c
+    relevant, label = scale.of(model.E, model.eta, lattice.spacing, lattice.height), scale.label
     print(f"U_c = E d / eta = {u_c:.4g}   U_c,m = U_c / N = {u_cm:.4g}   ({model.name} model: {label} applies)")
     fast = np.asarray(speeds)[np.asarray(speeds) > 0.1 * relevant]
-    name = label.split(" =")[0]
+    name = scale.symbol
     if fast.size == 1:
         log.warning("U = %.4g is not well below %s = %.4g (U / U_crit = %.3g): the dynamic V(eps) will deviate "
                     "from the static one", fast[0], name, relevant, fast[0] / relevant)
@@ -433,9 +435,10 @@ def _speed_label(summary: dict) -> str:
     """U over the speed scale c2 was fitted against: the stored ``c2_against``, else the model's own
     (a store written before it was named: U_c,m for every model)."""
     against = summary.get("c2_against")
-    if against is None:
-        return "U/U_c,m" if summary["model"] == "multi" or "relevant_speed_ratio" not in summary else "U/U_c"
-    return {"U_over_Ucm": "U/U_c,m", "U_over_Uc": "U/U_c"}[against]
+    if against is None:  # before c2_against, a store with relevant_speed_ratio fitted against the model's own
+        own = MODELS[summary["model"]].speed_scale if "relevant_speed_ratio" in summary else None
+        return own.ratio_label if own is not None else SPEED_SCALES["U_over_Ucm"].ratio_label
+    return SPEED_SCALES[against].ratio_label
 
 
 def _window_line(summary: dict, prefix: str, what: str) -> list[str]:
@@ -499,7 +502,7 @@ def _coverage_lines(summary: dict, speeds, many: int = 8) -> list[str]:
 def table_parts(summary: dict) -> tuple[str, list[str], list[str], np.ndarray]:
     """(header, a row per replica, the notes below, [R] float64 the value whose extremes are shown:
     V for a static test, eps_min for a dynamic one)."""
-    if summary["protocol"] == "dynamic":
+    if LOADINGS[summary["protocol"]].pulled:
         ratio = _speed_label(summary)
         header = f"{'U':>9} {ratio:>8} {'eps_min':>8} {'eps_max':>8} {'Delta_min':>9} {'Delta_max':>9}  stop"
         rows, marks = [], set()
@@ -554,17 +557,18 @@ def format_table(summary: dict, screen_rows: int | None = None, full_table: str 
     """The table of the run. With more than ``screen_rows`` replicas: its first and last rows, the rows
     of the extremes (fastest and slowest V; lowest and highest eps_min), and where the whole one is."""
     header, rows, notes, key = table_parts(summary)
+    pulled = LOADINGS[summary["protocol"]].pulled
     if screen_rows is None or len(rows) <= screen_rows:
         return "\n".join([header, *rows, *notes])
     part = screen_rows // 4
     shown = [header, *rows[:part], f"{'...':>8}  ({len(rows) - 2 * part} more rows)", *rows[-part:]]
     finite = np.flatnonzero(np.isfinite(key))
     if finite.size:
-        label = ("V", "fastest", "slowest") if summary["protocol"] == "static" else ("eps_min", "highest", "lowest")
+        label = ("eps_min", "highest", "lowest") if pulled else ("V", "fastest", "slowest")
         high, low = finite[np.argmax(key[finite])], finite[np.argmin(key[finite])]
         shown += [f"{label[1]} {label[0]}:", rows[high], f"{label[2]} {label[0]}:", rows[low]]
     measured = np.count_nonzero(np.isfinite(key))
-    what = "V" if summary["protocol"] == "static" else "eps_min"
+    what = "eps_min" if pulled else "V"
     shown.append(f"{len(rows)} replicas, {measured} with a finite {what}"
                  + (f"; the whole table: {full_table}" if full_table else ""))
     return "\n".join([*shown, *notes])

@@ -34,11 +34,12 @@ import numpy as np
 from omegaconf import OmegaConf
 
 from .. import config
-from ..analysis import critical_speeds, energy_release_rate, fit_velocity, tip_history
+from ..analysis import energy_release_rate, fit_velocity, tip_history
 from ..api import derive, run_config
-from ..config import MODELS, ConfigError
+from ..config import ConfigError
 from ..equilibrium import static_threshold
 from ..lattice import Lattice
+from ..registry import MODELS
 from ..results import JumpResult
 from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
 from . import curve
@@ -55,7 +56,7 @@ def model_choice(cfg, name: str, vitrified: bool = True, **keys) -> dict:
     (E, eta, eps_c, break scope) of ``cfg.model`` and ``keys`` (model keys); a vitrified single model needs the
     heterogeneous-moduli integrator."""
     material = {k: cfg.model[k] for k in ("E", "eta", "strain_critical", "break_scope")}
-    extra = {"integrator": "general"} if name == "single" and vitrified else {}
+    extra = dict(MODELS[name].tip_keys) if vitrified else {}
     return {"model": name, **{f"model.{k}": v for k, v in {**material, **extra, **keys}.items()}}
 
 
@@ -124,8 +125,9 @@ def sub_configs(cfg, name: str) -> tuple:
     mc = cfg.jump[name]
     eps_j = float(mc.strain)
     base = derive(cfg, **model_choice(cfg, name), task="curve", vitrification={"enabled": True, "strain": eps_j})
-    u_c, u_cm = critical_speeds(float(base.model.E), float(base.model.eta), cfg.lattice.spacing, cfg.lattice.height)
-    speed = float(mc.speed_ratio) * (u_cm if name == "multi" else u_c)
+    # U over the model's own critical speed (U_c,m or U_c)
+    speed = float(mc.speed_ratio) * MODELS[name].critical_speed(float(base.model.E), float(base.model.eta),
+                                                                cfg.lattice.spacing, cfg.lattice.height)
     strains = sorted(set(float(s) for s in mc.static_strains) | {eps_j * (1.0 - LEFT_LIMIT), eps_j})
     static_cfg = derive(base, load={"protocol": "static", "strain": strains},
                         lattice={"width": int(cfg.jump.static_width)}, output={"plots": False})

@@ -211,6 +211,11 @@ def _claims_fig3(summary, cfg) -> list:
     ]
 
 
+# the paper's small U of each figure's parameter sets, from U_c (length / time): 1% of U_c (Fig. 2, single),
+# 0.001 as in the paper (Fig. 3, multi: U/U_c,m <= 0.016 for these sets)
+COLLAPSE_SPEEDS = {"single": lambda u_c: 0.01 * u_c, "multi": lambda u_c: 0.001}
+
+
 def _parameter_sets(cfg, model: str, sets, folder: Path, run_curve, quick: bool) -> dict:
     """Dynamic runs at small U for each parameter set; the collapse measured on their V(eps) curves."""
     from ..plots import collapse_figure
@@ -221,9 +226,8 @@ def _parameter_sets(cfg, model: str, sets, folder: Path, run_curve, quick: bool)
                                   "lattice": {"width": 800 if quick else 1000},
                                   "analysis": {"compare_static": False, "skip_start": 1.0},
                                   "output": {"plots": False}}, dotted)
-        u_c, u_cm = critical_speeds(sub.model.E, sub.model.eta, sub.lattice.spacing, sub.lattice.height)
-        # small U: 1% of U_c (single), 0.001 as in the paper (multi: U/U_c,m <= 0.016 for these sets)
-        speed = 0.01 * u_c if model == "single" else 0.001
+        u_c, _ = critical_speeds(sub.model.E, sub.model.eta, sub.lattice.spacing, sub.lattice.height)
+        speed = COLLAPSE_SPEEDS[model](u_c)
         sub = derive(sub, load={"U": [speed]})
         slug = label.replace(" = ", "_").replace(" ", "_")
         summary = run_curve(sub, folder / slug)

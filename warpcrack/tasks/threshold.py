@@ -32,6 +32,7 @@ from ..api import derive, run_config
 from ..config import ConfigError, _finite, _fits_lattices, _is_count, _need, _static_strain_ceiling
 from ..equilibrium import static_threshold, stress_concentration
 from ..lattice import Lattice
+from ..loading import LOADINGS
 from ..results import ThresholdResult
 from ..state import StopReason
 
@@ -69,7 +70,7 @@ def bracket(cfg, estimate: float | None = None) -> tuple[float, float]:
 def validate(cfg) -> None:
     """The threshold keys' ranges, with the bracket they derive from the lattice (ConfigError, one line)."""
     m, lat, th = cfg.model, cfg.lattice, cfg.threshold
-    _need(cfg.load.protocol == "static", "load.protocol", cfg.load.protocol,
+    _need(not LOADINGS[cfg.load.protocol].pulled, "load.protocol", cfg.load.protocol,
           "static with task = threshold (the threshold is a fixed-grip property)")
     _need(_is_count(th.points) and th.points >= 2, "threshold.points", th.points, ">= 2")
     # each round batches its points as the replicas of one run of the configured lattice

@@ -45,6 +45,7 @@ from ..api import derive, run_config
 from ..config import _finite, _need
 from ..equilibrium import stress_concentration
 from ..lattice import Lattice
+from ..loading import LOADINGS
 from ..results import CurveResult, ZenerJumpResult
 from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
 from .jump import left_limit_velocity, model_choice, store_tip_history
@@ -329,7 +330,7 @@ def format_table(summary: ZenerJumpResult) -> str:
             kind = jump_kind(t["V_a_over_Vc"])
             kinds.add(kind)
             extra = ""
-            if test == "static":
+            if not LOADINGS[test].pulled:  # the static row carries the ad hoc tip's and the exponent
                 vit = row.get("vitrified")
                 adhoc = f"{vit['G_J_over_Gc']:.4f} {num(vit['V_b_over_Vc']):>8} {num(vit['V_a_over_Vc']):>8}" \
                     if vit else "-"

@@ -47,7 +47,7 @@ import numpy as np
 import warp as wp
 
 from ..breaking import BOND_RIGHT, BOND_UP, DeviceBreakRule, EventLog, break_threshold, is_breakable, spring_strain
-from ..kernels import clamp_step, top_displacement
+from ..kernels import ReplicaArrays, clamp_step, top_displacement
 from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, WindowBuffers, \
     block_barrier, clear_votes, column_start, lanes_of, load_window, store_window, window_at
 from .moves import accept_time, break_and_vote, follow_tip, leave_launch
@@ -853,20 +853,8 @@ def _chebyshev_kernel(rows: int | None):
 
     @wp.kernel(enable_backward=False, module="unique")
     def multi_window_chebyshev(
-        state: wp.array4d(dtype=wp.float32),
-        bonds: wp.array3d(dtype=wp.uint8),
-        active: wp.array(dtype=wp.int32),
-        time: wp.array(dtype=wp.float64),
-        step: wp.array(dtype=wp.float64),
-        top_offset: wp.array(dtype=wp.float64),
-        top_speed: wp.array(dtype=wp.float64),
-        stop_time: wp.array(dtype=wp.float64),
-        landing_time: wp.array(dtype=wp.float64),
-        blowup: wp.array(dtype=wp.int32),
-        window_tip: wp.array(dtype=wp.int32),
-        stop_reason: wp.array(dtype=wp.int32),
+        replicas: ReplicaArrays,
         wake: Wake,
-        advance: wp.array2d(dtype=wp.float64),
         buffers: WindowBuffers,
         weights: wp.array(dtype=wp.vec4),
         columns: wp.array(dtype=column),
@@ -882,7 +870,8 @@ def _chebyshev_kernel(rows: int | None):
         """``iterations`` Chebyshev steps of replica r on its active region, each ending at the
         earliest break inside it or at its end; one block per replica, as
         :func:`warpcrack.window.rk4.multi_window_iterations`, whose window, breaks and
-        window moves it shares.
+        window moves it shares (``replicas``: the driver's arrays, the window's tip and tip advances in
+        its ``tip`` and ``advance``).
 
         ``buffers.scratch`` [(3 + max_order) * section] float32 (length): sections 0 and 1 the accepted
         and trial windows (swapped on acceptance), 2 the bound beta, 3.. the vectors
@@ -892,6 +881,8 @@ def _chebyshev_kernel(rows: int | None):
         length, is predicted.
         """
         r, lane = wp.tid()
+        state = replicas.displacement
+        advance = replicas.advance
         lanes = lanes_of(lane, wp.block_dim(), layout.row_lanes)
         scratch = buffers.scratch
         window_bonds = buffers.window_bonds
@@ -908,12 +899,14 @@ def _chebyshev_kernel(rows: int | None):
         two_over_lambda = wp.float32(wp.float64(2.0) / spectral_radius)
         half_lambda = wp.float32(wp.float64(0.5) * spectral_radius)
         spring_weight = relax_rate * two_over_lambda  # (2 / lambda) E / eta, of an intact spring
-        top_step = two_over_lambda * wp.float32(top_speed[r])
-        tip = window_tip[r]
-        running = active[r] != 0
+        top_offset = replicas.top_offset[r]
+        top_speed = replicas.top_speed[r]
+        top_step = two_over_lambda * wp.float32(top_speed)
+        tip = replicas.tip[r]
+        running = replicas.active[r] != 0
         entered = running  # a replica that stops in this launch finishes here (its parked flaps)
-        t = time[r]
-        planned = step[r]  # every lane keeps the replica's scalars, updated alike; lane 0 writes them back
+        t = replicas.time[r]
+        planned = replicas.step[r]  # every lane keeps the replica's scalars, updated alike; lane 0 writes them back
         last_advance = advance[r, 0]
         interval = advance[r, 1]
         if lane == 0:
@@ -926,17 +919,16 @@ def _chebyshev_kernel(rows: int | None):
             w = window_at(layout, r, tip, rows, cols)
             base = held * section
             if not running:
-                leave_launch(state, bonds, scratch, wake, stop_reason, base, w, lanes, entered, running, loaded, t,
-                             min_step, events)
+                leave_launch(replicas, scratch, wake, base, w, lanes, entered, running, loaded, t, min_step, events)
                 return
             if loaded == 1:
-                load_window(state, bonds, scratch, window_bonds, base, w, lanes)
+                load_window(state, replicas.bonds, scratch, window_bonds, base, w, lanes)
                 block_barrier()  # the weights read the neighbours' bonds
                 update_weights(weights, column_weights, window_bonds, w, lanes, span, spring_weight)
                 loaded = 0
             trial = (1 - held) * section
-            h = clamp_step(wp.min(planned, tables.longest), t, landing_time[r], min_step)
-            h = clamp_step(h, t, stop_time[r], min_step)
+            h = clamp_step(wp.min(planned, tables.longest), t, replicas.landing_time[r], min_step)
+            h = clamp_step(h, t, replicas.stop_time[r], min_step)
             h = clamp_step(h, t, wake.failure[r], min_step)
             z = wp.float64(0.5) * spectral_radius * h
             if lane == 0:
@@ -946,7 +938,7 @@ def _chebyshev_kernel(rows: int | None):
             if lane == 0:
                 tables.passes[r] = tables.passes[r] + wp.float64(float(m + 1))
             # the truncated series errs by at most 2 tolerance max|u| per bead, and |u| <= the top's travel
-            travel = wp.float64(wp.abs(top_displacement(top_offset[r], top_speed[r], t + h)))
+            travel = wp.float64(wp.abs(top_displacement(top_offset, top_speed, t + h)))
             slack = wp.float32(wp.float64(4.0) * series_tolerance * travel) * rule.inv_spacing
             for n in range(m + 1):
                 bound_scale = wp.float32(series[r, DHAT_ROW, n]) * half_lambda
@@ -975,7 +967,7 @@ def _chebyshev_kernel(rows: int | None):
                 store_series(series, r, BREAK_ROW, theta * z, m, True)
             block_barrier()
             t_end = t + theta * h
-            top = wp.float32(top_displacement(top_offset[r], top_speed[r], t_end))
+            top = wp.float32(top_displacement(top_offset, top_speed, t_end))
             if wp.static(by_column):
                 unstable = column_combine(columns, series, w, span, m, base / rows, section / rows, trial / rows, top,
                                           rule.displacement_bound)
@@ -987,23 +979,21 @@ def _chebyshev_kernel(rows: int | None):
             block_barrier()  # the step's end state is complete before the breaks read neighbours
             if votes[slot, r, VOTE_UNSTABLE] > wp.float32(0.0):
                 if lane == 0:
-                    blowup[r] = 1
-                    active[r] = 0
+                    replicas.blowup[r] = 1
+                    replicas.active[r] = 0
                 store_window(state, scratch, base, w, lanes)
                 return
             # accept: the trial becomes the accepted window
             held = 1 - held
             base = trial
             t = t_end
-            running = accept_time(time, stop_time, stop_reason, active, wake, r, lane, t, min_step)
+            running = accept_time(replicas, wake, r, lane, t, min_step)
             new_tip = tip
             if broke:
-                if break_and_vote(bonds, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events,
-                                  active, stop_reason):
+                if break_and_vote(replicas, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events):
                     running = False
                 update_weights(weights, column_weights, window_bonds, w, lanes, span, spring_weight)
-                new_tip = follow_tip(state, bonds, scratch, wake, base, w, lanes, layout, t, tip, rule.crack_row,
-                                     top_offset[r], top_speed[r], stop_time[r])
+                new_tip = follow_tip(replicas, scratch, wake, base, w, lanes, layout, t, tip, rule.crack_row)
             # the next step aims just past the predicted next tip advance
             if new_tip != tip:
                 if last_advance >= wp.float64(0.0):
@@ -1016,12 +1006,11 @@ def _chebyshev_kernel(rows: int | None):
                 planned = wp.min(wp.max(last_advance + wp.float64(PREDICTION_MARGIN) * interval - t,
                                         wp.float64(SHORTEST_FRACTION) * interval), tables.longest)
             if lane == 0:
-                window_tip[r] = tip
+                replicas.tip[r] = tip
                 advance[r, 0] = last_advance
                 advance[r, 1] = interval
-                step[r] = planned
-        leave_launch(state, bonds, scratch, wake, stop_reason, held * section, w, lanes, entered, running, loaded, t,
-                     min_step, events)
+                replicas.step[r] = planned
+        leave_launch(replicas, scratch, wake, held * section, w, lanes, entered, running, loaded, t, min_step, events)
 
     return multi_window_chebyshev
 

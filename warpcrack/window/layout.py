@@ -167,7 +167,8 @@ def window_lanes(span: int, rows: int, replicas: int, device: str) -> tuple[int,
     replicas need many lanes each to hide the latency between barriers: a lane per bead of
     every other column. Once the replicas fill the card with a lane per column (a warp or
     two each), that is faster: fewer barriers per unit of work (the measurements:
-    docs/PERFORMANCE.md, "Multi model: step-loop throughput"). On the CPU Warp runs a block's threads one after another, so one lane walks the window
+    docs/PERFORMANCE.md, "Multi model: step-loop throughput"). On the CPU Warp runs a block's
+    threads one after another, so one lane walks the window
     (``wp.config.enable_cpu_blocks`` lets the tests run many lanes there, as fibers, to
     check the barriers).
     """

@@ -9,6 +9,7 @@ import warp as wp
 
 from ..breaking import BOND_UP, KEEP_ALL_BUT_UP, STOP_BULK_FAILURE, STOP_TIME_LIMIT, DeviceBreakRule, EventLog, \
     break_bead, break_threshold, crack_tip_from, spring_strain, stop_code
+from ..kernels import ReplicaArrays
 from .layout import VOTE_ENDED, Lanes, Layout, Window, block_barrier, column_start, store_window
 from .wake import Wake, examine_parked_column, tear_flaps
 
@@ -56,33 +57,36 @@ def break_window_springs(bonds: wp.array3d(dtype=wp.uint8), window_bonds: wp.arr
 
 
 @wp.func
-def break_and_vote(bonds: wp.array3d(dtype=wp.uint8), window_bonds: wp.array(dtype=wp.uint8),
-                   scratch: wp.array(dtype=wp.float32), votes: wp.array3d(dtype=wp.float32), slot: int, base: int,
-                   w: Window, lanes: Lanes, t: wp.float64, rule: DeviceBreakRule, tip: int, events: EventLog,
-                   active: wp.array(dtype=wp.int32), stop_reason: wp.array(dtype=wp.int32)) -> bool:
+def break_and_vote(replicas: ReplicaArrays, window_bonds: wp.array(dtype=wp.uint8), scratch: wp.array(dtype=wp.float32),
+                   votes: wp.array3d(dtype=wp.float32), slot: int, base: int, w: Window, lanes: Lanes, t: wp.float64,
+                   rule: DeviceBreakRule, tip: int, events: EventLog) -> bool:
     """The breaks of an accepted step (:func:`break_window_springs`), then the block's vote:
     True if one of them ended the run (lane 0 then stops the replica, with the vote's code)."""
-    break_window_springs(bonds, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events)
+    break_window_springs(replicas.bonds, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events)
     block_barrier()
     if votes[slot, w.r, VOTE_ENDED] > wp.float32(0.0):
         if lanes.lane == 0:
-            active[w.r] = 0
+            stop_reason = replicas.stop_reason
+            replicas.active[w.r] = 0
             stop_reason[w.r] = wp.max(stop_reason[w.r], int(votes[slot, w.r, VOTE_ENDED]))
         return True
     return False
 
 
 @wp.func
-def follow_tip(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
-               scratch: wp.array(dtype=wp.float32), wake: Wake, base: int, w: Window, lanes: Lanes, layout: Layout,
-               t: wp.float64, tip: int, crack_row: int, top_offset: wp.float64, top_speed: wp.float64,
-               t_end: wp.float64) -> int:
+def follow_tip(replicas: ReplicaArrays, scratch: wp.array(dtype=wp.float32), wake: Wake, base: int, w: Window,
+               lanes: Lanes, layout: Layout, t: wp.float64, tip: int, crack_row: int) -> int:
     """The crack tip after this iteration's breaks. When it has moved, the accepted window
     ``base`` goes back to the lattice state, the columns that fall behind the rear ghost are
-    parked at ``t`` (and their flaps examined, :mod:`warpcrack.window.wake`), and the new front
-    is filled from the ghost (the caller reloads)."""
+    parked at ``t`` (and their flaps examined up to the stop time, :mod:`warpcrack.window.wake`),
+    and the new front is filled from the ghost (the caller reloads)."""
     r = w.r
     rows = w.rows
+    state = replicas.displacement
+    bonds = replicas.bonds
+    top_offset = replicas.top_offset[r]
+    top_speed = replicas.top_speed[r]
+    t_end = replicas.stop_time[r]
     cols = state.shape[3]
     new_tip = crack_tip_from(bonds, r, crack_row, tip)
     if new_tip == tip:
@@ -121,31 +125,30 @@ def finish_replica(bonds: wp.array3d(dtype=wp.uint8), wake: Wake, stop_reason: w
 
 
 @wp.func
-def accept_time(time: wp.array(dtype=wp.float64), stop_time: wp.array(dtype=wp.float64),
-                stop_reason: wp.array(dtype=wp.int32), active: wp.array(dtype=wp.int32), wake: Wake, r: int,
-                lane: int, t: wp.float64, min_step: wp.float64) -> bool:
+def accept_time(replicas: ReplicaArrays, wake: Wake, r: int, lane: int, t: wp.float64, min_step: wp.float64) -> bool:
     """An accepted step ends at ``t``: lane 0 writes the time, and stops the replica at its stop
     time or at its earliest parked flap break (a step was clamped to land on it: a bulk
     failure, :func:`finish_replica`). Returns whether it is still running."""
     torn = flaps_tear_now(wake, r, t, min_step)  # a parked flap tears at the grip: bulk failure
-    running = not (t >= stop_time[r] or torn)
+    stop_time = replicas.stop_time[r]
+    running = not (t >= stop_time or torn)
     if lane == 0:
-        time[r] = t
-        if t >= stop_time[r]:
+        stop_reason = replicas.stop_reason
+        replicas.time[r] = t
+        if t >= stop_time:
             stop_reason[r] = wp.max(stop_reason[r], STOP_TIME_LIMIT)
         if not running:
-            active[r] = 0
+            replicas.active[r] = 0
     return running
 
 
 @wp.func
-def leave_launch(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
-                 scratch: wp.array(dtype=wp.float32), wake: Wake, stop_reason: wp.array(dtype=wp.int32), base: int,
-                 w: Window, lanes: Lanes, entered: bool, running: bool, loaded: int, t: wp.float64,
-                 min_step: wp.float64, events: EventLog):
+def leave_launch(replicas: ReplicaArrays, scratch: wp.array(dtype=wp.float32), wake: Wake, base: int, w: Window,
+                 lanes: Lanes, entered: bool, running: bool, loaded: int, t: wp.float64, min_step: wp.float64,
+                 events: EventLog):
     """The end of a replica's launch: a replica that stopped in it finishes (its parked flaps),
     and a window not reloaded since its last move goes back to the lattice state."""
     if lanes.lane == 0 and entered and not running:
-        finish_replica(bonds, wake, stop_reason, w.r, t, min_step, events)
+        finish_replica(replicas.bonds, wake, replicas.stop_reason, w.r, t, min_step, events)
     if loaded == 0:
-        store_window(state, scratch, base, w, lanes)
+        store_window(replicas.displacement, scratch, base, w, lanes)

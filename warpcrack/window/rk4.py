@@ -13,7 +13,7 @@ import warp as wp
 
 from ..breaking import BOND_RIGHT, BOND_UP, DeviceBreakRule, EventLog, break_threshold, is_breakable, \
     quadratic_crossing, spring_pull, spring_strain
-from ..kernels import FIRST_STEP_FRACTION, RK4_STAGE_TIME, capped_step, clamp_step, top_displacement
+from ..kernels import FIRST_STEP_FRACTION, ReplicaArrays, capped_step, clamp_step, rk4_stage, rk4_stage_top
 from .layout import VOTE_AT_CRITICAL, VOTE_CROSSING, VOTE_UNSTABLE, Lanes, Layout, Window, WindowBuffers, \
     block_barrier, clear_votes, column_start, lanes_of, load_window, store_window, window_at
 from .moves import accept_time, break_and_vote, follow_tip, leave_launch
@@ -22,27 +22,46 @@ from .wake import Wake
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # forward only: no adjoints to compile
 
 
+@wp.struct
+class WindowStage:
+    """One RK4 stage of the window: which, its operands in the scratch and its scalars.
+
+    ``src``, ``dst``, ``base``, ``acc``, ``rate0``: element offsets of the stage's input and output
+    sections, the accepted window (the step's start), the rates' weighted sum (length/time) and the start
+    rate (length/time, which the crossing search reads); ``hf`` the step (time); ``top`` the driven top
+    row at the stage's time (length), ``top_rate`` its speed (length/time); ``relax_rate`` E / eta (1/time)."""
+
+    stage: int
+    src: int
+    dst: int
+    base: int
+    acc: int
+    rate0: int
+    hf: wp.float32
+    top: wp.float32
+    top_rate: wp.float32
+    relax_rate: wp.float32
+
+
 @wp.func
-def rk4_update(scratch: wp.array(dtype=wp.float32), stage: int, e: int, f: wp.float32, src: int, dst: int,
-               base: int, acc: int, rate0: int, hf: wp.float32):
-    """Stage ``stage`` of classical RK4 at bead element ``e``, given its rate ``f`` there.
+def rk4_update(scratch: wp.array(dtype=wp.float32), op: WindowStage, e: int, f: wp.float32):
+    """Stage ``op.stage`` of classical RK4 at bead element ``e``, given its rate ``f`` there.
 
     Plain float32 sums, unlike every-column RK4's compensated one: the window's slowest
     held columns stall by ~ulp / (2 h lambda), ~3e-6 of the top at the default step, far
-    below its far-field tolerance (docs/PERFORMANCE.md)."""
-    u0 = scratch[base + e]
-    if stage == 0:
-        scratch[acc + e] = f
-        scratch[rate0 + e] = f
-        scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
-    elif stage == 1:
-        scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
-        scratch[dst + e] = u0 + wp.float32(0.5) * hf * f
-    elif stage == 2:
-        scratch[acc + e] = scratch[acc + e] + wp.float32(2.0) * f
-        scratch[dst + e] = u0 + hf * f
+    below its far-field tolerance (docs/PERFORMANCE.md). The arithmetic is :func:`warpcrack.kernels.rk4_stage`'s."""
+    u0 = scratch[op.base + e]
+    summed = wp.float32(0.0)
+    if op.stage > 0:  # stage 0 starts the sum
+        summed = scratch[op.acc + e]
     else:
-        scratch[dst + e] = u0 + hf / wp.float32(6.0) * (scratch[acc + e] + f)
+        scratch[op.rate0 + e] = f
+    update = rk4_stage(op.stage, u0, summed, f, op.hf)
+    if op.stage < 3:
+        scratch[op.acc + e] = update[0]
+        scratch[op.dst + e] = update[1]
+    else:
+        scratch[op.dst + e] = u0 + update[1]
 
 
 @wp.func
@@ -65,16 +84,7 @@ def column_walk_rk4_stage(
     window_bonds: wp.array(dtype=wp.uint8),
     w: Window,
     lanes: Lanes,
-    stage: int,
-    src: int,
-    dst: int,
-    base: int,
-    acc: int,
-    rate0: int,
-    hf: wp.float32,
-    top: wp.float32,
-    top_rate: wp.float32,
-    relax_rate: wp.float32,
+    op: WindowStage,
 ):
     """One RK4 stage over this lane's columns (first + lane_col, + col_lanes, ... <= last),
     each walked bottom to top so that a bead's load serves the bead above too (the CPU's
@@ -94,28 +104,28 @@ def column_walk_rk4_stage(
         has_right = coupled and i < w.last
         has_left = coupled and i > w.first
         u_below = wp.float32(0.0)
-        u_here = scratch[src + cb + sj]
+        u_here = scratch[op.src + cb + sj]
         below_intact = (window_bonds[cb] & BOND_UP) != wp.uint8(0)
         for j in range(1, rows - 1):
             e = cb + j * sj
-            u_above = top
+            u_above = op.top
             if j + 2 < rows:
-                u_above = scratch[src + e + sj]
+                u_above = scratch[op.src + e + sj]
             b = window_bonds[e]
             above_intact = (b & BOND_UP) != wp.uint8(0)
             pull = spring_pull(wp.float32(0.0), above_intact, u_above, u_here)
             pull = spring_pull(pull, below_intact, u_below, u_here)
-            pull = add_shear_pull(pull, scratch, window_bonds, src, e, sk, b, u_here, has_left, has_right)
-            rk4_update(scratch, stage, e, relax_rate * pull, src, dst, base, acc, rate0, hf)
+            pull = add_shear_pull(pull, scratch, window_bonds, op.src, e, sk, b, u_here, has_left, has_right)
+            rk4_update(scratch, op, e, op.relax_rate * pull)
             u_below = u_here
             u_here = u_above
             below_intact = above_intact
-        if stage == 0:  # the boundary rows move as prescribed
-            scratch[rate0 + cb] = wp.float32(0.0)
-            scratch[rate0 + cb + (rows - 1) * sj] = top_rate
-        if stage == 3:
-            scratch[dst + cb] = wp.float32(0.0)
-            scratch[dst + cb + (rows - 1) * sj] = top
+        if op.stage == 0:  # the boundary rows move as prescribed
+            scratch[op.rate0 + cb] = wp.float32(0.0)
+            scratch[op.rate0 + cb + (rows - 1) * sj] = op.top_rate
+        if op.stage == 3:
+            scratch[op.dst + cb] = wp.float32(0.0)
+            scratch[op.dst + cb + (rows - 1) * sj] = op.top
 
 
 @wp.func
@@ -124,16 +134,7 @@ def bead_rk4_stage(
     window_bonds: wp.array(dtype=wp.uint8),
     w: Window,
     lanes: Lanes,
-    stage: int,
-    src: int,
-    dst: int,
-    base: int,
-    acc: int,
-    rate0: int,
-    hf: wp.float32,
-    top: wp.float32,
-    top_rate: wp.float32,
-    relax_rate: wp.float32,
+    op: WindowStage,
 ):
     """One RK4 stage over this lane's beads: rows lane_row, + row_lanes, ... of columns
     first + lane_col, + col_lanes, ... <= last. The same arithmetic as
@@ -150,23 +151,23 @@ def bead_rk4_stage(
         for j in range(lanes.lane_row, rows, lanes.row_lanes):
             e = cb + j * sj
             if j == 0 or j == rows - 1:  # the boundary rows move as prescribed
-                if stage == 0:
-                    scratch[rate0 + e] = wp.where(j == 0, wp.float32(0.0), top_rate)
-                if stage == 3:
-                    scratch[dst + e] = wp.where(j == 0, wp.float32(0.0), top)
+                if op.stage == 0:
+                    scratch[op.rate0 + e] = wp.where(j == 0, wp.float32(0.0), op.top_rate)
+                if op.stage == 3:
+                    scratch[op.dst + e] = wp.where(j == 0, wp.float32(0.0), op.top)
                 continue
-            u_here = scratch[src + e]
-            u_above = top
+            u_here = scratch[op.src + e]
+            u_above = op.top
             if j + 2 < rows:
-                u_above = scratch[src + e + sj]
+                u_above = scratch[op.src + e + sj]
             u_below = wp.float32(0.0)
             if j > 1:
-                u_below = scratch[src + e - sj]
+                u_below = scratch[op.src + e - sj]
             b = window_bonds[e]
             pull = spring_pull(wp.float32(0.0), (b & BOND_UP) != wp.uint8(0), u_above, u_here)
             pull = spring_pull(pull, (window_bonds[e - sj] & BOND_UP) != wp.uint8(0), u_below, u_here)
-            pull = add_shear_pull(pull, scratch, window_bonds, src, e, sk, b, u_here, has_left, has_right)
-            rk4_update(scratch, stage, e, relax_rate * pull, src, dst, base, acc, rate0, hf)
+            pull = add_shear_pull(pull, scratch, window_bonds, op.src, e, sk, b, u_here, has_left, has_right)
+            rk4_update(scratch, op, e, op.relax_rate * pull)
 
 
 @wp.func
@@ -234,20 +235,8 @@ def _window_iterations_kernel(column_walk: bool):
 
     @wp.kernel
     def multi_window_iterations(
-        state: wp.array4d(dtype=wp.float32),
-        bonds: wp.array3d(dtype=wp.uint8),
-        active: wp.array(dtype=wp.int32),
-        time: wp.array(dtype=wp.float64),
-        step: wp.array(dtype=wp.float64),
-        top_offset: wp.array(dtype=wp.float64),
-        top_speed: wp.array(dtype=wp.float64),
-        stop_time: wp.array(dtype=wp.float64),
-        landing_time: wp.array(dtype=wp.float64),
-        blowup: wp.array(dtype=wp.int32),
-        window_tip: wp.array(dtype=wp.int32),
-        stop_reason: wp.array(dtype=wp.int32),
+        replicas: ReplicaArrays,
         wake: Wake,
-        advance: wp.array2d(dtype=wp.float64),
         buffers: WindowBuffers,
         layout: Layout,
         iterations: int,
@@ -268,6 +257,8 @@ def _window_iterations_kernel(column_walk: bool):
         its own copy of the replica's time, step and tip, updated identically from the block's
         votes; lane 0 writes them back.
 
+        ``replicas`` (:class:`warpcrack.kernels.ReplicaArrays`): the driver's arrays, its ``tip`` the
+        window's tip and its ``advance`` the window's tip advances.
         ``state[0]`` [R, rows, cols] float32 (length) is the accepted state (single buffer), up
         to date whenever the kernel returns. Between window moves the accepted window lives in
         ``buffers.scratch`` [6 * section] float32, six sections (:class:`warpcrack.window.layout.Layout`):
@@ -287,6 +278,10 @@ def _window_iterations_kernel(column_walk: bool):
         :func:`warpcrack.kernels.advance_crack_tips`).
         """
         r, lane = wp.tid()
+        state = replicas.displacement
+        step = replicas.step
+        window_tip = replicas.tip
+        advance = replicas.advance
         lanes = lanes_of(lane, wp.block_dim(), layout.row_lanes)
         scratch = buffers.scratch
         window_bonds = buffers.window_bonds
@@ -299,10 +294,12 @@ def _window_iterations_kernel(column_walk: bool):
         acc = 4 * section
         rate0 = 5 * section
         tip = window_tip[r]
-        running = active[r] != 0
+        running = replicas.active[r] != 0
         entered = running  # a replica that stops in this launch finishes here (its parked flaps)
-        t = time[r]
+        t = replicas.time[r]
         h = step[r]
+        top_offset = replicas.top_offset[r]
+        top_speed = replicas.top_speed[r]
         last_advance = advance[r, 0]
         interval = advance[r, 1]
         if lane == 0:  # lane 0 writes the scalars only after the first iteration's load barrier
@@ -315,11 +312,10 @@ def _window_iterations_kernel(column_walk: bool):
             w = window_at(layout, r, tip, rows, cols)
             base = held * section
             if not running:
-                leave_launch(state, bonds, scratch, wake, stop_reason, base, w, lanes, entered, running, loaded, t,
-                             min_step, events)
+                leave_launch(replicas, scratch, wake, base, w, lanes, entered, running, loaded, t, min_step, events)
                 return
             if loaded == 1:
-                load_window(state, bonds, scratch, window_bonds, base, w, lanes)
+                load_window(state, replicas.bonds, scratch, window_bonds, base, w, lanes)
                 loaded = 0
                 block_barrier()
             trial = (1 - held) * section
@@ -327,25 +323,31 @@ def _window_iterations_kernel(column_walk: bool):
             h = capped_step(h, t, last_advance, interval, steps_per_advance,
                             nominal_step * wp.float64(FIRST_STEP_FRACTION))
             hf = wp.float32(h)
-            top_rate = wp.float32(top_speed[r])
+            top_rate = wp.float32(top_speed)
+            op = WindowStage()
+            op.base = base
+            op.acc = acc
+            op.rate0 = rate0
+            op.hf = hf
+            op.top_rate = top_rate
+            op.relax_rate = relax_rate
             for stage in range(4):
-                top = top_displacement(top_offset[r], top_speed[r], t + wp.float64(RK4_STAGE_TIME[stage]) * h)
-                src = stage_a
-                dst = stage_a
+                op.stage = stage
+                op.top = rk4_stage_top(top_offset, top_speed, t, h, stage)
+                op.src = stage_a
+                op.dst = stage_a
                 if stage == 0:
-                    src = base
+                    op.src = base
                 elif stage == 1:
-                    dst = stage_b
+                    op.dst = stage_b
                 elif stage == 2:
-                    src = stage_b
+                    op.src = stage_b
                 else:
-                    dst = trial
+                    op.dst = trial
                 if wp.static(column_walk):
-                    column_walk_rk4_stage(scratch, window_bonds, w, lanes, stage, src, dst, base, acc, rate0, hf, top,
-                                          top_rate, relax_rate)
+                    column_walk_rk4_stage(scratch, window_bonds, w, lanes, op)
                 else:
-                    bead_rk4_stage(scratch, window_bonds, w, lanes, stage, src, dst, base, acc, rate0, hf, top,
-                                   top_rate, relax_rate)
+                    bead_rk4_stage(scratch, window_bonds, w, lanes, op)
                 block_barrier()
                 if stage == 0 and lane == 0:  # the other slot's last reads were before this barrier
                     clear_votes(votes, 1 - slot, r)
@@ -360,8 +362,8 @@ def _window_iterations_kernel(column_walk: bool):
             crossing = votes[slot, r, VOTE_CROSSING]
             if votes[slot, r, VOTE_UNSTABLE] > wp.float32(0.0):
                 if lane == 0:
-                    blowup[r] = 1
-                    active[r] = 0
+                    replicas.blowup[r] = 1
+                    replicas.active[r] = 0
                 store_window(state, scratch, base, w, lanes)
                 return
             if crossing < wp.float32(1.0) and h > min_step:
@@ -373,18 +375,17 @@ def _window_iterations_kernel(column_walk: bool):
             held = 1 - held
             base = trial
             t = t + h
-            h = clamp_step(clamp_step(nominal_step, t, landing_time[r], min_step), t, stop_time[r], min_step)
+            h = clamp_step(clamp_step(nominal_step, t, replicas.landing_time[r], min_step), t, replicas.stop_time[r],
+                           min_step)
             if lane == 0:
                 step[r] = h
-            running = accept_time(time, stop_time, stop_reason, active, wake, r, lane, t, min_step)
+            running = accept_time(replicas, wake, r, lane, t, min_step)
             if votes[slot, r, VOTE_AT_CRITICAL] == wp.float32(0.0):
                 continue
-            if break_and_vote(bonds, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events,
-                              active, stop_reason):
+            if break_and_vote(replicas, window_bonds, scratch, votes, slot, base, w, lanes, t, rule, tip, events):
                 running = False
             # follow the tip: park the columns that fall behind the rear ghost, fill the new front from the ghost
-            new_tip = follow_tip(state, bonds, scratch, wake, base, w, lanes, layout, t, tip, rule.crack_row,
-                                 top_offset[r], top_speed[r], stop_time[r])
+            new_tip = follow_tip(replicas, scratch, wake, base, w, lanes, layout, t, tip, rule.crack_row)
             if new_tip != tip:
                 interval = t - last_advance
                 last_advance = t
@@ -395,8 +396,7 @@ def _window_iterations_kernel(column_walk: bool):
                     advance[r, 0] = last_advance
                     advance[r, 1] = interval
         # the window has not moved since the last iteration loaded it, unless loaded says so
-        leave_launch(state, bonds, scratch, wake, stop_reason, held * section, w, lanes, entered, running, loaded, t,
-                     min_step, events)
+        leave_launch(replicas, scratch, wake, held * section, w, lanes, entered, running, loaded, t, min_step, events)
 
     return multi_window_iterations
 

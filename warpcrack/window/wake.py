@@ -34,6 +34,7 @@ breaks too, each an event (as every spring in the band breaks at a stop instant 
 import warp as wp
 
 from ..breaking import BOND_UP, KEEP_ALL_BUT_UP, EventLog, record_event
+from ..kernels import ReplicaArrays
 
 wp.set_module_options({"enable_backward": False, "optimization_level": 3})  # as every module: one PCH, no adjoints
 
@@ -198,22 +199,16 @@ def examine_parked_column(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d
 
 
 @wp.kernel
-def examine_initial_wake(
-    state: wp.array4d(dtype=wp.float32),
-    bonds: wp.array3d(dtype=wp.uint8),
-    wake: Wake,
-    stop_time: wp.array(dtype=wp.float64),
-    top_offset: wp.array(dtype=wp.float64),
-    top_speed: wp.array(dtype=wp.float64),
-):
+def examine_initial_wake(replicas: ReplicaArrays, wake: Wake):
     """The columns parked before the first step (the initial crack far behind the tip) that
-    have not been examined yet: their first flap breaks, one thread per replica."""
+    have not been examined yet: their first flap breaks up to the stop time, one thread per replica."""
     r = wp.tid()
     for i in range(wake.parked_time.shape[1]):
         t0 = wake.parked_time[r, i]
         if wp.isnan(t0) or not wp.isnan(wake.break_time[r, i]):
             continue
-        examine_parked_column(state, bonds, wake, r, i, t0, stop_time[r], top_offset[r], top_speed[r])
+        examine_parked_column(replicas.displacement, replicas.bonds, wake, r, i, t0, replicas.stop_time[r],
+                              replicas.top_offset[r], replicas.top_speed[r])
 
 
 @wp.func
