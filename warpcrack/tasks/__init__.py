@@ -39,4 +39,12 @@ def validate(cfg) -> None:
     task_module(cfg.task).validate(cfg)
 
 
-__all__ = ["task_module", "validate"]
+def print_store_report(table: str, store, figures) -> None:
+    """The console lines of a task with a summary store of its own: its table, the store and each figure."""
+    print(table)
+    print(f"results: {store}")
+    for figure in figures:
+        print(f"figure:  {figure}")
+
+
+__all__ = ["print_store_report", "task_module", "validate"]

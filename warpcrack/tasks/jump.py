@@ -42,7 +42,7 @@ from ..lattice import Lattice
 from ..registry import MODELS
 from ..results import JumpResult
 from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
-from . import curve
+from . import curve, print_store_report
 
 log = logging.getLogger(__name__)
 
@@ -291,7 +291,4 @@ def format_jump(summary: JumpResult) -> str:
 
 
 def report(result: JumpResult) -> None:
-    print(format_jump(result))
-    print(f"results: {result.store}")
-    if result.figure:
-        print(f"figure:  {result.figure}")
+    print_store_report(format_jump(result), result.store, [result.figure] if result.figure else [])

@@ -17,6 +17,7 @@ from ..rheology import Rheology, ZenerRheology, fit_power_law, lattice_spectrum,
     separable_spectrum, simulate_creep, simulate_zener_pull
 from ..store import StoreLock, complete_task_store, end_task_store, open_task_store, write_task_array
 from ..results import RheologyResult
+from . import print_store_report
 
 NAME = "rheology"
 
@@ -88,10 +89,7 @@ def time_bytes(longest: int, curves: int) -> int:
 
 
 def report(result: RheologyResult) -> None:
-    print(format_rheology(result.data))
-    print(f"results: {result.store}")
-    for f in result.figures:
-        print(f"figure:  {f}")
+    print_store_report(format_rheology(result.data), result.store, result.figures)
 
 
 PAPER_FITS = {  # paper Appendix B-C, for the comparison table

@@ -48,6 +48,7 @@ from ..lattice import Lattice
 from ..loading import LOADINGS
 from ..results import CurveResult, ZenerJumpResult
 from ..store import StoreLock, complete_task_store, end_task_store, open_results, open_task_store, write_task_array
+from . import print_store_report
 from .jump import left_limit_velocity, model_choice, store_tip_history
 
 log = logging.getLogger(__name__)
@@ -354,7 +355,4 @@ def format_table(summary: ZenerJumpResult) -> str:
 
 
 def report(result: ZenerJumpResult) -> None:
-    print(format_table(result))
-    print(f"results: {result.store}")
-    if result.figure:
-        print(f"figure:  {result.figure}")
+    print_store_report(format_table(result), result.store, [result.figure] if result.figure else [])
