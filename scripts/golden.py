@@ -2,6 +2,7 @@
 
     python scripts/golden.py --write before.json     # on the build before the change
     python scripts/golden.py --check before.json     # on the build after it: exit 1 on any difference
+    python scripts/golden.py --device cuda --write cuda.json   # the same on a GPU (compare on one device only)
 
 Each case composes a config as ``python -m warpcrack`` does, runs the driver on the CPU and hashes
 (SHA-256) every array of its outcome (stop reasons, times, crack lengths, final fields and bonds,
@@ -65,6 +66,9 @@ def checkpoint_digests(sim) -> dict:
     return {f"checkpoint {k}": digest(v) for k, v in sorted(sim.checkpoint().items())}
 
 
+DEVICE = {"name": "cpu"}  # --device
+
+
 def simulations(overrides: list[str]):
     """Two fresh drivers of the config (one to run to its end, one to checkpoint)."""
     from warpcrack import api
@@ -73,10 +77,11 @@ def simulations(overrides: list[str]):
     from warpcrack.models import build_model
     from warpcrack.simulation import Simulation
 
-    cfg = api.compose(*SMALL, *overrides, "run.device=cpu")
+    device = DEVICE["name"]
+    cfg = api.compose(*SMALL, *overrides, f"run.device={device}")
     lattice = Lattice.from_config(cfg.lattice)
     for _ in range(2):
-        yield Simulation(build_model(cfg.model, cfg.vitrification), lattice, build_loading(cfg.load), cfg.run, "cpu")
+        yield Simulation(build_model(cfg.model, cfg.vitrification), lattice, build_loading(cfg.load), cfg.run, device)
 
 
 def creep_simulations():
@@ -86,10 +91,11 @@ def creep_simulations():
     from warpcrack.models import build_model
     from warpcrack.simulation import Simulation
 
-    cfg = api.compose(*SMALL, "run.device=cpu", "lattice.width=20", "lattice.crack_length=2")
+    device = DEVICE["name"]
+    cfg = api.compose(*SMALL, f"run.device={device}", "lattice.width=20", "lattice.crack_length=2")
     for _ in range(2):
         loading = CreepLoading(np.array(CREEP[1]["stress"]), float(cfg.model.E), CREEP[1]["duration"])
-        yield Simulation(build_model(cfg.model, None), Lattice.from_config(cfg.lattice), loading, cfg.run, "cpu")
+        yield Simulation(build_model(cfg.model, None), Lattice.from_config(cfg.lattice), loading, cfg.run, device)
 
 
 def run_all(only: str | None = None) -> dict:
@@ -109,7 +115,9 @@ def main(argv=None) -> int:
     group.add_argument("--write", help="write the digests to this JSON file")
     group.add_argument("--check", help="compare against the digests of this JSON file")
     parser.add_argument("--only", help="cases whose name contains this text only")
+    parser.add_argument("--device", default="cpu", help="cpu (default) or cuda: digests compare on one device only")
     args = parser.parse_args(argv)
+    DEVICE["name"] = args.device
     results = run_all(args.only)
     if args.write:
         with open(args.write, "w") as f:
