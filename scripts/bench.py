@@ -6,6 +6,7 @@
     python scripts/bench.py --only sweep      # where a 64 .. 16384-replica sweep's wall time goes, per phase
     python scripts/bench.py --only workers    # R = 1024, W = 1000 with 1, 2, ... worker processes
     python scripts/bench.py --only compile    # the default run from a cold and a warm kernel cache
+    PYTHONPATH=<build> python scripts/bench.py --only paths   # every stepping path's wall time, to compare builds
 
 "Time to V": each case runs to its result (the stationary-window V of every replica) with
 warpcrack's defaults (conf/model: the window near the tip, its integrator ``auto`` -
@@ -33,6 +34,10 @@ and at every host read, as ratios against the same run flushing once at its end.
 
 "Start-up" (issue 20): whole processes, ``python -m warpcrack`` on a small job beside the numba
 script that reaches the same V, as a user times them.
+
+"Paths" (issue 33): every stepping path run to its end on the CPU, best of ``--repeats`` after a warm-up: the
+multi model's two window integrators and every-column RK4, its vitrified tip, the single model exact and
+general, the Zener lattice. Run it on two builds in alternating rounds (``PYTHONPATH``) and compare.
 
 "Throughput": bead-updates per second of the multi model's step loop, counted over every
 bead of the lattice (the far field is advanced exactly, not stepped), with the device bytes
@@ -813,6 +818,52 @@ def print_compile(quick: bool, device: str, rounds: int = 3) -> None:
     print()
 
 
+# (label, overrides of the default config): every model, stepper and loading path
+PATHS = [
+    ("multi window chebyshev, 32 replicas", ["lattice.width=1000", "lattice.crack_length=100",
+                                             "load.strain=${wc.linspace:0.17,0.3,32}"]),
+    ("multi window rk4", ["lattice.width=1000", "lattice.crack_length=100", "load.strain=[0.2,0.3]",
+                          "model.window_integrator=rk4"]),
+    ("multi dynamic window, 8 speeds", ["lattice.width=600", "lattice.crack_length=100", "load=dynamic",
+                                        "load.U=${wc.geomspace:0.001,0.05,8}"]),
+    ("multi every column", ["lattice.width=300", "lattice.crack_length=50", "load.strain=[0.25,0.3]",
+                            "model.far_field_tolerance=null"]),
+    ("multi vitrified tip", ["lattice.width=300", "lattice.crack_length=50", "load.strain=[0.22,0.28]",
+                             "vitrification=tip_column"]),
+    ("single exact", ["model=single", "lattice.width=1000", "lattice.crack_length=100", "load.strain=[0.2,0.3]"]),
+    ("single general, vitrified", ["model=single", "model.integrator=general", "lattice.width=120",
+                                   "lattice.crack_length=30", "load.strain=[0.25]", "vitrification=tip_column"]),
+    ("zener", ["model=zener", "lattice.width=600", "lattice.crack_length=100", "load.strain=[0.2,0.3]"]),
+]
+
+
+def print_paths(quick: bool, device: str, repeats: int = 3) -> None:
+    """Every stepping path's wall time (set-up and run, best of ``repeats`` after a warm-up), in this process."""
+    from warpcrack import api
+    from warpcrack.loading import build_loading
+    from warpcrack.models import build_model
+
+    def once(overrides: list[str]) -> float:
+        cfg = api.compose("lattice.height=10", "run.progress=false", f"run.device={device}", *overrides,
+                          *(["lattice.width=80", "lattice.crack_length=20"] if quick else []))
+        start = time.perf_counter()
+        Simulation(build_model(cfg.model, cfg.vitrification), Lattice.from_config(cfg.lattice),
+                   build_loading(cfg.load), cfg.run, device).run()
+        return time.perf_counter() - start
+
+    import warpcrack
+
+    repeats = 1 if quick else repeats
+    print(f"## stepping paths, best of {repeats}  ({Path(warpcrack.__file__).parent})")
+    print()
+    print("| path | wall s |")
+    print("|---|---|")
+    for label, overrides in PATHS:
+        once(overrides)  # compile and warm up outside the timing
+        print(f"| {label} | {min(once(overrides) for _ in range(repeats)):.4g} |", flush=True)
+    print()
+
+
 def _phase_of(line: str, name: str) -> float:
     import re
 
@@ -825,7 +876,7 @@ def main(argv=None) -> int:
     parser.add_argument("--quick", action="store_true", help="small sizes: check that every path runs")
     parser.add_argument("--device", default="cpu")
     parser.add_argument("--only", choices=("time", "warpcrack", "events", "throughput", "store", "startup",
-                                           "scaling", "sweep", "workers", "compile"),
+                                           "scaling", "sweep", "workers", "compile", "paths"),
                         help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
                              "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
@@ -866,6 +917,8 @@ def main(argv=None) -> int:
         print_workers(args.quick, device, numbers(args.counts), args.replicas, args.width or 1000, args.rounds)
     if args.only in (None, "compile"):
         print_compile(args.quick, device)
+    if args.only in (None, "paths"):
+        print_paths(args.quick, device)
     return 0
 
 

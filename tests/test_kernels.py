@@ -363,3 +363,35 @@ def test_every_kernel_a_run_launches_is_in_the_modules_it_preloads(overrides, mo
     sim.crack_lengths()
     preloaded = {module for module, _ in [(breaking.find_crack_tips.module, None), *sim.stepper.kernel_modules()]}
     assert launched and launched <= preloaded, sorted(m.name for m in launched - preloaded)
+
+
+def every_kernel() -> dict:
+    """name -> Warp kernel, of every module of warpcrack and of the window's kernel factories."""
+    import importlib
+    import pkgutil
+
+    import warpcrack
+    from warpcrack.window import chebyshev, rk4
+
+    kernel_type = type(kernels.locate_crossings)
+    found = {}
+    for info in pkgutil.walk_packages(warpcrack.__path__, "warpcrack."):
+        if info.name.endswith("__main__"):
+            continue
+        module = importlib.import_module(info.name)
+        found.update({f"{info.name}.{name}": obj for name, obj in vars(module).items()
+                      if isinstance(obj, kernel_type) and obj.func.__module__ == info.name})
+    for single_lane, kernel in rk4.WINDOW_ITERATIONS.items():
+        found[f"rk4.multi_window_iterations[single_lane={single_lane}]"] = kernel
+    for single_lane in (True, False):
+        found[f"chebyshev.multi_window_chebyshev[single_lane={single_lane}]"] = chebyshev.chebyshev_kernel(single_lane,
+                                                                                                             11)
+    return found
+
+
+def test_no_kernel_takes_more_than_16_parameters():
+    """Kernels share their per-replica arrays through kernels.ReplicaArrays (issue 33: the fused window kernels
+    took 25 and 23 parameters, update_tip_zone 21): a kernel's signature stays readable."""
+    found = every_kernel()
+    assert len(found) >= 19 and "warpcrack.kernels.locate_crossings" in found
+    assert {name: len(k.adj.args) for name, k in found.items() if len(k.adj.args) > 16} == {}

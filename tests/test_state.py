@@ -11,7 +11,7 @@ import warp as wp
 from warpcrack import api
 from warpcrack.lattice import Lattice
 from warpcrack.loading import build_loading
-from warpcrack.models import build_model
+from warpcrack.models import Model, build_model
 from warpcrack.simulation import Simulation
 from warpcrack.state import State
 
@@ -62,6 +62,7 @@ def test_models_are_static_and_the_state_owns_every_array(case):
     assert arrays_of(sim.model) == [] and arrays_of(sim.stepper) == []
     with pytest.raises(dataclasses.FrozenInstanceError):
         sim.model.eta = 1.0
+    assert isinstance(sim.model, Model)  # the declared protocol, every member present
     assert sim.state.model is not None or sim.state.window is not None
 
 
