@@ -82,8 +82,8 @@ class Part:
             target = getattr(self, name)
             if name in self.BUFFERED:
                 value = np.stack([value] * target.shape[0])
-            if isinstance(target, wp.array):
-                target.assign(value.astype(target.numpy().dtype, copy=False))
+            if isinstance(target, wp.array):  # its dtype, without a copy of the device array to read it
+                target.assign(value.astype(wp.dtype_to_numpy(target.dtype), copy=False))
             else:
                 setattr(self, name, np.array(value, dtype=np.asarray(target).dtype))
 

@@ -103,9 +103,6 @@ class MultiRelaxationModel(Model):
         pulled = bool(np.any(drive.top_speed != 0.0)) and self.breakable_row(lattice) < 0
         return WindowStepper(self, extent, lattice, drive.replica_count, device, pulled)
 
-    def breakable_row(self, lattice) -> int:
-        return lattice.crack_row if self.break_scope == "crack_layer" else -1
-
     def bind(self, state, lattice) -> None:
         """``state.model``: the RK4 stages and the rounding carry (every-column stepping), and the vitrified zone."""
         shape, device = state.displacement.shape[1:], state.device

@@ -100,9 +100,6 @@ class SingleRelaxationModel(Model):
         arrest check is a proof whenever it is made. Five tau spares equilibrium solves right after a break."""
         return 5.0 * self.tau
 
-    def breakable_row(self, lattice) -> int:
-        return lattice.crack_row if self.break_scope == "crack_layer" else -1
-
     def bind(self, state, lattice) -> None:
         """``state.model``: phi of every replica's cut lattice, and the columns still moving."""
         bonds = state.bonds.numpy().copy()  # host mirror, kept in step with the break events

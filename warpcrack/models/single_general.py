@@ -81,9 +81,6 @@ class GeneralSingleRelaxationModel(Model):
     def nominal_step(self) -> float:
         return self.dt_safety * self.stable_step()
 
-    def breakable_row(self, lattice) -> int:
-        return lattice.crack_row if self.break_scope == "crack_layer" else -1
-
     def bind(self, state, lattice) -> None:
         """``state.model``: the spring moduli, the bonds' host mirror, the glassy columns and each replica's
         factorised operators (and ``state.vitrification``)."""
