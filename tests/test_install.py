@@ -1,6 +1,7 @@
 """A non-editable install runs: the wheel carries every module and Hydra's config tree (conf/ ->
 warpcrack/conf), and the installed package finds it from any working directory."""
 
+import os
 import shutil
 import subprocess
 import sys
@@ -8,6 +9,14 @@ import zipfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
+
+
+def dependency_paths() -> list[str]:
+    """This interpreter's PYTHONPATH entries other than the checkout: where a machine keeps the
+    dependencies on PYTHONPATH rather than in a venv (the GPU machine's /tmp/site), the installed
+    copy still finds them, and it still cannot import this checkout instead of itself."""
+    entries = [e for e in os.environ.get("PYTHONPATH", "").split(os.pathsep) if e]
+    return [e for e in entries if Path(e).resolve() != ROOT]
 
 
 def test_the_wheel_carries_every_config_and_runs_from_anywhere(tmp_path):
@@ -29,7 +38,7 @@ def test_the_wheel_carries_every_config_and_runs_from_anywhere(tmp_path):
 
     site = tmp_path / "site"
     subprocess.run([*pip, "install", "--no-deps", "--target", str(site), str(wheel)], check=True, capture_output=True)
-    env = {"PYTHONPATH": str(site), "PATH": "/usr/bin:/bin"}  # the installed copy, not this checkout
+    env = {"PYTHONPATH": os.pathsep.join([str(site), *dependency_paths()]), "PATH": "/usr/bin:/bin"}
     where = subprocess.run([sys.executable, "-c", "import warpcrack.cli as c; print(c.__file__); print(c.CONFIG_DIR)"],
                            cwd=tmp_path, env=env, capture_output=True, text=True, check=True).stdout.split()
     assert where == [str(site / "warpcrack" / "cli.py"), str(site / "warpcrack" / "conf")]
