@@ -48,6 +48,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import math
 import os
 import platform
 import sys
@@ -368,7 +369,11 @@ def print_time_to_v(quick: bool, device: str, only: str | None = None) -> None:
               f"{np.nanmean(row['numba']['V']):.5g} | {row['numba']['deviation']:.2%} | {verdict} |", flush=True)
 
 
-def print_throughput(quick: bool, device: str) -> None:
+def print_throughput(quick: bool, device: str, replica_counts: tuple[int, ...] | None = None,
+                     integrator: str | None = None) -> None:
+    """The table of every path and size, or only ``replica_counts`` replicas (W = 1000, the launches of
+    the default table's nearest size) of the ``integrator``'s window (both windows and every column if
+    None or auto)."""
     print()
     print("## multi model: step-loop throughput (static eps = 0.2, standard lattice)")
     print()
@@ -390,8 +395,15 @@ def print_throughput(quick: bool, device: str) -> None:
     else:  # every path from one replica up (every column only up to where it saturates)
         sizes = {"active region, chebyshev": window, "active region, rk4": window,
                  "every column": [(1, 1000, 10), (5, 1000, 10), (16, 1000, 10), (64, 1000, 10), (256, 1000, 10)]}
+    if replica_counts:
+        launches = dict((R, n) for R, _, n in window)
+        nearest = lambda R: launches[min(launches, key=lambda k: abs(math.log(k / R)))]  # noqa: E731
+        sizes = {path: [(R, 1000, nearest(R)) for R in replica_counts] for path in sizes}
+    paths = ("active region, chebyshev", "active region, rk4", "every column")
+    if integrator in ("chebyshev", "rk4"):
+        paths = (f"active region, {integrator}",)
     repeats = 1 if quick or device == "cpu" else 2  # a GPU's clocks settle: the better of two
-    for path in ("active region, chebyshev", "active region, rk4", "every column"):
+    for path in paths:
         for R, width, launches in sizes[path]:
             tp = max((throughput(R, width, launches, device, path) for _ in range(repeats)),
                      key=lambda run: run["lattice"])
@@ -880,19 +892,21 @@ def main(argv=None) -> int:
                         help="one table only (warpcrack: the time-to-V cases' warpcrack runs alone, best of 7, to "
                              "compare two builds: run it with each on PYTHONPATH)")
     parser.add_argument("--case", help="time-to-V cases whose label contains this text only")
-    parser.add_argument("--sizes", help="sweep: replica counts, comma-separated (default 64,1024,4096,16384)")
+    parser.add_argument("--sizes", help="sweep and throughput: replica counts, comma-separated (sweep default 64,1024,4096,16384)")
     parser.add_argument("--protocols", default="static,dynamic", help="sweep: static, dynamic or both")
     parser.add_argument("--width", type=int, help="sweep and workers: the lattice width W")
     parser.add_argument("--replicas", type=int, default=1024, help="workers: the replicas (default 1024)")
     parser.add_argument("--counts", help="workers: worker counts, comma-separated (default 1, 2 and up to the cores)")
     parser.add_argument("--rounds", type=int, default=3, help="workers: alternating rounds (default 3)")
     parser.add_argument("--window-integrator", choices=("auto", "chebyshev", "rk4"),
-                        help="warpcrack's multi-model window integrator in the time-to-V table (default: the schema's)")
+                        help="the multi-model window integrator in the time-to-V table (default: the schema's), "
+                             "or the one window of the throughput table")
     args = parser.parse_args(argv)
     if not explicit.HAVE_NUMBA and args.only in (None, "time"):
         parser.error("the time-to-V table's baseline needs numba: pip install -e '.[bench]' (or --only events)")
     WINDOW_INTEGRATOR["name"] = args.window_integrator
     device = select_device(args.device)
+    numbers = lambda text: tuple(int(x) for x in text.split(",")) if text else None  # noqa: E731
     print(f"# warpcrack bench  {datetime.date.today()}  device={device}  host={platform.node()} "
           f"python={platform.python_version()}")
     print()
@@ -903,14 +917,13 @@ def main(argv=None) -> int:
     if args.only in (None, "events"):
         print_break_events(args.quick, device)
     if args.only in (None, "throughput"):
-        print_throughput(args.quick, device)
+        print_throughput(args.quick, device, numbers(args.sizes), args.window_integrator)
     if args.only in (None, "store"):
         print_store_cost(args.quick, device)
     if args.only in (None, "scaling"):
         print_scaling(args.quick, device)
     if args.only in (None, "startup") and explicit.HAVE_NUMBA:
         print_startup(args.quick, device)
-    numbers = lambda text: tuple(int(x) for x in text.split(",")) if text else None  # noqa: E731
     if args.only in (None, "sweep"):
         print_sweep(args.quick, device, tuple(args.protocols.split(",")), numbers(args.sizes), args.width)
     if args.only in (None, "workers"):
