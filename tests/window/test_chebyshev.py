@@ -34,8 +34,10 @@ def _tables(xs: wp.array(dtype=wp.float64), m: int, normalised: int, series: wp.
 def _fill(zs: wp.array(dtype=wp.float64), spectral_radius: wp.float64, tolerance: wp.float64,
           series: wp.array3d(dtype=wp.float64), samples: wp.array2d(dtype=chebyshev.sample_vector),
           order: wp.array(dtype=wp.int32)):
-    k = wp.tid()
-    chebyshev.fill_series(series, samples, order, k, zs[k], spectral_radius, chebyshev.MAX_ORDER, tolerance)
+    k = wp.tid()  # the three phases of the kernel's tables, on one lane
+    chebyshev.fill_series_order(series, order, k, zs[k], spectral_radius, chebyshev.MAX_ORDER, tolerance)
+    chebyshev.fill_series_samples(series, k, zs[k], order[k], 0, 1)
+    chebyshev.pack_samples(series, samples, k, order[k], 0, 1)
 
 
 def reference(x, m):

@@ -125,6 +125,7 @@ PEAK_TABLE = (
 )
 PEAK_X = wp.constant(term_vector(*PEAK_TABLE[0]))  # x_n at which c_n peaks (theta_n = x_n / z)
 PEAK_C = wp.constant(term_vector(*PEAK_TABLE[1]))  # the peak value of c_n (dimensionless)
+CUDA_MAX_REGISTERS = 64  # per lane of the GPU kernel (measured against 128 and none: chebyshev_kernel)
 MARCH_GUARD = 1024  # pieces of one stretch's march: a guard; a stretch has at most z / 2 + 1 fine pieces
 
 
@@ -180,7 +181,7 @@ def _series_start(x: wp.float64, m: int) -> int:
     return m + 10 + int(x)
 
 
-@wp.func
+@wp.func(inline=False)  # one copy in the kernel: see chebyshev_kernel
 def store_series(series: wp.array3d(dtype=wp.float64), r: int, row: int, x: wp.float64, m: int, normalised: bool):
     """series[r, row, n] = eps_n exp(-x) I_n(x), n = 0..m (float64, dimensionless).
 
@@ -230,11 +231,11 @@ def strain_at(scratch: wp.array(dtype=wp.float32), a: int, b: int, vector0: int,
 
 
 @wp.func
-def fill_series(series: wp.array3d(dtype=wp.float64), samples: wp.array2d(dtype=sample_vector),
-                order: wp.array(dtype=wp.int32), r: int, z: wp.float64, spectral_radius: wp.float64, max_order: int,
-                tolerance: wp.float64) -> int:
-    """One step's tables (lane 0): its order m, c_n at the sample points (also packed by n
-    into ``samples``), and dhat_n. Returns m."""
+def fill_series_order(series: wp.array3d(dtype=wp.float64), order: wp.array(dtype=wp.int32), r: int, z: wp.float64,
+                      spectral_radius: wp.float64, max_order: int, tolerance: wp.float64):
+    """The serial part of one step's tables (one lane): its order m, from c_n(z) over every n
+    (written to the theta = 1 sample row, which :func:`fill_series_samples` then overwrites with
+    the normalised series), and dhat_n."""
     last = SAMPLES - 1  # the sample row of theta = 1
     store_series(series, r, last, z, max_order, False)
     m = max_order
@@ -262,14 +263,25 @@ def fill_series(series: wp.array3d(dtype=wp.float64), samples: wp.array2d(dtype=
             previous = current
             current = following
             series[r, DHAT_ROW, n + 1] = scale * wp.float64(2.0) * wp.max(current, wp.float64(0.0))
-    for j in range(SAMPLES):
+
+
+@wp.func
+def fill_series_samples(series: wp.array3d(dtype=wp.float64), r: int, z: wp.float64, m: int, lane: int, lanes: int):
+    # c_n at the sample times, one sample row per lane: each row is the same serial recurrence,
+    # so the lanes share the tables' longest serial work (the bits do not depend on the lanes)
+    for j in range(lane, SAMPLES, lanes):
         store_series(series, r, j, z * wp.float64(float(j + 1) / float(SAMPLES)), m, True)
-    for n in range(m + 1):
+
+
+@wp.func
+def pack_samples(series: wp.array3d(dtype=wp.float64), samples: wp.array2d(dtype=sample_vector), r: int, m: int,
+                 lane: int, lanes: int):
+    # the sample rows packed by term n (what a spring's crossing search reads), a term per lane
+    for n in range(lane, m + 1, lanes):
         packed = sample_vector()
         for j in range(SAMPLES):
             packed[j] = series[r, j, n]
         samples[r, n] = packed
-    return m
 
 
 @wp.func
@@ -382,7 +394,7 @@ def bead_chebyshev_pass(
             recurrence_update(scratch, e, n, m, u_here, q, prev, dst, bound, bound_scale)
 
 
-@wp.func
+@wp.func(inline=False)  # one copy in the kernel: see chebyshev_kernel
 def series_at(x: wp.float64, m: int) -> term_vector:
     """c_n(theta) = eps_n exp(-x) I_n(x), x = theta z, n = 0..m, normalised over n <= m as the
     step's tables are (:func:`store_series`), as one vector (dimensionless)."""
@@ -479,7 +491,7 @@ def sample_coefficients(samples: wp.array2d(dtype=sample_vector), r: int, j: int
     return c
 
 
-@wp.func
+@wp.func(inline=False)  # one copy in the kernel: see chebyshev_kernel
 def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtype=sample_vector), r: int, a: int,
                    b: int, base: int, section: int, m: int, z: wp.float64, two_sided: bool, s0: wp.float64,
                    critical: wp.float64, threshold: wp.float64, inv_spacing: wp.float64,
@@ -598,66 +610,111 @@ def first_crossing(scratch: wp.array(dtype=wp.float32), samples: wp.array2d(dtyp
     return wp.vec2(wp.float32(2.0), wp.where(end >= threshold, wp.float32(1.0), wp.float32(0.0)))
 
 
+@wp.struct
+class CrossingCandidates:
+    """The springs of one step whose bound reaches the break band, listed so that the block's
+    lanes examine them together rather than each lane its own in turn.
+
+    ``springs`` [R * 2 * sr] int32: each listed spring as 2 e + kind (e the element, in a
+    section, of its upper or right bead; kind 0 the vertical spring below e, 1 the shear spring
+    to e's left), replica r's list from r * 2 * sr (sr: a replica's beads in a section, so
+    every spring fits); ``count`` [2, R] int32: the lengths, double-buffered by iteration
+    parity as the votes."""
+
+    springs: wp.array(dtype=wp.int32)
+    count: wp.array2d(dtype=wp.int32)
+
+
 @wp.func
-def chebyshev_crossings(
+def clear_candidates(candidates: CrossingCandidates, slot: int, r: int):
+    candidates.count[slot, r] = 0
+
+
+@wp.func
+def list_candidates(
     scratch: wp.array(dtype=wp.float32),
     window_bonds: wp.array(dtype=wp.uint8),
-    samples: wp.array2d(dtype=sample_vector),
+    candidates: CrossingCandidates,
+    slot: int,
     w: Window,
     lanes: Lanes,
     base: int,
-    section: int,
     bound: int,
-    m: int,
-    z: wp.float64,
     rule: DeviceBreakRule,
     slack: wp.float32,
-    series_tolerance: wp.float64,
-) -> wp.vec2:
-    """The step's earliest break at this lane's beads (the vertical spring above each bead and
-    the shear spring to its left): (theta of the earliest crossing, or 2; 1 if a spring ends
-    the step within the tolerance band of eps_c). Only springs whose bound reaches the band
-    can break in the step, so only they are looked at; ``slack`` (strain) widens the bound by
-    what the truncated series may add."""
+) -> wp.float32:
+    """This lane's beads' springs (the vertical spring above each bead and the shear spring to
+    its left) that may break in the step: those already at the break threshold end it at once
+    (returns 0, else 2); those whose bound reaches the band (``slack``, strain: what the
+    truncated series may add) are listed for :func:`examine_candidates`."""
     threshold = break_threshold(rule)
     watch = threshold - slack
-    critical = wp.float64(rule.strain_critical)
-    band = wp.float64(threshold)
-    resolution = wp.float64(0.25) * wp.float64(rule.strain_tolerance)
     inv_spacing = rule.inv_spacing
-    inv_d = wp.float64(inv_spacing)
     breakable_row = rule.breakable_row
     crossing = wp.float32(2.0)
-    at_critical = wp.float32(0.0)
-    r = w.r
-    rows = w.rows
+    first = w.r * 2 * w.sr
     sj = w.sj
     sk = w.sk
     for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
         cb = column_start(w, i)
-        for j in range(lanes.lane_row, rows, lanes.row_lanes):
+        for j in range(lanes.lane_row, w.rows, lanes.row_lanes):
             e = cb + j * sj
-            b = window_bonds[e]
-            if j + 1 < rows and (b & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
+            if j + 1 < w.rows and (window_bonds[e] & BOND_UP) != wp.uint8(0) and is_breakable(j, 1, breakable_row):
                 s0 = spring_strain(scratch[base + e], scratch[base + e + sj], inv_spacing)
                 if s0 >= threshold:
                     crossing = wp.float32(0.0)
                 elif s0 + (scratch[bound + e] + scratch[bound + e + sj]) * inv_spacing >= watch:
-                    found = first_crossing(scratch, samples, r, e, e + sj, base, section, m, z, False,
-                                           wp.float64(s0), critical, band, inv_d, resolution, series_tolerance)
-                    crossing = wp.min(crossing, found[0])
-                    at_critical = wp.max(at_critical, found[1])
+                    slot_k = wp.atomic_add(candidates.count, slot, w.r, 1)
+                    candidates.springs[first + slot_k] = 2 * (e + sj)
             if i > w.first:
                 if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
                     s0 = spring_strain(scratch[base + e - sk], scratch[base + e], inv_spacing)
                     if wp.abs(s0) >= threshold:
                         crossing = wp.float32(0.0)
                     elif wp.abs(s0) + (scratch[bound + e] + scratch[bound + e - sk]) * inv_spacing >= watch:
-                        found = first_crossing(scratch, samples, r, e - sk, e, base, section, m, z, True,
-                                               wp.float64(s0), critical, band, inv_d, resolution,
-                                               series_tolerance)
-                        crossing = wp.min(crossing, found[0])
-                        at_critical = wp.max(at_critical, found[1])
+                        slot_k = wp.atomic_add(candidates.count, slot, w.r, 1)
+                        candidates.springs[first + slot_k] = 2 * e + 1
+    return crossing
+
+
+@wp.func
+def examine_candidates(
+    scratch: wp.array(dtype=wp.float32),
+    samples: wp.array2d(dtype=sample_vector),
+    candidates: CrossingCandidates,
+    slot: int,
+    w: Window,
+    lanes: Lanes,
+    base: int,
+    section: int,
+    m: int,
+    z: wp.float64,
+    rule: DeviceBreakRule,
+    series_tolerance: wp.float64,
+) -> wp.vec2:
+    """The listed springs' earliest crossing, a spring per lane in turn (:func:`first_crossing`):
+    (theta of the earliest, or 2; 1 if one ends the step within the band of eps_c). Each
+    spring's search is its own and the block reduces them by min and max, so the result does
+    not depend on the order of the list or on which lane takes which spring."""
+    critical = wp.float64(rule.strain_critical)
+    band = wp.float64(break_threshold(rule))
+    resolution = wp.float64(0.25) * wp.float64(rule.strain_tolerance)
+    inv_d = wp.float64(rule.inv_spacing)
+    crossing = wp.float32(2.0)
+    at_critical = wp.float32(0.0)
+    first = w.r * 2 * w.sr
+    for k in range(lanes.lane, candidates.count[slot, w.r], lanes.lanes):
+        code = candidates.springs[first + k]
+        high = code / 2
+        shear = code - 2 * high == 1
+        low = high - w.sj
+        if shear:
+            low = high - w.sk
+        s0 = spring_strain(scratch[base + low], scratch[base + high], rule.inv_spacing)
+        found = first_crossing(scratch, samples, w.r, low, high, base, section, m, z, shear, wp.float64(s0),
+                               critical, band, inv_d, resolution, series_tolerance)
+        crossing = wp.min(crossing, found[0])
+        at_critical = wp.max(at_critical, found[1])
     return wp.vec2(crossing, at_critical)
 
 
@@ -851,7 +908,7 @@ def _chebyshev_kernel(rows: int | None):
         else:
             set_weights(weights, window_bonds, w, lanes, scale)
 
-    @wp.kernel(enable_backward=False, module="unique")
+    @wp.kernel(enable_backward=False, module="unique", cuda_max_registers=CUDA_MAX_REGISTERS)
     def multi_window_chebyshev(
         replicas: ReplicaArrays,
         wake: Wake,
@@ -860,6 +917,7 @@ def _chebyshev_kernel(rows: int | None):
         columns: wp.array(dtype=column),
         column_weights: wp.array2d(dtype=column),
         tables: SeriesTables,
+        candidates: CrossingCandidates,
         layout: Layout,
         iterations: int,
         relax_rate: wp.float32,
@@ -911,6 +969,7 @@ def _chebyshev_kernel(rows: int | None):
         interval = advance[r, 1]
         if lane == 0:
             clear_votes(votes, 0, r)
+            clear_candidates(candidates, 0, r)
         held = int(0)
         loaded = int(1)
         w = window_at(layout, r, tip, rows, cols)  # the window of the current iteration
@@ -919,8 +978,7 @@ def _chebyshev_kernel(rows: int | None):
             w = window_at(layout, r, tip, rows, cols)
             base = held * section
             if not running:
-                leave_launch(replicas, scratch, wake, base, w, lanes, entered, running, loaded, t, min_step, events)
-                return
+                break  # to the launch's one exit (leave_launch, after the loop)
             if loaded == 1:
                 load_window(state, replicas.bonds, scratch, window_bonds, base, w, lanes)
                 block_barrier()  # the weights read the neighbours' bonds
@@ -932,9 +990,13 @@ def _chebyshev_kernel(rows: int | None):
             h = clamp_step(h, t, wake.failure[r], min_step)
             z = wp.float64(0.5) * spectral_radius * h
             if lane == 0:
-                fill_series(series, samples, tables.order, r, z, spectral_radius, tables.max_order, series_tolerance)
-            block_barrier()  # the window is loaded and the tables are written
+                fill_series_order(series, tables.order, r, z, spectral_radius, tables.max_order, series_tolerance)
+            block_barrier()  # the order is known and the theta = 1 row is read
             m = tables.order[r]
+            fill_series_samples(series, r, z, m, lane, lanes.lanes)
+            block_barrier()
+            pack_samples(series, samples, r, m, lane, lanes.lanes)
+            block_barrier()  # the window is loaded and the tables are written
             if lane == 0:
                 tables.passes[r] = tables.passes[r] + wp.float64(float(m + 1))
             # the truncated series errs by at most 2 tolerance max|u| per bead, and |u| <= the top's travel
@@ -950,8 +1012,13 @@ def _chebyshev_kernel(rows: int | None):
                 block_barrier()
                 if n == 0 and lane == 0:  # the other slot's last reads were before this barrier
                     clear_votes(votes, 1 - slot, r)
-            mine = chebyshev_crossings(scratch, window_bonds, samples, w, lanes, base, section, bound, m, z, rule,
-                                       slack, series_tolerance)
+                    clear_candidates(candidates, 1 - slot, r)
+            at_once = list_candidates(scratch, window_bonds, candidates, slot, w, lanes, base, bound, rule, slack)
+            if at_once < wp.float32(2.0):
+                wp.atomic_min(votes, slot, r, VOTE_CROSSING, at_once)
+            block_barrier()  # the list is complete
+            mine = examine_candidates(scratch, samples, candidates, slot, w, lanes, base, section, m, z, rule,
+                                      series_tolerance)
             if mine[0] < wp.float32(2.0):
                 wp.atomic_min(votes, slot, r, VOTE_CROSSING, mine[0])
             if mine[1] > wp.float32(0.0):
@@ -1020,11 +1087,17 @@ _KERNELS = {}
 
 def chebyshev_kernel(single_lane: bool, rows: int):
     """The kernel for one lane (the CPU's: a column at a time, compiled per row count) or for
-    blocks of lanes (a GPU's: a bead per lane)."""
+    blocks of lanes (a GPU's: a bead per lane).
+
+    Built for the GPU as measured there (docs/PERFORMANCE.md, issue 35): loops stay loops
+    (unrolling the sample loops put 14 kB per lane on the stack), at most 64 registers a lane
+    (four times the blocks resident on an SM), and one copy each of the series, the strain at a
+    theta and the crossing search (not inlined). Together with the block-wide tables, loads and
+    crossing list, these took a cold CUDA build from 46 s to 4 s and R = 4096 from 1.6e11 to
+    5.6e11 lattice bead-updates/s on an H200; on the CPU the bits are unchanged (tested)."""
     key = rows if single_lane else None
     if key not in _KERNELS:
         _KERNELS[key] = _chebyshev_kernel(key)
         _KERNELS[key].module.options["optimization_level"] = 3
-        if single_lane:  # the rows loops stay loops: the same bits, a fifth less compile time (tested)
-            _KERNELS[key].module.options["max_unroll"] = 1
+        _KERNELS[key].module.options["max_unroll"] = 1
     return _KERNELS[key]

@@ -121,11 +121,13 @@ def column_start(w: Window, i: int) -> int:
 @wp.func
 def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, w: Window,
                  lanes: Lanes):
-    # this lane's beads of the accepted window go back to the lattice state
-    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
-        cb = column_start(w, i)
-        for j in range(lanes.lane_row, w.rows, lanes.row_lanes):
-            state[0, w.r, j, i] = scratch[base + cb + j * w.sj]
+    # the accepted window goes back to the lattice state, its beads shared by every lane of the
+    # block (see load_window); the caller's barrier makes every lane's writes to ``base`` visible
+    columns = w.last - w.first + 1
+    for q in range(lanes.lane, columns * w.rows, lanes.lanes):
+        i = w.first + q % columns
+        j = q / columns
+        state[0, w.r, j, i] = scratch[base + column_start(w, i) + j * w.sj]
 
 
 # the block's votes of one iteration, reduced with atomics: [slot, replica, VOTE_*]
@@ -148,12 +150,17 @@ def clear_votes(votes: wp.array3d(dtype=wp.float32), slot: int, r: int):
 def load_window(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.uint8),
                 scratch: wp.array(dtype=wp.float32), window_bonds: wp.array(dtype=wp.uint8), base: int, w: Window,
                 lanes: Lanes):
-    # this lane's beads of the lattice state and bonds into the window
-    for i in range(w.first + lanes.lane_col, w.last + 1, lanes.col_lanes):
-        cb = column_start(w, i)
-        for j in range(lanes.lane_row, w.rows, lanes.row_lanes):
-            scratch[base + cb + j * w.sj] = state[0, w.r, j, i]
-            window_bonds[cb + j * w.sj] = bonds[w.r, j, i]
+    # the lattice state and bonds into the window, its beads shared by every lane of the block
+    # whatever the lanes' layout (a row at a time, along the lattice's contiguous columns), so
+    # that no lane is idle on these loads from device memory and each lane has the fewest in
+    # turn; the caller's barrier then makes them visible to every lane
+    columns = w.last - w.first + 1
+    for q in range(lanes.lane, columns * w.rows, lanes.lanes):
+        i = w.first + q % columns
+        j = q / columns
+        e = column_start(w, i) + j * w.sj
+        scratch[base + e] = state[0, w.r, j, i]
+        window_bonds[e] = bonds[w.r, j, i]
 
 
 # a block of at most 256 threads always launches: 64k registers per block at up to 255 per thread

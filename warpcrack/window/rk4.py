@@ -312,8 +312,7 @@ def _window_iterations_kernel(column_walk: bool):
             w = window_at(layout, r, tip, rows, cols)
             base = held * section
             if not running:
-                leave_launch(replicas, scratch, wake, base, w, lanes, entered, running, loaded, t, min_step, events)
-                return
+                break  # to the launch's one exit (leave_launch, after the loop)
             if loaded == 1:
                 load_window(state, replicas.bonds, scratch, window_bonds, base, w, lanes)
                 loaded = 0

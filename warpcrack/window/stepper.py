@@ -54,6 +54,8 @@ class WindowFields(Part):
     samples: wp.array  # [R, MAX_ORDER + 1] sample_vector float64 (1): the coefficients at the sample times
     order: wp.array  # [R] int32: the current step's last term
     passes: wp.array  # [R] float64: stencil passes made, per replica
+    candidate_springs: wp.array  # [R * 2 * span * rows] int32: each step's springs that may break ([1] for rk4)
+    candidate_count: wp.array  # [2, R] int32: their number, by iteration parity ([1, 1] for rk4)
     weights: wp.array  # [R * span * rows] vec4 float32 (1/time): per window bead ([1] for one lane)
     column_view: wp.array  # the scratch seen a column at a time (one lane), else the scratch itself
     column_weights: wp.array  # [section / rows, 4] column float32 (1/time) (one lane), else [1, 1] float32
@@ -107,7 +109,10 @@ class WindowStepper:
         series, samples, order, passes = one(wp.float64), one(chebyshev.sample_vector), one(wp.int32), one(wp.float64)
         weights, column_view = one(wp.vec4), scratch
         column_weights = wp.zeros((1, 1), dtype=wp.float32, device=device)
+        candidate_springs, candidate_count = one(wp.int32), wp.zeros((1, 1), dtype=wp.int32, device=device)
         if chebyshev_steps:
+            candidate_springs = wp.zeros(2 * self.section, dtype=wp.int32, device=device)
+            candidate_count = wp.zeros((2, R), dtype=wp.int32, device=device)
             series = wp.zeros((R, chebyshev.SERIES_ROWS, chebyshev.MAX_ORDER + 1), dtype=wp.float64, device=device)
             samples = wp.zeros((R, chebyshev.MAX_ORDER + 1), dtype=chebyshev.sample_vector, device=device)
             order = wp.zeros(R, dtype=wp.int32, device=device)
@@ -134,8 +139,8 @@ class WindowStepper:
             parked_break_row=wp.array(np.full((R, cols), -1, np.int32), dtype=wp.int32, device=device),
             flap_failure=wp.array(np.full(R, np.inf), dtype=wp.float64, device=device),
             wake_work=wp.zeros((R, rows + 2, rows) if self.pulled else (1, 1, 1), dtype=wp.float64, device=device),
-            series=series, samples=samples, order=order, passes=passes, weights=weights, column_view=column_view,
-            column_weights=column_weights)
+            series=series, samples=samples, order=order, passes=passes, candidate_springs=candidate_springs,
+            candidate_count=candidate_count, weights=weights, column_view=column_view, column_weights=column_weights)
 
     def kernel_modules(self) -> list:
         """(Warp module, block_dim) of every kernel it launches, to load before the run."""
@@ -199,7 +204,9 @@ class WindowStepper:
             tables.longest = wp.float64(chebyshev.longest_step(model.spectral_radius, model.series_tolerance))
             tables.max_order = chebyshev.MAX_ORDER
             tables.tolerance = wp.float64(model.series_tolerance)
-            inputs = [*head, w.weights, w.column_view, w.column_weights, tables, layout, self._iterations,
+            candidates = chebyshev.CrossingCandidates()
+            candidates.springs, candidates.count = w.candidate_springs, w.candidate_count
+            inputs = [*head, w.weights, w.column_view, w.column_weights, tables, candidates, layout, self._iterations,
                       wp.float32(model.relax_rate), wp.float64(self.min_step)]
         else:
             inputs = [*head, layout, self._iterations, wp.float32(model.relax_rate), wp.float64(nominal_step),
