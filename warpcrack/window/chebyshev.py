@@ -36,7 +36,10 @@ tip advances, so that a break usually lands in the first step after the previous
 
 On the CPU one lane takes the window a column at a time, each column one Warp vector of its
 beads, so that the compiler emits SIMD arithmetic; blocks of GPU lanes take a bead each.
-Both do the same arithmetic per bead, in the same order (tested bitwise).
+Both do the same arithmetic per bead, in the same order (tested bitwise). A step's serial
+work is shared by the block's lanes: the sample rows of its tables (a row per lane), and the
+crossing search, whose candidate springs are listed first and then taken a spring per lane
+(:class:`CrossingCandidates`), so that the lanes of a warp search together rather than in turn.
 """
 
 import functools
