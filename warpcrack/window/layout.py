@@ -119,15 +119,30 @@ def column_start(w: Window, i: int) -> int:
 
 
 @wp.func
+def next_bead(k: int, j: int, dk: int, dj: int, columns: int):
+    # a window bead (local column k, row j) advanced by dk + dj * columns beads, row by row (no division)
+    k += dk
+    j += dj
+    if k >= columns:
+        k -= columns
+        j += 1
+    return k, j
+
+
+@wp.func
 def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp.float32), base: int, w: Window,
                  lanes: Lanes):
     # the accepted window goes back to the lattice state, its beads shared by every lane of the
     # block (see load_window); the caller's barrier makes every lane's writes to ``base`` visible
     columns = w.last - w.first + 1
-    for q in range(lanes.lane, columns * w.rows, lanes.lanes):
-        i = w.first + q % columns
-        j = q / columns
+    k = lanes.lane % columns  # this lane's first bead (k, j), then every lanes-th after it, row by row
+    j = lanes.lane / columns
+    dk = lanes.lanes % columns
+    dj = lanes.lanes / columns
+    while j < w.rows:
+        i = w.first + k
         state[0, w.r, j, i] = scratch[base + column_start(w, i) + j * w.sj]
+        k, j = next_bead(k, j, dk, dj, columns)
 
 
 # the block's votes of one iteration, reduced with atomics: [slot, replica, VOTE_*]
@@ -155,12 +170,16 @@ def load_window(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.
     # that no lane is idle on these loads from device memory and each lane has the fewest in
     # turn; the caller's barrier then makes them visible to every lane
     columns = w.last - w.first + 1
-    for q in range(lanes.lane, columns * w.rows, lanes.lanes):
-        i = w.first + q % columns
-        j = q / columns
+    k = lanes.lane % columns
+    j = lanes.lane / columns
+    dk = lanes.lanes % columns
+    dj = lanes.lanes / columns
+    while j < w.rows:
+        i = w.first + k
         e = column_start(w, i) + j * w.sj
         scratch[base + e] = state[0, w.r, j, i]
         window_bonds[e] = bonds[w.r, j, i]
+        k, j = next_bead(k, j, dk, dj, columns)
 
 
 # a block of at most 256 threads always launches: 64k registers per block at up to 255 per thread
