@@ -667,16 +667,16 @@ def list_candidates(
                 if s0 >= threshold:
                     crossing = wp.float32(0.0)
                 elif s0 + (scratch[bound + e] + scratch[bound + e + sj]) * inv_spacing >= watch:
-                    slot_k = wp.atomic_add(candidates.count, slot, w.r, 1)
-                    candidates.springs[first + slot_k] = 2 * (e + sj)
+                    position = wp.atomic_add(candidates.count, slot, w.r, 1)
+                    candidates.springs[first + position] = 2 * (e + sj)
             if i > w.first:
                 if (window_bonds[e - sk] & BOND_RIGHT) != wp.uint8(0) and is_breakable(j, 0, breakable_row):
                     s0 = spring_strain(scratch[base + e - sk], scratch[base + e], inv_spacing)
                     if wp.abs(s0) >= threshold:
                         crossing = wp.float32(0.0)
                     elif wp.abs(s0) + (scratch[bound + e] + scratch[bound + e - sk]) * inv_spacing >= watch:
-                        slot_k = wp.atomic_add(candidates.count, slot, w.r, 1)
-                        candidates.springs[first + slot_k] = 2 * e + 1
+                        position = wp.atomic_add(candidates.count, slot, w.r, 1)
+                        candidates.springs[first + position] = 2 * e + 1
     return crossing
 
 

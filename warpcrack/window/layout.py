@@ -134,6 +134,12 @@ def store_window(state: wp.array4d(dtype=wp.float32), scratch: wp.array(dtype=wp
                  lanes: Lanes):
     # the accepted window goes back to the lattice state, its beads shared by every lane of the
     # block (see load_window); the caller's barrier makes every lane's writes to ``base`` visible
+    if lanes.lanes == 1:  # one lane (the CPU's) walks a column at a time, as its passes do
+        for i in range(w.first, w.last + 1):
+            cb = column_start(w, i)
+            for j in range(w.rows):
+                state[0, w.r, j, i] = scratch[base + cb + j * w.sj]
+        return
     columns = w.last - w.first + 1
     k = lanes.lane % columns  # this lane's first bead (k, j), then every lanes-th after it, row by row
     j = lanes.lane / columns
@@ -169,6 +175,13 @@ def load_window(state: wp.array4d(dtype=wp.float32), bonds: wp.array3d(dtype=wp.
     # whatever the lanes' layout (a row at a time, along the lattice's contiguous columns), so
     # that no lane is idle on these loads from device memory and each lane has the fewest in
     # turn; the caller's barrier then makes them visible to every lane
+    if lanes.lanes == 1:
+        for i in range(w.first, w.last + 1):
+            cb = column_start(w, i)
+            for j in range(w.rows):
+                scratch[base + cb + j * w.sj] = state[0, w.r, j, i]
+                window_bonds[cb + j * w.sj] = bonds[w.r, j, i]
+        return
     columns = w.last - w.first + 1
     k = lanes.lane % columns
     j = lanes.lane / columns
