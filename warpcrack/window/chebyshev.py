@@ -1017,11 +1017,10 @@ def _chebyshev_kernel(rows: int | None):
                     clear_votes(votes, 1 - slot, r)
                     clear_candidates(candidates, 1 - slot, r)
             at_once = list_candidates(scratch, window_bonds, candidates, slot, w, lanes, base, bound, rule, slack)
-            if at_once < wp.float32(2.0):
-                wp.atomic_min(votes, slot, r, VOTE_CROSSING, at_once)
             block_barrier()  # the list is complete
             mine = examine_candidates(scratch, samples, candidates, slot, w, lanes, base, section, m, z, rule,
                                       series_tolerance)
+            mine[0] = wp.min(mine[0], at_once)
             if mine[0] < wp.float32(2.0):
                 wp.atomic_min(votes, slot, r, VOTE_CROSSING, mine[0])
             if mine[1] > wp.float32(0.0):
