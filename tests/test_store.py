@@ -186,6 +186,22 @@ def test_a_damaged_checkpoint_is_never_resumed(tmp_path):
         ZarrWriter.resume(path, 2)
 
 
+def test_a_checkpoint_from_before_the_first_event_resumes(tmp_path):
+    """A static run near its threshold can flush and checkpoint before any spring breaks; that checkpoint, and
+    no later one, must still verify (its record digests hold no event arrays, the store's read-back holds empty
+    ones): once it was taken for damage and the run started afresh."""
+    from warpcrack.store import ZarrWriter
+
+    w = make_writer(tmp_path / "s.zarr")
+    w.on_sync(snapshot([1.0, 1.0], [5, 5], [True, True], 0), np.zeros(2))
+    w.write_checkpoint({"state_time": np.array([1.0, 1.0])})
+    w.on_sync(snapshot([2.0, 2.0], [6, 6], [True, True], 3), np.zeros(2))  # flushed, no checkpoint: the kill
+    resumed, ckpt, events = ZarrWriter.resume(tmp_path / "s.zarr", 2)
+    assert not resumed.skipped_checkpoints
+    np.testing.assert_array_equal(ckpt["state_time"], [1.0, 1.0])
+    assert events["time"].size == 0
+
+
 def test_checkpoints_alternate_between_two_slots_and_never_write_the_current_one(tmp_path):
     w = make_writer(tmp_path / "s.zarr")
     marks = []
@@ -202,6 +218,46 @@ def test_checkpoints_alternate_between_two_slots_and_never_write_the_current_one
             np.testing.assert_array_equal(before, after)
         assert mark["samples"] == k + 1 and mark["events"] == 2 * (k + 1)
     assert marks == ["checkpoint_a", "checkpoint_b", "checkpoint_a"]
+
+
+def test_checkpoints_take_at_most_a_tenth_of_the_wall_time(tmp_path, monkeypatch):
+    """After a checkpoint that cost over 0.5 s, a periodic flush asks for the next only once the time since is 10x
+    that cost (a 0.5 GB checkpoint of 4096 inertial replicas took seconds at every 2 s flush: more than the
+    stepping); a cheap one follows every flush; a flush on a stop signal always asks for one. A fake clock: each checkpoint costs 3 s, 2 s of the driver's
+    gather of the state and 1 s of the write, and both count."""
+    import warpcrack.store as store
+
+    clock = [100.0]
+    monkeypatch.setattr(store.wallclock, "monotonic", lambda: clock[0])
+    w = make_writer(tmp_path / "s.zarr")
+    real = store.checkpoint_digest
+
+    def slow_digest(*args):
+        clock[0] += 1.0  # inside write_checkpoint: the write costs 1 s
+        return real(*args)
+
+    monkeypatch.setattr(store, "checkpoint_digest", slow_digest)
+    due = []
+    for k in range(40):  # a host read a second
+        clock[0] += 1.0
+        w.on_sync(snapshot([k + 1.0, k + 1.0], [5, 5], [True, True], 0), np.zeros(2))
+        due.append(w.checkpoint_due)
+        if w.checkpoint_due:
+            clock[0] += 2.0  # the driver gathers the state
+            w.write_checkpoint({"state_time": np.array([k + 1.0, k + 1.0])})
+    written = [k for k, d in enumerate(due) if d]
+    assert written[0] == 0 and all(b - a == 30 for a, b in zip(written, written[1:]))  # 3 s / 0.1 after each
+    assert sum(due) * 3.0 <= 0.1 * (40 + 3.0 * sum(due)) + 3.0
+    assert dict(zarr.open_group(str(tmp_path / "s.zarr"), mode="r").attrs)["committed_samples"] == 40  # flushed
+    w.flush()  # a stop signal
+    assert w.checkpoint_due
+    monkeypatch.setattr(store, "checkpoint_digest", real)  # cheap checkpoints from now: one at every flush
+    w.write_checkpoint({"state_time": np.array([40.0, 40.0])})
+    for k in range(40, 45):
+        clock[0] += 1.0
+        w.on_sync(snapshot([k + 1.0, k + 1.0], [5, 5], [True, True], 0), np.zeros(2))
+        assert w.checkpoint_due
+        w.write_checkpoint({"state_time": np.array([k + 1.0, k + 1.0])})
 
 
 def test_an_unwritable_run_directory_is_one_line(tmp_path, monkeypatch):

@@ -87,6 +87,8 @@ CHUNK_BYTES = 4 * 2**20  # the field, checkpoint arrays and results: chunks of a
 SERIES_CHUNK_BYTES = 2**20  # the time series: replicas x samples blocks, so that a flush rewrites little
 SERIES_REPLICAS = 1024  # replicas per time-series chunk
 CHECKPOINT_SLOTS = ("checkpoint_a", "checkpoint_b")  # written in turn: the current one is never touched
+CHECKPOINT_OVERHEAD = 0.1  # the most of a run's wall time its periodic checkpoints may take (Writer._next_checkpoint)
+CHECKPOINT_CHEAP = 0.5  # seconds: a checkpoint this quick follows every flush (1/4 of the default 2 s at most)
 COMMITTED_DIMS = {"sample": "committed_samples", "event": "committed_events"}
 
 
@@ -237,7 +239,9 @@ class ZarrWriter:
         self._digests = RecordDigests()
         self._slot_arrays: dict = {}  # slot -> name -> array handle (created once per slot and shape)
         self._last_flush = wallclock.monotonic()
-        self.checkpoint_due = False  # the driver writes a checkpoint after each flush
+        self.checkpoint_due = False  # the driver writes a checkpoint after each flush, CHECKPOINT_OVERHEAD allowing
+        self._next_checkpoint = 0.0  # wall clock before which a periodic flush asks for none
+        self._asked = float("inf")  # wall clock when the checkpoint now due was asked for
 
     @classmethod
     def resume(cls, path: str | Path, replica_count: int, flush_seconds: float = 2.0):
@@ -291,6 +295,8 @@ class ZarrWriter:
         self._checkpoint_mark = mark
         self._last_flush = wallclock.monotonic()
         self.checkpoint_due = False
+        self._next_checkpoint = 0.0
+        self._asked = float("inf")
         return self, ckpt, events
 
     def write_checkpoint(self, ckpt: dict) -> None:
@@ -298,6 +304,8 @@ class ZarrWriter:
         ``checkpoint`` attribute, one write naming that slot with the counts flushed with it and
         the digest of both, makes it current, and keeps the one before as ``checkpoint_previous``.
         The current slot is never written, so a kill leaves it whole."""
+        # its cost from the moment it was asked for: the driver's gather of the state (device to host) and the write
+        started = min(self._asked, wallclock.monotonic())
         current = self._checkpoint_mark["group"] if self._checkpoint_mark else None
         slot = CHECKPOINT_SLOTS[1] if current == CHECKPOINT_SLOTS[0] else CHECKPOINT_SLOTS[0]
         arrays = self._slot_arrays.setdefault(slot, {})
@@ -318,6 +326,9 @@ class ZarrWriter:
             self.root.update_attributes({"checkpoint": mark, "checkpoint_previous": self._checkpoint_mark})
         self._checkpoint_mark = mark
         self.checkpoint_due = False
+        finished = wallclock.monotonic()
+        cost = finished - started
+        self._next_checkpoint = finished + cost / CHECKPOINT_OVERHEAD if cost > CHECKPOINT_CHEAP else 0.0
 
     # -- observer hooks --------------------------------------------------------------------
     def on_sync(self, snapshot, status: np.ndarray) -> None:
@@ -327,7 +338,12 @@ class ZarrWriter:
         if snapshot.events["time"].size:
             self._events.append(snapshot.events)
         if wallclock.monotonic() - self._last_flush >= self.flush_seconds:
-            self.flush()
+            with _writing():
+                self._flush()
+            # a checkpoint follows the flush unless the last one cost over CHECKPOINT_CHEAP and writing one now would
+            # take more than CHECKPOINT_OVERHEAD of the time since (4096 inertial replicas: 0.5 GB, seconds a write)
+            self.checkpoint_due = wallclock.monotonic() >= self._next_checkpoint
+            self._asked = wallclock.monotonic()
 
     def append(self, time: np.ndarray, crack_length: np.ndarray, events: dict, sample_events: np.ndarray) -> None:
         """A whole record at once (the merge of a sharded run): ``time`` and ``crack_length`` [R, n] of n host
@@ -339,8 +355,12 @@ class ZarrWriter:
         self.flush()
 
     def flush(self) -> None:
+        """Make the record durable now, and ask for a checkpoint with it whatever its cost (a stop signal, a
+        merge's whole record)."""
         with _writing():
             self._flush()
+        self.checkpoint_due = True
+        self._asked = wallclock.monotonic()
 
     def _flush(self) -> None:
         if self._samples:
@@ -376,7 +396,6 @@ class ZarrWriter:
         self.root.update_attributes({"committed_samples": self._committed_samples,
                                      "committed_events": self._committed_events})
         self._last_flush = wallclock.monotonic()
-        self.checkpoint_due = True
 
     def finish(self, per_replica: dict, displacement: np.ndarray, bonds: np.ndarray, extra: dict | None = None,
                attrs: dict | None = None) -> None:
@@ -474,7 +493,10 @@ class RecordDigests:
         self._sums[name] = (_crc32c(ordered, crc), size + ordered.nbytes)
 
     def hexdigests(self) -> dict:
-        return {name: f"{crc:08x}:{size}" for name, (crc, size) in sorted(self._sums.items())}
+        """name -> checksum of the arrays with entries: an empty one is left out, so that a checkpoint taken
+        before the first event (the writer has no sum for the event arrays yet) verifies against the store's
+        record read back (empty event arrays there)"""
+        return {name: f"{crc:08x}:{size}" for name, (crc, size) in sorted(self._sums.items()) if size}
 
     @classmethod
     def of_store(cls, path: Path, root, samples: int, events: int) -> "RecordDigests":
