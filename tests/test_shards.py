@@ -20,6 +20,7 @@ from warpcrack.progress import Progress, ShardBars
 from warpcrack.tasks import validate
 from warpcrack.tasks.curve import run
 
+from conftest import DEVICES
 from test_config import composed
 from test_crash_safety import Killed, kill_points, writes_fail_from
 
@@ -94,6 +95,39 @@ def test_worker_processes_give_the_same_bits_and_report_their_phases(one_process
     assert {"shards", "merge", "shard stepping", "shard compile"} <= set(summary.phases)
     attrs = dict(zarr.open_group(str(tmp_path / "results.zarr"), mode="r").attrs)
     assert attrs["status"] == "complete" and attrs["config"]["run"]["workers"] == 2
+
+
+@pytest.mark.parametrize("device", DEVICES)
+def test_shards_on_a_list_of_devices_give_the_bits_of_one_device(device, tmp_path):
+    """run.device=[D,D]: a worker process and a Warp context for each listed device (run.workers=auto), the path
+    of one shard per card on a multi-GPU host (on a one-GPU host both share its card), merged into bitwise the
+    store that one process on D writes: the same kernels, the same replica order."""
+    one = tmp_path / "one"
+    run(config("multi_static", 1, f"run.device={device}"), one)
+    listed = tmp_path / "listed"
+    summary = run(composed(*QUIET, *CASES["multi_static"], f"run.device=[{device},{device}]"), listed)
+    assert "shards" in summary.phases and not (listed / shards.FOLDER).exists()
+    assert_bitwise(stores_of(listed), stores_of(one), f"run.device=[{device},{device}]")
+
+
+@pytest.mark.skipif(len(DEVICES) < 2, reason="needs a CUDA device")
+def test_a_killed_shard_on_a_gpu_resumes_bitwise(tmp_path):
+    """SIGKILL one of two shards sharing a card: the same command resumes it from its checkpoint, and the
+    merged store is bitwise the one-process run on that card."""
+    device = DEVICES[1]
+    reference = tmp_path / "one"
+    run(composed(*SLOW_RUN, f"run.device={device}", "run.workers=1"), reference)
+    folder = tmp_path / "run"
+    args = [*SLOW_RUN, f"run.device=[{device},{device}]", f"hydra.run.dir={folder}"]
+    process = cli(*args, cwd=tmp_path)
+    pids = wait_for_checkpoints(folder, process)
+    os.kill(pids[1], signal.SIGKILL)
+    _, err = process.communicate(timeout=3600)
+    assert process.returncode == 1 and "shard 1 of 2 failed: killed by SIGKILL" in err
+    again = cli(*args, cwd=tmp_path)
+    _, err = again.communicate(timeout=3600)
+    assert again.returncode == 0, err[-2000:]
+    assert_bitwise(stores_of(folder), stores_of(reference), f"a shard on {device} killed, then resumed")
 
 
 def test_a_relaunch_keeps_the_plan_it_started_with(tmp_path, monkeypatch):
