@@ -170,3 +170,10 @@ def driving_displacement(strip: Strip, velocity: float, **quadrature) -> float:
     """Delta(v) (length): the driving displacement of the steady crack at ``velocity`` (columns / time)."""
     griffith = strip.strain_critical * strip.spacing * np.sqrt(strip.height)
     return float(griffith * np.exp(log_delta_ratio(strip, velocity, **quadrature)))
+
+
+def steady_velocity(strip: Strip, delta: float, bracket: tuple[float, float], rtol: float = 1e-10) -> float:
+    """V(Delta): the speed (columns / time) inside ``bracket`` of the steady crack under the driving displacement
+    ``delta`` (length), the root of Delta(v) = delta (brentq). Where Delta(v) is not monotone (lattice trapping)
+    the bracket picks the branch; on the paper's overdamped lattices it rises from Delta_+ for every v."""
+    return float(optimize.brentq(lambda v: driving_displacement(strip, v) - delta, *bracket, rtol=rtol))

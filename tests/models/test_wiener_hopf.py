@@ -4,12 +4,11 @@ static equilibrium solver (the lattice-trapping bound), and in the limit of an u
 
 import numpy as np
 import pytest
-import scipy.optimize as opt
 
 from warpcrack import api, equilibrium
 from warpcrack.lattice import Lattice
 from warpcrack.travelling_wave import Strip, driving_displacement as travelling_wave_displacement
-from warpcrack.wiener_hopf import driving_displacement, log_delta_ratio
+from warpcrack.wiener_hopf import driving_displacement, log_delta_ratio, steady_velocity
 
 E, D, EPS_C = 100.0, 1.0, 0.32
 
@@ -26,7 +25,7 @@ def griffith(N: int) -> float:
 
 def closed_form_velocity(s: Strip, delta: float, guess: float) -> float:
     """V (columns / time) with Delta(V) = delta, near ``guess``"""
-    return opt.brentq(lambda v: driving_displacement(s, v) - delta, 0.9 * guess, 1.1 * guess, rtol=1e-12)
+    return steady_velocity(s, delta, (0.9 * guess, 1.1 * guess), rtol=1e-12)
 
 
 def time_domain(folder, model: str, N: int, eta: float, mass: float, strain: float, width: int = 300):
