@@ -86,16 +86,18 @@ def _bracket(strip: Strip, omega: np.ndarray, L: np.ndarray, phase: np.ndarray) 
 
 
 def _cutoff(strip: Strip, velocity: float) -> float:
-    """a frequency (1 / time), a whole number of kernel periods 2 pi v, past every scale of the strip
-    (sqrt(k / m), c / m, k / gamma, k / c): beyond it L stays close to 1, or, massless and frictionless,
-    repeats one period"""
-    scales = [1.0]
+    """a frequency (1 / time), a whole number of kernel periods 2 pi v, at least 64 and 40 times past every rate
+    of the strip (sqrt(k / m), c / m, k / gamma, k / c): beyond it L stays close to 1, or, massless and
+    frictionless, repeats one period"""
+    scales = []
     if strip.mass > 0.0:
         scales += [np.sqrt(strip.spring / strip.mass), strip.dashpot / strip.mass]
     if strip.friction > 0.0:
         scales.append(strip.spring / strip.friction)
     if strip.dashpot > 0.0:
         scales.append(strip.spring / strip.dashpot)
+    if not any(scales):
+        raise ValueError("a strip with no mass, dashpot or friction has no dynamics: set one of them > 0")
     width = 2.0 * np.pi * velocity
     return width * max(64, int(np.ceil(40.0 * max(scales) / width)))
 

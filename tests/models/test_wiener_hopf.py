@@ -147,10 +147,12 @@ def test_near_the_griffith_point_every_steady_crack_is_slower_than_c_w(model, et
 
 
 def test_it_refuses_what_it_cannot_solve():
-    """An undamped strip radiates (zeros of L on the real axis), and bead friction has no unbounded-lattice
-    limit: a one-line ValueError, never a number."""
+    """An undamped strip radiates (zeros of L on the real axis), a strip with no mass and no damping has no
+    dynamics, and bead friction has no unbounded-lattice limit: a one-line ValueError, never a number."""
     undamped = Strip(6, 3, E * D, 1.0, 0.0, 0.0, D, EPS_C)
     with pytest.raises(ValueError, match="undamped|index"):
         log_delta_ratio(undamped, 5.0)
+    with pytest.raises(ValueError, match="no dynamics"):
+        log_delta_ratio(Strip(6, 3, E * D, 0.0, 0.0, 0.0, D, EPS_C), 1.0)
     with pytest.raises(ValueError, match="bead friction"):
         log_delta_ratio(strip("multi", 6, 10.0, 100.0), 0.5, infinite=True)
