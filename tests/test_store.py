@@ -223,13 +223,15 @@ def test_checkpoints_alternate_between_two_slots_and_never_write_the_current_one
 def test_checkpoints_take_at_most_a_tenth_of_the_wall_time(tmp_path, monkeypatch):
     """After a checkpoint that cost over 0.5 s, a periodic flush asks for the next only once the time since is 10x
     that cost (a 0.5 GB checkpoint of 4096 inertial replicas took seconds at every 2 s flush: more than the
-    stepping); a cheap one follows every flush; a flush on a stop signal always asks for one. A fake clock: each checkpoint costs 3 s, 2 s of the driver's
+    stepping); a cheap one follows every flush, and so does every one with output.flush_seconds = 0 (everything
+    durable at every host read: the crash-safety tests); a flush on a stop signal always asks for one. A fake clock: each checkpoint costs 3 s, 2 s of the driver's
     gather of the state and 1 s of the write, and both count."""
     import warpcrack.store as store
 
     clock = [100.0]
     monkeypatch.setattr(store.wallclock, "monotonic", lambda: clock[0])
     w = make_writer(tmp_path / "s.zarr")
+    w.flush_seconds = 0.5  # a flush at every host read below; 0 would ask for a checkpoint at each
     real = store.checkpoint_digest
 
     def slow_digest(*args):
@@ -254,6 +256,13 @@ def test_checkpoints_take_at_most_a_tenth_of_the_wall_time(tmp_path, monkeypatch
     monkeypatch.setattr(store, "checkpoint_digest", real)  # cheap checkpoints from now: one at every flush
     w.write_checkpoint({"state_time": np.array([40.0, 40.0])})
     for k in range(40, 45):
+        clock[0] += 1.0
+        w.on_sync(snapshot([k + 1.0, k + 1.0], [5, 5], [True, True], 0), np.zeros(2))
+        assert w.checkpoint_due
+        w.write_checkpoint({"state_time": np.array([k + 1.0, k + 1.0])})
+    monkeypatch.setattr(store, "checkpoint_digest", slow_digest)
+    w.flush_seconds = 0.0  # costly, but asked for at every host read
+    for k in range(45, 48):
         clock[0] += 1.0
         w.on_sync(snapshot([k + 1.0, k + 1.0], [5, 5], [True, True], 0), np.zeros(2))
         assert w.checkpoint_due

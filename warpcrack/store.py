@@ -328,7 +328,9 @@ class ZarrWriter:
         self.checkpoint_due = False
         finished = wallclock.monotonic()
         cost = finished - started
-        self._next_checkpoint = finished + cost / CHECKPOINT_OVERHEAD if cost > CHECKPOINT_CHEAP else 0.0
+        # flush_seconds = 0 asks for everything durable at every host read: a checkpoint each, whatever it costs
+        spaced = cost > CHECKPOINT_CHEAP and self.flush_seconds > 0.0
+        self._next_checkpoint = finished + cost / CHECKPOINT_OVERHEAD if spaced else 0.0
 
     # -- observer hooks --------------------------------------------------------------------
     def on_sync(self, snapshot, status: np.ndarray) -> None:
