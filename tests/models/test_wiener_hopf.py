@@ -87,8 +87,8 @@ def test_delta_is_invariant_under_a_change_of_units():
 def test_the_slow_crack_limit_is_the_static_lattice_trapping_bound(model, eta, mass):
     """As v -> 0 every column is at rest when its spring breaks, so Delta(v) tends to the displacement at which
     the arrested crack's tip spring reaches eps_c: N eps_0 d, eps_0 from the static sparse solve of the strip
-    (equilibrium.static_threshold), 1.4521 Delta_G at N = 6, not Griffith's Delta_G (measured: 1e-4 at
-    v = 0.01 c_w)."""
+    (equilibrium.static_threshold), 1.4521 Delta_G at N = 6, not Griffith's Delta_G (measured: 5.6e-8 at
+    v = 0.01 c_w, Kelvin-Voigt)."""
     N = 6
     bound = N * D * equilibrium.static_threshold(Lattice(N, 300, D, 100, N // 2), EPS_C)
     slow = 0.01 * np.sqrt(E * D / mass)
