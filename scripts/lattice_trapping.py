@@ -21,8 +21,7 @@ E, D, EPS_C, N = 100.0, 1.0, 0.32, 6
 
 
 def strip(model: str, height: int, eta: float, mass: float) -> Strip:
-    return Strip(height, height // 2, E * D, mass, eta * D if model == "single" else 0.0,
-                 eta * D if model == "multi" else 0.0, D, EPS_C)
+    return Strip.of_model(model, height, E, eta, mass, D, EPS_C)
 
 
 def lowest_running(s: Strip, wave_speed: float) -> tuple[float, float]:

@@ -344,8 +344,8 @@ class ZarrWriter:
                 self._flush()
             # a checkpoint follows the flush unless the last one cost over CHECKPOINT_CHEAP and writing one now would
             # take more than CHECKPOINT_OVERHEAD of the time since (4096 inertial replicas: 0.5 GB, seconds a write)
-            self.checkpoint_due = wallclock.monotonic() >= self._next_checkpoint
             self._asked = wallclock.monotonic()
+            self.checkpoint_due = self._asked >= self._next_checkpoint
 
     def append(self, time: np.ndarray, crack_length: np.ndarray, events: dict, sample_events: np.ndarray) -> None:
         """A whole record at once (the merge of a sharded run): ``time`` and ``crack_length`` [R, n] of n host

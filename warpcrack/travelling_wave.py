@@ -50,6 +50,23 @@ class Strip:
     spacing: float
     strain_critical: float
 
+    @classmethod
+    def of_model(cls, model: str, height: int, E: float, eta: float, mass: float, spacing: float,
+                 strain_critical: float) -> "Strip":
+        """The strip of ``model=single`` (a dashpot eta d on every spring) or ``model=multi`` (a friction eta d on
+        every bead) with ``lattice.height = height``, the crack in the lattice's default row N // 2, k = E d."""
+        if model not in ("single", "multi"):
+            raise ValueError(f"model = {model!r}: the strip has the single or the multi model's damping")
+        damper = eta * spacing
+        return cls(height, height // 2, E * spacing, mass, damper if model == "single" else 0.0,
+                   damper if model == "multi" else 0.0, spacing, strain_critical)
+
+
+def crack_spring_share(xi: np.ndarray) -> np.ndarray:
+    """[n] the crack spring's share at each xi (time): 1 ahead of the tip, 0 behind it (cut), and at the break,
+    xi = 0, half (the mean of its two sides, which keeps central differences second order across the switch)"""
+    return np.where(xi > 0, 0.0, np.where(xi == 0.0, 0.5, 1.0))
+
 
 @dataclass(frozen=True)
 class TravellingWave:
@@ -78,7 +95,6 @@ def travelling_wave(strip: Strip, velocity: float, per_period: int = 8, length: 
     half = int(round(0.5 * length * N)) * M  # grid points in each half
     n = 2 * half
     xi = (np.arange(n) - half) * delta_xi
-    broken = xi > 0  # the crack spring of the column is cut
     m, k, cd, gamma = strip.mass, strip.spring, strip.dashpot, strip.friction
     second = m / delta_xi ** 2
     first = 1.0 / (2.0 * delta_xi)
@@ -107,9 +123,7 @@ def travelling_wave(strip: Strip, velocity: float, per_period: int = 8, length: 
         add(j, 0, -2.0 * second)
         add(j, -1, second - gamma * first)
         for nb, cut in ((j + 1, j == c), (j - 1, j == c + 1)):
-            # the spring's share at each point; at the break, xi = 0, half of it: the mean of its two sides,
-            # which keeps central differences second order across the switch
-            w = np.where(broken, 0.0, np.where(xi == 0.0, 0.5, 1.0)) if cut else np.ones(n)
+            w = crack_spring_share(xi) if cut else np.ones(n)
             target = nb
             add(j, 0, -k * w)
             add(j, 1, -cd * first * w)
@@ -154,7 +168,7 @@ def dissipated_per_column(strip: Strip, wave: TravellingWave) -> float:
     power = strip.friction * (rate[1:N] ** 2).sum(axis=0)
     stretch = np.diff(rate, axis=0) ** 2  # [N, n]: the vertical springs' rates of stretch, squared
     intact = np.ones_like(stretch)
-    intact[c] = np.where(xi > 0, 0.0, np.where(xi == 0.0, 0.5, 1.0))  # the crack spring, cut behind the tip
+    intact[c] = crack_spring_share(xi)
     shear = (rate - np.roll(rate, M, axis=1)) ** 2  # to the column one period behind (the next column)
     power = power + strip.dashpot * ((stretch * intact).sum(axis=0) + shear[1:N].sum(axis=0))
     # the half of the domain around the tip: the other half holds the healing point, which dissipates too

@@ -120,13 +120,12 @@ def _segments(strip: Strip, velocity: float, cutoff: float, infinite: bool) -> t
     if abs(phase[-1]) > 0.5 * np.pi:
         raise ValueError(f"the kernel's phase does not return to 0 at v = {velocity} (index != 0): "
                          "outside this closed form")
-    jumps = np.flatnonzero(np.diff(np.round((phase - np.angle(L)) / (2.0 * np.pi))))
+    turns = np.round((phase - np.angle(L)) / (2.0 * np.pi))  # [probes]: np.angle's branch
     imaginary = lambda w: kernel(strip, velocity, np.array([w]), infinite)[0].imag  # noqa: E731
-    crossings = [optimize.brentq(imaginary, probe[i], probe[i + 1]) for i in jumps]
+    crossings = [optimize.brentq(imaginary, probe[i], probe[i + 1]) for i in np.flatnonzero(np.diff(turns))]
     ends = np.union1d(np.arange(0.0, cutoff + 0.5 * width, width), crossings)
     middle = 0.5 * (ends[1:] + ends[:-1])
-    turns = np.round(np.interp(middle, probe, (phase - np.angle(L)) / (2.0 * np.pi)))
-    return ends, 2.0 * np.pi * turns
+    return ends, 2.0 * np.pi * np.round(np.interp(middle, probe, turns))
 
 
 def log_delta_ratio(strip: Strip, velocity: float, rtol: float = 1e-11, infinite: bool = False) -> float:

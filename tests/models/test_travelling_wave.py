@@ -13,8 +13,7 @@ E, D, EPS_C = 100.0, 1.0, 0.32
 
 
 def strip(model: str, N: int, eta: float, mass: float) -> Strip:
-    return Strip(N, N // 2, E * D, mass, eta * D if model == "single" else 0.0, eta * D if model == "multi" else 0.0,
-                 D, EPS_C)
+    return Strip.of_model(model, N, E, eta, mass, D, EPS_C)
 
 
 def time_domain_velocity(folder, model: str, N: int, eta: float, mass: float, strain: float, width: int) -> float:

@@ -14,8 +14,7 @@ E, D, EPS_C = 100.0, 1.0, 0.32
 
 
 def strip(model: str, N: int, eta: float, mass: float) -> Strip:
-    return Strip(N, N // 2, E * D, mass, eta * D if model == "single" else 0.0, eta * D if model == "multi" else 0.0,
-                 D, EPS_C)
+    return Strip.of_model(model, N, E, eta, mass, D, EPS_C)
 
 
 def griffith(N: int) -> float:
@@ -154,5 +153,7 @@ def test_it_refuses_what_it_cannot_solve():
         log_delta_ratio(undamped, 5.0)
     with pytest.raises(ValueError, match="no dynamics"):
         log_delta_ratio(Strip(6, 3, E * D, 0.0, 0.0, 0.0, D, EPS_C), 1.0)
+    with pytest.raises(ValueError, match="single or the multi"):
+        Strip.of_model("zener", 6, E, 10.0, 1.0, D, EPS_C)
     with pytest.raises(ValueError, match="bead friction"):
         log_delta_ratio(strip("multi", 6, 10.0, 100.0), 0.5, infinite=True)
