@@ -129,6 +129,10 @@ def _check_mass(m) -> None:
          m.inertial_dt_safety, "1e-3 <= dt_safety <= 1")
 
 
+# where a model with a mass puts eta d: on every spring (Kelvin-Voigt, the single model) or every bead (multi)
+DAMPING_OF_MODEL = {"single": "spring", "multi": "bead"}
+
+
 def inertia_number(mass: float, E: float, eta: float, spacing: float) -> float:
     """I = m k / (eta d)^2 = m E / (eta^2 d) of a bead mass m (dimensionless)."""
     return mass * E / (eta * eta * spacing)
@@ -323,6 +327,6 @@ def model_entry(name: str) -> ModelEntry:
     return MODELS[name]
 
 
-__all__ = ["BREAK_SCOPES", "EQUILIBRIUM_UPDATES", "INERTIA_RANGE", "InertialConfig", "LOADINGS", "LoadConfig", "LoadingEntry", "MODELS",
+__all__ = ["BREAK_SCOPES", "DAMPING_OF_MODEL", "EQUILIBRIUM_UPDATES", "INERTIA_RANGE", "InertialConfig", "LOADINGS", "LoadConfig", "LoadingEntry", "MODELS",
            "MaterialConfig", "ModelClass", "ModelEntry", "MultiModelConfig", "SINGLE_INTEGRATORS", "SingleModelConfig",
            "WINDOW_INTEGRATORS", "ZenerModelConfig", "check_inertia", "inertia_number", "model_entry"]

@@ -34,6 +34,8 @@ import scipy.optimize as opt
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
+from .registry import DAMPING_OF_MODEL
+
 
 @dataclass(frozen=True)
 class Strip:
@@ -54,12 +56,14 @@ class Strip:
     def of_model(cls, model: str, height: int, E: float, eta: float, mass: float, spacing: float,
                  strain_critical: float) -> "Strip":
         """The strip of ``model=single`` (a dashpot eta d on every spring) or ``model=multi`` (a friction eta d on
-        every bead) with ``lattice.height = height``, the crack in the lattice's default row N // 2, k = E d."""
-        if model not in ("single", "multi"):
-            raise ValueError(f"model = {model!r}: the strip has the single or the multi model's damping")
+        every bead; registry.DAMPING_OF_MODEL, as the inertial lattice reads it) with ``lattice.height = height``,
+        the crack in the lattice's default row N // 2, k = E d."""
+        damping = DAMPING_OF_MODEL.get(model)
+        if damping is None:
+            raise ValueError(f"model = {model!r}: the strip has the damping of one of {sorted(DAMPING_OF_MODEL)}")
         damper = eta * spacing
-        return cls(height, height // 2, E * spacing, mass, damper if model == "single" else 0.0,
-                   damper if model == "multi" else 0.0, spacing, strain_critical)
+        return cls(height, height // 2, E * spacing, mass, damper if damping == "spring" else 0.0,
+                   damper if damping == "bead" else 0.0, spacing, strain_critical)
 
 
 def crack_spring_share(xi: np.ndarray) -> np.ndarray:

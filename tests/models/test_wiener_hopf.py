@@ -153,7 +153,7 @@ def test_it_refuses_what_it_cannot_solve():
         log_delta_ratio(undamped, 5.0)
     with pytest.raises(ValueError, match="no dynamics"):
         log_delta_ratio(Strip(6, 3, E * D, 0.0, 0.0, 0.0, D, EPS_C), 1.0)
-    with pytest.raises(ValueError, match="single or the multi"):
+    with pytest.raises(ValueError, match="damping of one of"):
         Strip.of_model("zener", 6, E, 10.0, 1.0, D, EPS_C)
     with pytest.raises(ValueError, match="bead friction"):
         log_delta_ratio(strip("multi", 6, 10.0, 100.0), 0.5, infinite=True)

@@ -37,14 +37,10 @@ import warp as wp
 from .. import kernels
 from . import inertial_kernels
 from ..lattice import BOND_RIGHT, BOND_UP
-from ..registry import InertialConfig, inertia_number
+from ..registry import DAMPING_OF_MODEL, InertialConfig, inertia_number
 from ..state import Part
 from ..vitrification import TipVitrification
 from .base import ImposedTipHooks, Model
-
-# the dashpot of each kind: on every spring (Kelvin-Voigt, the single model) or on every bead (the multi model)
-DAMPING_OF_MODEL = {"single": "spring", "multi": "bead"}
-
 
 def rk4_amplification(z: np.ndarray) -> np.ndarray:
     """|R(z)| of classical RK4, R(z) = 1 + z + z^2/2 + z^3/6 + z^4/24."""
